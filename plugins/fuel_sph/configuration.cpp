@@ -10,10 +10,13 @@
 //   fuel_density = 800         rho0 [kg/m^3]
 //   viscosity = 1e-6           kinematic nu [m^2/s] in Morris's term
 //   sound_speed | max_speed    c0 directly, or the largest fluid speed expected besides free fall
+//   walls = "dynamic" | "extrapolated"   wall-particle pressure from their own density, or from the fluid
 //   integrator = "newmark" | "symplectic";  newmark_tolerance = 1e-8, newmark_max_iterations = 20
 //   delta_sph = 0              density diffusion coefficient (0.1 is usual)
 //   density_min_ratio = 0.5, density_max_ratio = 2   the run stops outside these (times rho0)
 //   sloshing_speed             threshold of the sloshing-mass scalar [m/s], default c0 / 1000
+//   pressure_probes = [[x, y], ...]   body-frame points: history scalars pressure_probe_1, ...
+//   level_probes = [x, ...]           body-frame abscissae: history scalars level_probe_1, ...
 #include "configuration.hpp"
 
 #include <cmath>
@@ -137,6 +140,10 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   const double nu = p.get_number("viscosity", 1e-6, Bounds::non_negative());
   cfg.settings = make_settings(dx, cfg.h_factor, rho0, c0, nu, g);
   cfg.settings.physics.delta = p.get_number("delta_sph", 0.0, Bounds::closed(0, 1));
+  // Dynamic by default: it conserves energy exactly; wall_pressure.hpp says what it costs in
+  // accuracy and what the extrapolated walls cost in energy.
+  cfg.settings.physics.walls = p.get_choice_or("walls", {"dynamic", "extrapolated"}, "dynamic") == "dynamic"
+                                   ? WallModel::dynamic : WallModel::extrapolated;
 
   cfg.settings.scheme = p.get_choice_or("integrator", {"newmark", "symplectic"}, "newmark") == "newmark"
                             ? Scheme::newmark : Scheme::symplectic;
@@ -149,6 +156,18 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   cfg.settings.density_min_ratio = p.get_number("density_min_ratio", 0.5, Bounds::open(0, 1));
   cfg.settings.density_max_ratio = p.get_number("density_max_ratio", 2.0, Bounds{1, 100, true, false});
   cfg.settings.sloshing_speed = p.get_number("sloshing_speed", 1e-3 * c0, Bounds::positive());
+
+  // Gauges in the tank's frame.
+  if (p.has("pressure_probes")) {
+    for (const auto& row : p.get_rows("pressure_probes", 2)) {
+      const Point q{row[0], row[1]};
+      if (!cfg.tank.contains(q)) throw p.error("pressure_probes", "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
+      cfg.pressure_probes.push_back(q);
+    }
+  }
+  if (p.has("level_probes")) {
+    for (double x : p.get_vector("level_probes", Bounds::closed(box.x_min, box.x_max))) cfg.level_probes.push_back(x);
+  }
   return cfg;
 }
 

@@ -17,7 +17,9 @@ struct SphConfiguration {
   TankGeometry tank;
   FillSpec fill;
   double h_factor = 1.5;
-  std::vector<std::string> warnings;  // for the run log
+  std::vector<Point> pressure_probes;  // body frame, inside the tank
+  std::vector<double> level_probes;    // body-frame abscissae within the tank's width
+  std::vector<std::string> warnings;   // for the run log
 };
 
 // Throws InputError (via Params::error) naming the key for anything missing, out of range or

@@ -18,13 +18,16 @@ struct Energies {
   double total() const { return kinetic + potential + elastic; }
 };
 
-// With these three terms the semi-discrete SPH equations conserve energy exactly in a tank at
-// rest without viscosity; viscosity only removes energy, so in a fixed tank the total can only
-// fall (up to time-integration error).
-inline Energies energies(const Particles& s, double mass, double gravity, const TaitEquation& eos) {
+// With these three terms and dynamic walls, the semi-discrete SPH equations conserve energy
+// exactly in a fixed tank without viscosity; viscosity only removes energy, so there the total
+// can only fall (up to time-integration error). Wall particles count only if their densities are
+// a state (walls_hold_energy: the dynamic model); extrapolated walls store nothing, and the total
+// is then not conserved (wall_pressure.hpp).
+inline Energies energies(const Particles& s, double mass, double gravity, const TaitEquation& eos,
+                         bool walls_hold_energy) {
   Energies e;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    e.elastic += mass * eos.elastic_energy_per_mass(s.rho[i]);
+    if (s.is_fluid(i) || walls_hold_energy) e.elastic += mass * eos.elastic_energy_per_mass(s.rho[i]);
     if (!s.is_fluid(i)) continue;
     e.kinetic += 0.5 * mass * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
     e.potential += mass * gravity * s.y[i];

@@ -1,13 +1,17 @@
 // Fuel plugin "fuel_sph": weakly compressible SPH (the paper's section 2) of the fuel in a tank
 // carried by the body. Keys: see configuration.cpp. The solver is in sph_solver.hpp.
 //
-// Boundary treatment: dynamic boundary particles (Crespo et al. 2007), the paper's "fixed
-// particles" that move rigidly with the body. Their density evolves by the same continuity
-// equation as the fluid's and their pressure follows from it, so the wall pushes back exactly as
-// hard as the fluid is pressed against it, with no wall normals, no extrapolation and no special
-// case at corners, baffles or polygon vertices. The loads are the sum of the pair forces on the
-// wall particles, which is what makes the fluid-body energy balance of the paper (section 4) hold.
+// Boundary treatment: boundary particles fixed in the body and moved rigidly with it, the paper's
+// "fixed particles". By default their density evolves by the same continuity equation as the
+// fluid's and their pressure follows from it (dynamic boundary particles, Crespo et al. 2007), so
+// the wall pushes back exactly as hard as the fluid is pressed against it, with no wall normals,
+// no extrapolation and no special case at corners, baffles or polygon vertices, and the energy
+// the fluid gives the walls is stored in them. With `walls = "extrapolated"` their pressure is
+// continued from the fluid instead (wall_pressure.hpp: more accurate sloshing, inexact energy).
+// The loads are the sum of the pair forces on the wall particles, which is what makes the
+// fluid-body energy balance of the paper (section 4) hold.
 #include "configuration.hpp"
+#include "probes.hpp"
 #include "snapshots.hpp"
 #include "sph_solver.hpp"
 
@@ -37,6 +41,8 @@ class FuelSph final : public Fuel {
     log_ = ctx.log;
     SphConfiguration cfg = read_configuration(p, ctx);
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
+    pressure_probes_ = cfg.pressure_probes;
+    level_probes_ = cfg.level_probes;
     if (solver_->fluid_count() < 1) throw p.error("fill", "no particle lies in the filled part of the tank");
     if (solver_->fluid_count() > 50'000'000) throw p.error("dx", "more than 50 million fluid particles");
     for (const auto& w : cfg.warnings) log_->warn(w);
@@ -45,7 +51,8 @@ class FuelSph final : public Fuel {
     m << solver_->fluid_count() << " fluid and " << solver_->wall_count() << " wall particles (" << s.wall_layers
       << " layers), dx = " << s.dx << " m, h = " << s.physics.kernel.h() << " m, c0 = "
       << s.physics.eos.reference_sound_speed() << " m/s, fuel mass " << solver_->fluid_count() * s.physics.particle_mass
-      << " kg/m, integrator " << (s.scheme == Scheme::newmark ? "newmark" : "symplectic");
+      << " kg/m, integrator " << (s.scheme == Scheme::newmark ? "newmark" : "symplectic") << ", walls "
+      << (s.physics.walls == WallModel::extrapolated ? "extrapolated" : "dynamic");
     log_->info(m.str());
   }
 
@@ -89,6 +96,21 @@ class FuelSph final : public Fuel {
     out.add("max_density_ratio", largest_fluid_density(s) / st.physics.eos.reference_density());
     out.add("neighbour_pairs", static_cast<double>(solver_->committed_summary().pairs.total()));
     out.add("newmark_iterations", static_cast<double>(solver_->committed_summary().most_iterations));
+    const Motion& pose = solver_->committed_motion();
+    const Point c = fluid_centre_of_mass(s, pose);
+    out.add("centre_of_mass_x", c.x);
+    out.add("centre_of_mass_y", c.y);
+    const Box extent = fluid_extent(s, pose);
+    out.add("fluid_x_min", extent.x_min);
+    out.add("fluid_x_max", extent.x_max);
+    out.add("fluid_y_min", extent.y_min);
+    out.add("fluid_y_max", extent.y_max);
+    const WendlandKernel& w = st.physics.kernel;
+    for (std::size_t k = 0; k < pressure_probes_.size(); ++k)
+      out.add("pressure_probe_" + std::to_string(k + 1), probe_pressure(s, w, st.physics.eos, st.physics.particle_mass, pose, pressure_probes_[k]));
+    for (std::size_t k = 0; k < level_probes_.size(); ++k)
+      out.add("level_probe_" + std::to_string(k + 1),
+              probe_level(s, w, st.physics.particle_mass, st.dx, pose, level_probes_[k], solver_->tank().bounding_box()));
   }
 
   void save_state(StateStore& store) const override {
@@ -127,6 +149,8 @@ class FuelSph final : public Fuel {
  private:
   const Log* log_ = nullptr;
   std::unique_ptr<SphSolver> solver_;
+  std::vector<Point> pressure_probes_;
+  std::vector<double> level_probes_;
   bool warned_ = false;
 };
 

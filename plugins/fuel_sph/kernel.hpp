@@ -16,6 +16,11 @@ class WendlandKernel {
       : h_(h), inv_h_(1.0 / h), alpha_(7.0 / (4.0 * std::numbers::pi * h * h)), support_sq_(4.0 * h * h) {}
 
   double h() const { return h_; }
+  double inverse_h() const { return inv_h_; }
+  // The constants of value() and gradient_factor() for loops that inline them:
+  // W = normalisation() s^4 (2q + 1) and F = gradient_constant() s^3 with s = 1 - q/2.
+  double normalisation() const { return alpha_; }
+  double gradient_constant() const { return -5.0 * alpha_ * inv_h_ * inv_h_; }
   double support() const { return 2.0 * h_; }
   // Pairs with r^2 below this interact.
   double support_squared() const { return support_sq_; }

@@ -30,6 +30,9 @@ struct Particles {
   std::vector<double> rho;            // density [kg/m^3]
   Rates rates;                        // at (x, v, rho)
   std::vector<std::int32_t> id;       // the particle's number at creation, kept through reordering
+  // Acceleration of each wall particle with the tank's rigid motion (wall k is particle
+  // fluid_count + k), set with the walls' positions: the extrapolated wall pressure needs it.
+  std::vector<double> wall_ax, wall_ay;
 
   std::size_t size() const { return x.size(); }
   std::size_t wall_count() const { return size() - fluid_count; }
@@ -57,6 +60,7 @@ struct Particles {
 
  private:
   void permute(std::vector<double>& a, const std::vector<std::uint32_t>& order, std::vector<double>& scratch) const {
+#pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < fluid_count; ++k) scratch[k] = a[order[k]];
     std::copy(scratch.begin(), scratch.end(), a.begin());
   }

@@ -18,25 +18,42 @@
 // difference rho_j - rho_i = rho0 g (y_i - y_j) / c0^2 (linearised Tait) is subtracted. It acts
 // between fluid particles only (wall densities are not smoothed into the fluid).
 //
-// Wall particles (dynamic boundary particles, Crespo et al. 2007) take part as neighbours of the
-// fluid with their own pressure from their own density. For a wall particle i the same pair
-// terms, summed over its fluid neighbours, give the force per unit mass the fluid exerts on it;
-// pair terms are antisymmetric (m_i a_ij = -m_j a_ji), so these forces sum to minus the force the
-// walls exert on the fluid, and the load on the tank is their sum (paper section 2.1). Wall-wall
-// pairs are skipped: walls move rigidly, so their relative velocity is normal to x_ij and adds
-// nothing to continuity, and forces within the rigid body cancel.
+// Wall particles take part as neighbours of the fluid with their own pressure: from their own
+// density, which integrates the same continuity equation (the "dynamic" model, Crespo et al.
+// 2007), or extrapolated from the fluid (the "extrapolated" model, wall_pressure.hpp). For a
+// wall particle i the same pair terms, summed over its fluid neighbours, give the force per unit
+// mass the fluid exerts on it; pair terms are antisymmetric (m_i a_ij = -m_j a_ji), so these
+// forces sum to minus the force the walls exert on the fluid, and the load on the tank is their
+// sum (paper section 2.1). Wall-wall pairs are skipped: walls move rigidly, so their relative
+// velocity is normal to x_ij and adds nothing to continuity, and forces within the rigid body
+// cancel.
 //
 // Each particle sums its own neighbours in the order the cell list gives (a gather, no atomics),
-// so the result is the same bit for bit whatever the number of OpenMP threads.
+// so the result is the same bit for bit whatever the number of OpenMP threads. The sums run over
+// the particles packed in cell order (packed_particles.hpp), in cells of side h: five rows of five
+// cells around each particle, about half of whose particles lie within the support 2h (a third
+// with cells of 2h), each row one contiguous range of the packed arrays. This plain loop, which
+// skips the candidates outside the support before the square root and the division, ran faster
+// than the vectorised forms tried (every candidate evaluated under a mask, or the neighbours
+// gathered into batches first): the whole evaluation took 1.8 ms for 6 700 particles on one core,
+// against 2.3 ms reading the particle arrays through the cell list's index in cells of 2h.
 #include "cell_list.hpp"
 #include "equation_of_state.hpp"
 #include "kernel.hpp"
+#include "packed_particles.hpp"
 #include "particles.hpp"
+#include "wall_pressure.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace sloshwing::fuel_sph {
+
+// Where a wall particle's pressure comes from: its own density, integrating the continuity
+// equation like the fluid's (dynamic, Crespo et al. 2007), or the fluid next to it (extrapolated,
+// wall_pressure.hpp, which says what each costs).
+enum class WallModel { dynamic, extrapolated };
 
 struct SphPhysics {
   WendlandKernel kernel;
@@ -45,6 +62,7 @@ struct SphPhysics {
   double viscosity = 0;       // kinematic nu [m^2/s]
   double gravity = 9.80665;   // along -y of the inertial frame
   double delta = 0;           // density diffusion coefficient (0: off)
+  WallModel walls = WallModel::dynamic;  // see wall_pressure.hpp
 };
 
 struct PairCounts {
@@ -65,69 +83,94 @@ class SphEquations {
   // `domain` must contain the particles (points outside are still handled, see CellList).
   PairCounts evaluate(const Particles& s, const Box& domain, Rates& out, Terms terms = Terms::all) {
     out.resize(s.size());
-    cells_.build(s.x.data(), s.y.data(), s.size(), physics_.kernel.support(), domain);
+    cells_.build(s.x.data(), s.y.data(), s.size(), physics_.kernel.h(), domain, 2);
+    const bool momentum = terms != Terms::continuity;
+    packed_.pack(s, cells_, physics_.eos, momentum);
+    if (momentum && physics_.walls == WallModel::extrapolated)
+      extrapolate_wall_pressures(packed_, s, cells_, physics_.kernel, physics_.eos, physics_.gravity, wall_density_);
     switch (terms) {
-      case Terms::all: return sum<true, true>(s, out);
-      case Terms::momentum: return sum<true, false>(s, out);
-      case Terms::continuity: return sum<false, true>(s, out);
+      case Terms::all: return sum<true, true>(out);
+      case Terms::momentum: return sum<true, false>(out);
+      case Terms::continuity: return sum<false, true>(out);
     }
     return {};
   }
 
+  // The extrapolated model's wall densities (by wall number) at the last evaluation with
+  // momentum: what a wall particle's density is under that model (for output).
+  const std::vector<double>& extrapolated_wall_densities() const { return wall_density_; }
+
  private:
   template <bool momentum, bool continuity>
-  PairCounts sum(const Particles& s, Rates& out) {
-    const std::size_t n = s.size(), nf = s.fluid_count;
+  PairCounts sum(Rates& out) const {
+    const std::size_t n = packed_.size();
     const TaitEquation& eos = physics_.eos;
-    pressure_term_.resize(n);
-    if constexpr (momentum) {
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) pressure_term_[i] = eos.pressure(s.rho[i]) / (s.rho[i] * s.rho[i]);
-    }
     const double m = physics_.particle_mass, nu = physics_.viscosity, g = physics_.gravity;
-    const double eps = 0.001 * physics_.kernel.h() * physics_.kernel.h();
-    const double r2_max = physics_.kernel.support_squared();
-    const double delta_factor = physics_.delta * physics_.kernel.h() * eos.reference_sound_speed();
+    const double h = physics_.kernel.h(), eps = 0.001 * h * h, inv_h = physics_.kernel.inverse_h();
+    const double r2_max = physics_.kernel.support_squared(), gradient = physics_.kernel.gradient_constant();
+    const double delta_factor = physics_.delta * h * eos.reference_sound_speed();
     const double hydrostatic_slope = eos.reference_density() * g / (eos.reference_sound_speed() * eos.reference_sound_speed());
     const bool diffuse = continuity && physics_.delta > 0;
+    // Under the extrapolated model a wall's density is not a state: its continuity sum is unused.
+    const bool wall_continuity = physics_.walls == WallModel::dynamic;
+    const PackedParticles& p = packed_;
+    const double *X = p.x.data(), *Y = p.y.data(), *U = p.u.data(), *V = p.v.data(), *RHO = p.rho.data();
+    const double *IR = p.inv_rho.data(), *PT = p.pressure_term.data(), *FLUID = p.fluid.data();
     std::int64_t ff = 0, fw = 0;
 
-#pragma omp parallel for schedule(static) reduction(+ : ff, fw)
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool fluid_i = i < nf;
-      const double xi = s.x[i], yi = s.y[i], ui = s.vx[i], vi = s.vy[i], rhoi = s.rho[i];
-      const double Pi = momentum ? pressure_term_[i] : 0.0;
+    // In chunks of 64, dealt out in turn: particles in cell order run from the floor to the lid,
+    // and the dry walls above the surface cost far less than the fluid, so two halves would not
+    // balance. Each particle's sum is the same whichever thread computes it.
+#pragma omp parallel for schedule(static, 64) reduction(+ : ff, fw)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = p.index[k];
+      const bool fluid_i = FLUID[k] != 0.0;
+      if (!momentum && !fluid_i && !wall_continuity) {
+        out.drho[i] = 0.0;
+        continue;
+      }
+      const double xi = X[k], yi = Y[k], ui = U[k], vi = V[k], rhoi = RHO[k], iri = IR[k];
+      const double Pi = momentum ? PT[k] : 0.0;
       double ax = 0, ay = 0, drho = 0, diffusion = 0;
-      cells_.for_each_candidate(xi, yi, [&](std::uint32_t j) {
-        const bool fluid_j = j < nf;
-        if (j == i || (!fluid_i && !fluid_j)) return;
-        const double dx = xi - s.x[j], dy = yi - s.y[j];
-        const double r2 = dx * dx + dy * dy;
-        if (r2 >= r2_max) return;
-        const double F = physics_.kernel.gradient_factor(std::sqrt(r2));  // grad_i W = (dx, dy) F
-        const double du = ui - s.vx[j], dv = vi - s.vy[j], rhoj = s.rho[j];
-        if constexpr (momentum) {
-          const double pressure = -m * (Pi + pressure_term_[j]) * F;
-          const double visc = m * nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * F / (r2 + eps);
-          ax += pressure * dx + visc * du;
-          ay += pressure * dy + visc * dv;
-        }
-        if constexpr (continuity) drho += m * (du * dx + dv * dy) * F;
-        if (fluid_i && fluid_j) {
-          ++ff;
-          if (diffuse) {
-            const double psi = 2.0 * ((rhoj - rhoi) - hydrostatic_slope * (yi - s.y[j]));
-            diffusion -= psi * F * (m / rhoj);  // x_ji . grad_i W / r^2 = -F
+      std::int64_t fluid_pairs = 0, wall_pairs = 0;
+      cells_.for_each_row(xi, yi, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t j = begin; j < end; ++j) {
+          const double dx = xi - X[j], dy = yi - Y[j];
+          const double r2 = dx * dx + dy * dy;
+          // In the support, not the particle itself (r2 = 0), not a wall-wall pair.
+          const bool fluid_j = FLUID[j] != 0.0;
+          if (!(r2 < r2_max) || r2 == 0.0 || !(fluid_i || fluid_j)) continue;
+          const double t = 1.0 - 0.5 * std::sqrt(r2) * inv_h;
+          const double F = gradient * t * t * t;  // grad_i W = (dx, dy) F
+          const double du = ui - U[j], dv = vi - V[j];
+          if constexpr (momentum) {
+            const double pressure = -m * (Pi + PT[j]) * F;
+            const double visc = m * nu * (iri + IR[j]) * r2 * F / (r2 + eps);
+            ax += pressure * dx + visc * du;
+            ay += pressure * dy + visc * dv;
           }
-        } else if (fluid_i) {
-          ++fw;
+          if constexpr (continuity) drho += m * (du * dx + dv * dy) * F;
+          if (fluid_j) {
+            ++fluid_pairs;
+            if (diffuse) {
+              // x_ji . grad_i W / r^2 = -F.
+              const double psi = 2.0 * ((RHO[j] - rhoi) - hydrostatic_slope * (yi - Y[j]));
+              diffusion -= psi * F * m * IR[j];
+            }
+          } else {
+            ++wall_pairs;
+          }
         }
       });
+      if (fluid_i) {
+        ff += fluid_pairs;
+        fw += wall_pairs;
+      }
       if constexpr (momentum) {
         out.ax[i] = ax;
         out.ay[i] = fluid_i ? ay - g : ay;
       }
-      if constexpr (continuity) out.drho[i] = drho + delta_factor * diffusion;
+      if constexpr (continuity) out.drho[i] = fluid_i ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
     }
     // Each fluid-fluid pair was seen from both ends.
     return {ff / 2, fw};
@@ -135,7 +178,8 @@ class SphEquations {
 
   SphPhysics physics_;
   CellList cells_;
-  std::vector<double> pressure_term_;
+  PackedParticles packed_;
+  std::vector<double> wall_density_;
 };
 
 }  // namespace sloshwing::fuel_sph

@@ -4,9 +4,9 @@
 // tank. Everything here is independent of the plugin interface's Params and outputs, so that the
 // unit tests drive it directly.
 //
-// A trial step starts from a copy of the committed state and takes `substeps` substeps; before
-// each, the fluid is renumbered cell by cell and the wall particles are placed rigidly at the
-// tank's interpolated pose at the substep's end. The loads are those of the last substep.
+// A trial step starts from a copy of the committed state, renumbers the fluid cell by cell and
+// takes `substeps` substeps; before each, the wall particles are placed rigidly at the tank's
+// interpolated pose at the substep's end. The loads are those of the last substep.
 #include "cell_list.hpp"
 #include "diagnostics.hpp"
 #include "particle_layout.hpp"
@@ -101,8 +101,9 @@ class SphSolver {
     initial_wall_densities(s);
     const Box domain = domain_at(m0);
     committed_summary_.pairs = equations_.evaluate(s, domain, s.rates);
+    take_wall_densities(s);
     committed_loads_ = wall_loads(s, m0);
-    initial_energies_ = energies(s, settings_.physics.particle_mass, g, eos);
+    initial_energies_ = energies(s, settings_.physics.particle_mass, g, eos, walls_hold_energy());
     check_state(s, limits_, m0, 0.0);
     trial_ = committed_;
     trial_motion_ = committed_motion_;
@@ -118,8 +119,12 @@ class SphSolver {
     Motion pose = step.begin;
     for (int k = 1; k <= step.substeps; ++k) {
       const Box domain = domain_at(step.motion_after_substep(k));
-      sorter_.build(trial_.x.data(), trial_.y.data(), trial_.fluid_count, settings_.physics.kernel.support(), domain);
-      trial_.reorder_fluid(sorter_.order());
+      // Renumbered once per trial: within one coupled step the fluid moves a small part of a cell,
+      // so the order stays as good for the cell lists as if it were sorted every substep.
+      if (k == 1) {
+        sorter_.build(trial_.x.data(), trial_.y.data(), trial_.fluid_count, settings_.physics.kernel.support(), domain);
+        trial_.reorder_fluid(sorter_.order());
+      }
       const Motion before = pose;
       pose = step.motion_after_substep(k);
       auto walls_at = [&](Particles& s, double fraction) {
@@ -127,6 +132,7 @@ class SphSolver {
       };
       const SubstepReport r = std::visit(
           [&](auto& integrator) { return integrator.step(trial_, dt, equations_, domain, walls_at); }, integrator_);
+      take_wall_densities(trial_);
       trial_summary_.pairs = r.pairs;
       trial_summary_.most_iterations = std::max(trial_summary_.most_iterations, r.iterations);
       if (!r.converged) ++trial_summary_.unconverged_substeps;
@@ -170,8 +176,12 @@ class SphSolver {
   const StepSummary& committed_summary() const { return committed_summary_; }
   const Energies& initial_energies() const { return initial_energies_; }
   Energies committed_energies() const {
-    return energies(committed_, settings_.physics.particle_mass, settings_.physics.gravity, settings_.physics.eos);
+    return energies(committed_, settings_.physics.particle_mass, settings_.physics.gravity, settings_.physics.eos,
+                    walls_hold_energy());
   }
+
+  // Dynamic wall particles store compression energy; extrapolated ones have no state.
+  bool walls_hold_energy() const { return settings_.physics.walls == WallModel::dynamic; }
 
   // Restart: the committed state as saved (particles with their rates, the pose they were at, the
   // loads then and the initial energies the scalars are measured from).
@@ -188,15 +198,29 @@ class SphSolver {
   }
 
  private:
+  // Wall particles at the tank's pose, with their rigid velocities and accelerations.
   void place_walls(Particles& s, const Motion& pose) const {
-    const std::size_t nf = s.fluid_count;
-    for (std::size_t k = 0; k < wall_count(); ++k) {
+    const std::size_t nf = s.fluid_count, nw = wall_count();
+    s.wall_ax.resize(nw);
+    s.wall_ay.resize(nw);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < nw; ++k) {
       const PointKinematics p = body_point(pose, layout_.walls[k].x, layout_.walls[k].y);
       s.x[nf + k] = p.x;
       s.y[nf + k] = p.y;
       s.vx[nf + k] = p.vx;
       s.vy[nf + k] = p.vy;
+      s.wall_ax[k] = p.ax;
+      s.wall_ay[k] = p.ay;
     }
+  }
+
+  // Under the extrapolated model a wall particle's density is whatever the last evaluation
+  // extrapolated (for output and the density checks); under the dynamic model it is a state.
+  void take_wall_densities(Particles& s) const {
+    if (settings_.physics.walls != WallModel::extrapolated) return;
+    const std::vector<double>& rho = equations_.extrapolated_wall_densities();
+    std::copy(rho.begin(), rho.end(), s.rho.begin() + static_cast<std::ptrdiff_t>(s.fluid_count));
   }
 
   void initial_wall_densities(Particles& s) {

@@ -21,36 +21,54 @@ struct StateLimits {
   double margin = 0;   // a fluid particle may leave tank_box by this much (2h)
 };
 
+namespace detail {
+// Whether particle i breaks a limit, and b its body-frame position (for fluid particles).
+inline bool out_of_bounds(const Particles& s, std::size_t i, const StateLimits& limits, const Box& allowed,
+                          const Motion& tank, Arm& b) {
+  const double ratio = s.rho[i] / limits.rho0;
+  if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
+      !(ratio >= limits.density_min_ratio && ratio <= limits.density_max_ratio))
+    return true;
+  if (!s.is_fluid(i)) return false;
+  // Body-frame position: the offset from the reference point turned back by the pitch.
+  b = rotate_nose_up(-tank.theta, s.x[i] - tank.x, s.y[i] - tank.y);
+  return !allowed.contains(b.x, b.y);
+}
+}  // namespace detail
+
+// Throws Unstable for the lowest-numbered particle that breaks a limit. The search runs on all
+// threads (it visits every particle each substep); the lowest number makes the report the same
+// whatever their count.
 inline void check_state(const Particles& s, const StateLimits& limits, const Motion& tank, double t) {
   const Box allowed = limits.tank_box.expanded(limits.margin);
-  auto fail = [&](std::size_t i, const std::string& what) {
-    std::ostringstream m;
-    m.precision(6);
-    m << "fuel_sph: " << (s.is_fluid(i) ? "fluid" : "wall") << " particle " << i << " (id " << s.id[i] << ") at ("
-      << s.x[i] << ", " << s.y[i] << ") m " << what << " at t = " << t << " s";
-    throw Unstable(m.str());
-  };
+  std::size_t first = s.size();
+#pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const double ratio = s.rho[i] / limits.rho0;
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
-        !std::isfinite(s.rho[i]))
-      fail(i, "has a non-finite position, velocity or density (rho = " + std::to_string(s.rho[i]) + ")");
-    if (!(ratio >= limits.density_min_ratio && ratio <= limits.density_max_ratio)) {
-      std::ostringstream m;
-      m << "has density " << s.rho[i] << " kg/m^3, " << ratio << " rho0, outside [" << limits.density_min_ratio
-        << ", " << limits.density_max_ratio << "] rho0";
-      fail(i, m.str());
-    }
-    if (!s.is_fluid(i)) continue;
-    // Body-frame position: the offset from the reference point turned back by the pitch.
-    const Arm b = rotate_nose_up(-tank.theta, s.x[i] - tank.x, s.y[i] - tank.y);
-    if (!allowed.contains(b.x, b.y)) {
-      std::ostringstream m;
-      m << "has left the tank: body-frame position (" << b.x << ", " << b.y << ") m is more than 2h = " << limits.margin
-        << " m outside the tank's bounding box";
-      fail(i, m.str());
-    }
+    Arm b{};
+    if (i < first && detail::out_of_bounds(s, i, limits, allowed, tank, b)) first = i;
   }
+  if (first == s.size()) return;
+
+  const std::size_t i = first;
+  std::ostringstream m;
+  m.precision(6);
+  m << "fuel_sph: " << (s.is_fluid(i) ? "fluid" : "wall") << " particle " << i << " (id " << s.id[i] << ") at ("
+    << s.x[i] << ", " << s.y[i] << ") m ";
+  const double ratio = s.rho[i] / limits.rho0;
+  Arm b{};
+  if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
+      !std::isfinite(s.rho[i])) {
+    m << "has a non-finite position, velocity or density (rho = " << std::to_string(s.rho[i]) << ")";
+  } else if (!(ratio >= limits.density_min_ratio && ratio <= limits.density_max_ratio)) {
+    m << "has density " << s.rho[i] << " kg/m^3, " << ratio << " rho0, outside [" << limits.density_min_ratio << ", "
+      << limits.density_max_ratio << "] rho0";
+  } else {
+    detail::out_of_bounds(s, i, limits, allowed, tank, b);
+    m << "has left the tank: body-frame position (" << b.x << ", " << b.y << ") m is more than 2h = " << limits.margin
+      << " m outside the tank's bounding box";
+  }
+  m << " at t = " << t << " s";
+  throw Unstable(m.str());
 }
 
 }  // namespace sloshwing::fuel_sph

@@ -4,9 +4,11 @@
 // t + dt. place_walls(particles, s) puts the wall particles (positions and velocities) at the
 // tank's pose at t + s dt, 0 < s <= 1.
 //
-// Wall densities follow the same update as fluid densities, then are kept at or above rho0: a
-// wall particle below rho0 would have a negative pressure and pull the fluid onto the wall
+// Dynamic wall densities follow the same update as fluid densities, then are kept at or above
+// rho0: a wall particle below rho0 would have a negative pressure and pull the fluid onto the wall
 // (the usual guard for dynamic boundary particles; it only removes compression energy).
+// Extrapolated walls have a zero density rate here; the solver sets their densities from the
+// fluid after each substep.
 #include "sph_equations.hpp"
 
 #include <algorithm>

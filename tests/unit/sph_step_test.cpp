@@ -1,6 +1,8 @@
-// The fuel_sph solver over whole steps: a hydrostatic tank stays at rest and carries the fuel's
-// weight, a free slosh never gains energy, trial steps repeat exactly, a restored state continues
-// bit for bit, and the result does not depend on the number of OpenMP threads.
+// The fuel_sph solver over whole steps, for both integrators and both wall models: a hydrostatic
+// tank stays at rest and carries the fuel's weight, a free slosh never gains energy (exactly so
+// with dynamic walls, within a bound with extrapolated ones), trial steps repeat exactly, a
+// restored state continues bit for bit, and the result does not depend on the number of OpenMP
+// threads.
 #include "fuel_sph/sph_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace {
@@ -22,12 +25,18 @@ using namespace sloshwing::fuel_sph;
 
 constexpr double g = 9.80665, rho0 = 800;
 
+struct Variant {
+  Scheme scheme;
+  WallModel walls;
+};
+
 // A tank `width` x `height` centred at (cx, 0) in body coordinates, filled to depth `depth`
 // (optionally tilted in the first mode), resolved with spacing dx and h = 2 dx.
-std::unique_ptr<SphSolver> make_solver(Scheme scheme, double width, double height, double depth, double dx,
+std::unique_ptr<SphSolver> make_solver(Variant v, double width, double height, double depth, double dx,
                                        double viscosity, double wave = 0, double cx = 0) {
   SolverSettings s = make_settings(dx, 2.0, rho0, 10 * std::sqrt(2 * g * height), viscosity, g);
-  s.scheme = scheme;
+  s.scheme = v.scheme;
+  s.physics.walls = v.walls;
   FillSpec fill;
   fill.level = -0.5 * height + depth;
   fill.wave_amplitude = wave;
@@ -66,7 +75,7 @@ void expect_identical(const Particles& a, const Particles& b) {
   EXPECT_EQ(a.id, b.id);
 }
 
-class SphStep : public ::testing::TestWithParam<Scheme> {};
+class SphStep : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(SphStep, HydrostaticTankStaysAtRestAndCarriesTheWeight) {
   // 30 x 15 fluid particles, 0.15 m deep, in a tank centred 0.2 m from the reference point.
@@ -81,8 +90,11 @@ TEST_P(SphStep, HydrostaticTankStaysAtRestAndCarriesTheWeight) {
     solver->commit();
   }
   // After 400 substeps (0.08 s, in which free fall would reach 0.8 m/s) only the start-up
-  // acoustic transient remains: below 2 % of the free-fall speed over the depth (measured: 1 %).
-  EXPECT_LT(max_speed(solver->committed()), 0.02 * std::sqrt(2 * g * 0.15));
+  // transient remains: below 2 % of the free-fall speed over the depth with dynamic walls
+  // (measured: 1 %), 4 % with extrapolated ones (measured: 3.2 %, the two surface particles at the
+  // walls, which the dynamic walls' stiffness holds in place; they settle to 1 % by 0.5 s).
+  const double bound = GetParam().walls == WallModel::dynamic ? 0.02 : 0.04;
+  EXPECT_LT(max_speed(solver->committed()), bound * std::sqrt(2 * g * 0.15));
   EXPECT_NEAR(l.fy / -weight, 1.0, 0.01);
   EXPECT_NEAR(l.fx / weight, 0.0, 1e-9);
   // The weight acts through the tank's centre line, 0.2 m behind (downstream of) the reference
@@ -102,9 +114,18 @@ TEST_P(SphStep, EnergyOfAFreeSloshNeverIncreases) {
   for (int k = 0; k < 400; ++k) {
     solver->advance(at_rest(k * dt, dt));
     solver->commit();
-    const double e = solver->committed_energies().total();
-    ASSERT_LE(e, previous) << "energy rose at step " << k + 1;
-    previous = e;
+    const Energies e = solver->committed_energies();
+    if (GetParam().walls == WallModel::dynamic) {
+      // Dynamic walls store the work the fluid does on them: the energy can only fall.
+      ASSERT_LE(e.total(), previous) << "energy rose at step " << k + 1;
+    } else {
+      // Extrapolated walls hold no energy, so the work of their pressure on the fluid sliding
+      // past them (zero in the continuum) is a discretisation error of either sign: the total
+      // may rise briefly, but never above its start by more than 0.1 % of the slosh's energy,
+      // rho0 g a^2 L / 4 for the tilt a = 1 cm across L = 0.4 m (measured: 0.04 %).
+      ASSERT_LE(e.total() - start, 1e-3 * rho0 * g * 0.01 * 0.01 * 0.4 / 4) << "energy rose above its start at step " << k + 1;
+    }
+    previous = e.total();
   }
   EXPECT_GT(solver->committed_energies().kinetic, 0.0);  // it does slosh
   EXPECT_LT(previous, start);
@@ -185,9 +206,14 @@ TEST_P(SphStep, OneAndTwoThreadsGiveIdenticalSteps) {
 #endif
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, SphStep, ::testing::Values(Scheme::newmark, Scheme::symplectic),
+INSTANTIATE_TEST_SUITE_P(Integrators, SphStep,
+                         ::testing::Values(Variant{Scheme::newmark, WallModel::extrapolated},
+                                           Variant{Scheme::symplectic, WallModel::extrapolated},
+                                           Variant{Scheme::newmark, WallModel::dynamic},
+                                           Variant{Scheme::symplectic, WallModel::dynamic}),
                          [](const auto& param_info) {
-                           return param_info.param == Scheme::newmark ? "Newmark" : "Symplectic";
+                           return std::string(param_info.param.scheme == Scheme::newmark ? "Newmark" : "Symplectic") +
+                                  (param_info.param.walls == WallModel::dynamic ? "DynamicWalls" : "ExtrapolatedWalls");
                          });
 
 }  // namespace

@@ -1,0 +1,166 @@
+// Figures of the fuel_sph solver on one scene, the standing-wave tank of cases/standing_wave.toml
+// (1 m wide, 0.5 m deep, first-mode tilt 2 cm) at dx = 1 cm: 5 000 fluid and 1 600 wall particles.
+//
+//   sph_bench [--benchmark_min_time=...]
+//
+// prints, after Google Benchmark's own table:
+//   pair terms per second per core: the (i, j) terms of the momentum and continuity sums one
+//     thread evaluates per second (each fluid-fluid and fluid-wall pair is summed from both of its
+//     ends, the price of a gather that needs no atomics), and the distinct pairs per second;
+//   the speed-up of a whole symplectic coupled step (ten substeps) on 2 OpenMP threads over 1;
+//   the cost of the Newmark scheme against the symplectic one on the same scene at the same
+//     substeps (so the ratio of time per simulated second);
+//   the heap bytes per particle of a solver that has stepped with each scheme.
+// Wall-clock times, the fastest of five repetitions: on a machine with other work running, the
+// 2-thread figure is still a lower bound.
+#include "fuel_sph/sph_solver.hpp"
+
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sloshwing;
+using namespace sloshwing::fuel_sph;
+
+constexpr double g = 9.80665;
+
+std::unique_ptr<SphSolver> standing_wave(Scheme scheme) {
+  SolverSettings s = make_settings(0.01, 2.0, 800.0, 10 * std::sqrt(2 * g * 1.0), 1e-6, g);
+  s.scheme = scheme;
+  FillSpec fill;
+  fill.level = 0.0;  // 0.5 m deep in a tank 1 m high centred on the reference point
+  fill.wave_amplitude = 0.02;
+  auto solver = std::make_unique<SphSolver>(s, TankGeometry::rectangle(1.0, 1.0, {0.0, 0.0}), fill);
+  solver->initialize(Motion{});
+  return solver;
+}
+
+// One coupled step of ten substeps, each at 0.9 of the stable step of the initial state, the same
+// for both schemes (the plugin subcycles like this inside every coupled step).
+constexpr int substeps = 10;
+Step coupled_step(const SphSolver& solver, double t) {
+  Step step;
+  step.t = t;
+  step.substeps = substeps;
+  step.dt = substeps * 0.9 * solver.stable_dt();
+  return step;
+}
+
+// Both right-hand sides at one state, on `threads` OpenMP threads.
+void BM_Rates(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto solver = standing_wave(Scheme::symplectic);
+  SphEquations equations(solver->settings().physics);
+  const Particles particles = solver->committed();
+  const Box domain = solver->tank().bounding_box().expanded(0.2);
+  Rates rates;
+  PairCounts pairs;
+  for (auto _ : state) {
+    pairs = equations.evaluate(particles, domain, rates);
+    benchmark::DoNotOptimize(rates.ax.data());
+  }
+  const double evaluations = static_cast<double>(state.iterations());
+  state.counters["pairs"] = static_cast<double>(pairs.total());
+  state.counters["terms_per_s"] = benchmark::Counter(2.0 * static_cast<double>(pairs.total()) * evaluations,
+                                                     benchmark::Counter::kIsRate);
+  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(pairs.total()) * evaluations,
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Rates)->Arg(1)->Arg(2)->UseRealTime()->Repetitions(5)->Unit(benchmark::kMillisecond);
+
+// A coupled step (fluid renumbered, then per substep walls placed, integrated, checked), advanced
+// and committed.
+void BM_Substep(benchmark::State& state) {
+  const Scheme scheme = state.range(0) == 0 ? Scheme::symplectic : Scheme::newmark;
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  auto solver = standing_wave(scheme);
+  double t = 0;
+  for (auto _ : state) {
+    const Step step = coupled_step(*solver, t);
+    solver->advance(step);
+    solver->commit();
+    t += step.dt;
+  }
+  state.counters["particles"] = static_cast<double>(solver->fluid_count() + solver->wall_count());
+  state.counters["newmark_passes"] = solver->committed_summary().most_iterations;
+}
+BENCHMARK(BM_Substep)->ArgNames({"newmark", "threads"})->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})
+    ->UseRealTime()->Repetitions(5)->Unit(benchmark::kMillisecond);
+
+// Keeps the fastest of each benchmark's repetitions (its real time per iteration and counters)
+// for the summary: other work on the machine only ever slows a repetition down.
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+      std::string name = r.benchmark_name();
+      const auto repeats = name.find("/repeats:");
+      if (repeats != std::string::npos) name.erase(repeats, name.find('/', repeats + 1) - repeats);
+      const double t = r.GetAdjustedRealTime();
+      if (time.count(name) && time[name] <= t) continue;
+      time[name] = t;
+      for (const auto& [counter_name, counter] : r.counters) counters[name][counter_name] = counter.value;
+    }
+  }
+  std::map<std::string, double> time;
+  std::map<std::string, std::map<std::string, double>> counters;
+};
+
+// Heap bytes held by a solver of this scene after it has stepped (so with the integrator's own
+// buffers), per particle.
+double bytes_per_particle(Scheme scheme) {
+  const std::size_t before = mallinfo2().uordblks;
+  auto solver = standing_wave(scheme);
+  double t = 0;
+  for (int k = 0; k < 2; ++k) {
+    const Step step = coupled_step(*solver, t);
+    solver->advance(step);
+    solver->commit();
+    t += step.dt;
+  }
+  const std::size_t after = mallinfo2().uordblks;
+  return static_cast<double>(after - before) / static_cast<double>(solver->fluid_count() + solver->wall_count());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  benchmark::Shutdown();
+
+  auto time = [&](const std::string& name) {
+    const auto it = collector.time.find(name);
+    return it == collector.time.end() ? NAN : it->second;
+  };
+  auto counter = [&](const std::string& name, const std::string& c) {
+    const auto it = collector.counters.find(name);
+    return it == collector.counters.end() ? NAN : it->second[c];
+  };
+  const std::string rates1 = "BM_Rates/1/real_time", rates2 = "BM_Rates/2/real_time";
+  const std::string symp1 = "BM_Substep/newmark:0/threads:1/real_time", symp2 = "BM_Substep/newmark:0/threads:2/real_time";
+  const std::string newm1 = "BM_Substep/newmark:1/threads:1/real_time";
+  std::printf("\nfuel_sph, standing-wave tank at dx = 1 cm (%.0f particles):\n", counter(symp1, "particles"));
+  std::printf("  pair terms per second per core   %.3g  (%.3g distinct pairs per second)\n",
+              counter(rates1, "terms_per_s"), counter(rates1, "pairs_per_s"));
+  std::printf("  2-thread speed-up                %.2f (coupled step), %.2f (right-hand sides)\n", time(symp1) / time(symp2),
+              time(rates1) / time(rates2));
+  std::printf("  Newmark / symplectic cost        %.2f per simulated second (%.0f fixed-point passes)\n",
+              time(newm1) / time(symp1), counter(newm1, "newmark_passes"));
+  std::printf("  heap bytes per particle          %.0f (symplectic), %.0f (Newmark)\n",
+              bytes_per_particle(Scheme::symplectic), bytes_per_particle(Scheme::newmark));
+  return 0;
+}
