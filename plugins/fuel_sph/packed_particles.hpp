@@ -15,6 +15,7 @@ struct PackedParticles {
   std::vector<double> x, y, u, v, rho, inv_rho, pressure, pressure_term;
   std::vector<double> fluid;          // 1 for a fluid particle, 0 for a wall particle (a mask)
   std::vector<std::uint32_t> index;   // position in Particles
+  std::vector<std::uint32_t> slot;    // the inverse: slot[index[k]] = k
 
   // Positions, velocities and densities of `s` in the order of `cells`; the pressure terms are
   // filled only if `pressures` (a continuity-only pass needs none). Wall pressures follow the
@@ -24,10 +25,12 @@ struct PackedParticles {
     const std::size_t n = order.size();
     for (std::vector<double>* a : {&x, &y, &u, &v, &rho, &inv_rho, &pressure, &pressure_term, &fluid}) a->resize(n);
     index.assign(order.begin(), order.end());
+    slot.resize(n);
     const std::size_t nf = s.fluid_count;
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t i = order[k];
+      slot[i] = static_cast<std::uint32_t>(k);
       x[k] = s.x[i];
       y[k] = s.y[i];
       u[k] = s.vx[i];

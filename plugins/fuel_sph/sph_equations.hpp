@@ -86,6 +86,7 @@ class SphEquations {
     cells_.build(s.x.data(), s.y.data(), s.size(), physics_.kernel.h(), domain, 2);
     const bool momentum = terms != Terms::continuity;
     packed_.pack(s, cells_, physics_.eos, momentum);
+    packed_rates_.resize(s.size());
     if (momentum && physics_.walls == WallModel::extrapolated)
       extrapolate_wall_pressures(packed_, s, cells_, physics_.kernel, physics_.eos, physics_.gravity, wall_density_);
     switch (terms) {
@@ -102,7 +103,7 @@ class SphEquations {
 
  private:
   template <bool momentum, bool continuity>
-  PairCounts sum(Rates& out) const {
+  PairCounts sum(Rates& out) {
     const std::size_t n = packed_.size();
     const TaitEquation& eos = physics_.eos;
     const double m = physics_.particle_mass, nu = physics_.viscosity, g = physics_.gravity;
@@ -121,12 +122,11 @@ class SphEquations {
     // In chunks of 64, dealt out in turn: particles in cell order run from the floor to the lid,
     // and the dry walls above the surface cost far less than the fluid, so two halves would not
     // balance. Each particle's sum is the same whichever thread computes it.
-#pragma omp parallel for schedule(static, 64) reduction(+ : ff, fw)
+#pragma omp parallel for schedule(dynamic, 32) reduction(+ : ff, fw)
     for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t i = p.index[k];
       const bool fluid_i = FLUID[k] != 0.0;
       if (!momentum && !fluid_i && !wall_continuity) {
-        out.drho[i] = 0.0;
+        packed_rates_.drho[k] = 0.0;
         continue;
       }
       const double xi = X[k], yi = Y[k], ui = U[k], vi = V[k], rhoi = RHO[k], iri = IR[k];
@@ -167,10 +167,22 @@ class SphEquations {
         fw += wall_pairs;
       }
       if constexpr (momentum) {
-        out.ax[i] = ax;
-        out.ay[i] = fluid_i ? ay - g : ay;
+        packed_rates_.ax[k] = ax;
+        packed_rates_.ay[k] = fluid_i ? ay - g : ay;
       }
-      if constexpr (continuity) out.drho[i] = fluid_i ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
+      if constexpr (continuity)
+        packed_rates_.drho[k] = fluid_i ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
+    }
+    // Back into particle order, each thread writing its own contiguous slice of `out`.
+    const std::uint32_t* slot = p.slot.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t k = slot[i];
+      if constexpr (momentum) {
+        out.ax[i] = packed_rates_.ax[k];
+        out.ay[i] = packed_rates_.ay[k];
+      }
+      if constexpr (continuity) out.drho[i] = packed_rates_.drho[k];
     }
     // Each fluid-fluid pair was seen from both ends.
     return {ff / 2, fw};
@@ -179,6 +191,11 @@ class SphEquations {
   SphPhysics physics_;
   CellList cells_;
   PackedParticles packed_;
+  // The sums are written in packed order and copied back: written straight into particle order,
+  // two threads would keep writing into the same cache lines (a particle's neighbours in the
+  // packed order are scattered in the particle order), and the line ping-pong between the cores
+  // cost more than the second thread gained.
+  Rates packed_rates_;
   std::vector<double> wall_density_;
 };
 

@@ -11,8 +11,10 @@
 //   the cost of the Newmark scheme against the symplectic one on the same scene at the same
 //     substeps (so the ratio of time per simulated second);
 //   the heap bytes per particle of a solver that has stepped with each scheme.
-// Wall-clock times, the fastest of five repetitions: on a machine with other work running, the
-// 2-thread figure is still a lower bound.
+// Wall-clock times, the fastest of ten repetitions, which run in random order (Google Benchmark's
+// random interleaving, on unless --benchmark_enable_random_interleaving=false): on a shared host
+// the speed of the memory system changes over seconds, and interleaving lets the 1- and 2-thread
+// runs see the same conditions instead of one of them catching a slow spell.
 #include "fuel_sph/sph_solver.hpp"
 
 #include <benchmark/benchmark.h>
@@ -75,7 +77,7 @@ void BM_Rates(benchmark::State& state) {
   state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(pairs.total()) * evaluations,
                                                      benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Rates)->Arg(1)->Arg(2)->UseRealTime()->Repetitions(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rates)->Arg(1)->Arg(2)->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
 
 // A coupled step (fluid renumbered, then per substep walls placed, integrated, checked), advanced
 // and committed.
@@ -94,7 +96,7 @@ void BM_Substep(benchmark::State& state) {
   state.counters["newmark_passes"] = solver->committed_summary().most_iterations;
 }
 BENCHMARK(BM_Substep)->ArgNames({"newmark", "threads"})->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})
-    ->UseRealTime()->Repetitions(5)->Unit(benchmark::kMillisecond);
+    ->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
 
 // Keeps the fastest of each benchmark's repetitions (its real time per iteration and counters)
 // for the summary: other work on the machine only ever slows a repetition down.
@@ -136,6 +138,13 @@ double bytes_per_particle(Scheme scheme) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::vector<char*> args(argv, argv + argc);
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  bool chosen = false;
+  for (char* a : args) chosen = chosen || std::string(a).rfind("--benchmark_enable_random_interleaving", 0) == 0;
+  if (!chosen) args.insert(args.begin() + 1, interleave.data());
+  argc = static_cast<int>(args.size());
+  argv = args.data();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   Collector collector;
