@@ -4,7 +4,7 @@
 # Everything here is also reachable with cmake/ctest directly.
 BUILD ?= build
 JOBS  ?= 2
-CASE  ?= cases/isogai_free_vibration.toml
+CASE  ?= cases/slosh_box.toml
 OUT   ?= output/$(basename $(notdir $(CASE)))
 # Default suite: everything but the runs labelled "slow" (those run with `make validation`).
 CTEST_ARGS ?= -LE slow

@@ -5,6 +5,8 @@
 //                baffles = [[x1, y1, x2, y2], ...]  optional thin walls inside the tank
 //   fill (depth fraction of the tank height) | fill_volume [m^2 per unit span] | column = [w, h]
 //   initial_wave_amplitude  [m] first-mode tilt of a level fill: a cos(pi (x - x_min) / width)
+//   initial_surface = "level" | "tank"   a level fill's surface at t = 0: level under gravity at
+//                              the initial pose (same volume), or parallel to the tank's floor
 //   dx [m] | particles_across   lattice spacing, or particles across the tank's width
 //   h_factor = 2               h / dx
 //   fuel_density = 800         rho0 [kg/m^3]
@@ -117,6 +119,11 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
     if (std::abs(a) > 0 && !(std::abs(a) < depth - dx && std::abs(a) < box.y_max - cfg.fill.level))
       throw p.error("initial_wave_amplitude", "the tilted surface must stay inside the tank and above its floor");
     cfg.fill.wave_amplitude = a;
+    // Level at the initial pose by default: fuel held at rest in a tilted tank has settled.
+    const std::string surface = p.get_choice_or("initial_surface", {"level", "tank"}, "level");
+    cfg.fill.level_at_initial_pose = surface == "level";
+    if (a != 0 && p.has("initial_surface"))
+      throw p.error("initial_surface", "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
   }
   if (depth < 3 * dx)
     throw p.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the fill depth of " + str(depth) + " m");

@@ -12,7 +12,10 @@
 // staircases; the fill and the forces do not depend on the wall's fine shape at this resolution.
 #include "tank_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <utility>
 #include <numbers>
 #include <vector>
 
@@ -21,6 +24,10 @@ namespace sloshwing::fuel_sph {
 // Which part of the tank holds fluid at t = 0 (body frame).
 struct FillSpec {
   enum class Kind { level, column } kind = Kind::level;
+  // kind = level without a wave: the surface is level in the inertial frame at the initial pose
+  // (true: fluid held at rest in a tilted tank has settled) or parallel to the tank's floor
+  // (false: the layout as drawn in the body frame, whatever the pose).
+  bool level_at_initial_pose = true;
   // kind = level: fluid below  level + wave_amplitude cos(pi (x - x_min) / width), the first
   // sloshing mode of a tank of width `width` at rest.
   double level = 0, wave_amplitude = 0;
@@ -44,6 +51,37 @@ struct ParticleLayout {
   std::vector<Point> fluid;            // body frame
   std::vector<double> fluid_depth;     // below the initial free surface [m]
   std::vector<Point> walls;            // body frame
+  std::vector<Point> dry;              // lattice nodes inside the tank that hold no fluid (body frame)
+
+  // Refills the tank with the same number of fluid particles (the same volume), now the lowest
+  // lattice nodes under gravity along -y of the frame that `height_of` maps body points into:
+  // a level surface at that pose. The surface is put midway between the highest fluid node and
+  // the lowest dry one, which for an untilted tank is the level fill's own, half a spacing above
+  // its top row.
+  template <class HeightOf>
+  void level_in(HeightOf&& height_of) {
+    std::vector<Point> nodes = fluid;
+    nodes.insert(nodes.end(), dry.begin(), dry.end());
+    std::vector<std::pair<double, std::size_t>> heights(nodes.size());
+    for (std::size_t k = 0; k < nodes.size(); ++k) heights[k] = {height_of(nodes[k]), k};
+    // Ties broken by the node's place in the lattice, so the choice never depends on the sort.
+    std::sort(heights.begin(), heights.end());
+    const std::size_t n = fluid.size();
+    if (n == 0 || n == nodes.size()) return;
+    const double surface = 0.5 * (heights[n - 1].first + heights[n].first);
+    fluid.clear();
+    dry.clear();
+    fluid_depth.clear();
+    for (std::size_t r = 0; r < heights.size(); ++r) {
+      const Point p = nodes[heights[r].second];
+      if (r < n) {
+        fluid.push_back(p);
+        fluid_depth.push_back(surface - heights[r].first);
+      } else {
+        dry.push_back(p);
+      }
+    }
+  }
 };
 
 inline ParticleLayout make_layout(const TankGeometry& tank, double dx, int layers, const FillSpec& fill) {
@@ -61,6 +99,8 @@ inline ParticleLayout make_layout(const TankGeometry& tank, double dx, int layer
         if (fill.holds_fluid(p, b)) {
           out.fluid.push_back(p);
           out.fluid_depth.push_back(std::max(0.0, fill.surface_at(p.x, b) - p.y));
+        } else {
+          out.dry.push_back(p);
         }
       } else if (in_baffle || tank.distance_to_outline(p) <= wall_depth) {
         out.walls.push_back(p);

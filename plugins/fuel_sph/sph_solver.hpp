@@ -65,7 +65,9 @@ class SphSolver {
  public:
   SphSolver(SolverSettings settings, TankGeometry tank, const FillSpec& fill)
       : settings_(settings), tank_(std::move(tank)), equations_(settings.physics),
-        layout_(make_layout(tank_, settings.dx, settings.wall_layers, fill)) {
+        layout_(make_layout(tank_, settings.dx, settings.wall_layers, fill)),
+        level_at_initial_pose_(fill.kind == FillSpec::Kind::level && fill.wave_amplitude == 0 &&
+                               fill.level_at_initial_pose) {
     if (settings_.scheme == Scheme::newmark)
       integrator_ = NewmarkIntegrator(settings_.newmark_tolerance, settings_.newmark_max_iterations, settings_.dx);
     limits_ = {settings_.physics.eos.reference_density(), settings_.density_min_ratio, settings_.density_max_ratio,
@@ -78,12 +80,14 @@ class SphSolver {
   std::size_t fluid_count() const { return layout_.fluid.size(); }
   std::size_t wall_count() const { return layout_.walls.size(); }
 
-  // The state at t = 0: fluid at rest relative to the tank at the pose m0 with hydrostatic density,
-  // wall particles at the density of the depth they are at where they touch the fluid (so the
-  // walls hold the fluid from the first step), rho0 elsewhere.
+  // The state at t = 0: fluid at rest relative to the tank at the pose m0 with hydrostatic density
+  // (a level fill refilled level at that pose unless the case keeps the drawn one), wall particles
+  // at the density of the depth they are at where they touch the fluid (so the walls hold the
+  // fluid from the first step), rho0 elsewhere.
   Loads initialize(const Motion& m0) {
     const TaitEquation& eos = settings_.physics.eos;
     const double g = settings_.physics.gravity;
+    if (level_at_initial_pose_) layout_.level_in([&](Point p) { return body_point(m0, p.x, p.y).y; });
     Particles& s = committed_;
     s.fluid_count = fluid_count();
     s.resize(fluid_count() + wall_count());
@@ -236,7 +240,7 @@ class SphSolver {
       sorter_.for_each_candidate(s.x[i], s.y[i], [&](std::uint32_t j) {
         const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
         if (dx * dx + dy * dy < support2)
-          depth = std::max(depth, layout_.fluid_depth[j] + (layout_.fluid[j].y - layout_.walls[k].y));
+          depth = std::max(depth, layout_.fluid_depth[j] + (s.y[j] - s.y[i]));
       });
       s.rho[i] = depth > 0 ? eos.hydrostatic_density(depth, settings_.physics.gravity) : eos.reference_density();
       s.id[i] = static_cast<std::int32_t>(i);
@@ -276,6 +280,7 @@ class SphSolver {
   TankGeometry tank_;
   SphEquations equations_;
   ParticleLayout layout_;
+  bool level_at_initial_pose_;
   StateLimits limits_;
   std::variant<SymplecticIntegrator, NewmarkIntegrator> integrator_;
   CellList sorter_;

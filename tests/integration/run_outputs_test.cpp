@@ -117,21 +117,25 @@ TEST(MaxIterations, CountedInTheHistoryOrAnErrorWhenAsked) {
 }
 
 TEST(DefaultCase, RunsAndWritesHistoryAndVtk) {
-  // The case the README's run command runs; its wall time is printed, not asserted.
+  // The case the README's run command runs (cases/slosh_box.toml: 3 s of the hinged box, 246
+  // coupled steps, a VTK frame every 2): it leaves the particle, wall and tank series ParaView
+  // animates and the HDF5 history. Its wall time is printed, not asserted.
   const auto out = scratch_dir();
   const auto start = std::chrono::steady_clock::now();
-  const auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_free_vibration.toml") +
+  const auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/slosh_box.toml") +
                                " --no-progress --out " + quote(out.string()));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "default case: " << seconds << " s wall time\n";
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(h5_dims(out / "history.h5", "/history/motion"), (std::vector<unsigned long long>{4001, 9}));
-  const std::string pvd = read_text(out / "structure_section.pvd");
-  EXPECT_NE(pvd.find("<Collection>"), std::string::npos);
-  long snapshots = 0;
-  for (auto at = pvd.find("<DataSet"); at != std::string::npos; at = pvd.find("<DataSet", at + 1)) ++snapshots;
-  EXPECT_EQ(snapshots, 4000 / 20 + 1);
-  EXPECT_NE(r.output.find("done: 4000 steps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("done: 246 steps"), std::string::npos) << r.output;
+  EXPECT_EQ(h5_dims(out / "history.h5", "/history/motion"), (std::vector<unsigned long long>{247, 9}));
+  for (const char* series : {"fuel_particles.pvd", "fuel_walls.pvd", "fuel_tank.pvd"}) {
+    const std::string pvd = read_text(out / series);
+    EXPECT_NE(pvd.find("<Collection>"), std::string::npos) << series;
+    long snapshots = 0;
+    for (auto at = pvd.find("<DataSet"); at != std::string::npos; at = pvd.find("<DataSet", at + 1)) ++snapshots;
+    EXPECT_EQ(snapshots, 246 / 2 + 1) << series;
+  }
 }
 
 TEST(Check, ValidatesWithoutRunning) {

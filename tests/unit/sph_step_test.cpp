@@ -13,8 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -33,13 +35,14 @@ struct Variant {
 // A tank `width` x `height` centred at (cx, 0) in body coordinates, filled to depth `depth`
 // (optionally tilted in the first mode), resolved with spacing dx and h = 2 dx.
 std::unique_ptr<SphSolver> make_solver(Variant v, double width, double height, double depth, double dx,
-                                       double viscosity, double wave = 0, double cx = 0) {
+                                       double viscosity, double wave = 0, double cx = 0, bool level_at_pose = true) {
   SolverSettings s = make_settings(dx, 2.0, rho0, 10 * std::sqrt(2 * g * height), viscosity, g);
   s.scheme = v.scheme;
   s.physics.walls = v.walls;
   FillSpec fill;
   fill.level = -0.5 * height + depth;
   fill.wave_amplitude = wave;
+  fill.level_at_initial_pose = level_at_pose;
   return std::make_unique<SphSolver>(s, TankGeometry::rectangle(width, height, {cx, 0.0}), fill);
 }
 
@@ -147,6 +150,51 @@ TEST_P(SphStep, PitchedAndSpinningTankStartsWithTheFluidMovingWithIt) {
   double mean_y = 0;
   for (std::size_t i = 0; i < p.fluid_count; ++i) mean_y += p.y[i] / static_cast<double>(p.fluid_count);
   EXPECT_LT(mean_y, -0.05);
+}
+
+TEST_P(SphStep, TiltedTankAtRestStartsWithALevelSurfaceAndStaysAtRest) {
+  // A tank held 20 degrees nose-up: the fill is laid out level under gravity (the fuel has
+  // settled), with the particle count of the untilted fill. The surface is level to within the
+  // lattice's staircase: the highest fluid particle is at most one spacing above the lowest
+  // fluid-free node height, i.e. every fluid particle lies below every dry lattice node, up to
+  // dx. Held there, the fluid stays nearly at rest: only the particles of the stepped surface
+  // (the lattice is the tank's, the surface is not along it) settle, so its largest speed after
+  // 0.1 s stays below 8 % of the free-fall speed over the fill's depth (measured 3.2-4.8 %) and
+  // below a quarter of the surge a fill drawn parallel to the tilted floor sets off (measured
+  // 0.10-0.15 of it).
+  const double dx = 0.01, depth = 0.1;
+  auto untilted = make_solver(GetParam(), 0.4, 0.3, depth, dx, 1e-6);
+  untilted->initialize(Motion{});
+  auto solver = make_solver(GetParam(), 0.4, 0.3, depth, dx, 1e-6);
+  Motion m0;
+  m0.theta = 20 * std::numbers::pi / 180;
+  solver->initialize(m0);
+  const Particles& p = solver->committed();
+  ASSERT_EQ(p.fluid_count, untilted->committed().fluid_count);
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < p.fluid_count; ++i) top = std::max(top, p.y[i]);
+  double lowest_dry = INFINITY;
+  for (const Point& q : solver->layout().dry) lowest_dry = std::min(lowest_dry, body_point(m0, q.x, q.y).y);
+  EXPECT_LE(top, lowest_dry + 1e-12);
+  EXPECT_GT(top, lowest_dry - 1.5 * dx);
+  auto parallel = make_solver(GetParam(), 0.4, 0.3, depth, dx, 1e-6, 0.0, 0.0, false);
+  parallel->initialize(m0);
+  auto hold = [&](SphSolver& sph) {
+    const double dt = 0.9 * sph.stable_dt();
+    Step held = at_rest(0, dt);
+    held.begin = held.end = m0;
+    for (double t = 0; t < 0.1; t += dt) {
+      held.t = t;
+      sph.advance(held);
+      sph.commit();
+    }
+    return max_speed(sph.committed());
+  };
+  const double level_speed = hold(*solver), parallel_speed = hold(*parallel);
+  std::printf("largest speed after 0.1 s held at 20 degrees: %.3g m/s (level start), %.3g m/s (parallel to the floor)\n",
+              level_speed, parallel_speed);
+  EXPECT_LT(level_speed, 0.08 * std::sqrt(2 * g * depth));
+  EXPECT_LT(level_speed, 0.25 * parallel_speed);
 }
 
 TEST_P(SphStep, TrialStepsRepeatFromTheCommittedState) {
