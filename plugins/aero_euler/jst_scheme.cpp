@@ -6,8 +6,6 @@
 namespace sloshwing::aero_euler {
 namespace {
 
-constexpr double directional_exponent = 2.0 / 3.0;
-
 Conserved mean(const Conserved& a, const Conserved& b) {
   return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]), 0.5 * (a[3] + b[3])};
 }
@@ -92,8 +90,10 @@ void JstScheme::update_spectral_radii() {
       const double li = 0.5 * (radius[0] + radius[1]), lj = 0.5 * (radius[2] + radius[3]);
       lambda_i_[c] = li;
       lambda_j_[c] = lj;
-      scaled_i_[c] = li * (1 + std::pow(lj / li, directional_exponent));
-      scaled_j_[c] = lj * (1 + std::pow(li / lj, directional_exponent));
+      // (lj / li)^(2/3) and its reciprocal (li / lj)^(2/3), from one cube root.
+      const double q = std::cbrt((lj * lj) / (li * li));
+      scaled_i_[c] = li * (1 + q);
+      scaled_j_[c] = lj * (1 + 1 / q);
       sensor_i_[c] = sensor(prim_[m_.cell(i - 1, j)].p, w.p, prim_[m_.cell(i + 1, j)].p);
       // Next to the boundaries the ghost pressure is the linear extrapolation: no second difference.
       sensor_j_[c] = (j == 0 || j == nj - 1) ? 0.0 : sensor(prim_[m_.cell(i, j - 1)].p, w.p, prim_[m_.cell(i, j + 1)].p);

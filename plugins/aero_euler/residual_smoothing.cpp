@@ -15,9 +15,8 @@ double coefficient(double n, double psi, double ratio_other) {
 
 ResidualSmoother::ResidualSmoother(int ni, int nj, SmoothingCoefficients k) : ni_(ni), nj_(nj), k_(k) {
   const std::size_t n = static_cast<std::size_t>(ni) * nj;
-  eps_i_.assign(n, 0.0);
-  eps_j_.assign(n, 0.0);
-  work_.assign(3 * n, 0.0);
+  for (auto* v : {&eps_i_, &eps_j_, &cp_i_, &inv_i_, &z_i_, &cp_j_, &inv_j_}) v->assign(n, 0.0);
+  denominator_i_.assign(nj, 1.0);
 }
 
 void ResidualSmoother::set_coefficients(const std::vector<double>& lambda_i, const std::vector<double>& lambda_j) {
@@ -28,6 +27,8 @@ void ResidualSmoother::set_coefficients(const std::vector<double>& lambda_i, con
     eps_i_[c] = coefficient(k_.cfl_ratio, k_.psi, lambda_j[c] / lambda_i[c]);
     eps_j_[c] = coefficient(k_.cfl_ratio, k_.psi, lambda_i[c] / lambda_j[c]);
   }
+  factor_i();
+  factor_j();
 }
 
 void ResidualSmoother::smooth(std::vector<Conserved>& R) {
@@ -36,18 +37,16 @@ void ResidualSmoother::smooth(std::vector<Conserved>& R) {
   smooth_j(R);
 }
 
-void ResidualSmoother::smooth_i(std::vector<Conserved>& R) {
+// Cyclic system of row j, corners -e[0] (top right) and -e[n-1] (bottom left): A y = r is solved as
+// A' y = r with A' = A - u v^T, u = (gamma, 0 .. 0, -e[n-1]), v = (1, 0 .. 0, -e[0] / gamma), plus
+// the Sherman-Morrison correction along z = A'^-1 u.
+void ResidualSmoother::factor_i() {
   const int n = ni_;
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < nj_; ++j) {
     const std::size_t base = static_cast<std::size_t>(n) * j;
-    Conserved* r = R.data() + base;
     const double* e = eps_i_.data() + base;
-    double* cp = work_.data() + 3 * base;  // Thomas factors of the modified matrix
-    double* inv = cp + n;
-    double* z = inv + n;  // Sherman-Morrison vector
-    // Cyclic system, corners -e[0] (top right) and -e[n-1] (bottom left): solve A' y = r with
-    // A' = A - u v^T, u = (gamma, 0 .. 0, -e[n-1]), v = (1, 0 .. 0, -e[0] / gamma).
+    double *cp = cp_i_.data() + base, *inv = inv_i_.data() + base, *z = z_i_.data() + base;
     const double gamma = -(1 + 2 * e[0]), top = -e[0], bottom = -e[n - 1];
     for (int i = 0; i < n; ++i) {
       double b = 1 + 2 * e[i];
@@ -57,18 +56,47 @@ void ResidualSmoother::smooth_i(std::vector<Conserved>& R) {
       inv[i] = 1 / den;
       cp[i] = -e[i] * inv[i];
     }
-    auto solve = [&](auto&& value, auto&& store) {  // forward and back substitution in place
-      for (int i = 0; i < n; ++i) store(i, (value(i) + (i > 0 ? e[i] * value(i - 1) : 0.0)) * inv[i]);
-      for (int i = n - 2; i >= 0; --i) store(i, value(i) - cp[i] * value(i + 1));
-    };
-    for (int i = 0; i < n; ++i) z[i] = i == 0 ? gamma : i == n - 1 ? bottom : 0.0;
-    solve([&](int i) { return z[i]; }, [&](int i, double v) { z[i] = v; });
-    const double denominator = 1 + z[0] + top * z[n - 1] / gamma;
-    for (int k = 0; k < 4; ++k) {
-      solve([&](int i) { return r[i][k]; }, [&](int i, double v) { r[i][k] = v; });
-      const double f = (r[0][k] + top * r[n - 1][k] / gamma) / denominator;
-      for (int i = 0; i < n; ++i) r[i][k] -= f * z[i];
+    for (int i = 0; i < n; ++i) {
+      const double u = i == 0 ? gamma : i == n - 1 ? bottom : 0.0;
+      z[i] = (u + (i > 0 ? e[i] * z[i - 1] : 0.0)) * inv[i];
     }
+    for (int i = n - 2; i >= 0; --i) z[i] -= cp[i] * z[i + 1];
+    denominator_i_[j] = 1 + z[0] + top * z[n - 1] / gamma;
+  }
+}
+
+void ResidualSmoother::factor_j() {
+  const std::size_t ni = static_cast<std::size_t>(ni_);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < ni_; ++i)
+    for (int j = 0; j < nj_; ++j) {
+      const std::size_t c = i + ni * j;
+      const double e = eps_j_[c];
+      const double b = (j == 0 || j == nj_ - 1) ? 1 + e : 1 + 2 * e;  // zero-gradient ends
+      const double den = j == 0 ? b : b + e * cp_j_[c - ni];
+      inv_j_[c] = 1 / den;
+      cp_j_[c] = -e * inv_j_[c];
+    }
+}
+
+void ResidualSmoother::smooth_i(std::vector<Conserved>& R) {
+  const int n = ni_;
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < nj_; ++j) {
+    const std::size_t base = static_cast<std::size_t>(n) * j;
+    Conserved* r = R.data() + base;
+    const double *e = eps_i_.data() + base, *cp = cp_i_.data() + base, *inv = inv_i_.data() + base;
+    const double* z = z_i_.data() + base;
+    for (int k = 0; k < 4; ++k) r[0][k] *= inv[0];
+    for (int i = 1; i < n; ++i)
+      for (int k = 0; k < 4; ++k) r[i][k] = (r[i][k] + e[i] * r[i - 1][k]) * inv[i];
+    for (int i = n - 2; i >= 0; --i)
+      for (int k = 0; k < 4; ++k) r[i][k] -= cp[i] * r[i + 1][k];
+    const double top_over_gamma = e[0] / (1 + 2 * e[0]);  // top / gamma
+    Conserved f;
+    for (int k = 0; k < 4; ++k) f[k] = (r[0][k] + top_over_gamma * r[n - 1][k]) / denominator_i_[j];
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 4; ++k) r[i][k] -= f[k] * z[i];
   }
 }
 
@@ -78,22 +106,19 @@ void ResidualSmoother::smooth_j(std::vector<Conserved>& R) {
 #pragma omp parallel for schedule(static)
   for (int i0 = 0; i0 < ni_; i0 += block) {
     const int i1 = std::min(ni_, i0 + block);
-    // Factors of column i at work_[2 nj i ...]: cp then inv.
-    auto cp = [&](int i, int j) -> double& { return work_[2 * static_cast<std::size_t>(nj_) * i + j]; };
-    auto inv = [&](int i, int j) -> double& { return work_[2 * static_cast<std::size_t>(nj_) * i + nj_ + j]; };
-    for (int j = 0; j < nj_; ++j)
+    for (int i = i0; i < i1; ++i)
+      for (int k = 0; k < 4; ++k) R[i][k] *= inv_j_[i];
+    for (int j = 1; j < nj_; ++j)
       for (int i = i0; i < i1; ++i) {
-        const double e = eps_j_[i + ni * j];
-        const double b = (j == 0 || j == nj_ - 1) ? 1 + e : 1 + 2 * e;  // zero-gradient ends
-        const double den = j == 0 ? b : b + e * cp(i, j - 1);
-        inv(i, j) = 1 / den;
-        cp(i, j) = -e * inv(i, j);
-        Conserved& r = R[i + ni * j];
-        for (int k = 0; k < 4; ++k) r[k] = (r[k] + (j > 0 ? e * R[i + ni * (j - 1)][k] : 0.0)) * inv(i, j);
+        const std::size_t c = i + ni * j;
+        const double e = eps_j_[c];
+        for (int k = 0; k < 4; ++k) R[c][k] = (R[c][k] + e * R[c - ni][k]) * inv_j_[c];
       }
     for (int j = nj_ - 2; j >= 0; --j)
-      for (int i = i0; i < i1; ++i)
-        for (int k = 0; k < 4; ++k) R[i + ni * j][k] -= cp(i, j) * R[i + ni * (j + 1)][k];
+      for (int i = i0; i < i1; ++i) {
+        const std::size_t c = i + ni * j;
+        for (int k = 0; k < 4; ++k) R[c][k] -= cp_j_[c] * R[c + ni][k];
+      }
   }
 }
 

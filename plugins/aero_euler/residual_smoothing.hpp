@@ -13,6 +13,10 @@
 //
 // The i direction is periodic (a cyclic tridiagonal system, by the Sherman-Morrison correction);
 // the j direction ends with zero-gradient rows at the wall and the far field.
+//
+// The coefficients change once per pseudo-time step and the smoothing runs at each of its stages,
+// so the Thomas factors (and the correction vector of the cyclic systems) are computed with the
+// coefficients, and a smoothing is only the substitutions, the four components of a cell together.
 #include "gas.hpp"
 
 #include <vector>
@@ -38,13 +42,19 @@ class ResidualSmoother {
   const std::vector<double>& eps_j() const { return eps_j_; }
 
  private:
+  void factor_i();
+  void factor_j();
   void smooth_i(std::vector<Conserved>& R);
   void smooth_j(std::vector<Conserved>& R);
 
   int ni_ = 0, nj_ = 0;
   SmoothingCoefficients k_;
   std::vector<double> eps_i_, eps_j_;
-  std::vector<double> work_;  // per thread line: Thomas factors and the correction vector
+  // i lines (row j at [ni j, ni (j + 1))): Thomas factors of the modified cyclic matrix, the
+  // Sherman-Morrison vector, and per row the correction's denominator.
+  std::vector<double> cp_i_, inv_i_, z_i_, denominator_i_;
+  // j lines, stored like the cells (i + ni j) so that the sweeps run along rows.
+  std::vector<double> cp_j_, inv_j_;
 };
 
 }  // namespace sloshwing::aero_euler

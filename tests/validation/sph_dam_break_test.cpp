@@ -9,10 +9,12 @@
 // the fluid's continuum edge, half a spacing beyond the foremost particle (fuel/fluid_x_max).
 // Checks:
 //  - the front speed dZ/dT, least-squares over T >= 1.6 (the surge after the column's initial
-//    acceleration), against the same fit of the data: 1.340. Tolerance 5 %: the measured front is
-//    slowed by the floor's boundary layer, which this inviscid model (1e-6 m^2/s on 20 particles
-//    across) does not resolve, so the converging runs rise above it (measured: -5.7 %, +2.9 % and
-//    +4.5 % at 10, 20 and 40 particles across);
+//    acceleration), against the same fit of the data: 1.340. Tolerance 3 %, the accuracy the
+//    design asks of the front speed, at the case's resolution of 20 particles across (measured
+//    +2.9 %). It is not a converged figure: the measured front was slowed by the floor's
+//    boundary layer, which this inviscid model (1e-6 m^2/s, unresolved) does not have, so the
+//    converging runs rise above it (measured: -5.7 %, +2.9 % and +4.5 % at 10, 20 and 40
+//    particles across; FrontErrorShrinksWithResolutionSlow prints them);
 //  - the front position after one time shift, which the experiment needs because its gate took
 //    time to open (converged solvers lead it by about 0.2 in T): rms dZ <= 0.06 over the data,
 //    about a quarter of the data's own spacing in Z (0.22), with the shift in [0, 0.4] (measured:
@@ -106,7 +108,7 @@ TEST(SphDamBreak, SurgeFrontFollowsMartinMoyce) {
   const Comparison c = compare(f);
   std::cout << "surge front: speed " << 100 * c.speed_error << "% from Martin & Moyce's; after a shift of " << c.shift
             << " in T, rms dZ = " << c.rms << "\n";
-  EXPECT_NEAR(c.speed_error, 0.0, 0.05);
+  EXPECT_NEAR(c.speed_error, 0.0, 0.03);
   EXPECT_LE(c.rms, 0.06);
   EXPECT_GE(c.shift, 0.0);
   EXPECT_LE(c.shift, 0.4);
