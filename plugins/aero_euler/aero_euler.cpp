@@ -20,6 +20,7 @@
 // whole (the aerodynamics is not subcycled), with the grid at the pose of its end. Multigrid is not
 // implemented: the inner loop relies on local time steps and residual smoothing.
 #include "aerofoil.hpp"
+#include "entropy_error.hpp"
 #include "flow_output.hpp"
 #include "grid_cache.hpp"
 #include "section_flow.hpp"
@@ -138,6 +139,7 @@ class AeroEuler final : public Aerodynamics {
     out.add("cm", k.cm);  // nose-up about the elastic axis, on the chord
     out.add("inner_iterations", flow_->report().iterations);
     out.add("inner_residual", flow_->report().final_residual);
+    out.add("entropy_error", entropy_error(flow_->metrics(), flow_->state()));  // rms of s / s_inf - 1
   }
 
   void fields(FieldSink& out) const override {
