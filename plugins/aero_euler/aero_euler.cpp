@@ -14,7 +14,10 @@
 //   cfl = 6                                      pseudo-time CFL number
 //   smoothing = cfl / 3                          implicit residual smoothing strength (<= 1: off)
 //   kappa2 = 0.5, kappa4 = 1/64                  JST dissipation coefficients
-//   inner_iterations = 100, inner_residual_drop = 3     per real step (orders of magnitude)
+//   inner_iterations = 100, inner_residual_drop = 3     per real step (orders of magnitude below
+//                                                the residual of the committed flow U^n)
+//   inner_start = "extrapolated" | "previous"    where the inner iterations start: U^n + w (U^n - U^{n-1})
+//                                                (fewer iterations to the same target) or U^n
 //   steady_iterations = 6000, steady_residual_drop = 6  steady solutions
 // `initial` is ignored in steady mode, which always starts from the steady flow. A step is taken
 // whole (the aerodynamics is not subcycled), with the grid at the pose of its end. Multigrid is not
@@ -78,6 +81,7 @@ class AeroEuler final : public Aerodynamics {
     s.dissipation.kappa2 = p.get_number("kappa2", s.dissipation.kappa2, Bounds::closed(0, 2));
     s.dissipation.kappa4 = p.get_number("kappa4", s.dissipation.kappa4, Bounds::closed(0, 0.1));
     s.inner = read_convergence(p, "inner_iterations", 100, "inner_residual_drop", 3);
+    s.extrapolated_start = p.get_choice_or("inner_start", {"extrapolated", "previous"}, "extrapolated") == "extrapolated";
     s.steady = read_convergence(p, "steady_iterations", 6000, "steady_residual_drop", 6);
 
     GridSource source;

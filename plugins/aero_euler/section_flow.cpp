@@ -46,6 +46,14 @@ SolveReport SectionFlow::solve(std::vector<Conserved>& U, const UnsteadyTerm& te
   }
 }
 
+double SectionFlow::residual_of(const std::vector<Conserved>& U, const UnsteadyTerm& term, double t) {
+  try {
+    return solver_->residual_norm(U, term);
+  } catch (const FlowDiverged& e) {
+    diverged(e, t);
+  }
+}
+
 void SectionFlow::diverged(const FlowDiverged& e, double t) const {
   const std::size_t c = static_cast<std::size_t>(e.cell());
   const int i = static_cast<int>(c % metrics_.ni), j = static_cast<int>(c / metrics_.ni);
@@ -90,7 +98,17 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
   } else {
     trial_dt_ = reference_.to_solver_time(step.dt);
     const double a0 = levels_.history(trial_dt_, history_);
-    trial_.report = solve(trial_state_, UnsteadyTerm{a0, &history_}, settings_.inner, t_end);
+    const UnsteadyTerm term{a0, &history_};
+    ConvergenceControl c = settings_.inner;
+    if (settings_.extrapolated_start && levels_.has_previous) {
+      // The target is set by the residual of U^n, as without extrapolation; only the start moves.
+      c.reference = residual_of(trial_state_, term, t_end);
+      const double w = trial_dt_ / levels_.previous_dt;
+      const std::vector<Conserved>& previous = levels_.previous;
+      for (std::size_t k = 0; k < trial_state_.size(); ++k)
+        for (int q = 0; q < 4; ++q) trial_state_[k][q] += w * (trial_state_[k][q] - previous[k][q]);
+    }
+    trial_.report = solve(trial_state_, term, c, t_end);
   }
   trial_.motion = step.end;
   trial_.coefficients = section_coefficients(metrics_, trial_state_, placed_pose_, reference_.mach);

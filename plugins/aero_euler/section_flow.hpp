@@ -28,6 +28,11 @@ struct FlowSettings {
   ConvergenceControl steady;  // steady solutions
   bool steady_mode = false;
   bool steady_start = false;  // unsteady mode: start from the steady flow at the initial pose
+  // Unsteady mode: start each step's pseudo-time iterations from the committed levels extrapolated
+  // linearly in time, U^n + w (U^n - U^{n-1}), instead of from U^n. The inner convergence target
+  // stays the same absolute one either way (inner.drop_orders below the residual of U^n), so the
+  // better start only saves iterations.
+  bool extrapolated_start = true;
   InnerBoundary inner_boundary = InnerBoundary::slip_wall;
 };
 
@@ -67,6 +72,8 @@ class SectionFlow {
   };
   void place(const SectionPose& pose);
   SolveReport solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& c, double t);
+  // The pseudo-time residual norm of U at the placed grid (U unchanged).
+  double residual_of(const std::vector<Conserved>& U, const UnsteadyTerm& term, double t);
   [[noreturn]] void diverged(const FlowDiverged& e, double t) const;
 
   ReferenceFlow reference_;

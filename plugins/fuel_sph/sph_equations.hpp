@@ -44,9 +44,14 @@
 #include "particles.hpp"
 #include "wall_pressure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace sloshwing::fuel_sph {
 
@@ -119,59 +124,71 @@ class SphEquations {
     const double *IR = p.inv_rho.data(), *PT = p.pressure_term.data(), *FLUID = p.fluid.data();
     std::int64_t ff = 0, fw = 0;
 
-    // In chunks of 64, dealt out in turn: particles in cell order run from the floor to the lid,
-    // and the dry walls above the surface cost far less than the fluid, so two halves would not
-    // balance. Each particle's sum is the same whichever thread computes it.
-#pragma omp parallel for schedule(dynamic, 32) reduction(+ : ff, fw)
-    for (std::size_t k = 0; k < n; ++k) {
-      const bool fluid_i = FLUID[k] != 0.0;
-      if (!momentum && !fluid_i && !wall_continuity) {
-        packed_rates_.drho[k] = 0.0;
-        continue;
-      }
-      const double xi = X[k], yi = Y[k], ui = U[k], vi = V[k], rhoi = RHO[k], iri = IR[k];
-      const double Pi = momentum ? PT[k] : 0.0;
-      double ax = 0, ay = 0, drho = 0, diffusion = 0;
-      std::int64_t fluid_pairs = 0, wall_pairs = 0;
-      cells_.for_each_row(xi, yi, [&](std::uint32_t begin, std::uint32_t end) {
-        for (std::uint32_t j = begin; j < end; ++j) {
-          const double dx = xi - X[j], dy = yi - Y[j];
-          const double r2 = dx * dx + dy * dy;
-          // In the support, not the particle itself (r2 = 0), not a wall-wall pair.
-          const bool fluid_j = FLUID[j] != 0.0;
-          if (!(r2 < r2_max) || r2 == 0.0 || !(fluid_i || fluid_j)) continue;
-          const double t = 1.0 - 0.5 * std::sqrt(r2) * inv_h;
-          const double F = gradient * t * t * t;  // grad_i W = (dx, dy) F
-          const double du = ui - U[j], dv = vi - V[j];
-          if constexpr (momentum) {
-            const double pressure = -m * (Pi + PT[j]) * F;
-            const double visc = m * nu * (iri + IR[j]) * r2 * F / (r2 + eps);
-            ax += pressure * dx + visc * du;
-            ay += pressure * dy + visc * dv;
-          }
-          if constexpr (continuity) drho += m * (du * dx + dv * dy) * F;
-          if (fluid_j) {
-            ++fluid_pairs;
-            if (diffuse) {
-              // x_ji . grad_i W / r^2 = -F.
-              const double psi = 2.0 * ((RHO[j] - rhoi) - hydrostatic_slope * (yi - Y[j]));
-              diffusion -= psi * F * m * IR[j];
-            }
-          } else {
-            ++wall_pairs;
-          }
+    // Each thread takes one contiguous range of the packed particles, so that its core's cache
+    // holds its own band of cells rather than the whole tank (interleaved chunks made both cores
+    // read everything). The ranges carry equal work: particles in cell order run from the floor
+    // to the lid, and a dry wall above the surface has far fewer candidates than the fluid, so the
+    // split is by the running count of candidates, not of particles. Each particle's sum is the
+    // same whichever thread computes it, so the split changes no result.
+    balance(wall_continuity || momentum);
+#pragma omp parallel reduction(+ : ff, fw)
+    {
+      int threads = 1, thread = 0;
+#ifdef _OPENMP
+      threads = omp_get_num_threads();
+      thread = omp_get_thread_num();
+#endif
+      const std::size_t k_begin = range_start(thread, threads), k_end = range_start(thread + 1, threads);
+      for (std::size_t k = k_begin; k < k_end; ++k) {
+        const bool fluid_i = FLUID[k] != 0.0;
+        if (!momentum && !fluid_i && !wall_continuity) {
+          packed_rates_.drho[k] = 0.0;
+          continue;
         }
-      });
-      if (fluid_i) {
-        ff += fluid_pairs;
-        fw += wall_pairs;
+        const double xi = X[k], yi = Y[k], ui = U[k], vi = V[k], rhoi = RHO[k], iri = IR[k];
+        const double Pi = momentum ? PT[k] : 0.0;
+        double ax = 0, ay = 0, drho = 0, diffusion = 0;
+        std::int64_t fluid_pairs = 0, wall_pairs = 0;
+        cells_.for_each_row(xi, yi, [&](std::uint32_t begin, std::uint32_t end) {
+          for (std::uint32_t j = begin; j < end; ++j) {
+            const double dx = xi - X[j], dy = yi - Y[j];
+            const double r2 = dx * dx + dy * dy;
+            // In the support, not the particle itself (r2 = 0), not a wall-wall pair.
+            const bool fluid_j = FLUID[j] != 0.0;
+            if (!(r2 < r2_max) || r2 == 0.0 || !(fluid_i || fluid_j)) continue;
+            const double t = 1.0 - 0.5 * std::sqrt(r2) * inv_h;
+            const double F = gradient * t * t * t;  // grad_i W = (dx, dy) F
+            const double du = ui - U[j], dv = vi - V[j];
+            if constexpr (momentum) {
+              const double pressure = -m * (Pi + PT[j]) * F;
+              const double visc = m * nu * (iri + IR[j]) * r2 * F / (r2 + eps);
+              ax += pressure * dx + visc * du;
+              ay += pressure * dy + visc * dv;
+            }
+            if constexpr (continuity) drho += m * (du * dx + dv * dy) * F;
+            if (fluid_j) {
+              ++fluid_pairs;
+              if (diffuse) {
+                // x_ji . grad_i W / r^2 = -F.
+                const double psi = 2.0 * ((RHO[j] - rhoi) - hydrostatic_slope * (yi - Y[j]));
+                diffusion -= psi * F * m * IR[j];
+              }
+            } else {
+              ++wall_pairs;
+            }
+          }
+        });
+        if (fluid_i) {
+          ff += fluid_pairs;
+          fw += wall_pairs;
+        }
+        if constexpr (momentum) {
+          packed_rates_.ax[k] = ax;
+          packed_rates_.ay[k] = fluid_i ? ay - g : ay;
+        }
+        if constexpr (continuity)
+          packed_rates_.drho[k] = fluid_i ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
       }
-      if constexpr (momentum) {
-        packed_rates_.ax[k] = ax;
-        packed_rates_.ay[k] = fluid_i ? ay - g : ay;
-      }
-      if constexpr (continuity)
-        packed_rates_.drho[k] = fluid_i ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
     }
     // Back into particle order, each thread writing its own contiguous slice of `out`.
     const std::uint32_t* slot = p.slot.data();
@@ -188,8 +205,33 @@ class SphEquations {
     return {ff / 2, fw};
   }
 
+  // The running work estimate over the packed particles: each particle costs its candidates (the
+  // particles of its five rows of cells), walls nothing when only their unused continuity sum
+  // would be asked for.
+  void balance(bool walls_work) {
+    const std::size_t n = packed_.size();
+    work_before_.resize(n + 1);
+    work_before_[0] = 0;
+    const double* X = packed_.x.data();
+    const double* Y = packed_.y.data();
+    const double* FLUID = packed_.fluid.data();
+    for (std::size_t k = 0; k < n; ++k) {
+      std::uint64_t candidates = 0;
+      if (walls_work || FLUID[k] != 0.0)
+        cells_.for_each_row(X[k], Y[k], [&](std::uint32_t begin, std::uint32_t end) { candidates += end - begin; });
+      work_before_[k + 1] = work_before_[k] + candidates + 1;
+    }
+  }
+  // First packed particle of thread t's range: where the running work reaches t / threads of it.
+  std::size_t range_start(int t, int threads) const {
+    if (t >= threads) return packed_.size();
+    const std::uint64_t target = work_before_.back() * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
+    return static_cast<std::size_t>(std::lower_bound(work_before_.begin(), work_before_.end(), target) - work_before_.begin());
+  }
+
   SphPhysics physics_;
   CellList cells_;
+  std::vector<std::uint64_t> work_before_;
   PackedParticles packed_;
   // The sums are written in packed order and copied back: written straight into particle order,
   // two threads would keep writing into the same cache lines (a particle's neighbours in the
