@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <regex>
+#include <string>
 
 namespace {
 
@@ -16,23 +17,31 @@ const std::string cases = std::string(SLOSHWING_SOURCE_DIR) + "/cases/";
 
 TEST(EulerSteady, Naca64a010AtMach08ConvergesSixOrdersSymmetricallySlow) {
   // alpha = 0 on a symmetric aerofoil: the converged lift and moment must vanish to round-off of
-  // the converged residual; the residual must drop six orders (the criterion).
-  for (const char* grid : {"--set aerodynamics.cells_around=128 --set aerodynamics.cells_normal=40", ""}) {
-    const auto out = scratch_dir() / (std::string(grid).empty() ? "fine" : "coarse");
+  // the converged residual; the residual must drop six orders (the design's criterion). cd on
+  // three grids (the case's 160 x 48, one coarser, one finer, the same first-cell height): wave
+  // drag of the weak shocks, positive and small on each, printed for the grid study.
+  struct Grid {
+    const char* name;
+    std::string sets;
+  };
+  const Grid grids[] = {{"128 x 40", "--set aerodynamics.cells_around=128 --set aerodynamics.cells_normal=40"},
+                        {"160 x 48", ""},
+                        {"192 x 64", "--set aerodynamics.cells_around=192 --set aerodynamics.cells_normal=64"}};
+  for (const Grid& grid : grids) {
+    const auto out = scratch_dir() / ("grid_" + std::string(grid.name).substr(0, 3));
     const auto r = run_sloshwing("run " + quote(cases + "naca64a010_steady.toml") + " --no-progress --out " +
-                                 quote(out.string()) + " --set simulation.vtk_every=0 " + grid);
+                                 quote(out.string()) + " --set simulation.vtk_every=0 " + grid.sets);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, std::regex("residual down ([0-9.]+) orders"))) << r.output;
     const double orders = std::stod(m[1]);
     const double cl = read_h5_doubles(out / "history.h5", "/history/scalars/aerodynamics/cl").back();
     const double cd = read_h5_doubles(out / "history.h5", "/history/scalars/aerodynamics/cd").back();
-    std::cout << (std::string(grid).empty() ? "160 x 48" : "128 x 40") << ": residual down " << orders
-              << " orders, cl " << cl << ", cd " << cd << "\n";
-    EXPECT_GE(orders, 6.0);
-    EXPECT_LT(std::abs(cl), 1e-8);
-    EXPECT_GT(cd, 0.0);   // a weak shock at M = 0.8: wave drag, never thrust
-    EXPECT_LT(cd, 0.01);
+    std::cout << grid.name << ": residual down " << orders << " orders, cl " << cl << ", cd " << cd << "\n";
+    EXPECT_GE(orders, 6.0) << grid.name;
+    EXPECT_LT(std::abs(cl), 1e-8) << grid.name;
+    EXPECT_GT(cd, 0.0) << grid.name;   // a weak shock at M = 0.8: wave drag, never thrust
+    EXPECT_LT(cd, 0.01) << grid.name;
   }
 }
 
