@@ -1,5 +1,6 @@
 // The Euler plugin on the cases it is meant for (cases/naca64a010_steady.toml,
-// cases/isogai_flutter.toml), through the sloshwing command. Both take minutes: labelled slow.
+// cases/isogai_flutter.toml), through the sloshwing command. The steady case on three grids takes
+// about half a minute; the flutter runs take minutes and are labelled slow.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,7 @@ using namespace sloshwing::test;
 
 const std::string cases = std::string(SLOSHWING_SOURCE_DIR) + "/cases/";
 
-TEST(EulerSteady, Naca64a010AtMach08ConvergesSixOrdersSymmetricallySlow) {
+TEST(EulerSteady, Naca64a010AtMach08ConvergesSixOrdersSymmetrically) {
   // alpha = 0 on a symmetric aerofoil: the converged lift and moment must vanish to round-off of
   // the converged residual; the residual must drop six orders (the design's criterion). cd on
   // three grids (the case's 160 x 48, one coarser, one finer, the same first-cell height): wave

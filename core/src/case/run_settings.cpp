@@ -44,6 +44,7 @@ CouplingSettings read_coupling(const Params* table) {
   s.relaxation = relax == "aitken" ? RelaxationKind::aitken
                : relax == "constant" ? RelaxationKind::constant : RelaxationKind::none;
   s.relaxation_factor = p.get_number("relaxation_factor", s.relaxation_factor, Bounds{0, 2, true, false});
+  s.aitken_carry_over = p.get_choice_or("aitken_start", {"previous", "factor"}, "previous") == "previous";
   if (p.has("fuel_substeps")) {
     if (std::holds_alternative<std::string>(p.entries().at("fuel_substeps").value))
       p.get_choice("fuel_substeps", {"auto"});

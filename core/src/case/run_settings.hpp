@@ -38,6 +38,10 @@ struct CouplingSettings {
   double absolute_tolerance = 1e-12; // a change below this counts as converged (no-motion steps)
   RelaxationKind relaxation = RelaxationKind::aitken;
   double relaxation_factor = 0.5;    // the constant factor, or Aitken's first factor in a step
+  // Aitken: start each step after the first from the factor the previous step ended with (limited
+  // to (0, 1]) instead of relaxation_factor. The coupling changes little from one step to the
+  // next, so the last factor is already near the best one and one iteration per step is saved.
+  bool aitken_carry_over = true;
   std::optional<std::int64_t> fuel_substeps;  // empty: automatic from the fuel plugin's stable_dt
   double fuel_dt_safety = 0.9;       // automatic substeps keep dt_sub <= safety * stable_dt
   bool fail_on_max_iterations = false;

@@ -1,5 +1,6 @@
 #include "coupling/relaxation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sloshwing {
@@ -25,6 +26,13 @@ Motion Relaxation::next(const Motion& guess, const Motion& result) {
   have_previous_ = true;
   for (int i = 0; i < Motion::size; ++i) g[i] += omega_ * residual[i];
   return Motion::from_array(g);
+}
+
+void Relaxation::end_step() {
+  // Only a factor that Aitken's rule produced this step carries over; a non-positive or
+  // non-finite one (a step that oscillated) restarts from the case's.
+  if (kind_ != RelaxationKind::aitken || !carry_over_ || !have_previous_) return;
+  carried_ = std::isfinite(omega_) && omega_ > 0 ? std::min(omega_, 1.0) : 0.0;
 }
 
 }  // namespace sloshwing

@@ -61,6 +61,7 @@ void Scheduler::resume(const CommittedState& state) {
   committed_ = state;
   committed_.model_quantities.clear();
   for (auto& m : models_) committed_.model_quantities.push_back(m.model->convergence_quantities());
+  relaxation_.set_carried(state.relaxation);
 }
 
 Loads Scheduler::total_loads() const {
@@ -178,6 +179,7 @@ StepReport Scheduler::step(double dt) {
     guess = relaxation_.next(guess, result);
   }
 
+  if (iterate) relaxation_.end_step();
   for (auto& m : models_) m.model->commit();
   structure_->commit();
   committed_.step += 1;
@@ -185,6 +187,7 @@ StepReport Scheduler::step(double dt) {
   committed_.motion = result;
   committed_.model_loads = loads;
   committed_.model_quantities = previous_quantities;
+  committed_.relaxation = relaxation_.carried();
   return report;
 }
 

@@ -36,6 +36,7 @@ struct CommittedState {
   Motion motion;
   std::vector<Loads> model_loads;  // one per load model, in order
   std::vector<std::vector<double>> model_quantities;
+  double relaxation = 0;           // Aitken factor the next step starts from (0: the case's)
 };
 
 class Scheduler {

@@ -56,6 +56,7 @@ void write_contents(hid_t file, const RestartData& data, const std::filesystem::
   const auto m = data.motion.as_array();
   write_vector(file, "motion", std::vector<double>(m.begin(), m.end()));
   write_vector(file, "loads", loads_vector(data.loads));
+  write_scalar(file, "relaxation", data.relaxation);
   {
     Handle g = create_group(file, "role_loads");
     for (const auto& [role, l] : data.role_loads) {
@@ -150,6 +151,7 @@ RestartData read_restart(const std::filesystem::path& path) {
     data.motion = Motion::from_array(a);
   }
   data.loads = read_loads(f, "loads", path);
+  if (link_exists(f, "relaxation")) data.relaxation = read_double_scalar(f, "relaxation");
   {
     Handle g = open_group(f, "role_loads");
     for (const auto& role : child_names(g.get())) data.role_loads[role] = read_loads(g.get(), role, path);

@@ -35,6 +35,7 @@ struct RestartData {
   std::map<std::string, sloshwing::StateStore> states;   // role -> plugin state
   std::map<std::string, std::string> plugins;            // role -> plugin name (see check_restart_plugins)
   std::string case_text;
+  double relaxation = 0;   // the coupling's carried Aitken factor (0: none; absent in older files)
 };
 
 // Writes `data` to path + ".tmp", then renames that onto `path`. Throws std::runtime_error naming

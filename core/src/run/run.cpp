@@ -83,6 +83,7 @@ class RunOutputs {
     data.step = c.step;
     data.t = c.t;
     data.motion = c.motion;
+    data.relaxation = c.relaxation;
     data.loads = scheduler_.total_loads();
     const auto models = scheduler_.models();
     for (std::size_t i = 0; i < models.size(); ++i) data.role_loads[models[i].role] = c.model_loads[i];
@@ -128,6 +129,7 @@ void restore(const io::RestartData& data, Scene& scene, Scheduler& scheduler, co
   state.step = data.step;
   state.t = data.t;
   state.motion = data.motion;
+  state.relaxation = data.relaxation;
   for (const auto& m : scheduler.models()) state.model_loads.push_back(data.role_loads.at(m.role));
   scheduler.resume(state);
 }
