@@ -50,6 +50,45 @@ TEST(Relaxation, AitkenFindsTheFixedPointOfALinearMapAtOnce) {
   EXPECT_LE(iterations_to_converge(RelaxationKind::aitken, 0.5, 0.9), 3);
 }
 
+TEST(Relaxation, AitkenStartsTheNextStepFromTheFactorItEndedWith) {
+  // The map y -> c + k (y - c) with k = -0.6: the best factor is 1 / (1 - k) = 0.625. A step run
+  // to convergence leaves that factor, and the next step's first relaxed guess, from it, lands on
+  // the fixed point at once; with aitken_start = "factor" it starts again from 0.5. A factor above
+  // 1 (k = 0.5: 2) is carried limited to 1, and restart files restore it through set_carried().
+  CouplingSettings s;
+  s.relaxation = RelaxationKind::aitken;
+  s.relaxation_factor = 0.5;
+  auto run_step = [](Relaxation& r, double k) {
+    r.restart();
+    Motion y;
+    const double first = r.omega();
+    for (int it = 0; it < 5; ++it) y = r.next(y, linear_map(y, k));
+    r.end_step();
+    return first;
+  };
+  Relaxation carried(s);
+  EXPECT_DOUBLE_EQ(run_step(carried, -0.6), 0.5);
+  EXPECT_NEAR(carried.carried(), 0.625, 1e-9);
+  carried.restart();
+  EXPECT_NEAR(distance_to_fixed_point(carried.next(Motion{}, linear_map(Motion{}, -0.6))), 0.0, 1e-9);
+
+  s.aitken_carry_over = false;
+  Relaxation fresh(s);
+  run_step(fresh, -0.6);
+  EXPECT_EQ(fresh.carried(), 0.0);
+  fresh.restart();
+  EXPECT_DOUBLE_EQ(fresh.omega(), 0.5);
+
+  s.aitken_carry_over = true;
+  Relaxation limited(s);
+  run_step(limited, 0.5);
+  EXPECT_DOUBLE_EQ(limited.carried(), 1.0);
+  Relaxation restored(s);
+  restored.set_carried(0.625);
+  restored.restart();
+  EXPECT_DOUBLE_EQ(restored.omega(), 0.625);
+}
+
 TEST(Relaxation, ConstantRelaxationConvergesAtItsContractionRate) {
   // omega = 0.5 on k = 0.9 contracts by |1 - omega (1 - k)| = 0.95 per iteration: ~540 iterations
   // for 1e-12, so not within 200; omega = 0.5 on k = -1 contracts by 0 (one step).
