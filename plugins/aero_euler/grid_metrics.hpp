@@ -37,7 +37,15 @@ struct BodyMetrics {
   std::vector<double> wall_weight;
   std::vector<double> wall_node_chord;  // chordwise position xi of each wall node, for output
 
-  std::size_t cell(int i, int j) const { return static_cast<std::size_t>(((i % ni) + ni) % ni + ni * j); }
+  // Cell (i, j), i taken around the ring. The stencils reach at most two cells past either end of
+  // a row, so one wrap by comparison does (no integer division in the flux loops); anything
+  // farther takes the general remainder.
+  std::size_t cell(int i, int j) const {
+    if (i < 0) i += ni;
+    else if (i >= ni) i -= ni;
+    if (i < 0 || i >= ni) i = ((i % ni) + ni) % ni;
+    return static_cast<std::size_t>(i + ni * j);
+  }
   std::size_t cell_count() const { return area.size(); }
 };
 

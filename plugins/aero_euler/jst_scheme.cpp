@@ -151,7 +151,7 @@ void JstScheme::gather(const std::vector<Conserved>& fi, const std::vector<Conse
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) {
-      const Conserved& east = fi[(i + 1) % ni + ni * j];
+      const Conserved& east = fi[(i + 1 == ni ? 0 : i + 1) + ni * j];
       const Conserved& west = fi[i + ni * j];
       const Conserved& north = fj[i + ni * (j + 1)];
       const Conserved& south = fj[i + ni * j];
