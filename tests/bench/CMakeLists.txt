@@ -10,4 +10,8 @@ foreach(bench euler_bench sph_bench)
     add_dependencies(benchmarks ${bench})
   endif()
 endforeach()
-target_link_libraries(euler_bench PRIVATE sloshwing_aero_euler_solver)
+target_link_libraries(euler_bench PRIVATE sloshwing_aero_euler_solver HDF5::HDF5)
+# The coupled flutter run goes through the sloshwing command and its plugins.
+add_dependencies(euler_bench sloshwing)
+target_compile_definitions(euler_bench PRIVATE SLOSHWING_EXECUTABLE="$<TARGET_FILE:sloshwing>"
+                                               SLOSHWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

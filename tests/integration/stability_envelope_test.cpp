@@ -78,7 +78,7 @@ TEST_P(StabilityEnvelope, BoundedRefusedOrStoppedNeverGarbage) {
   if (e.expected == Outcome::stopped) EXPECT_NE(r.output.find("the history up to step"), std::string::npos) << r.output;
 }
 
-TEST(StabilityEnvelope, EulerNearMachOneSlow) {
+TEST(StabilityEnvelope, EulerNearMachOne) {
   // Steady flow at M = 0.95 on the coarse grid: a strong shock at the trailing edge. The solver
   // must converge, or stop with a diagnostic; never return garbage loads.
   const auto out = scratch_dir();
