@@ -48,6 +48,7 @@ std::string tool_missing(const std::string& tool) {
 }
 
 TEST(SloshBox, SwingDecaysAndTheCoupledSystemNeverGainsEnergy) {
+  // Also writes the decay plot (viz/plot_history.py), checked to be a PNG.
   const auto out = scratch_dir();
   const auto r = run_sloshwing("run " + quote(source_dir + "/cases/slosh_box.toml") +
                                " -q --no-progress --set simulation.end_time=2.5 --set simulation.vtk_every=0" +
@@ -92,6 +93,15 @@ TEST(SloshBox, SwingDecaysAndTheCoupledSystemNeverGainsEnergy) {
   EXPECT_GT(water_dissipated, 0.0);
   EXPECT_GT(friction.back(), 0.0);
   EXPECT_GT(viscous.back(), 0.0);
+
+  // The decay, plotted as the case file says: the swing angle and the water's kinetic energy.
+  const auto png = out / "decay.png";
+  const auto plot = run_shell("python3 " + quote(source_dir + "/viz/plot_history.py") + " " + quote(h5.string()) +
+                              " -q structure/angle_deg -q fuel/kinetic_energy -o " + quote(png.string()));
+  ASSERT_EQ(plot.exit_code, 0) << plot.output;
+  const std::string bytes = read_text(png);
+  ASSERT_GT(bytes.size(), 10000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
 }
 
 TEST(SloshBox, RendersAFrameHeadless) {
