@@ -23,10 +23,13 @@ function(sloshwing_test_suite name label)
   add_dependencies(${name} sloshwing)
   # Tests whose name ends in "Slow" (runs of minutes) are labelled "<label>-slow": `make test`
   # leaves them out, `make validation` and `ctest -L slow` run them.
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow"
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label}-slow TIMEOUT 3600 DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow"
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # ctest -j2 runs two tests at once, each with two OpenMP threads on a 2-core machine: threads
+  # that spin while they wait (libgomp's default) then take the cores from the threads that work,
+  # and runs took several times as long. Passive waiting gives the cores back.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "-*Slow" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label}-slow TIMEOUT 3600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
+                       DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
 sloshwing_test_suite(unit_tests unit VTK::CommonCore VTK::CommonDataModel VTK::IOXML OpenMP::OpenMP_CXX
