@@ -35,6 +35,14 @@ CommandResult run_sloshwing(const std::string& arguments) {
                    arguments + " </dev/null");
 }
 
+std::filesystem::path run_case(const std::string& case_file, const std::string& tag, const std::string& sets) {
+  const auto out = scratch_dir() / tag;
+  const auto r = run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) +
+                               " --set simulation.vtk_every=0 " + sets);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out / "history.h5";
+}
+
 std::filesystem::path scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";

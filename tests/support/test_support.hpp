@@ -13,6 +13,10 @@ struct CommandResult {
 
 // Runs the sloshwing executable with `arguments` (a shell-quoted string), test plugins on the path.
 CommandResult run_sloshwing(const std::string& arguments);
+// Runs `case_file` quietly into scratch_dir() / tag, without VTK output, with `sets` (more
+// options, e.g. --set overrides); expects exit 0 (a failed expectation, with the output) and
+// returns the run's history file.
+std::filesystem::path run_case(const std::string& case_file, const std::string& tag, const std::string& sets);
 // Runs any shell command.
 CommandResult run_shell(const std::string& command);
 

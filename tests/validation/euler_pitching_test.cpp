@@ -46,13 +46,8 @@ struct PitchingRun {
 };
 
 PitchingRun run(const std::string& name, const std::string& sets) {
-  const auto out = scratch_dir() / name;
-  const auto r = run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) +
-                               " --set simulation.vtk_every=0 --set simulation.periods=" + std::to_string(periods) +
-                               sets);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
   PitchingRun run;
-  run.history = out / "history.h5";
+  run.history = run_case(case_file, name, "--set simulation.periods=" + std::to_string(periods) + sets);
   run.t = read_h5_doubles(run.history, "/history/t");
   const auto motion = read_h5_doubles(run.history, "/history/motion");  // 9 columns per row
   for (std::size_t i = 0; i < run.t.size(); ++i) run.theta.push_back(motion[9 * i + 2]);

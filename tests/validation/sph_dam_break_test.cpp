@@ -67,13 +67,10 @@ double slope(const std::vector<double>& t, const std::vector<double>& z, double 
 
 // The case at spacing dx, until just after the data's last point (T = 3.33, t = 0.238 s).
 Front run_front(double dx) {
-  const auto out = scratch_dir() / ("dx_" + std::to_string(dx));
-  const auto r = run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) +
-                               " --set simulation.vtk_every=0 --set simulation.end_time=0.26 --set fuel.dx=" +
-                               std::to_string(dx));
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  const auto t = read_h5_doubles(out / "history.h5", "/history/t");
-  const auto x = read_h5_doubles(out / "history.h5", "/history/scalars/fuel/fluid_x_max");
+  const auto h5 = run_case(case_file, "dx_" + std::to_string(dx),
+                           "--set simulation.end_time=0.26 --set fuel.dx=" + std::to_string(dx));
+  const auto t = read_h5_doubles(h5, "/history/t");
+  const auto x = read_h5_doubles(h5, "/history/scalars/fuel/fluid_x_max");
   Front f;
   for (std::size_t i = 0; i < t.size(); ++i) {
     f.T.push_back(t[i] * std::sqrt(2 * g / a));

@@ -43,11 +43,7 @@ struct RestRun {
 };
 
 RestRun run_case(const std::string& sets, const std::string& tag) {
-  const auto out = scratch_dir() / tag;
-  const auto r = run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) +
-                               " --set simulation.vtk_every=0 " + sets);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  const auto h5 = out / "history.h5";
+  const auto h5 = sloshwing::test::run_case(case_file, tag, sets);
   RestRun run;
   run.t = read_h5_doubles(h5, "/history/t");
   const auto loads = read_h5_doubles(h5, "/history/loads/fuel");
