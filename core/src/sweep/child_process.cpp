@@ -8,7 +8,9 @@
 #include <signal.h>
 #include <spawn.h>
 #include <stdexcept>
+#include <string>
 #include <sys/wait.h>
+#include <vector>
 
 extern char** environ;
 
@@ -16,6 +18,21 @@ namespace sloshwing::sweep {
 namespace {
 
 int decode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+
+// The environment for a sweep point: this process's, plus OMP_WAIT_POLICY=PASSIVE unless the user
+// set a policy. Points run side by side (--jobs, or ranks on one node), each with its OpenMP
+// threads; threads that spin while they wait (libgomp's default) would take the cores from the
+// other points' working threads, which made two such runs on two cores several times slower.
+std::vector<std::string> child_environment() {
+  std::vector<std::string> env;
+  bool policy_set = false;
+  for (char** e = environ; *e; ++e) {
+    env.emplace_back(*e);
+    policy_set = policy_set || env.back().rfind("OMP_WAIT_POLICY=", 0) == 0;
+  }
+  if (!policy_set) env.emplace_back("OMP_WAIT_POLICY=PASSIVE");
+  return env;
+}
 
 }  // namespace
 
@@ -34,7 +51,11 @@ ChildProcess::ChildProcess(const std::filesystem::path& program, const std::vect
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  const int rc = posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), environ);
+  std::vector<std::string> environment = child_environment();
+  std::vector<char*> envp;
+  for (auto& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  const int rc = posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + program.string() + ": " + std::strerror(rc));
 }
