@@ -35,8 +35,8 @@ JstScheme::JstScheme(const BodyMetrics& metrics, DissipationSettings dissipation
   cell_faces_.resize(n);
   face_length_.resize(4 * n);
   prim_.resize(n);
-  flux_i_.resize(m_.i_faces.size());
-  flux_j_.resize(m_.j_faces.size());
+  for (auto* f : {&flux_i_, &dissipation_i_}) f->resize(m_.i_faces.size());
+  for (auto* f : {&flux_j_, &dissipation_j_}) f->resize(m_.j_faces.size());
 }
 
 void JstScheme::set_geometry(const MovingGeometry& geometry) {
@@ -110,38 +110,39 @@ double JstScheme::wall_pressure_at(int i) const {
   return wall_pressure(prim_[m_.cell(i, 0)].p, prim_[m_.cell(i, 1)].p, m_.wall_weight[i]);
 }
 
-void JstScheme::face_fluxes_i(const std::vector<Conserved>& U) {
+void JstScheme::convective_fluxes(const std::vector<Conserved>& U) {
   const int ni = m_.ni, nj = m_.nj;
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const MovingFace& f = geometry_.i_faces[i + ni * j];
-      const std::size_t l = m_.cell(i - 1, j), r = m_.cell(i, j);
-      flux_i_[i + ni * j] =
-          mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
-    }
-}
-
-void JstScheme::face_fluxes_j(const std::vector<Conserved>& U) {
-  const int ni = m_.ni, nj = m_.nj;
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const MovingFace& f = geometry_.j_faces[i + ni * j];
-      Conserved& out = flux_j_[i + ni * j];
-      if (j == 0 && inner_ == InnerBoundary::slip_wall) {
-        out = wall_flux(wall_pressure_at(i), f.sx, f.sy, f.vg);
-      } else if (j == 0) {
-        // The domain's outward normal here is -S; the face flux is along +S.
-        const Conserved o = far_field_flux({-f.sx, -f.sy, -f.vg}, m_.cell(i, 0));
-        out = {-o[0], -o[1], -o[2], -o[3]};
-      } else if (j == nj) {
-        out = far_field_flux(f, m_.cell(i, nj - 1));
-      } else {
-        const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
-        out = mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
+  // One parallel region for both directions: the two loops write different arrays, so the
+  // threads go on to the j-faces without waiting for each other.
+#pragma omp parallel
+  {
+#pragma omp for schedule(static) nowait
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const MovingFace& f = geometry_.i_faces[i + ni * j];
+        const std::size_t l = m_.cell(i - 1, j), r = m_.cell(i, j);
+        flux_i_[i + ni * j] =
+            mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
       }
-    }
+#pragma omp for schedule(static)
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const MovingFace& f = geometry_.j_faces[i + ni * j];
+        Conserved& out = flux_j_[i + ni * j];
+        if (j == 0 && inner_ == InnerBoundary::slip_wall) {
+          out = wall_flux(wall_pressure_at(i), f.sx, f.sy, f.vg);
+        } else if (j == 0) {
+          // The domain's outward normal here is -S; the face flux is along +S.
+          const Conserved o = far_field_flux({-f.sx, -f.sy, -f.vg}, m_.cell(i, 0));
+          out = {-o[0], -o[1], -o[2], -o[3]};
+        } else if (j == nj) {
+          out = far_field_flux(f, m_.cell(i, nj - 1));
+        } else {
+          const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
+          out = mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
+        }
+      }
+  }
 }
 
 void JstScheme::gather(const std::vector<Conserved>& fi, const std::vector<Conserved>& fj,
@@ -150,47 +151,47 @@ void JstScheme::gather(const std::vector<Conserved>& fi, const std::vector<Conse
   out.resize(m_.cell_count());
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const Conserved& east = fi[(i + 1 == ni ? 0 : i + 1) + ni * j];
-      const Conserved& west = fi[i + ni * j];
-      const Conserved& north = fj[i + ni * (j + 1)];
-      const Conserved& south = fj[i + ni * j];
-      Conserved& o = out[m_.cell(i, j)];
-      for (int k = 0; k < 4; ++k) o[k] = (east[k] - west[k]) + (north[k] - south[k]);
-    }
+    for (int i = 0; i < ni; ++i) out[m_.cell(i, j)] = face_sum(fi, fj, i, j);
 }
 
 void JstScheme::convective_residual(const std::vector<Conserved>& U, std::vector<Conserved>& Q) {
-  face_fluxes_i(U);
-  face_fluxes_j(U);
+  convective_fluxes(U);
   gather(flux_i_, flux_j_, Q);
 }
 
 void JstScheme::dissipative_residual(const std::vector<Conserved>& U, std::vector<Conserved>& D) {
+  dissipative_fluxes(U);
+  gather(dissipation_i_, dissipation_j_, D);
+}
+
+void JstScheme::dissipative_fluxes(const std::vector<Conserved>& U) {
   const int ni = m_.ni, nj = m_.nj;
   const double k2 = d_.kappa2, k4 = d_.kappa4;
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const std::size_t ll = m_.cell(i - 2, j), l = m_.cell(i - 1, j), r = m_.cell(i, j), rr = m_.cell(i + 1, j);
-      const double eps2 = k2 * std::max(sensor_i_[l], sensor_i_[r]), eps4 = std::max(0.0, k4 - eps2);
-      flux_i_[i + ni * j] = dissipation(U[ll], U[l], U[r], U[rr], 0.5 * (scaled_i_[l] + scaled_i_[r]), eps2, eps4);
-    }
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      Conserved& out = flux_j_[i + ni * j];
-      if (j == 0 || j == nj) {
-        out = {0, 0, 0, 0};
-        continue;
+#pragma omp parallel
+  {
+#pragma omp for schedule(static) nowait
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t ll = m_.cell(i - 2, j), l = m_.cell(i - 1, j), r = m_.cell(i, j), rr = m_.cell(i + 1, j);
+        const double eps2 = k2 * std::max(sensor_i_[l], sensor_i_[r]), eps4 = std::max(0.0, k4 - eps2);
+        dissipation_i_[i + ni * j] =
+            dissipation(U[ll], U[l], U[r], U[rr], 0.5 * (scaled_i_[l] + scaled_i_[r]), eps2, eps4);
       }
-      const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
-      const Conserved ll = j >= 2 ? U[m_.cell(i, j - 2)] : extrapolated(U[l], U[r]);
-      const Conserved rr = j + 1 <= nj - 1 ? U[m_.cell(i, j + 1)] : extrapolated(U[r], U[l]);
-      const double eps2 = k2 * std::max(sensor_j_[l], sensor_j_[r]), eps4 = std::max(0.0, k4 - eps2);
-      out = dissipation(ll, U[l], U[r], rr, 0.5 * (scaled_j_[l] + scaled_j_[r]), eps2, eps4);
-    }
-  gather(flux_i_, flux_j_, D);
+#pragma omp for schedule(static)
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        Conserved& out = dissipation_j_[i + ni * j];
+        if (j == 0 || j == nj) {
+          out = {0, 0, 0, 0};
+          continue;
+        }
+        const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
+        const Conserved ll = j >= 2 ? U[m_.cell(i, j - 2)] : extrapolated(U[l], U[r]);
+        const Conserved rr = j + 1 <= nj - 1 ? U[m_.cell(i, j + 1)] : extrapolated(U[r], U[l]);
+        const double eps2 = k2 * std::max(sensor_j_[l], sensor_j_[r]), eps4 = std::max(0.0, k4 - eps2);
+        out = dissipation(ll, U[l], U[r], rr, 0.5 * (scaled_j_[l] + scaled_j_[r]), eps2, eps4);
+      }
+  }
 }
 
 }  // namespace sloshwing::aero_euler

@@ -53,6 +53,13 @@ class JstScheme {
   // Cell sums of the dissipative fluxes (needs the primitives and the spectral radii).
   void dissipative_residual(const std::vector<Conserved>& U, std::vector<Conserved>& D);
 
+  // The same in two parts, for a caller that assembles its residual in one pass over the cells:
+  // the face fluxes (each face once), then per cell the sum of its faces.
+  void convective_fluxes(const std::vector<Conserved>& U);
+  void dissipative_fluxes(const std::vector<Conserved>& U);
+  Conserved convective_sum(int i, int j) const { return face_sum(flux_i_, flux_j_, i, j); }
+  Conserved dissipative_sum(int i, int j) const { return face_sum(dissipation_i_, dissipation_j_, i, j); }
+
   const std::vector<Primitive>& primitives() const { return prim_; }
   const std::vector<double>& radius_i() const { return lambda_i_; }
   const std::vector<double>& radius_j() const { return lambda_j_; }
@@ -65,8 +72,17 @@ class JstScheme {
 
  private:
   Conserved far_field_flux(const MovingFace& f, std::size_t interior) const;
-  void face_fluxes_i(const std::vector<Conserved>& U);
-  void face_fluxes_j(const std::vector<Conserved>& U);
+  // Outward sum over the faces of cell (i, j): east - west + north - south.
+  Conserved face_sum(const std::vector<Conserved>& fi, const std::vector<Conserved>& fj, int i, int j) const {
+    const int ni = m_.ni;
+    const Conserved& east = fi[(i + 1 == ni ? 0 : i + 1) + ni * j];
+    const Conserved& west = fi[i + ni * j];
+    const Conserved& north = fj[i + ni * (j + 1)];
+    const Conserved& south = fj[i + ni * j];
+    Conserved o;
+    for (int k = 0; k < 4; ++k) o[k] = (east[k] - west[k]) + (north[k] - south[k]);
+    return o;
+  }
   void gather(const std::vector<Conserved>& fi, const std::vector<Conserved>& fj, std::vector<Conserved>& out) const;
 
   const BodyMetrics& m_;
@@ -79,7 +95,7 @@ class JstScheme {
   std::vector<double> face_length_;
   std::vector<Primitive> prim_;
   std::vector<double> lambda_i_, lambda_j_, scaled_i_, scaled_j_, sensor_i_, sensor_j_;
-  std::vector<Conserved> flux_i_, flux_j_;  // per face
+  std::vector<Conserved> flux_i_, flux_j_, dissipation_i_, dissipation_j_;  // per face
 };
 
 }  // namespace sloshwing::aero_euler

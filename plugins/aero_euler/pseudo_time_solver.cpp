@@ -10,11 +10,22 @@ constexpr double dissipation_weight[stages] = {1.0, 0.0, 0.56, 0.0, 0.44};
 
 }  // namespace
 
+bool ConvergenceMonitor::done(double residual) {
+  if (seen_ == 0) {
+    report_.first_residual = residual;
+    target_ = (std::isnan(control_.reference) ? residual : control_.reference) * std::pow(10.0, -control_.drop_orders);
+  }
+  report_.final_residual = residual;
+  report_.iterations = seen_++;
+  report_.converged = residual <= target_ || residual <= control_.floor;
+  return report_.converged || report_.iterations >= control_.max_iterations;
+}
+
 PseudoTimeSolver::PseudoTimeSolver(JstScheme& scheme, PseudoTimeSettings settings)
     : scheme_(scheme), settings_(settings),
       smoother_(scheme.metrics().ni, scheme.metrics().nj, settings.smoothing) {
   const std::size_t n = scheme.metrics().cell_count();
-  for (auto* v : {&start_, &convective_, &dissipative_, &blended_, &residual_}) v->resize(n);
+  for (auto* v : {&start_, &convective_, &blended_, &residual_}) v->resize(n);
   dtau_.resize(n);
   row_sums_.resize(scheme.metrics().nj);
 }
@@ -24,109 +35,117 @@ void PseudoTimeSolver::check(const std::vector<Conserved>& U) {
   if (bad >= 0) throw FlowDiverged(bad, U[bad]);
 }
 
-void PseudoTimeSolver::total_residual(const std::vector<Conserved>& start, const UnsteadyTerm& term) {
-  const BodyMetrics& m = scheme_.metrics();
-  const std::size_t n = m.cell_count();
-#pragma omp parallel for schedule(static)
-  for (std::size_t c = 0; c < n; ++c)
-    for (int k = 0; k < 4; ++k) {
-      double r = convective_[c][k] - blended_[c][k];
-      if (!term.steady()) r += m.area[c] * (term.a0 * start[c][k] + (*term.history)[c][k]);
-      residual_[c][k] = r;
-    }
-}
-
-double PseudoTimeSolver::norm() const {
+double PseudoTimeSolver::assemble(const std::vector<Conserved>& start, const UnsteadyTerm& term,
+                                  const std::vector<Conserved>* forcing, double w, bool want_norm) {
   const BodyMetrics& m = scheme_.metrics();
   const int ni = m.ni, nj = m.nj;
-  std::vector<double>& sums = row_sums_;
+  const bool unsteady = !term.steady();
+  // One pass over the cells per stage: gathering, blending, the source terms, the norm and the
+  // scaling all touch a cell while it is in cache.
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < nj; ++j) {
-    double s = 0;
+    double sum = 0;
     for (int i = 0; i < ni; ++i) {
-      const std::size_t c = m.cell(i, j);
-      const double r = residual_[c][0] / m.area[c];
-      s += r * r;
+      const std::size_t c = static_cast<std::size_t>(i + ni * j);
+      const Conserved q = scheme_.convective_sum(i, j);
+      Conserved& b = blended_[c];
+      if (w > 0) {
+        const Conserved d = scheme_.dissipative_sum(i, j);
+        for (int k = 0; k < 4; ++k) b[k] = w * d[k] + (1 - w) * b[k];
+      }
+      Conserved r;
+      for (int k = 0; k < 4; ++k) r[k] = q[k] - b[k];
+      if (unsteady)
+        for (int k = 0; k < 4; ++k) r[k] += m.area[c] * (term.a0 * start[c][k] + (*term.history)[c][k]);
+      if (forcing)
+        for (int k = 0; k < 4; ++k) r[k] += (*forcing)[c][k];
+      const double density = r[0] / m.area[c];
+      sum += density * density;
+      const double f = dtau_[c] / m.area[c];
+      for (int k = 0; k < 4; ++k) residual_[c][k] = r[k] * f;
     }
-    sums[j] = s;
+    row_sums_[j] = sum;
   }
+  if (!want_norm) return 0;
   double total = 0;
-  for (double s : sums) total += s;
+  for (double s : row_sums_) total += s;  // in row order: the same for any number of threads
   return std::sqrt(total / static_cast<double>(m.cell_count()));
 }
 
-double PseudoTimeSolver::residual_norm(const std::vector<Conserved>& U, const UnsteadyTerm& term) {
+void PseudoTimeSolver::residual(const std::vector<Conserved>& U, const UnsteadyTerm& term,
+                                const std::vector<Conserved>* forcing, std::vector<Conserved>& out) {
+  const BodyMetrics& m = scheme_.metrics();
+  const int ni = m.ni, nj = m.nj;
   check(U);
   scheme_.update_spectral_radii();
-  scheme_.convective_residual(U, convective_);
-  scheme_.dissipative_residual(U, blended_);
-  total_residual(U, term);
-  return norm();
+  scheme_.convective_fluxes(U);
+  scheme_.dissipative_fluxes(U);
+  out.resize(m.cell_count());
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const std::size_t c = static_cast<std::size_t>(i + ni * j);
+      const Conserved q = scheme_.convective_sum(i, j), d = scheme_.dissipative_sum(i, j);
+      for (int k = 0; k < 4; ++k) {
+        double r = q[k] - d[k];
+        if (!term.steady()) r += m.area[c] * (term.a0 * U[c][k] + (*term.history)[c][k]);
+        if (forcing) r += (*forcing)[c][k];
+        out[c][k] = r;
+      }
+    }
+}
+
+double PseudoTimeSolver::residual_norm(const std::vector<Conserved>& U, const UnsteadyTerm& term) {
+  residual(U, term, nullptr, convective_);
+  const BodyMetrics& m = scheme_.metrics();
+  double total = 0;
+  for (std::size_t c = 0; c < m.cell_count(); ++c) {
+    const double r = convective_[c][0] / m.area[c];
+    total += r * r;
+  }
+  return std::sqrt(total / static_cast<double>(m.cell_count()));
+}
+
+bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term, const std::vector<Conserved>* forcing,
+                            const std::function<bool(double)>& stop) {
+  const BodyMetrics& m = scheme_.metrics();
+  const std::size_t n = m.cell_count();
+  start_ = U;
+  for (int s = 0; s < stages; ++s) {
+    check(U);
+    if (s == 0) {
+      scheme_.update_spectral_radii();
+      const std::vector<double>& li = scheme_.radius_i();
+      const std::vector<double>& lj = scheme_.radius_j();
+#pragma omp parallel for schedule(static)
+      for (std::size_t c = 0; c < n; ++c) dtau_[c] = settings_.cfl * m.area[c] / (li[c] + lj[c]);
+      smoother_.set_coefficients(li, lj);
+    }
+    scheme_.convective_fluxes(U);
+    const double w = dissipation_weight[s];
+    if (w > 0) scheme_.dissipative_fluxes(U);
+    const double norm = assemble(start_, term, forcing, w, s == 0);
+    // The residual of the state the step starts from: decide before changing it.
+    if (s == 0 && stop(norm)) return false;
+    // The increment dtau/A R is smoothed rather than R: neighbours with very different cell sizes
+    // would otherwise pass large extensive residuals into small cells.
+    smoother_.smooth(residual_);
+    const double alpha = stage_coefficient[s];
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < n; ++c) {
+      const double f = alpha / (1 + alpha * dtau_[c] * term.a0);
+      for (int k = 0; k < 4; ++k) U[c][k] = start_[c][k] - f * residual_[c][k];
+    }
+  }
+  return true;
 }
 
 SolveReport PseudoTimeSolver::solve(std::vector<Conserved>& U, const UnsteadyTerm& term,
                                     const ConvergenceControl& control) {
-  const BodyMetrics& m = scheme_.metrics();
-  const std::size_t n = m.cell_count();
-  SolveReport report;
-  double target = 0;
-  for (int step = 0;; ++step) {
-    start_ = U;
-    for (int s = 0; s < stages; ++s) {
-      check(U);
-      const bool fresh_dissipation = dissipation_weight[s] > 0;
-      if (s == 0 || fresh_dissipation) scheme_.update_spectral_radii();
-      if (s == 0) {
-        const std::vector<double>& li = scheme_.radius_i();
-        const std::vector<double>& lj = scheme_.radius_j();
-#pragma omp parallel for schedule(static)
-        for (std::size_t c = 0; c < n; ++c) dtau_[c] = settings_.cfl * m.area[c] / (li[c] + lj[c]);
-        smoother_.set_coefficients(li, lj);
-      }
-      scheme_.convective_residual(U, convective_);
-      if (fresh_dissipation) {
-        scheme_.dissipative_residual(U, dissipative_);
-        const double w = dissipation_weight[s];
-        if (s == 0) {
-          blended_ = dissipative_;
-        } else {
-#pragma omp parallel for schedule(static)
-          for (std::size_t c = 0; c < n; ++c)
-            for (int k = 0; k < 4; ++k) blended_[c][k] = w * dissipative_[c][k] + (1 - w) * blended_[c][k];
-        }
-      }
-      total_residual(start_, term);
-      if (s == 0) {
-        // The residual of the state the step starts from: decide before changing it.
-        const double r = norm();
-        if (step == 0) {
-          report.first_residual = r;
-          target = (std::isnan(control.reference) ? r : control.reference) * std::pow(10.0, -control.drop_orders);
-        }
-        report.final_residual = r;
-        report.iterations = step;
-        if (r <= target || r <= control.floor) {
-          report.converged = true;
-          return report;
-        }
-        if (step >= control.max_iterations) return report;
-      }
-      // Smooth the increment dtau/A R rather than R: neighbours with very different cell sizes
-      // would otherwise pass large extensive residuals into small cells.
-#pragma omp parallel for schedule(static)
-      for (std::size_t c = 0; c < n; ++c) {
-        const double f = dtau_[c] / m.area[c];
-        for (int k = 0; k < 4; ++k) residual_[c][k] *= f;
-      }
-      smoother_.smooth(residual_);
-      const double alpha = stage_coefficient[s];
-#pragma omp parallel for schedule(static)
-      for (std::size_t c = 0; c < n; ++c) {
-        const double f = alpha / (1 + alpha * dtau_[c] * term.a0);
-        for (int k = 0; k < 4; ++k) U[c][k] = start_[c][k] - f * residual_[c][k];
-      }
-    }
+  ConvergenceMonitor monitor(control);
+  while (step(U, term, nullptr, [&](double r) { return monitor.done(r); })) {
   }
+  return monitor.report();
 }
 
 }  // namespace sloshwing::aero_euler

@@ -9,13 +9,22 @@
 //   U(k) = U(0) - alpha_k [dtau/A (R(U(k-1)) + A (a0 U(0) + h))]~ / (1 + alpha_k dtau a0),
 // which keeps the scheme stable when dtau exceeds the real time step in the large far-field cells.
 //
+// The spectral radii, and with them the dissipation coefficients, the local time steps and the
+// smoothing coefficients, are those of the state a step starts from, frozen over its five stages
+// (the dissipation itself is re-evaluated at stages 1, 3 and 5). Nothing of this changes the
+// converged solution, where the stages all see the same state.
+//
 // Convergence is judged on the root mean square over the cells of the density component of R*/A,
 // measured before each step; the sums run in a fixed order, so the number of steps, like the
 // solution, does not depend on the number of threads.
+//
+// A multigrid cycle (multigrid.hpp) drives the same steps with a forcing term P added to R* on the
+// coarse grids.
 #include "jst_scheme.hpp"
 #include "residual_smoothing.hpp"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -48,6 +57,21 @@ struct SolveReport {
   bool converged = false;
 };
 
+// Applies a ConvergenceControl to the residuals of successive iterations.
+class ConvergenceMonitor {
+ public:
+  explicit ConvergenceMonitor(const ConvergenceControl& control) : control_(control) {}
+  // The residual of the state before the next iteration: true when the iterations stop there.
+  bool done(double residual);
+  const SolveReport& report() const { return report_; }
+
+ private:
+  ConvergenceControl control_;
+  SolveReport report_;
+  double target_ = 0;
+  int seen_ = 0;
+};
+
 // The state left the physical range: cell index and its conserved variables.
 class FlowDiverged : public std::runtime_error {
  public:
@@ -70,16 +94,29 @@ class PseudoTimeSolver {
   // The residual norm of U, without changing it.
   double residual_norm(const std::vector<Conserved>& U, const UnsteadyTerm& term);
 
+  // One pseudo-time step towards R*(U) + P = 0, P = *forcing (extensive, per cell; null: none).
+  // `stop` is given the residual norm of U before the step; when it says true, U is left as it
+  // was and the call returns false.
+  bool step(std::vector<Conserved>& U, const UnsteadyTerm& term, const std::vector<Conserved>* forcing,
+            const std::function<bool(double)>& stop);
+  // R*(U) + P per cell (extensive), with the dissipation of U itself.
+  void residual(const std::vector<Conserved>& U, const UnsteadyTerm& term, const std::vector<Conserved>* forcing,
+                std::vector<Conserved>& out);
+
+  JstScheme& scheme() { return scheme_; }
+
  private:
   void check(const std::vector<Conserved>& U);
-  // R* from the convective and blended dissipative sums, with the real-time term at `start`.
-  void total_residual(const std::vector<Conserved>& start, const UnsteadyTerm& term);
-  double norm() const;
+  // Stage residual: the convective sums, the dissipative ones blended with weight w (w = 1: fresh
+  // only; w = 0: the previous blend), the real-time term at `start` and the forcing, scaled by
+  // dtau/A into residual_. Returns the rms of the density residual per area when asked to.
+  double assemble(const std::vector<Conserved>& start, const UnsteadyTerm& term, const std::vector<Conserved>* forcing,
+                  double w, bool want_norm);
 
   JstScheme& scheme_;
   PseudoTimeSettings settings_;
   ResidualSmoother smoother_;
-  std::vector<Conserved> start_, convective_, dissipative_, blended_, residual_;
+  std::vector<Conserved> start_, convective_, blended_, residual_;
   std::vector<double> dtau_;
   mutable std::vector<double> row_sums_;
 };
