@@ -8,6 +8,8 @@ add_library(sloshwing_aero_euler_solver STATIC
   jst_scheme.cpp
   residual_smoothing.cpp
   pseudo_time_solver.cpp
+  grid_transfer.cpp
+  multigrid.cpp
   dual_time.cpp
   surface_loads.cpp
   section_flow.cpp

@@ -18,10 +18,18 @@
 //                                                the residual of the committed flow U^n)
 //   inner_start = "extrapolated" | "previous"    where the inner iterations start: U^n + w (U^n - U^{n-1})
 //                                                (fewer iterations to the same target) or U^n
+//   retrial_start = "last_trial" | "committed"   where the next coupling iteration of the same step
+//                                                starts: the flow the last one reached, or as the first
 //   steady_iterations = 6000, steady_residual_drop = 6  steady solutions
+//   multigrid_levels = 3                         grids of the FAS multigrid for steady solutions
+//                                                (1: single grid); by default the most up to 3 that
+//                                                the cell counts allow (they halve levels - 1 times)
+//   inner_multigrid_levels = 1                   the same for the dual-time inner iterations
+//   multigrid_cycle = "V" | "W"                  coarse-grid visits per cycle: 1 or 2
+//   multigrid_coarse_eps2 = 0.5                  coarse grids' second-difference dissipation
+//                                                (negative: the fine grid's JST)
 // `initial` is ignored in steady mode, which always starts from the steady flow. A step is taken
-// whole (the aerodynamics is not subcycled), with the grid at the pose of its end. Multigrid is not
-// implemented: the inner loop relies on local time steps and residual smoothing.
+// whole (the aerodynamics is not subcycled), with the grid at the pose of its end.
 #include "aerofoil.hpp"
 #include "entropy_error.hpp"
 #include "flow_output.hpp"
@@ -45,6 +53,28 @@ ConvergenceControl read_convergence(const Params& p, const char* iterations_key,
   c.max_iterations = static_cast<int>(p.get_integer_or(iterations_key, iterations, 1, 10'000'000));
   c.drop_orders = p.get_number(drop_key, drop, Bounds::open(0, 15));
   return c;
+}
+
+// Whether the grid's cell counts halve to `levels` grids with at least 8 x 2 cells on the coarsest.
+bool halves_to(const GridParameters& g, int levels) {
+  const int f = 1 << (levels - 1);
+  return g.cells_around % f == 0 && g.cells_normal % f == 0 && g.cells_around / f >= 8 && g.cells_normal / f >= 2;
+}
+
+// A number of multigrid grids: as given (checked against the grid), or by default the most up to
+// `preferred` that the grid allows.
+int read_grid_levels(const Params& p, const char* key, const GridParameters& g, int preferred) {
+  if (!p.has(key)) {
+    int levels = preferred;
+    while (levels > 1 && !halves_to(g, levels)) --levels;
+    return levels;
+  }
+  const int levels = static_cast<int>(p.get_integer_or(key, preferred, 1, 6));
+  if (!halves_to(g, levels))
+    throw p.error(key, std::to_string(levels) + " grids need cells_around and cells_normal divisible by " +
+                           std::to_string(1 << (levels - 1)) + ", with at least 8 x 2 cells on the coarsest grid; the " +
+                           "case has " + std::to_string(g.cells_around) + " x " + std::to_string(g.cells_normal));
+  return levels;
 }
 
 class AeroEuler final : public Aerodynamics {
@@ -82,7 +112,12 @@ class AeroEuler final : public Aerodynamics {
     s.dissipation.kappa4 = p.get_number("kappa4", s.dissipation.kappa4, Bounds::closed(0, 0.1));
     s.inner = read_convergence(p, "inner_iterations", 100, "inner_residual_drop", 3);
     s.extrapolated_start = p.get_choice_or("inner_start", {"extrapolated", "previous"}, "extrapolated") == "extrapolated";
+    s.warm_retrials = p.get_choice_or("retrial_start", {"last_trial", "committed"}, "last_trial") == "last_trial";
     s.steady = read_convergence(p, "steady_iterations", 6000, "steady_residual_drop", 6);
+    s.multigrid.levels = read_grid_levels(p, "multigrid_levels", g, 3);
+    s.inner_grids = read_grid_levels(p, "inner_multigrid_levels", g, 1);
+    s.multigrid.gamma = p.get_choice_or("multigrid_cycle", {"V", "W"}, "V") == "W" ? 2 : 1;
+    s.multigrid.coarse_eps2 = p.get_number("multigrid_coarse_eps2", s.multigrid.coarse_eps2, Bounds::closed(-1, 1));
 
     GridSource source;
     try {
@@ -98,7 +133,8 @@ class AeroEuler final : public Aerodynamics {
       << (source.from_cache ? "read from " : "generated; cached in ") << source.file.string() << "), stretching "
       << q.stretching << ", smallest cell " << q.min_cell_area << " c^2, wall skew " << q.max_wall_skew_deg_ahead_of_te
       << " deg (" << q.max_wall_skew_deg << " at the trailing edge); M = " << f.mach
-      << (s.steady_mode ? ", steady" : ", unsteady (BDF2 dual time)");
+      << (s.steady_mode ? ", steady" : ", unsteady (BDF2 dual time)") << "; multigrid " << s.multigrid.levels
+      << " grids for steady solutions, " << s.inner_grids << " for inner iterations";
     log_->info(m.str());
     if (!source.problem.empty()) log_->warn("the grid could not be cached: " + source.problem);
     if (!(q.min_cell_area > 0)) throw p.error("cells_around", "the grid has a cell of non-positive area");

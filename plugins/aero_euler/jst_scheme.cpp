@@ -167,13 +167,15 @@ void JstScheme::dissipative_residual(const std::vector<Conserved>& U, std::vecto
 void JstScheme::dissipative_fluxes(const std::vector<Conserved>& U) {
   const int ni = m_.ni, nj = m_.nj;
   const double k2 = d_.kappa2, k4 = d_.kappa4;
+  const bool constant = d_.constant_eps2 >= 0;
 #pragma omp parallel
   {
 #pragma omp for schedule(static) nowait
     for (int j = 0; j < nj; ++j)
       for (int i = 0; i < ni; ++i) {
         const std::size_t ll = m_.cell(i - 2, j), l = m_.cell(i - 1, j), r = m_.cell(i, j), rr = m_.cell(i + 1, j);
-        const double eps2 = k2 * std::max(sensor_i_[l], sensor_i_[r]), eps4 = std::max(0.0, k4 - eps2);
+        const double eps2 = constant ? d_.constant_eps2 : k2 * std::max(sensor_i_[l], sensor_i_[r]);
+        const double eps4 = constant ? 0.0 : std::max(0.0, k4 - eps2);
         dissipation_i_[i + ni * j] =
             dissipation(U[ll], U[l], U[r], U[rr], 0.5 * (scaled_i_[l] + scaled_i_[r]), eps2, eps4);
       }
@@ -188,7 +190,8 @@ void JstScheme::dissipative_fluxes(const std::vector<Conserved>& U) {
         const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
         const Conserved ll = j >= 2 ? U[m_.cell(i, j - 2)] : extrapolated(U[l], U[r]);
         const Conserved rr = j + 1 <= nj - 1 ? U[m_.cell(i, j + 1)] : extrapolated(U[r], U[l]);
-        const double eps2 = k2 * std::max(sensor_j_[l], sensor_j_[r]), eps4 = std::max(0.0, k4 - eps2);
+        const double eps2 = constant ? d_.constant_eps2 : k2 * std::max(sensor_j_[l], sensor_j_[r]);
+        const double eps4 = constant ? 0.0 : std::max(0.0, k4 - eps2);
         out = dissipation(ll, U[l], U[r], rr, 0.5 * (scaled_j_[l] + scaled_j_[r]), eps2, eps4);
       }
   }

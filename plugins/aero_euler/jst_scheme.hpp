@@ -29,6 +29,9 @@ namespace sloshwing::aero_euler {
 struct DissipationSettings {
   double kappa2 = 0.5;
   double kappa4 = 1.0 / 64;
+  // >= 0: second differences only, eps2 fixed at this value, no sensor: the robust, first-order
+  // dissipation of the coarse grids of multigrid, whose forcing keeps the fine grid's accuracy.
+  double constant_eps2 = -1;
 };
 
 // What closes the grid at j = 0. The aerofoil is a slip wall; a far-field condition there turns the

@@ -2,6 +2,7 @@
 
 #include "surface_loads.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -28,19 +29,25 @@ SectionFlow::SectionFlow(const StructuredGrid& grid, const ReferenceFlow& refere
     : reference_(reference), settings_(settings), metrics_(body_metrics(grid, reference.axis_chord_position())) {
   scheme_ = std::make_unique<JstScheme>(metrics_, settings_.dissipation, reference_.mach, settings_.inner_boundary);
   solver_ = std::make_unique<PseudoTimeSolver>(*scheme_, settings_.pseudo_time);
+  MultigridSettings grids = settings_.multigrid;
+  grids.levels = std::max(grids.levels, settings_.inner_grids);
+  if (grids.levels > 1)
+    multigrid_ = std::make_unique<Multigrid>(grid, reference.axis_chord_position(), *solver_, settings_.dissipation,
+                                             settings_.pseudo_time, reference_.mach, settings_.inner_boundary, grids);
   levels_.reset(std::vector<Conserved>(metrics_.cell_count(), conserved(free_stream(reference_.mach))));
 }
 
 void SectionFlow::place(const SectionPose& pose) {
   place_grid(metrics_, pose, placed_);
   scheme_->set_geometry(placed_);
+  if (multigrid_) multigrid_->place(pose);
   placed_pose_ = pose;
 }
 
 SolveReport SectionFlow::solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& c,
-                               double t) {
+                               double t, int grids) {
   try {
-    return solver_->solve(U, term, c);
+    return multigrid_ ? multigrid_->solve(U, term, c, grids) : solver_->solve(U, term, c);
   } catch (const FlowDiverged& e) {
     diverged(e, t);
   }
@@ -78,7 +85,7 @@ ForceCoefficients SectionFlow::initialize(const Motion& motion0) {
     place(section_pose(motion0, reference_, false));  // a steady flow: no grid velocity
     ConvergenceControl c = settings_.steady;
     c.reference = std::nan("");
-    committed_.report = solve(U, UnsteadyTerm{}, c, 0.0);
+    committed_.report = solve(U, UnsteadyTerm{}, c, 0.0, settings_.multigrid.levels);
     steady_reference_ = committed_.report.first_residual;
   }
   levels_.reset(U);
@@ -90,17 +97,25 @@ ForceCoefficients SectionFlow::initialize(const Motion& motion0) {
 ForceCoefficients SectionFlow::trial(const Step& step) {
   const double t_end = step.t + step.dt;
   place(section_pose(step.end, reference_, !settings_.steady_mode));
-  trial_state_ = levels_.current;
   if (settings_.steady_mode) {
+    trial_state_ = levels_.current;
     ConvergenceControl c = settings_.steady;
     c.reference = steady_reference_;  // the same absolute target as the first solve
-    trial_.report = solve(trial_state_, UnsteadyTerm{}, c, t_end);
+    trial_.report = solve(trial_state_, UnsteadyTerm{}, c, t_end, settings_.multigrid.levels);
   } else {
+    const bool retrial = settings_.warm_retrials && has_trial_ && step.t == trial_t_ &&
+                         reference_.to_solver_time(step.dt) == trial_dt_;
     trial_dt_ = reference_.to_solver_time(step.dt);
+    trial_t_ = step.t;
     const double a0 = levels_.history(trial_dt_, history_);
     const UnsteadyTerm term{a0, &history_};
     ConvergenceControl c = settings_.inner;
-    if (settings_.extrapolated_start && levels_.has_previous) {
+    if (retrial) {
+      c.reference = trial_reference_;  // trial_state_ is where the last trial ended
+    } else {
+      trial_state_ = levels_.current;
+    }
+    if (!retrial && settings_.extrapolated_start && levels_.has_previous) {
       // The target is set by the residual of U^n, as without extrapolation; only the start moves.
       c.reference = residual_of(trial_state_, term, t_end);
       const double w = trial_dt_ / levels_.previous_dt;
@@ -108,7 +123,8 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
       for (std::size_t k = 0; k < trial_state_.size(); ++k)
         for (int q = 0; q < 4; ++q) trial_state_[k][q] += w * (trial_state_[k][q] - previous[k][q]);
     }
-    trial_.report = solve(trial_state_, term, c, t_end);
+    trial_.report = solve(trial_state_, term, c, t_end, settings_.inner_grids);
+    if (!retrial) trial_reference_ = std::isnan(c.reference) ? trial_.report.first_residual : c.reference;
   }
   trial_.motion = step.end;
   trial_.coefficients = section_coefficients(metrics_, trial_state_, placed_pose_, reference_.mach);

@@ -11,6 +11,7 @@
 #include "dual_time.hpp"
 #include "grid_metrics.hpp"
 #include "jst_scheme.hpp"
+#include "multigrid.hpp"
 #include "pseudo_time_solver.hpp"
 #include "section_frame.hpp"
 
@@ -33,7 +34,16 @@ struct FlowSettings {
   // stays the same absolute one either way (inner.drop_orders below the residual of U^n), so the
   // better start only saves iterations.
   bool extrapolated_start = true;
+  // Unsteady mode: a repeated trial of the same step (the next coupling iteration) starts from the
+  // state the last trial reached, not from U^n again. Its grid pose differs from the last one only
+  // by the coupling's last correction, so few pseudo-steps reach the step's target, which stays
+  // the one set at its first trial. The committed levels, and so every restart, are unaffected.
+  bool warm_retrials = true;
   InnerBoundary inner_boundary = InnerBoundary::slip_wall;
+  // Grids of the multigrid cycles: `multigrid.levels` for steady solutions (the steady mode, and a
+  // steady start), `inner_grids` (at most as many) for the dual-time inner iterations.
+  MultigridSettings multigrid;
+  int inner_grids = 1;
 };
 
 class SectionFlow {
@@ -71,7 +81,8 @@ class SectionFlow {
     SolveReport report;
   };
   void place(const SectionPose& pose);
-  SolveReport solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& c, double t);
+  SolveReport solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& c, double t,
+                    int grids);
   // The pseudo-time residual norm of U at the placed grid (U unchanged).
   double residual_of(const std::vector<Conserved>& U, const UnsteadyTerm& term, double t);
   [[noreturn]] void diverged(const FlowDiverged& e, double t) const;
@@ -82,6 +93,7 @@ class SectionFlow {
   MovingGeometry placed_;
   std::unique_ptr<JstScheme> scheme_;
   std::unique_ptr<PseudoTimeSolver> solver_;
+  std::unique_ptr<Multigrid> multigrid_;  // null on a single grid
   SectionPose placed_pose_;
 
   TimeLevels levels_;
@@ -91,6 +103,8 @@ class SectionFlow {
   Level trial_;
   std::vector<Conserved> trial_state_, history_;
   double trial_dt_ = 0;
+  double trial_t_ = 0;
+  double trial_reference_ = 0;  // the inner target's reference, set at the first trial of a step
   bool has_trial_ = false;
 };
 

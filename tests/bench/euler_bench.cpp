@@ -1,10 +1,11 @@
 // Cost of the Euler solver: microseconds per cell per pseudo-time iteration (one 5-stage
-// Runge-Kutta step with dissipation and residual smoothing) on the NACA 64A010 O-grid at M = 0.8,
-// on 1 and 2 OpenMP threads; the wall time of the steady solution to six orders; and the wall
-// time of a coupled flutter run, cases/isogai_flutter.toml (aero_euler + pitch_plunge, M = 0.825,
-// V_f = 0.5, 10 periods at 40 steps) on a 128 x 48 grid (6144 cells) on 2 threads, with the
-// case's inner convergence (3 orders per step) and with 2 orders, and how far apart their pitch
-// histories are (rms difference over the rms of the 3-order run).
+// Runge-Kutta step with dissipation and residual smoothing, single grid) on the NACA 64A010 O-grid
+// at M = 0.8, on 1 and 2 OpenMP threads; the wall time of the steady solution to six orders on one
+// grid and with multigrid (2, 3, 4 grids, V cycles; 3 grids, W cycle); and the wall time of a
+// coupled flutter run, cases/isogai_flutter.toml (aero_euler + pitch_plunge, M = 0.825, V_f = 0.5,
+// 10 periods at 40 steps) on a 128 x 48 grid (6144 cells) on 2 threads, as the case sets it and
+// with one setting changed at a time (retrial start, inner multigrid, inner convergence), and how
+// far apart the pitch histories are (rms difference over the rms of the case's).
 //   build/bin/euler_bench            (make bench runs it; --benchmark_filter=none skips the table)
 // Targets of the design: at most 0.3 us per cell per pseudo-iteration on one core; the flutter
 // run in under a minute on 2 cores.
@@ -23,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -93,39 +95,72 @@ static double flutter_run(const std::filesystem::path& out, const std::string& s
   return seconds;
 }
 
+static double rms_apart(const std::vector<double>& a, const std::vector<double>& reference) {
+  if (a.size() != reference.size() || a.empty()) return NAN;
+  double diff = 0, norm = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    diff += (a[i] - reference[i]) * (a[i] - reference[i]);
+    norm += reference[i] * reference[i];
+  }
+  return norm > 0 ? std::sqrt(diff / norm) : NAN;
+}
+
 static void flutter_runs() {
   const auto dir = std::filesystem::temp_directory_path() / ("euler_bench_" + std::to_string(::getpid()));
-  std::vector<double> tight, loose;
-  const double t3 = flutter_run(dir / "inner3", "", tight);
-  const double t2 = flutter_run(dir / "inner2", "--set aerodynamics.inner_residual_drop=2", loose);
-  double diff = 0, norm = 0;
-  for (std::size_t i = 0; i < std::min(tight.size(), loose.size()); ++i) {
-    diff += (tight[i] - loose[i]) * (tight[i] - loose[i]);
-    norm += tight[i] * tight[i];
+  struct Variant {
+    const char* name;
+    const char* sets;
+  };
+  const Variant variants[] = {
+      {"the case (3 orders per step, retrials from the last trial, single-grid inner iterations)", ""},
+      {"retrials from the committed flow", "--set aerodynamics.retrial_start='\"committed\"'"},
+      {"inner iterations on 2 multigrid levels", "--set aerodynamics.inner_multigrid_levels=2"},
+      {"inner iterations on 3 multigrid levels", "--set aerodynamics.inner_multigrid_levels=3"},
+      {"2 orders per step", "--set aerodynamics.inner_residual_drop=2"},
+  };
+  std::printf("flutter run, 10 periods, 128 x 48 cells, 2 threads (pitch history rms apart from the case's):\n");
+  std::vector<double> reference;
+  for (const Variant& v : variants) {
+    std::vector<double> alpha;
+    const double seconds = flutter_run(dir / "run", v.sets, alpha);
+    if (reference.empty()) reference = alpha;
+    std::printf("  %-88s %6.1f s  %.2g\n", v.name, seconds, rms_apart(alpha, reference));
+    std::filesystem::remove_all(dir / "run");
   }
-  std::printf("flutter run, 10 periods, 128 x 48 cells (2 threads): %.1f s with 3 orders per step, %.1f s with 2 "
-              "(pitch histories %.2g apart)\n",
-              t3, t2, tight.size() == loose.size() && norm > 0 ? std::sqrt(diff / norm) : NAN);
   std::filesystem::remove_all(dir);
+}
+
+// The steady case to six orders on one grid and with multigrid, timed once each.
+static void steady_runs() {
+  omp_set_num_threads(2);
+  const StructuredGrid g = grid(160, 48);
+  std::printf("steady M = 0.8 on 160 x 48 to six orders, 2 threads:\n");
+  double single = 0;
+  for (const auto& [levels, gamma] : {std::pair{1, 1}, std::pair{2, 1}, std::pair{3, 1}, std::pair{4, 1},
+                                      std::pair{3, 2}}) {
+    FlowSettings s;
+    s.steady_mode = true;
+    s.steady.max_iterations = 6000;
+    s.steady.drop_orders = 6;
+    s.multigrid.levels = levels;
+    s.multigrid.gamma = gamma;
+    const auto start = std::chrono::steady_clock::now();
+    SectionFlow flow(g, transonic(), s);
+    flow.initialize(sloshwing::Motion{});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (levels == 1) single = seconds;
+    std::printf("  %d grid%s%-9s %5d %s to %.2f orders in %5.2f s (%.2fx the single grid's speed), cd = %.6f\n", levels,
+                levels == 1 ? "" : "s", levels == 1 ? "" : (gamma == 1 ? ", V cycle" : ", W cycle"),
+                flow.report().iterations, levels == 1 ? "steps " : "cycles",
+                std::log10(flow.report().first_residual / flow.report().final_residual), seconds, single / seconds,
+                flow.coefficients().cd);
+  }
 }
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
-  // The steady case to six orders, timed once (as cases/naca64a010_steady.toml runs it).
-  omp_set_num_threads(2);
-  FlowSettings s;
-  s.steady_mode = true;
-  s.steady.max_iterations = 6000;
-  s.steady.drop_orders = 6;
-  const StructuredGrid g = grid(160, 48);
-  const auto start = std::chrono::steady_clock::now();
-  SectionFlow flow(g, transonic(), s);
-  flow.initialize(sloshwing::Motion{});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("steady M = 0.8 on 160 x 48 (2 threads): %d iterations to %.2f orders in %.1f s, cd = %.5f\n",
-              flow.report().iterations, std::log10(flow.report().first_residual / flow.report().final_residual),
-              seconds, flow.coefficients().cd);
+  steady_runs();
   flutter_runs();
   benchmark::Shutdown();
 }

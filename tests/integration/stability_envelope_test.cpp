@@ -39,6 +39,10 @@ std::vector<Extreme> extremes() {
        Outcome::refused, "[aerodynamics] compressibility"},
       {"one_step_per_period", "isogai_free_vibration.toml", " --set simulation.steps_per_period=1 --set simulation.vtk_every=0",
        Outcome::bounded, ""},  // Newmark is unconditionally stable: inaccurate, never unbounded
+      // Euler aerodynamics: multigrid on a grid whose cell counts do not halve.
+      {"multigrid_on_a_grid_that_does_not_halve", "naca64a010_steady.toml",
+       " --set aerodynamics.cells_around=150 --set aerodynamics.multigrid_levels=3 --set simulation.vtk_every=0",
+       Outcome::refused, "[aerodynamics] multigrid_levels"},
       // SPH fuel.
       {"sph_step_beyond_limit", "hydrostatic.toml", sph_short + " --set coupling.fuel_substeps=1 --set simulation.dt=0.01",
        Outcome::refused, "allows a time step of at most"},
@@ -67,7 +71,9 @@ TEST_P(StabilityEnvelope, BoundedRefusedOrStoppedNeverGarbage) {
                                quote(out.string()) + e.sets);
   const int expected_code = e.expected == Outcome::bounded ? 0 : e.expected == Outcome::refused ? 2 : 3;
   ASSERT_EQ(r.exit_code, expected_code) << r.output;
-  if (!e.message.empty()) EXPECT_NE(r.output.find(e.message), std::string::npos) << r.output;
+  if (!e.message.empty()) {
+    EXPECT_NE(r.output.find(e.message), std::string::npos) << r.output;
+  }
   if (e.expected == Outcome::refused) return;
   // Bounded or stopped: the history opens, and everything in it is finite.
   const auto t = read_h5_doubles(out / "history.h5", "/history/t");
@@ -75,7 +81,9 @@ TEST_P(StabilityEnvelope, BoundedRefusedOrStoppedNeverGarbage) {
   // A run stopped in its first step keeps the initial state; a bounded one has every step.
   ASSERT_GE(t.size(), e.expected == Outcome::bounded ? 2u : 1u);
   for (double v : motion) ASSERT_TRUE(std::isfinite(v));
-  if (e.expected == Outcome::stopped) EXPECT_NE(r.output.find("the history up to step"), std::string::npos) << r.output;
+  if (e.expected == Outcome::stopped) {
+    EXPECT_NE(r.output.find("the history up to step"), std::string::npos) << r.output;
+  }
 }
 
 TEST(StabilityEnvelope, EulerNearMachOne) {

@@ -72,8 +72,13 @@ std::vector<double> saved(const SectionFlow& flow) {
   return all;
 }
 
+// With retrial_start = "committed" every trial of a step starts from the committed flow, so a trial
+// does not depend on the ones before it, to the last bit. (The default starts a retrial where the
+// last trial ended: tests/unit/euler_multigrid_test.cpp, WarmRetrial.)
 TEST(EulerDualTime, TrialsRepeatFromTheCommittedStateAndCommitShiftsTheLevels) {
-  SectionFlow flow(small_grid(), reference(), settings());
+  FlowSettings s = settings();
+  s.warm_retrials = false;
+  SectionFlow flow(small_grid(), reference(), s);
   flow.initialize(pitch(0));
   flow.trial(step(0));
   flow.commit();
@@ -85,7 +90,7 @@ TEST(EulerDualTime, TrialsRepeatFromTheCommittedStateAndCommitShiftsTheLevels) {
   flow.trial(wrong);
   const ForceCoefficients a = flow.trial(step(1));
   EXPECT_EQ(saved(flow), before);  // trials leave the committed state alone
-  SectionFlow fresh(small_grid(), reference(), settings());
+  SectionFlow fresh(small_grid(), reference(), s);
   fresh.initialize(pitch(0));
   fresh.trial(step(0));
   fresh.commit();
