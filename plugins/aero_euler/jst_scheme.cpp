@@ -55,21 +55,12 @@ void JstScheme::set_geometry(const MovingGeometry& geometry) {
 }
 
 long JstScheme::update_primitives(const std::vector<Conserved>& U) {
-  const int ni = m_.ni, nj = m_.nj;
-  std::vector<long> first_bad(nj, -1);
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const std::size_t c = m_.cell(i, j);
-      const Conserved& u = U[c];
-      prim_[c] = primitive(u);
-      const bool physical = u[0] > 0 && prim_[c].p > 0 && std::isfinite(u[0]) && std::isfinite(u[1]) &&
-                            std::isfinite(u[2]) && std::isfinite(u[3]);
-      if (!physical && first_bad[j] < 0) first_bad[j] = static_cast<long>(c);
-    }
-  for (long b : first_bad)
-    if (b >= 0) return b;  // rows in order: the lowest index
-  return -1;
+  const long n = static_cast<long>(m_.cell_count());
+  long first_bad = n;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (long c = 0; c < n; ++c)
+    if (!set_primitive(static_cast<std::size_t>(c), U[static_cast<std::size_t>(c)]) && c < first_bad) first_bad = c;
+  return first_bad < n ? first_bad : -1;  // the lowest index, whatever the number of threads
 }
 
 void JstScheme::update_spectral_radii() {

@@ -22,6 +22,7 @@
 #include "grid_metrics.hpp"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace sloshwing::aero_euler {
@@ -49,6 +50,13 @@ class JstScheme {
   // Primitive variables of U. Returns the lowest index of a cell with a non-finite state or a
   // non-positive density or pressure, or -1 when all are physical.
   long update_primitives(const std::vector<Conserved>& U);
+  // The primitives of cell c alone, from its state u; false when u is not physical (as above).
+  bool set_primitive(std::size_t c, const Conserved& u) {
+    Primitive& w = prim_[c];
+    w = primitive(u);
+    return u[0] > 0 && w.p > 0 && std::isfinite(u[0]) && std::isfinite(u[1]) && std::isfinite(u[2]) &&
+           std::isfinite(u[3]);
+  }
   // Spectral radii per cell and direction, from the current primitives.
   void update_spectral_radii();
   // Cell sums of the convective fluxes (needs the primitives).

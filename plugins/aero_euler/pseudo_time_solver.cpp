@@ -111,8 +111,8 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
   const BodyMetrics& m = scheme_.metrics();
   const std::size_t n = m.cell_count();
   start_ = U;
+  check(U);
   for (int s = 0; s < stages; ++s) {
-    check(U);
     if (s == 0) {
       scheme_.update_spectral_radii();
       const std::vector<double>& li = scheme_.radius_i();
@@ -130,12 +130,18 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
     // The increment dtau/A R is smoothed rather than R: neighbours with very different cell sizes
     // would otherwise pass large extensive residuals into small cells.
     smoother_.smooth(residual_);
+    // The update, and the primitives of the next stage while each cell is at hand.
     const double alpha = stage_coefficient[s];
-#pragma omp parallel for schedule(static)
-    for (std::size_t c = 0; c < n; ++c) {
+    const long cells = static_cast<long>(n);
+    long first_bad = cells;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+    for (long c = 0; c < cells; ++c) {
       const double f = alpha / (1 + alpha * dtau_[c] * term.a0);
-      for (int k = 0; k < 4; ++k) U[c][k] = start_[c][k] - f * residual_[c][k];
+      Conserved& u = U[static_cast<std::size_t>(c)];
+      for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - f * residual_[c][k];
+      if (!scheme_.set_primitive(static_cast<std::size_t>(c), u) && c < first_bad) first_bad = c;
     }
+    if (first_bad < cells) throw FlowDiverged(first_bad, U[static_cast<std::size_t>(first_bad)]);
   }
   return true;
 }

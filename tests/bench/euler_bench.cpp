@@ -6,7 +6,8 @@
 // 10 periods at 40 steps) on a 128 x 48 grid (6144 cells) on 2 threads, as the case sets it and
 // with one setting changed at a time (retrial start, inner multigrid, inner convergence), and how
 // far apart the pitch histories are (rms difference over the rms of the case's).
-//   build/bin/euler_bench            (make bench runs it; --benchmark_filter=none skips the table)
+//   build/bin/euler_bench            (make bench runs it; --benchmark_filter=none skips the table,
+//                                     --table-only the timed runs)
 // Targets of the design: at most 0.3 us per cell per pseudo-iteration on one core; the flutter
 // run in under a minute on 2 cores.
 #include "aero_euler/o_grid.hpp"
@@ -22,9 +23,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace {
@@ -136,31 +137,54 @@ static void steady_runs() {
   const StructuredGrid g = grid(160, 48);
   std::printf("steady M = 0.8 on 160 x 48 to six orders, 2 threads:\n");
   double single = 0;
-  for (const auto& [levels, gamma] : {std::pair{1, 1}, std::pair{2, 1}, std::pair{3, 1}, std::pair{4, 1},
-                                      std::pair{3, 2}}) {
+  struct Variant {
+    int levels, gamma;
+    double coarse_eps2;
+  };
+  // W cycles visit the coarse grids twice per cycle and need the lighter coarse dissipation.
+  for (const Variant& v : {Variant{1, 1, 0.5}, Variant{2, 1, 0.5}, Variant{3, 1, 0.5}, Variant{4, 1, 0.5},
+                           Variant{3, 2, 0.25}}) {
     FlowSettings s;
     s.steady_mode = true;
     s.steady.max_iterations = 6000;
     s.steady.drop_orders = 6;
-    s.multigrid.levels = levels;
-    s.multigrid.gamma = gamma;
+    s.multigrid.levels = v.levels;
+    s.multigrid.gamma = v.gamma;
+    s.multigrid.coarse_eps2 = v.coarse_eps2;
     const auto start = std::chrono::steady_clock::now();
     SectionFlow flow(g, transonic(), s);
-    flow.initialize(sloshwing::Motion{});
+    try {
+      flow.initialize(sloshwing::Motion{});
+    } catch (const std::exception& e) {
+      std::printf("  %d grids: %s\n", v.levels, e.what());
+      continue;
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (levels == 1) single = seconds;
-    std::printf("  %d grid%s%-9s %5d %s to %.2f orders in %5.2f s (%.2fx the single grid's speed), cd = %.6f\n", levels,
-                levels == 1 ? "" : "s", levels == 1 ? "" : (gamma == 1 ? ", V cycle" : ", W cycle"),
-                flow.report().iterations, levels == 1 ? "steps " : "cycles",
+    if (v.levels == 1) single = seconds;
+    std::printf("  %d grid%s%-9s %5d %s to %.2f orders in %5.2f s (%.2fx the single grid's speed), cd = %.6f\n",
+                v.levels, v.levels == 1 ? "" : "s", v.levels == 1 ? "" : (v.gamma == 1 ? ", V cycle" : ", W cycle"),
+                flow.report().iterations, v.levels == 1 ? "steps " : "cycles",
                 std::log10(flow.report().first_residual / flow.report().final_residual), seconds, single / seconds,
                 flow.coefficients().cd);
   }
 }
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each figure as soon as it is measured
+  // --table-only: Google Benchmark's table alone, without the timed steady and flutter runs.
+  bool table_only = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--table-only") {
+      table_only = true;
+      for (int k = i; k + 1 < argc; ++k) argv[k] = argv[k + 1];
+      --argc;
+      break;
+    }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
-  steady_runs();
-  flutter_runs();
+  if (!table_only) {
+    steady_runs();
+    flutter_runs();
+  }
   benchmark::Shutdown();
 }
