@@ -15,6 +15,7 @@
 
 #include <benchmark/benchmark.h>
 #include <hdf5.h>
+#include <sched.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -26,6 +27,7 @@
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -48,9 +50,8 @@ ReferenceFlow transonic() {
   return f;
 }
 
-// state.range(0): threads. A fixed number of steady pseudo-iterations from the free stream.
-void PseudoIteration(benchmark::State& state) {
-  omp_set_num_threads(int(state.range(0)));
+// A fixed number of steady single-grid pseudo-iterations from the free stream, on the threads set.
+void time_pseudo_iterations(benchmark::State& state) {
   const StructuredGrid g = grid(160, 48);
   FlowSettings s;
   s.steady_mode = true;
@@ -69,7 +70,36 @@ void PseudoIteration(benchmark::State& state) {
   state.counters["us_per_cell_iteration"] = 1e6 * seconds / (cells * iterations);
   state.counters["cells"] = cells;
 }
+
+// state.range(0): threads, wherever the system runs them.
+void PseudoIteration(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(0)));
+  time_pseudo_iterations(state);
+}
 BENCHMARK(PseudoIteration)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// state.range(0): the CPU one thread is pinned to. A virtual machine's CPUs need not be equally
+// fast (a host's interrupts or a neighbour can take part of one), and an unpinned single thread
+// lands on either, so "one core" is measured on each.
+void PseudoIterationOnCpu(benchmark::State& state) {
+  cpu_set_t before, one;
+  sched_getaffinity(0, sizeof before, &before);
+  CPU_ZERO(&one);
+  CPU_SET(static_cast<int>(state.range(0)), &one);
+  if (sched_setaffinity(0, sizeof one, &one) != 0) {
+    state.SkipWithError("cannot run on this CPU");
+    return;
+  }
+  omp_set_num_threads(1);
+  time_pseudo_iterations(state);
+  sched_setaffinity(0, sizeof before, &before);
+}
+BENCHMARK(PseudoIterationOnCpu)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (unsigned c = 0; c < std::max(1u, std::thread::hardware_concurrency()); ++c) b->Arg(c);
+    })
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
