@@ -215,12 +215,16 @@ class SphEquations {
     const double* X = packed_.x.data();
     const double* Y = packed_.y.data();
     const double* FLUID = packed_.fluid.data();
+    // The counts on all threads (serial, this pass left the second thread idle for a part of each
+    // evaluation that grew with the particle count), then their running sum, which is cheap.
+#pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       std::uint64_t candidates = 0;
       if (walls_work || FLUID[k] != 0.0)
         cells_.for_each_row(X[k], Y[k], [&](std::uint32_t begin, std::uint32_t end) { candidates += end - begin; });
-      work_before_[k + 1] = work_before_[k] + candidates + 1;
+      work_before_[k + 1] = candidates + 1;
     }
+    for (std::size_t k = 0; k < n; ++k) work_before_[k + 1] += work_before_[k];
   }
   // First packed particle of thread t's range: where the running work reaches t / threads of it.
   std::size_t range_start(int t, int threads) const {

@@ -20,12 +20,15 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <omp.h>
+#include <sched.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -57,9 +60,8 @@ Step coupled_step(const SphSolver& solver, double t) {
   return step;
 }
 
-// Both right-hand sides at one state, on `threads` OpenMP threads.
-void BM_Rates(benchmark::State& state) {
-  omp_set_num_threads(static_cast<int>(state.range(0)));
+// Both right-hand sides at one state, on the threads set.
+void BM_Rates_body(benchmark::State& state) {
   auto solver = standing_wave(Scheme::symplectic);
   SphEquations equations(solver->settings().physics);
   const Particles particles = solver->committed();
@@ -77,7 +79,38 @@ void BM_Rates(benchmark::State& state) {
   state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(pairs.total()) * evaluations,
                                                      benchmark::Counter::kIsRate);
 }
+
+// state.range(0): threads, wherever the system runs them.
+void BM_Rates(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  BM_Rates_body(state);
+}
 BENCHMARK(BM_Rates)->Arg(1)->Arg(2)->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
+
+// The right-hand sides on one thread pinned to CPU state.range(0). A virtual machine's CPUs need
+// not be equally fast (the host's interrupts or a neighbour can take part of one); two threads
+// can at best add the two CPUs' speeds, which these runs measure one by one.
+void BM_RatesOnCpu(benchmark::State& state) {
+  cpu_set_t before, one;
+  sched_getaffinity(0, sizeof before, &before);
+  CPU_ZERO(&one);
+  CPU_SET(static_cast<int>(state.range(0)), &one);
+  if (sched_setaffinity(0, sizeof one, &one) != 0) {
+    state.SkipWithError("cannot run on this CPU");
+    return;
+  }
+  state.counters["threads"] = 1;
+  omp_set_num_threads(1);
+  BM_Rates_body(state);
+  sched_setaffinity(0, sizeof before, &before);
+}
+BENCHMARK(BM_RatesOnCpu)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (unsigned c = 0; c < std::max(1u, std::thread::hardware_concurrency()); ++c) b->Arg(c);
+    })
+    ->UseRealTime()
+    ->Repetitions(10)
+    ->Unit(benchmark::kMillisecond);
 
 // A coupled step (fluid renumbered, then per substep walls placed, integrated, checked), advanced
 // and committed.
@@ -167,6 +200,12 @@ int main(int argc, char** argv) {
               counter(rates1, "terms_per_s"), counter(rates1, "pairs_per_s"));
   std::printf("  2-thread speed-up                %.2f (coupled step), %.2f (right-hand sides)\n", time(symp1) / time(symp2),
               time(rates1) / time(rates2));
+  // Two threads at best add the speeds of the two CPUs: the efficiency is their 2-thread speed over
+  // that sum, whatever the CPUs' difference.
+  const double cpu0 = time("BM_RatesOnCpu/0/real_time"), cpu1 = time("BM_RatesOnCpu/1/real_time");
+  std::printf("  right-hand sides on one thread   %.2f ms on CPU 0, %.2f ms on CPU 1; 2 threads %.2f ms, %.0f %% of "
+              "the two CPUs' summed speed\n",
+              cpu0, cpu1, time(rates2), 100 * (1 / time(rates2)) / (1 / cpu0 + 1 / cpu1));
   std::printf("  Newmark / symplectic cost        %.2f per simulated second (%.0f fixed-point passes)\n",
               time(newm1) / time(symp1), counter(newm1, "newmark_passes"));
   std::printf("  heap bytes per particle          %.0f (symplectic), %.0f (Newmark)\n",
