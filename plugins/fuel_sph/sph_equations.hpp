@@ -42,9 +42,11 @@
 #include "kernel.hpp"
 #include "packed_particles.hpp"
 #include "particles.hpp"
+#include "thread_shares.hpp"
 #include "wall_pressure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -126,19 +128,36 @@ class SphEquations {
 
     // Each thread takes one contiguous range of the packed particles, so that its core's cache
     // holds its own band of cells rather than the whole tank (interleaved chunks made both cores
-    // read everything). The ranges carry equal work: particles in cell order run from the floor
-    // to the lid, and a dry wall above the surface has far fewer candidates than the fluid, so the
-    // split is by the running count of candidates, not of particles. Each particle's sum is the
-    // same whichever thread computes it, so the split changes no result.
+    // read everything). The ranges carry the work by the running count of candidates, not of
+    // particles (particles in cell order run from the floor to the lid, and a dry wall above the
+    // surface has far fewer candidates than the fluid), in the shares the threads' measured
+    // speeds call for (thread_shares.hpp). Each particle's sum is the same whichever thread
+    // computes it, so the split changes no result.
     balance(wall_continuity || momentum);
+    ThreadShares& shares = shares_[momentum && continuity ? 0 : momentum ? 1 : 2];
+    int max_threads = 1;
+#ifdef _OPENMP
+    max_threads = omp_get_max_threads();
+#endif
+    shares.prepare(max_threads);
+    seconds_.assign(static_cast<std::size_t>(max_threads), 0.0);
+    bool all_threads = true;
 #pragma omp parallel reduction(+ : ff, fw)
     {
       int threads = 1, thread = 0;
 #ifdef _OPENMP
       threads = omp_get_num_threads();
       thread = omp_get_thread_num();
+      const double started = omp_get_wtime();
 #endif
-      const std::size_t k_begin = range_start(thread, threads), k_end = range_start(thread + 1, threads);
+      // Fewer threads than asked for (a nested or limited region): equal ranges, nothing learnt.
+      const bool adapted = threads == max_threads;
+      if (!adapted) {
+#pragma omp atomic write
+        all_threads = false;
+      }
+      const std::size_t k_begin = adapted ? shares.start(thread, work_before_) : range_start(thread, threads);
+      const std::size_t k_end = adapted ? shares.start(thread + 1, work_before_) : range_start(thread + 1, threads);
       for (std::size_t k = k_begin; k < k_end; ++k) {
         const bool fluid_i = FLUID[k] != 0.0;
         if (!momentum && !fluid_i && !wall_continuity) {
@@ -189,7 +208,11 @@ class SphEquations {
         if constexpr (continuity)
           packed_rates_.drho[k] = fluid_i ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
       }
+#ifdef _OPENMP
+      if (adapted) seconds_[static_cast<std::size_t>(thread)] = omp_get_wtime() - started;
+#endif
     }
+    if (all_threads) shares.record(seconds_);
     // Back into particle order, each thread writing its own contiguous slice of `out`.
     const std::uint32_t* slot = p.slot.data();
 #pragma omp parallel for schedule(static)
@@ -236,6 +259,9 @@ class SphEquations {
   SphPhysics physics_;
   CellList cells_;
   std::vector<std::uint64_t> work_before_;
+  // Per kind of sum (both, momentum, continuity: their costs differ), the threads' shares.
+  std::array<ThreadShares, 3> shares_;
+  std::vector<double> seconds_;
   PackedParticles packed_;
   // The sums are written in packed order and copied back: written straight into particle order,
   // two threads would keep writing into the same cache lines (a particle's neighbours in the

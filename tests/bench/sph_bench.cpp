@@ -203,9 +203,11 @@ int main(int argc, char** argv) {
   // Two threads at best add the speeds of the two CPUs: the efficiency is their 2-thread speed over
   // that sum, whatever the CPUs' difference.
   const double cpu0 = time("BM_RatesOnCpu/0/real_time"), cpu1 = time("BM_RatesOnCpu/1/real_time");
-  std::printf("  right-hand sides on one thread   %.2f ms on CPU 0, %.2f ms on CPU 1; 2 threads %.2f ms, %.0f %% of "
-              "the two CPUs' summed speed\n",
-              cpu0, cpu1, time(rates2), 100 * (1 / time(rates2)) / (1 / cpu0 + 1 / cpu1));
+  std::printf("  right-hand sides on one thread   %.2f ms on CPU 0, %.2f ms on CPU 1 (%.3g and %.3g distinct pairs per "
+              "second); 2 threads %.2f ms, %.0f %% of the two CPUs' summed speed\n",
+              cpu0, cpu1, counter("BM_RatesOnCpu/0/real_time", "pairs_per_s"),
+              counter("BM_RatesOnCpu/1/real_time", "pairs_per_s"), time(rates2),
+              100 * (1 / time(rates2)) / (1 / cpu0 + 1 / cpu1));
   std::printf("  Newmark / symplectic cost        %.2f per simulated second (%.0f fixed-point passes)\n",
               time(newm1) / time(symp1), counter(newm1, "newmark_passes"));
   std::printf("  heap bytes per particle          %.0f (symplectic), %.0f (Newmark)\n",
