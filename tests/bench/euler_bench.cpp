@@ -12,10 +12,10 @@
 // run in under a minute on 2 cores.
 #include "aero_euler/o_grid.hpp"
 #include "aero_euler/section_flow.hpp"
+#include "pinned_cpu.hpp"
 
 #include <benchmark/benchmark.h>
 #include <hdf5.h>
-#include <sched.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -27,7 +27,6 @@
 #include <exception>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -78,26 +77,12 @@ void PseudoIteration(benchmark::State& state) {
 }
 BENCHMARK(PseudoIteration)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// state.range(0): the CPU one thread is pinned to. A virtual machine's CPUs need not be equally
-// fast (a host's interrupts or a neighbour can take part of one), and an unpinned single thread
-// lands on either, so "one core" is measured on each.
+// state.range(0): the CPU one thread is pinned to (pinned_cpu.hpp).
 void PseudoIterationOnCpu(benchmark::State& state) {
-  cpu_set_t before, one;
-  sched_getaffinity(0, sizeof before, &before);
-  CPU_ZERO(&one);
-  CPU_SET(static_cast<int>(state.range(0)), &one);
-  if (sched_setaffinity(0, sizeof one, &one) != 0) {
-    state.SkipWithError("cannot run on this CPU");
-    return;
-  }
-  omp_set_num_threads(1);
-  time_pseudo_iterations(state);
-  sched_setaffinity(0, sizeof before, &before);
+  sloshwing::bench::on_cpu(state, int(state.range(0)), [&] { time_pseudo_iterations(state); });
 }
 BENCHMARK(PseudoIterationOnCpu)
-    ->Apply([](benchmark::internal::Benchmark* b) {
-      for (unsigned c = 0; c < std::max(1u, std::thread::hardware_concurrency()); ++c) b->Arg(c);
-    })
+    ->Apply(sloshwing::bench::each_cpu)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -16,11 +16,11 @@
 // the speed of the memory system changes over seconds, and interleaving lets the 1- and 2-thread
 // runs see the same conditions instead of one of them catching a slow spell.
 #include "fuel_sph/sph_solver.hpp"
+#include "pinned_cpu.hpp"
 
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <omp.h>
-#include <sched.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +28,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -87,27 +86,14 @@ void BM_Rates(benchmark::State& state) {
 }
 BENCHMARK(BM_Rates)->Arg(1)->Arg(2)->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
 
-// The right-hand sides on one thread pinned to CPU state.range(0). A virtual machine's CPUs need
-// not be equally fast (the host's interrupts or a neighbour can take part of one); two threads
+// The right-hand sides on one thread pinned to CPU state.range(0) (pinned_cpu.hpp): two threads
 // can at best add the two CPUs' speeds, which these runs measure one by one.
 void BM_RatesOnCpu(benchmark::State& state) {
-  cpu_set_t before, one;
-  sched_getaffinity(0, sizeof before, &before);
-  CPU_ZERO(&one);
-  CPU_SET(static_cast<int>(state.range(0)), &one);
-  if (sched_setaffinity(0, sizeof one, &one) != 0) {
-    state.SkipWithError("cannot run on this CPU");
-    return;
-  }
   state.counters["threads"] = 1;
-  omp_set_num_threads(1);
-  BM_Rates_body(state);
-  sched_setaffinity(0, sizeof before, &before);
+  sloshwing::bench::on_cpu(state, static_cast<int>(state.range(0)), [&] { BM_Rates_body(state); });
 }
 BENCHMARK(BM_RatesOnCpu)
-    ->Apply([](benchmark::internal::Benchmark* b) {
-      for (unsigned c = 0; c < std::max(1u, std::thread::hardware_concurrency()); ++c) b->Arg(c);
-    })
+    ->Apply(sloshwing::bench::each_cpu)
     ->UseRealTime()
     ->Repetitions(10)
     ->Unit(benchmark::kMillisecond);
