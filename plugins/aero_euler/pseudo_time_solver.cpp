@@ -25,7 +25,7 @@ PseudoTimeSolver::PseudoTimeSolver(JstScheme& scheme, PseudoTimeSettings setting
     : scheme_(scheme), settings_(settings),
       smoother_(scheme.metrics().ni, scheme.metrics().nj, settings.smoothing) {
   const std::size_t n = scheme.metrics().cell_count();
-  for (auto* v : {&start_, &convective_, &blended_, &residual_}) v->resize(n);
+  for (auto* v : {&start_, &unscaled_, &blended_, &residual_}) v->resize(n);
   dtau_.resize(n);
   row_sums_.resize(scheme.metrics().nj);
 }
@@ -96,11 +96,11 @@ void PseudoTimeSolver::residual(const std::vector<Conserved>& U, const UnsteadyT
 }
 
 double PseudoTimeSolver::residual_norm(const std::vector<Conserved>& U, const UnsteadyTerm& term) {
-  residual(U, term, nullptr, convective_);
+  residual(U, term, nullptr, unscaled_);
   const BodyMetrics& m = scheme_.metrics();
   double total = 0;
   for (std::size_t c = 0; c < m.cell_count(); ++c) {
-    const double r = convective_[c][0] / m.area[c];
+    const double r = unscaled_[c][0] / m.area[c];
     total += r * r;
   }
   return std::sqrt(total / static_cast<double>(m.cell_count()));

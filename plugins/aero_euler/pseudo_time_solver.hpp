@@ -116,7 +116,8 @@ class PseudoTimeSolver {
   JstScheme& scheme_;
   PseudoTimeSettings settings_;
   ResidualSmoother smoother_;
-  std::vector<Conserved> start_, convective_, blended_, residual_;
+  std::vector<Conserved> start_, blended_, residual_;
+  std::vector<Conserved> unscaled_;  // R* itself, for residual_norm()
   std::vector<double> dtau_;
   mutable std::vector<double> row_sums_;
 };
