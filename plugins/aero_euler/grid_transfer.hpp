@@ -2,7 +2,8 @@
 // Transfers between an O-grid and the one made of every second of its nodes (multigrid.hpp): coarse
 // cell (I, J) is fine cells (2I .. 2I+1, 2J .. 2J+1).
 //   coarsen           the coarse grid itself (its faces are the unions of the fine faces)
-//   restrict_average  a state: the area-weighted mean of the four fine cells (conserves the totals)
+//   restrict_average  a state: the area-weighted mean of the four fine cells (keeps their totals:
+//                     the coarse cell's own area differs a little where its faces are curved)
 //   restrict_sum      an extensive residual: the sum of the four
 //   add_prolonged     a coarse correction, interpolated bilinearly over the cell centres in index
 //                     space (weights 9/16, 3/16, 3/16, 1/16; periodic around, and next to the wall

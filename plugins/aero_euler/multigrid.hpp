@@ -39,10 +39,9 @@ class Multigrid {
   // Places the coarse grids at the pose the fine one was placed at.
   void place(const SectionPose& pose);
   // Marches U on the fine grid to control's target with the first `grids` grids (1: the fine one
-  // alone). Throws FlowDiverged (with a fine cell index).
+  // alone). Throws FlowDiverged; from a coarse grid, with the index of the fine cell at the
+  // coarse cell's corner and the coarse cell's state.
   SolveReport solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& control, int grids);
-
-  int levels() const { return static_cast<int>(coarse_.size()) + 1; }
 
  private:
   struct Level {

@@ -59,8 +59,10 @@ double PseudoTimeSolver::assemble(const std::vector<Conserved>& start, const Uns
         for (int k = 0; k < 4; ++k) r[k] += m.area[c] * (term.a0 * start[c][k] + (*term.history)[c][k]);
       if (forcing)
         for (int k = 0; k < 4; ++k) r[k] += (*forcing)[c][k];
-      const double density = r[0] / m.area[c];
-      sum += density * density;
+      if (want_norm) {
+        const double density = r[0] / m.area[c];
+        sum += density * density;
+      }
       const double f = dtau_[c] / m.area[c];
       for (int k = 0; k < 4; ++k) residual_[c][k] = r[k] * f;
     }

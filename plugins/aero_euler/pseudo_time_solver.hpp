@@ -119,7 +119,7 @@ class PseudoTimeSolver {
   std::vector<Conserved> start_, blended_, residual_;
   std::vector<Conserved> unscaled_;  // R* itself, for residual_norm()
   std::vector<double> dtau_;
-  mutable std::vector<double> row_sums_;
+  std::vector<double> row_sums_;
 };
 
 }  // namespace sloshwing::aero_euler

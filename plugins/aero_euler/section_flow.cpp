@@ -37,10 +37,10 @@ SectionFlow::SectionFlow(const StructuredGrid& grid, const ReferenceFlow& refere
   levels_.reset(std::vector<Conserved>(metrics_.cell_count(), conserved(free_stream(reference_.mach))));
 }
 
-void SectionFlow::place(const SectionPose& pose) {
+void SectionFlow::place(const SectionPose& pose, int grids) {
   place_grid(metrics_, pose, placed_);
   scheme_->set_geometry(placed_);
-  if (multigrid_) multigrid_->place(pose);
+  if (multigrid_ && grids > 1) multigrid_->place(pose);
   placed_pose_ = pose;
 }
 
@@ -82,7 +82,7 @@ ForceCoefficients SectionFlow::initialize(const Motion& motion0) {
   committed_ = Level{};
   committed_.motion = motion0;
   if (settings_.steady_mode || settings_.steady_start) {
-    place(section_pose(motion0, reference_, false));  // a steady flow: no grid velocity
+    place(section_pose(motion0, reference_, false), settings_.multigrid.levels);  // a steady flow: no grid velocity
     ConvergenceControl c = settings_.steady;
     c.reference = std::nan("");
     committed_.report = solve(U, UnsteadyTerm{}, c, 0.0, settings_.multigrid.levels);
@@ -96,14 +96,18 @@ ForceCoefficients SectionFlow::initialize(const Motion& motion0) {
 
 ForceCoefficients SectionFlow::trial(const Step& step) {
   const double t_end = step.t + step.dt;
-  place(section_pose(step.end, reference_, !settings_.steady_mode));
+  // A trial that fails leaves no trial behind: the next one starts afresh.
+  const bool follows_trial = has_trial_;
+  has_trial_ = false;
+  place(section_pose(step.end, reference_, !settings_.steady_mode),
+        settings_.steady_mode ? settings_.multigrid.levels : settings_.inner_grids);
   if (settings_.steady_mode) {
     trial_state_ = levels_.current;
     ConvergenceControl c = settings_.steady;
     c.reference = steady_reference_;  // the same absolute target as the first solve
     trial_.report = solve(trial_state_, UnsteadyTerm{}, c, t_end, settings_.multigrid.levels);
   } else {
-    const bool retrial = settings_.warm_retrials && has_trial_ && step.t == trial_t_ &&
+    const bool retrial = settings_.warm_retrials && follows_trial && step.t == trial_t_ &&
                          reference_.to_solver_time(step.dt) == trial_dt_;
     trial_dt_ = reference_.to_solver_time(step.dt);
     trial_t_ = step.t;

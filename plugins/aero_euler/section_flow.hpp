@@ -41,7 +41,7 @@ struct FlowSettings {
   bool warm_retrials = true;
   InnerBoundary inner_boundary = InnerBoundary::slip_wall;
   // Grids of the multigrid cycles: `multigrid.levels` for steady solutions (the steady mode, and a
-  // steady start), `inner_grids` (at most as many) for the dual-time inner iterations.
+  // steady start), `inner_grids` for the dual-time inner iterations (the larger number is built).
   MultigridSettings multigrid;
   int inner_grids = 1;
 };
@@ -80,7 +80,8 @@ class SectionFlow {
     ForceCoefficients coefficients;
     SolveReport report;
   };
-  void place(const SectionPose& pose);
+  // Places the grid, and the coarse grids too when the coming solve uses `grids` > 1 of them.
+  void place(const SectionPose& pose, int grids);
   SolveReport solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& c, double t,
                     int grids);
   // The pseudo-time residual norm of U at the placed grid (U unchanged).

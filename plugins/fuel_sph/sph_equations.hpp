@@ -140,8 +140,7 @@ class SphEquations {
     max_threads = omp_get_max_threads();
 #endif
     shares.prepare(max_threads);
-    seconds_.assign(static_cast<std::size_t>(max_threads), 0.0);
-    bool all_threads = true;
+    seconds_.assign(static_cast<std::size_t>(max_threads), 0.0);  // a thread that records none: nothing learnt
 #pragma omp parallel reduction(+ : ff, fw)
     {
       int threads = 1, thread = 0;
@@ -152,10 +151,6 @@ class SphEquations {
 #endif
       // Fewer threads than asked for (a nested or limited region): equal ranges, nothing learnt.
       const bool adapted = threads == max_threads;
-      if (!adapted) {
-#pragma omp atomic write
-        all_threads = false;
-      }
       const std::size_t k_begin = adapted ? shares.start(thread, work_before_) : range_start(thread, threads);
       const std::size_t k_end = adapted ? shares.start(thread + 1, work_before_) : range_start(thread + 1, threads);
       for (std::size_t k = k_begin; k < k_end; ++k) {
@@ -212,7 +207,7 @@ class SphEquations {
       if (adapted) seconds_[static_cast<std::size_t>(thread)] = omp_get_wtime() - started;
 #endif
     }
-    if (all_threads) shares.record(seconds_);
+    shares.record(seconds_);
     // Back into particle order, each thread writing its own contiguous slice of `out`.
     const std::uint32_t* slot = p.slot.data();
 #pragma omp parallel for schedule(static)
@@ -238,8 +233,8 @@ class SphEquations {
     const double* X = packed_.x.data();
     const double* Y = packed_.y.data();
     const double* FLUID = packed_.fluid.data();
-    // The counts on all threads (serial, this pass left the second thread idle for a part of each
-    // evaluation that grew with the particle count), then their running sum, which is cheap.
+    // The counts on all threads (a serial count would leave the other threads idle for a part of
+    // every evaluation), then their running sum, which is cheap.
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       std::uint64_t candidates = 0;

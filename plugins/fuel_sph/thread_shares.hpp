@@ -36,8 +36,10 @@ class ThreadShares {
 
   // After a pass: the seconds each thread spent on its range. A thread's speed is its share over
   // its time; the new shares go halfway towards the ones that would have made the times equal,
-  // and stay within half and one and a half of the equal share, so that one disturbed pass (the
-  // system taking a CPU for a moment) cannot swing the split.
+  // and stay within half and one and a half of the equal share (exactly so for two threads; with
+  // more, the renormalisation can move them a little past), so that one disturbed pass (the
+  // system taking a CPU for a moment) cannot swing the split. A pass in which a thread recorded
+  // no time teaches nothing.
   void record(const std::vector<double>& seconds) {
     if (seconds.size() != share_.size() || share_.size() < 2) return;
     std::vector<double> speed(share_.size());
