@@ -33,6 +33,7 @@
 #include "aerofoil.hpp"
 #include "entropy_error.hpp"
 #include "flow_output.hpp"
+#include "grid_transfer.hpp"
 #include "grid_cache.hpp"
 #include "section_flow.hpp"
 
@@ -55,25 +56,17 @@ ConvergenceControl read_convergence(const Params& p, const char* iterations_key,
   return c;
 }
 
-// Whether the grid's cell counts halve to `levels` grids with at least 8 x 2 cells on the coarsest.
-bool halves_to(const GridParameters& g, int levels) {
-  const int f = 1 << (levels - 1);
-  return g.cells_around % f == 0 && g.cells_normal % f == 0 && g.cells_around / f >= 8 && g.cells_normal / f >= 2;
-}
-
 // A number of multigrid grids: as given (checked against the grid), or by default the most up to
 // `preferred` that the grid allows.
 int read_grid_levels(const Params& p, const char* key, const GridParameters& g, int preferred) {
   if (!p.has(key)) {
     int levels = preferred;
-    while (levels > 1 && !halves_to(g, levels)) --levels;
+    while (levels > 1 && !halves_to(g.cells_around, g.cells_normal, levels)) --levels;
     return levels;
   }
   const int levels = static_cast<int>(p.get_integer_or(key, preferred, 1, 6));
-  if (!halves_to(g, levels))
-    throw p.error(key, std::to_string(levels) + " grids need cells_around and cells_normal divisible by " +
-                           std::to_string(1 << (levels - 1)) + ", with at least 8 x 2 cells on the coarsest grid; the " +
-                           "case has " + std::to_string(g.cells_around) + " x " + std::to_string(g.cells_normal));
+  if (!halves_to(g.cells_around, g.cells_normal, levels))
+    throw p.error(key, halving_rule(g.cells_around, g.cells_normal, levels));
   return levels;
 }
 

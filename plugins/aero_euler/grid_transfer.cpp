@@ -4,6 +4,17 @@
 
 namespace sloshwing::aero_euler {
 
+bool halves_to(int ni, int nj, int levels) {
+  const int f = 1 << (levels - 1);
+  return ni % f == 0 && nj % f == 0 && ni / f >= 8 && nj / f >= 2;
+}
+
+std::string halving_rule(int ni, int nj, int levels) {
+  return std::to_string(levels) + " grids need cells_around and cells_normal divisible by " +
+         std::to_string(1 << (levels - 1)) + ", with at least 8 x 2 cells on the coarsest grid; the grid has " +
+         std::to_string(ni) + " x " + std::to_string(nj);
+}
+
 StructuredGrid coarsen(const StructuredGrid& fine) {
   if (fine.ni % 2 != 0 || fine.nj % 2 != 0) throw std::invalid_argument("coarsen: the grid needs even cell counts");
   StructuredGrid c;
@@ -19,6 +30,17 @@ StructuredGrid coarsen(const StructuredGrid& fine) {
   return c;
 }
 
+namespace {
+
+// Calls visit(fine cell) for the four fine cells of coarse cell (I, J).
+template <class Visit>
+void for_children(const BodyMetrics& fine, int I, int J, Visit&& visit) {
+  for (int b = 0; b < 2; ++b)
+    for (int a = 0; a < 2; ++a) visit(fine.cell(2 * I + a, 2 * J + b));
+}
+
+}  // namespace
+
 void restrict_average(const BodyMetrics& fine, const std::vector<Conserved>& U, std::vector<Conserved>& coarse) {
   const int ni = fine.ni / 2, nj = fine.nj / 2;
   coarse.resize(static_cast<std::size_t>(ni) * nj);
@@ -27,12 +49,10 @@ void restrict_average(const BodyMetrics& fine, const std::vector<Conserved>& U, 
     for (int I = 0; I < ni; ++I) {
       Conserved sum{0, 0, 0, 0};
       double area = 0;
-      for (int b = 0; b < 2; ++b)
-        for (int a = 0; a < 2; ++a) {
-          const std::size_t c = fine.cell(2 * I + a, 2 * J + b);
-          area += fine.area[c];
-          for (int k = 0; k < 4; ++k) sum[k] += fine.area[c] * U[c][k];
-        }
+      for_children(fine, I, J, [&](std::size_t c) {
+        area += fine.area[c];
+        for (int k = 0; k < 4; ++k) sum[k] += fine.area[c] * U[c][k];
+      });
       Conserved& out = coarse[static_cast<std::size_t>(I + ni * J)];
       for (int k = 0; k < 4; ++k) out[k] = sum[k] / area;
     }
@@ -46,11 +66,9 @@ void restrict_sum(const BodyMetrics& fine, const std::vector<Conserved>& R, std:
     for (int I = 0; I < ni; ++I) {
       Conserved& out = coarse[static_cast<std::size_t>(I + ni * J)];
       out = {0, 0, 0, 0};
-      for (int b = 0; b < 2; ++b)
-        for (int a = 0; a < 2; ++a) {
-          const Conserved& r = R[fine.cell(2 * I + a, 2 * J + b)];
-          for (int k = 0; k < 4; ++k) out[k] += r[k];
-        }
+      for_children(fine, I, J, [&](std::size_t c) {
+        for (int k = 0; k < 4; ++k) out[k] += R[c][k];
+      });
     }
 }
 

@@ -12,9 +12,15 @@
 #include "grid_metrics.hpp"
 #include "o_grid.hpp"
 
+#include <string>
 #include <vector>
 
 namespace sloshwing::aero_euler {
+
+// Whether ni x nj cells halve to `levels` grids with at least 8 x 2 cells on the coarsest, and
+// the rule in words, for the error that refuses a grid.
+bool halves_to(int ni, int nj, int levels);
+std::string halving_rule(int ni, int nj, int levels);
 
 // Needs even ni and nj.
 StructuredGrid coarsen(const StructuredGrid& fine);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <string>
 
 namespace sloshwing::aero_euler {
 namespace {
@@ -17,14 +16,11 @@ Multigrid::Multigrid(const StructuredGrid& fine_grid, double axis_chord, PseudoT
                      const DissipationSettings& d, const PseudoTimeSettings& p, double mach, InnerBoundary inner,
                      MultigridSettings settings)
     : fine_(fine), settings_(settings) {
+  if (!halves_to(fine_grid.ni, fine_grid.nj, settings.levels))
+    throw std::invalid_argument("multigrid_levels: " + halving_rule(fine_grid.ni, fine_grid.nj, settings.levels));
   StructuredGrid g = fine_grid;
   coarse_.reserve(static_cast<std::size_t>(std::max(0, settings.levels - 1)));
   for (int l = 1; l < settings.levels; ++l) {
-    if (g.ni % 2 != 0 || g.nj % 2 != 0 || g.ni / 2 < 8 || g.nj / 2 < 2)
-      throw std::invalid_argument("multigrid_levels: " + std::to_string(settings.levels) + " grids need cells_around " +
-                                  "and cells_normal divisible by " + std::to_string(1 << (settings.levels - 1)) +
-                                  " with at least 8 x 2 cells on the coarsest grid (the grid has " +
-                                  std::to_string(fine_grid.ni) + " x " + std::to_string(fine_grid.nj) + ")");
     g = coarsen(g);
     Level& level = coarse_.emplace_back();
     level.metrics = body_metrics(g, axis_chord);
@@ -66,7 +62,7 @@ void Multigrid::descend(std::size_t l, const BodyMetrics& above, const std::vect
   guarded(level, [&] { level.solver->residual(level.U, term(level), nullptr, level.residual); });
   restrict_sum(above, residual_above, level.forcing);
   for (std::size_t c = 0; c < level.forcing.size(); ++c)
-    for (int k = 0; k < 4; ++k) level.forcing[c][k] = level.forcing[c][k] - level.residual[c][k];
+    for (int k = 0; k < 4; ++k) level.forcing[c][k] -= level.residual[c][k];
 }
 
 void Multigrid::correct(std::size_t l, const BodyMetrics& above, std::vector<Conserved>& U_above) {

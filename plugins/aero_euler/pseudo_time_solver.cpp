@@ -8,6 +8,16 @@ constexpr double stage_coefficient[stages] = {1.0 / 4, 1.0 / 6, 3.0 / 8, 1.0 / 2
 // Weight of a fresh dissipation evaluation at each stage (0: keep the previous blend).
 constexpr double dissipation_weight[stages] = {1.0, 0.0, 0.56, 0.0, 0.44};
 
+// Adds to cell c's residual r the real-time term at the state `at` and the forcing: what R* and
+// the multigrid add to the spatial residual.
+void add_sources(Conserved& r, std::size_t c, double area, const std::vector<Conserved>& at, const UnsteadyTerm& term,
+                 const std::vector<Conserved>* forcing) {
+  if (!term.steady())
+    for (int k = 0; k < 4; ++k) r[k] += area * (term.a0 * at[c][k] + (*term.history)[c][k]);
+  if (forcing)
+    for (int k = 0; k < 4; ++k) r[k] += (*forcing)[c][k];
+}
+
 }  // namespace
 
 bool ConvergenceMonitor::done(double residual) {
@@ -39,7 +49,6 @@ double PseudoTimeSolver::assemble(const std::vector<Conserved>& start, const Uns
                                   const std::vector<Conserved>* forcing, double w, bool want_norm) {
   const BodyMetrics& m = scheme_.metrics();
   const int ni = m.ni, nj = m.nj;
-  const bool unsteady = !term.steady();
   // One pass over the cells per stage: gathering, blending, the source terms, the norm and the
   // scaling all touch a cell while it is in cache.
 #pragma omp parallel for schedule(static)
@@ -55,10 +64,7 @@ double PseudoTimeSolver::assemble(const std::vector<Conserved>& start, const Uns
       }
       Conserved r;
       for (int k = 0; k < 4; ++k) r[k] = q[k] - b[k];
-      if (unsteady)
-        for (int k = 0; k < 4; ++k) r[k] += m.area[c] * (term.a0 * start[c][k] + (*term.history)[c][k]);
-      if (forcing)
-        for (int k = 0; k < 4; ++k) r[k] += (*forcing)[c][k];
+      add_sources(r, c, m.area[c], start, term, forcing);
       if (want_norm) {
         const double density = r[0] / m.area[c];
         sum += density * density;
@@ -88,12 +94,9 @@ void PseudoTimeSolver::residual(const std::vector<Conserved>& U, const UnsteadyT
     for (int i = 0; i < ni; ++i) {
       const std::size_t c = static_cast<std::size_t>(i + ni * j);
       const Conserved q = scheme_.convective_sum(i, j), d = scheme_.dissipative_sum(i, j);
-      for (int k = 0; k < 4; ++k) {
-        double r = q[k] - d[k];
-        if (!term.steady()) r += m.area[c] * (term.a0 * U[c][k] + (*term.history)[c][k]);
-        if (forcing) r += (*forcing)[c][k];
-        out[c][k] = r;
-      }
+      Conserved& r = out[c];
+      for (int k = 0; k < 4; ++k) r[k] = q[k] - d[k];
+      add_sources(r, c, m.area[c], U, term, forcing);
     }
 }
 

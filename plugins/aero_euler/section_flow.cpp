@@ -118,14 +118,14 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
       c.reference = trial_reference_;  // trial_state_ is where the last trial ended
     } else {
       trial_state_ = levels_.current;
-    }
-    if (!retrial && settings_.extrapolated_start && levels_.has_previous) {
-      // The target is set by the residual of U^n, as without extrapolation; only the start moves.
-      c.reference = residual_of(trial_state_, term, t_end);
-      const double w = trial_dt_ / levels_.previous_dt;
-      const std::vector<Conserved>& previous = levels_.previous;
-      for (std::size_t k = 0; k < trial_state_.size(); ++k)
-        for (int q = 0; q < 4; ++q) trial_state_[k][q] += w * (trial_state_[k][q] - previous[k][q]);
+      if (settings_.extrapolated_start && levels_.has_previous) {
+        // The target is set by the residual of U^n, as without extrapolation; only the start moves.
+        c.reference = residual_of(trial_state_, term, t_end);
+        const double w = trial_dt_ / levels_.previous_dt;
+        const std::vector<Conserved>& previous = levels_.previous;
+        for (std::size_t k = 0; k < trial_state_.size(); ++k)
+          for (int q = 0; q < 4; ++q) trial_state_[k][q] += w * (trial_state_[k][q] - previous[k][q]);
+      }
     }
     trial_.report = solve(trial_state_, term, c, t_end, settings_.inner_grids);
     if (!retrial) trial_reference_ = std::isnan(c.reference) ? trial_.report.first_residual : c.reference;
