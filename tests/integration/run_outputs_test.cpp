@@ -61,18 +61,22 @@ TEST(Kill, HistoryAfterSigkillOpensAndHoldsEveryCompletedStep) {
   const auto dir = scratch_dir();
   const auto marker = dir / "committed";
   const auto out = dir / "out";
-  // 200 steps of 20 ms each: about 4 s, killed after about 1.5 s.
+  // 200 steps of 20 ms each, about 4 s; killed once the probe has committed ten steps (polled
+  // every 50 ms, so a slow start on a loaded machine does not kill it before its first step).
+  const std::string wait_for_ten_steps =
+      "for i in $(seq 1200); do c=$(cat " + quote(marker.string()) +
+      " 2>/dev/null); [ \"${c:-0}\" -ge 10 ] 2>/dev/null && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; ";
   const std::string command = "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " " + quote(SLOSHWING_EXE) +
                               " " + run_command("probe.toml", out,
                                                 "--set aerodynamics.sleep_ms=20 --set aerodynamics.commit_marker=" +
                                                     quote("\"" + marker.string() + "\"")) +
-                              " >/dev/null 2>&1 & pid=$!; sleep 1.5; kill -9 $pid; wait $pid; echo killed $?";
+                              " >/dev/null 2>&1 & pid=$!; " + wait_for_ten_steps + "kill -9 $pid; wait $pid; echo killed $?";
   const auto r = run_shell(command);
   ASSERT_NE(r.output.find("killed 137"), std::string::npos) << r.output;  // 128 + SIGKILL
 
   long committed = 0;
   std::ifstream(marker) >> committed;
-  ASSERT_GT(committed, 5);
+  ASSERT_GE(committed, 10);
   const auto t = read_h5_doubles(out / "history.h5", "/history/t");
   const auto motion = read_h5_doubles(out / "history.h5", "/history/motion");
   // Row 0 is t = 0; the step being written when the process died may be missing, no other.

@@ -66,13 +66,17 @@ TEST(Sweep, AKilledSweepResumesWhereItStopped) {
   // system's kill would end it.
   const std::string command = "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " setsid " + quote(SLOSHWING_EXE) +
                               " sweep " + quote(case_file) + " " + eight + " --jobs 1 --out " + quote((dir / "killed").string());
-  r = run_shell(command + " >/dev/null 2>&1 & pid=$!; sleep 2.5; kill -9 -$pid; wait $pid; echo killed");
+  // Killed as soon as the first point has finished (polled every 50 ms, at most 60 s), so that
+  // neither a slow start nor a fast machine moves the kill out of the sweep.
+  const std::string first_finished = quote((dir / "killed" / "point_00000" / "finished").string());
+  r = run_shell(command + " >/dev/null 2>&1 & pid=$!; for i in $(seq 1200); do [ -e " + first_finished +
+                " ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; kill -9 -$pid; wait $pid; echo killed");
   ASSERT_NE(r.output.find("killed"), std::string::npos);
   int finished_before = 0;
   for (int i = 0; i < 8; ++i)
     finished_before += fs::exists(dir / "killed" / ("point_0000" + std::to_string(i)) / "finished");
-  ASSERT_GT(finished_before, 0) << "the sweep was killed before any point finished; lengthen the wait";
-  ASSERT_LT(finished_before, 8) << "the sweep finished before it was killed; shorten the wait";
+  ASSERT_GT(finished_before, 0) << "the sweep was killed before any point finished";
+  ASSERT_LT(finished_before, 8) << "the sweep finished before it was killed";
   r = run_sloshwing("sweep " + quote(case_file) + " " + eight + " --jobs 1 --out " + quote((dir / "killed").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int skipped = 0;
