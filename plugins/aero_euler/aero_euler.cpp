@@ -181,6 +181,16 @@ class AeroEuler final : public Aerodynamics {
     out.add("outline", outline_dataset(flow_->metrics(), pose, flow_->state(), flow_->reference()));
   }
 
+  // Surface Cp at every output step into the HDF5 history (/profiles/aerodynamics/...), at the wall
+  // nodes in the grid's order around the wall, with where those nodes are on the section (body
+  // frame, chords; x from the leading edge), so that a plot needs nothing but the file.
+  void profiles(ProfileSink& out) const override {
+    const BodyMetrics& m = flow_->metrics();
+    out.add("surface_cp", wall_node_cp(m, flow_->state(), flow_->reference().mach));
+    out.add("surface_x_over_c", m.wall_node_chord);
+    out.add("surface_y_over_c", std::vector<double>(m.node_y.begin(), m.node_y.begin() + m.ni));
+  }
+
   void save_state(StateStore& s) const override { flow_->save(s); }
   void load_state(const StateStore& s) override { flow_->load(s); }
 

@@ -42,19 +42,24 @@ Dataset flow_dataset(const BodyMetrics& m, const SectionPose& pose, const std::v
   return d;
 }
 
+std::vector<double> wall_node_cp(const BodyMetrics& m, const std::vector<Conserved>& U, double mach) {
+  const int ni = m.ni;
+  const std::vector<double> p = wall_pressures(m, U);
+  std::vector<double> cp(static_cast<std::size_t>(ni));
+  // Wall node i joins face i-1 (ending there) and face i (starting there).
+  for (int i = 0; i < ni; ++i) cp[i] = pressure_coefficient(0.5 * (p[(i + ni - 1) % ni] + p[i]), mach);
+  return cp;
+}
+
 Dataset outline_dataset(const BodyMetrics& m, const SectionPose& pose, const std::vector<Conserved>& U,
                         const ReferenceFlow& f) {
   Dataset d;
   const int ni = m.ni;
-  const std::vector<double> p = wall_pressures(m, U);
-  FieldArray cp{"cp", 1, {}}, x_over_c{"x_over_c", 1, {}};
+  FieldArray cp{"cp", 1, wall_node_cp(m, U, f.mach)}, x_over_c{"x_over_c", 1, m.wall_node_chord};
   std::vector<std::int64_t> ids;
   for (int i = 0; i < ni; ++i) {
-    // Wall node i joins face i-1 (ending there) and face i (starting there).
     add_placed_point(d, pose, m.node_x[i], m.node_y[i], f.chord());
     ids.push_back(i);
-    cp.values.push_back(pressure_coefficient(0.5 * (p[(i + ni - 1) % ni] + p[i]), f.mach));
-    x_over_c.values.push_back(m.wall_node_chord[i]);
   }
   ids.push_back(0);  // closed
   d.add_cell(CellShape::polyline, ids);

@@ -15,7 +15,10 @@ namespace sloshwing::aero_euler {
 Dataset flow_dataset(const BodyMetrics& m, const SectionPose& pose, const std::vector<Conserved>& U,
                      const ReferenceFlow& f);
 
-// A closed polyline through the wall nodes; points: cp (mean of the two wall faces at the node) and
+// Pressure coefficient at each wall node: the mean of the two wall faces that meet there.
+std::vector<double> wall_node_cp(const BodyMetrics& m, const std::vector<Conserved>& U, double mach);
+
+// A closed polyline through the wall nodes; points: cp (wall_node_cp) and
 // x_over_c (chordwise position from the leading edge).
 Dataset outline_dataset(const BodyMetrics& m, const SectionPose& pose, const std::vector<Conserved>& U,
                         const ReferenceFlow& f);

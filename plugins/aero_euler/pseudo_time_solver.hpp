@@ -33,7 +33,7 @@ namespace sloshwing::aero_euler {
 
 struct PseudoTimeSettings {
   double cfl = 6.0;
-  SmoothingCoefficients smoothing;  // cfl_ratio = cfl / 3, the unsmoothed limit being about 3.5
+  SmoothingCoefficients smoothing;  // cfl_ratio = cfl / 3: cfl over the unsmoothed limit (about 3)
 };
 
 // The real-time part of R*: a0 multiplies the unknown, history = (a1 U^n + a2 U^{n-1}) / dt.

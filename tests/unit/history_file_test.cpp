@@ -19,6 +19,7 @@ using sloshwing::Loads;
 using sloshwing::Motion;
 using sloshwing::io::HistoryFile;
 using sloshwing::io::HistoryRow;
+using sloshwing::io::ProfileRow;
 using sloshwing::io::RunInfo;
 
 namespace {
@@ -371,3 +372,86 @@ TEST_F(HistoryFileTest, ManyRowsCrossChunkBoundaries) {
 }
 
 }  // namespace
+
+namespace {
+
+ProfileRow make_profiles(long step) {
+  ProfileRow row;
+  row.step = step;
+  row.t = 0.1 * static_cast<double>(step);
+  const double s = static_cast<double>(step);
+  row.profiles["aerodynamics"]["surface_cp"] = {s, s + 0.5, s - 0.5};
+  row.profiles["aerodynamics"]["surface_x_over_c"] = {0, 0.5, 1};
+  return row;
+}
+
+}  // namespace
+
+TEST_F(HistoryFileTest, ProfilesAreRowsOfTheOutputSteps) {
+  {
+    HistoryFile h = HistoryFile::create(path_, run_info());
+    h.append_profiles(ProfileRow{});  // no plugin reports profiles: no /profiles group
+    h.append(make_row(0));
+    h.append_profiles(make_profiles(0));
+    h.append_profiles(make_profiles(5));
+    ProfileRow without_x = make_profiles(10);
+    without_x.profiles["aerodynamics"].erase("surface_x_over_c");
+    h.append_profiles(without_x);
+    h.append_profiles(make_profiles(10));  // the same step again (an unstable stop's last output) replaces it
+    h.append_profiles(make_profiles(15));
+  }
+  const hid_t f = open_read_only(path_);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_integers(f, "/profiles/step"), (std::vector<std::int64_t>{0, 5, 10, 15}));
+  EXPECT_EQ(read_array(f, "/profiles/t").values, (std::vector<double>{0.0, 0.5, 1.0, 0.1 * 15}));
+  const Array cp = read_array(f, "/profiles/aerodynamics/surface_cp");
+  EXPECT_EQ(cp.dims, (std::vector<hsize_t>{4, 3}));
+  EXPECT_EQ(cp.values, (std::vector<double>{0, 0.5, -0.5, 5, 5.5, 4.5, 10, 10.5, 9.5, 15, 15.5, 14.5}));
+  const Array x = read_array(f, "/profiles/aerodynamics/surface_x_over_c");
+  ASSERT_EQ(x.values.size(), 12u);
+  EXPECT_EQ(x.values[7], 0.5);  // the replaced row of step 10 has its x again
+  H5Fclose(f);
+}
+
+TEST_F(HistoryFileTest, ProfileOfAnotherLengthOrNameIsAnError) {
+  HistoryFile h = HistoryFile::create(path_, run_info());
+  h.append_profiles(make_profiles(0));
+  ProfileRow longer = make_profiles(1);
+  longer.profiles["aerodynamics"]["surface_cp"].push_back(2);
+  try {
+    h.append_profiles(longer);
+    FAIL() << "a profile of another length was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("surface_cp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("4 values"), std::string::npos) << e.what();
+  }
+  ProfileRow renamed = make_profiles(1);
+  renamed.profiles["fuel"]["depth"] = {1, 2};
+  EXPECT_THROW(h.append_profiles(renamed), std::runtime_error);
+  ProfileRow empty = make_profiles(1);
+  empty.profiles["aerodynamics"]["surface_cp"].clear();
+  EXPECT_THROW(HistoryFile::create(dir_ / "other.h5", run_info()).append_profiles(empty), std::runtime_error);
+}
+
+TEST_F(HistoryFileTest, ResumeKeepsTheProfilesOfTheKeptSteps) {
+  {
+    HistoryFile h = HistoryFile::create(path_, run_info());
+    for (long step = 0; step <= 8; ++step) {
+      h.append(make_row(step));
+      if (step % 4 == 0) h.append_profiles(make_profiles(step));
+    }
+  }
+  {
+    // Restarted from step 5: rows 0..5 are kept, so are the profiles of steps 0 and 4; the run
+    // writes steps 6.. again, and its profile of step 8 again.
+    HistoryFile h = HistoryFile::resume(path_, 6);
+    h.append(make_row(6));
+    h.append_profiles(make_profiles(8));
+  }
+  const hid_t f = open_read_only(path_);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_integers(f, "/profiles/step"), (std::vector<std::int64_t>{0, 4, 8}));
+  EXPECT_EQ(read_array(f, "/profiles/aerodynamics/surface_cp").dims, (std::vector<hsize_t>{3, 3}));
+  EXPECT_EQ(read_array(f, "/profiles/t").values.size(), 3u);
+  H5Fclose(f);
+}

@@ -1,5 +1,5 @@
 // Forced pitching of the NACA 64A010 in the Euler plugin (cases/naca64a010_pitching.toml: AGARD
-// CT6, M = 0.796, mean 0 deg, amplitude 1.01 deg, k = 0.202 about the quarter chord, from the
+// CT6, M = 0.796, mean 0 deg, amplitude 1.01 deg, k = 0.202 about 0.248 chord, from the
 // steady flow), through the sloshwing command: the lift and moment loops become periodic after a
 // few cycles, and they are converged in the time step and the grid. The loops are plotted with
 // viz/plot_loops.py.

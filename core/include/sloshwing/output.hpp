@@ -61,4 +61,13 @@ class ScalarSink {
   virtual void add(const std::string& name, double value) = 0;
 };
 
+// Receives a plugin's profiles at every output step: named arrays along a line of the model
+// ("surface_cp" around an aerofoil's wall), written as rows of /profiles/<role>/<name> in the HDF5
+// history. Keep the same names and lengths every step: the first output step fixes them.
+class ProfileSink {
+ public:
+  virtual ~ProfileSink() = default;
+  virtual void add(const std::string& name, std::vector<double> values) = 0;
+};
+
 }  // namespace sloshwing

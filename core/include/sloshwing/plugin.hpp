@@ -6,8 +6,8 @@
 //                               same step with a better guess, it starts from the same committed
 //                               state (nothing it does before commit() may leak into the next try)
 //   commit()                    accept the last trial step
-// plus optional hooks: stable_dt, output (fields, scalars) and restart state. An optional hook that
-// a plugin does not provide fails loudly (NotProvided) when the case needs it.
+// plus optional hooks: stable_dt, output (fields, scalars, profiles) and restart state. An optional
+// hook that a plugin does not provide fails loudly (NotProvided) when the case needs it.
 #include <sloshwing/context.hpp>
 #include <sloshwing/errors.hpp>
 #include <sloshwing/motion.hpp>
@@ -50,6 +50,9 @@ class SLOSHWING_VISIBLE Plugin {
   virtual void fields(FieldSink&) const {}
   // Scalars for the HDF5 history at every step, from the committed state.
   virtual void scalars(ScalarSink&) const {}
+  // Profiles for the HDF5 history at an output step (the steps of the VTK output), from the
+  // committed state.
+  virtual void profiles(ProfileSink&) const {}
 
   // Committed state for restart files. A case with restart output needs both.
   virtual void save_state(StateStore&) const { throw NotProvided("this plugin does not write restart state"); }

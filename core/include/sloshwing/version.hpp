@@ -3,7 +3,7 @@
 // version differs from the core's: the coupling interface is a C++ ABI, so any change to a class in
 // this folder bumps the minor version.
 #define SLOSHWING_SDK_VERSION_MAJOR 1
-#define SLOSHWING_SDK_VERSION_MINOR 0
+#define SLOSHWING_SDK_VERSION_MINOR 1
 
 namespace sloshwing {
 inline constexpr int sdk_version_major = SLOSHWING_SDK_VERSION_MAJOR;

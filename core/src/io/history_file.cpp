@@ -19,6 +19,8 @@ namespace {
 constexpr const char* history_format = "sloshwing-history-1";
 constexpr const char* motion_columns = "x y theta vx vy omega ax ay alpha";
 constexpr const char* loads_columns = "fx fy mz";
+// A profile row holds a few hundred values: chunks of 16 rows stay within HDF5's chunk cache.
+constexpr hsize_t profile_chunk_rows = 16;
 
 // A role or scalar name becomes an HDF5 link name: it must be one path component.
 void check_name(const std::string& kind, const std::string& name, const std::filesystem::path& path) {
@@ -42,6 +44,17 @@ struct HistoryFile::Impl {
   Handle step, t, motion, iterations, residual, converged;
   std::vector<std::pair<std::string, Handle>> loads;  // role -> (N x 3) dataset
   std::vector<Scalar> scalars;
+
+  struct Profile {
+    std::string role, name;
+    hsize_t length = 0;
+    Handle dataset;
+  };
+  bool profiles_fixed = false;  // the /profiles datasets exist
+  long profile_rows = 0;
+  long last_profile_step = -1;
+  Handle profile_step, profile_t;
+  std::vector<Profile> profiles;
 
   std::string where() const { return "history file '" + path.string() + "'"; }
 
@@ -112,6 +125,77 @@ struct HistoryFile::Impl {
     columns_fixed = true;
   }
 
+  // Creates the /profiles datasets for the profiles of the first profile row.
+  void create_profiles(const ProfileRow& row) {
+    for (const auto& [role, names] : row.profiles) {
+      check_name("profile role", role, path);
+      for (const auto& [name, values] : names) {
+        check_name("profile name", name, path);
+        if (values.empty())
+          throw std::runtime_error(where() + ": profile '" + name + "' of role '" + role + "' has no values");
+      }
+    }
+    Handle group = create_group(file.get(), "profiles");
+    profile_step = create_extendible(group.get(), "step", H5T_STD_I64LE, 0, profile_chunk_rows);
+    profile_t = create_extendible(group.get(), "t", H5T_IEEE_F64LE, 0, profile_chunk_rows);
+    for (const auto& [role, names] : row.profiles) {
+      if (names.empty()) continue;
+      Handle role_group = create_group(group.get(), role);
+      for (const auto& [name, values] : names) {
+        const hsize_t length = values.size();
+        profiles.push_back({role, name, length,
+                            create_extendible(role_group.get(), name, H5T_IEEE_F64LE, length, profile_chunk_rows)});
+      }
+    }
+    profiles_fixed = true;
+  }
+
+  // Opens the /profiles datasets of an existing file and keeps the rows of steps before
+  // `first_dropped_step`.
+  void open_profiles(long first_dropped_step) {
+    Handle group = open_group(file.get(), "profiles");
+    profile_step = open_dataset(group.get(), "step");
+    profile_t = open_dataset(group.get(), "t");
+    for (const auto& role : child_names(group.get())) {
+      if (role == "step" || role == "t") continue;
+      Handle r = open_group(group.get(), role);
+      for (const auto& name : child_names(r.get())) {
+        Handle d = open_dataset(r.get(), name);
+        const hsize_t length = column_count(d.get());
+        profiles.push_back({role, name, length, std::move(d)});
+      }
+    }
+    const std::vector<std::int64_t> steps = read_int64s(group.get(), "step");
+    hsize_t complete = std::min<hsize_t>(steps.size(), row_count(profile_t.get()));
+    for (const auto& p : profiles) complete = std::min(complete, row_count(p.dataset.get()));
+    hsize_t keep = 0;
+    while (keep < complete && steps[keep] < first_dropped_step) ++keep;
+    for (hid_t id : {profile_step.get(), profile_t.get()})
+      if (row_count(id) != keep) resize_rows(id, keep);
+    for (const auto& p : profiles)
+      if (row_count(p.dataset.get()) != keep) resize_rows(p.dataset.get(), keep);
+    profile_rows = static_cast<long>(keep);
+    last_profile_step = keep > 0 ? steps[keep - 1] : -1;
+    profiles_fixed = true;
+  }
+
+  // Throws if `row` has a profile the first profile row did not have, or one of another length.
+  void check_known(const ProfileRow& row) const {
+    for (const auto& [role, names] : row.profiles)
+      for (const auto& [name, values] : names) {
+        const auto it = std::find_if(profiles.begin(), profiles.end(),
+                                     [&](const Profile& p) { return p.role == role && p.name == name; });
+        if (it == profiles.end())
+          throw std::runtime_error(where() + ": the profiles of step " + std::to_string(row.step) + " have '" + name +
+                                   "' of role '" + role + "', which the first profile row did not have; a plugin "
+                                   "must report the same profiles at every output step");
+        if (values.size() != it->length)
+          throw std::runtime_error(where() + ": profile '" + name + "' of role '" + role + "' has " +
+                                   std::to_string(values.size()) + " values at step " + std::to_string(row.step) +
+                                   ", " + std::to_string(it->length) + " in the first profile row");
+      }
+  }
+
   // Throws if `row` has a load role or scalar name that is not a column.
   void check_known(const HistoryRow& row) const {
     for (const auto& [role, l] : row.loads) {
@@ -147,6 +231,9 @@ HistoryFile::~HistoryFile() {
   impl_->converged.reset();
   impl_->loads.clear();
   impl_->scalars.clear();
+  impl_->profile_step.reset();
+  impl_->profile_t.reset();
+  impl_->profiles.clear();
   impl_->file.reset();
 }
 
@@ -218,6 +305,7 @@ HistoryFile HistoryFile::resume(const std::filesystem::path& path, long keep_row
                      " rows the restart needs to keep");
   }
   history.reset();
+  if (link_exists(file, "profiles")) im->open_profiles(keep_rows);  // row k is step k
   im->rows = keep_rows;
   flush_file(file);
   return HistoryFile(std::move(im));
@@ -258,6 +346,33 @@ void HistoryFile::append(const HistoryRow& row) {
   // partial row and all datasets again have rows() + 1 rows.)
   flush_file(im.file.get());
   ++im.rows;
+}
+
+void HistoryFile::append_profiles(const ProfileRow& row) {
+  Impl& im = impl();
+  const bool any =
+      std::any_of(row.profiles.begin(), row.profiles.end(), [](const auto& r) { return !r.second.empty(); });
+  if (!any) return;
+  if (!im.profiles_fixed) {
+    im.create_profiles(row);
+  } else {
+    im.check_known(row);
+  }
+  const bool same_step = im.profile_rows > 0 && row.step == im.last_profile_step;
+  const auto at = static_cast<hsize_t>(same_step ? im.profile_rows - 1 : im.profile_rows);
+  const std::int64_t step = row.step;
+  write_rows(im.profile_step.get(), H5T_NATIVE_INT64, at, 1, &step);
+  write_rows(im.profile_t.get(), H5T_NATIVE_DOUBLE, at, 1, &row.t);
+  for (const auto& p : im.profiles) {
+    const std::vector<double>* values = nullptr;
+    if (auto r = row.profiles.find(p.role); r != row.profiles.end())
+      if (auto v = r->second.find(p.name); v != r->second.end()) values = &v->second;
+    const std::vector<double> missing(values ? 0 : p.length, std::numeric_limits<double>::quiet_NaN());
+    write_rows(p.dataset.get(), H5T_NATIVE_DOUBLE, at, 1, values ? values->data() : missing.data());
+  }
+  flush_file(im.file.get());
+  im.profile_rows = static_cast<long>(at) + 1;
+  im.last_profile_step = row.step;
 }
 
 long HistoryFile::rows() const { return impl().rows; }

@@ -21,6 +21,15 @@
 //   /history/converged              int8    (N)        1 if the coupling iterations converged, else 0
 //   /history/scalars/<role>/<name>  float64 (N)        a plugin's scalars ("energy", ...)
 //
+// and, when a plugin reports profiles (arrays along a line of its model, at the output steps
+// only; M = number of output steps):
+//
+//   /profiles/step                  int64   (M)        coupled step number of each profile row
+//   /profiles/t                     float64 (M)        time [s]
+//   /profiles/<role>/<name>         float64 (M x n)    one profile per row, e.g. aerodynamics/surface_cp
+//
+// The first append_profiles() fixes the profile names and their lengths n, as the first append()
+// fixes the columns. A later profile row that lacks a name writes NaN there.
 // The /history datasets are created by the first append(): the first row fixes the set of load
 // roles and scalar names. A later row that lacks one of them writes NaN there; a later row with
 // a role or name the first row did not have is an error. Every append() is flushed, so a killed
@@ -35,6 +44,7 @@
 //       lift = f["history/loads/aerodynamics"][:, 1]
 //       energy = f["history/scalars/fuel/energy"][:]
 //       case_text = f.attrs["case_text"]
+//       cp = f["profiles/aerodynamics/surface_cp"][-1, :]   # the last output step
 // While a run is writing the file, HDF5's file locking refuses other processes; readers can set
 // HDF5_USE_FILE_LOCKING=FALSE to peek at it (they may then see a row being written).
 #include <sloshwing/motion.hpp>
@@ -43,6 +53,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sloshwing::io {
 
@@ -64,6 +75,12 @@ struct HistoryRow {
   std::map<std::string, std::map<std::string, double>> scalars;  // role -> name -> value
 };
 
+struct ProfileRow {
+  long step = 0;
+  double t = 0;
+  std::map<std::string, std::map<std::string, std::vector<double>>> profiles;  // role -> name -> values
+};
+
 class HistoryFile {
  public:
   // Creates the file at `path` (overwriting it), writes RunInfo as attributes on "/" (case_text,
@@ -72,7 +89,8 @@ class HistoryFile {
   // Opens an existing history file to continue a restarted run: keeps the first `keep_rows` rows
   // of every dataset (shrinks them to that) and appends after them. Throws if the file is missing,
   // is not a sloshwing history file, or has fewer than `keep_rows` rows. When the file already has
-  // datasets, they fix the set of load roles and scalar names (even with keep_rows = 0).
+  // datasets, they fix the set of load roles and scalar names (even with keep_rows = 0). Profile
+  // rows of steps at or past keep_rows (the steps the restarted run writes again) are dropped.
   static HistoryFile resume(const std::filesystem::path& path, long keep_rows);
 
   HistoryFile(HistoryFile&&) noexcept;
@@ -83,6 +101,10 @@ class HistoryFile {
   // a load role or scalar name that the first row did not have (nothing is written then), or on an
   // HDF5 failure; rows() is unchanged after a throw and the next append() rewrites that row.
   void append(const HistoryRow& row);
+  // Writes one row of profiles and flushes the file; a row of the same step as the last one
+  // replaces it. Throws std::runtime_error on a name the first profile row did not have or a
+  // length other than its first one (nothing is written then). A row without profiles is ignored.
+  void append_profiles(const ProfileRow& row);
   long rows() const;
   const std::filesystem::path& path() const;
 

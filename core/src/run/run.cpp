@@ -27,6 +27,15 @@ class ScalarCollector : public ScalarSink {
   std::map<std::string, double>& out_;
 };
 
+class ProfileCollector : public ProfileSink {
+ public:
+  explicit ProfileCollector(std::map<std::string, std::vector<double>>& out) : out_(out) {}
+  void add(const std::string& name, std::vector<double> values) override { out_[name] = std::move(values); }
+
+ private:
+  std::map<std::string, std::vector<double>>& out_;
+};
+
 // Everything a run writes, in one place so that an unstable stop can flush it all.
 class RunOutputs {
  public:
@@ -69,12 +78,19 @@ class RunOutputs {
     history_->append(row);
   }
 
-  void write_vtk() {
+  // The output step: the VTK snapshots and the profiles of the HDF5 history.
+  void write_output_step() {
     const CommittedState& c = scheduler_.committed();
+    io::ProfileRow profiles;
+    profiles.step = c.step;
+    profiles.t = c.t;
     for (const auto& p : scene_.plugins) {
       vtk_.begin_snapshot(p.role, c.step, c.t);
       p.object->fields(vtk_);
+      ProfileCollector sink(profiles.profiles[p.role]);
+      p.object->profiles(sink);
     }
+    history_->append_profiles(profiles);
   }
 
   void write_restart() {
@@ -199,7 +215,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   const long first = scheduler.committed().step;
   if (!options.restart) {
     outputs.write_step(StepReport{});
-    if (sim.vtk_every > 0) outputs.write_vtk();
+    if (sim.vtk_every > 0) outputs.write_output_step();
   }
   Progress progress(first, grid.steps, options.progress);
   long iterations = 0;
@@ -210,7 +226,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
       iterations += report.iterations;
       ++summary.steps;
       outputs.write_step(report);
-      if (sim.vtk_every > 0 && (n % sim.vtk_every == 0 || n == grid.steps)) outputs.write_vtk();
+      if (sim.vtk_every > 0 && (n % sim.vtk_every == 0 || n == grid.steps)) outputs.write_output_step();
       if (sim.restart_every > 0 && n % sim.restart_every == 0) outputs.write_restart();
       progress.update(n, scheduler.committed().t, report.iterations);
     }
@@ -218,7 +234,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
     progress.finish();
     // Keep the last good state for inspection; the history already holds every completed step.
     const CommittedState& c = scheduler.committed();
-    if (sim.vtk_every > 0) outputs.write_vtk();
+    if (sim.vtk_every > 0) outputs.write_output_step();
     throw Unstable(fmt::format("run stopped at step {} (t = {} s): {}\nthe history up to step {} and the last good "
                                "VTK snapshot are in {}",
                                c.step + 1, c.t, e.what(), c.step, summary.output_dir.string()));

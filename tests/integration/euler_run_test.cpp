@@ -1,0 +1,126 @@
+// The Euler plugin through the sloshwing command (cases/naca64a010_pitching.toml on a coarse grid,
+// a few steps): what a run leaves (the flow and outline series, surface Cp in the HDF5 history), a
+// restart that reproduces the run bit for bit, and a diverging flow that stops with exit 3.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using namespace sloshwing::test;
+namespace fs = std::filesystem;
+
+const std::string pitching_case = std::string(SLOSHWING_SOURCE_DIR) + "/cases/naca64a010_pitching.toml";
+// 64 x 32 cells: a second or two per run.
+const std::string coarse =
+    " --set aerodynamics.cells_around=64 --set aerodynamics.cells_normal=32"
+    " --set aerodynamics.wall_spacing_chords=0.006 --set aerodynamics.far_field_radius_chords=20";
+
+CommandResult run_pitching(const fs::path& out, const std::string& sets) {
+  return run_sloshwing("run " + quote(pitching_case) + " -q --no-progress --out " + quote(out.string()) + coarse +
+                       sets);
+}
+
+long count_of(const std::string& text, const std::string& what) {
+  long n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(EulerRun, WritesTheFlowTheOutlineAndTheSurfaceCp) {
+  const auto out = scratch_dir();
+  // 0.1 period of 40 steps: 4 steps, output every 2.
+  const auto r = run_pitching(out, " --set simulation.periods=0.1 --set simulation.vtk_every=2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  const std::string flow = read_text(out / "aerodynamics_flow.pvd");
+  EXPECT_EQ(count_of(flow, "<DataSet"), 3) << flow;
+  const std::string cells = read_text(out / "vtk" / "aerodynamics_flow_000004.vtu");
+  EXPECT_NE(cells.find("NumberOfCells=\"2048\""), std::string::npos);  // 64 x 32
+  for (const char* name : {"\"density\"", "\"velocity\"", "\"pressure\"", "\"mach\"", "\"cp\""})
+    EXPECT_NE(cells.find(std::string("Name=") + name), std::string::npos) << name;
+  const std::string outline = read_text(out / "vtk" / "aerodynamics_outline_000004.vtp");
+  for (const char* name : {"\"cp\"", "\"x_over_c\""})
+    EXPECT_NE(outline.find(std::string("Name=") + name), std::string::npos) << name;
+
+  // Surface Cp at the three output steps, one value per wall node.
+  const auto h5 = out / "history.h5";
+  EXPECT_EQ(read_h5_doubles(h5, "/profiles/t").size(), 3u);
+  EXPECT_EQ(h5_dims(h5, "/profiles/aerodynamics/surface_cp"), (std::vector<unsigned long long>{3, 64}));
+  const auto cp = read_h5_doubles(h5, "/profiles/aerodynamics/surface_cp");
+  const auto x = read_h5_doubles(h5, "/profiles/aerodynamics/surface_x_over_c");
+  const auto y = read_h5_doubles(h5, "/profiles/aerodynamics/surface_y_over_c");
+  ASSERT_EQ(x.size(), cp.size());
+  ASSERT_EQ(y.size(), cp.size());
+  // Step 0 is the steady flow at zero incidence on a grid symmetric about the chord: node i and
+  // node 64 - i are mirror images, and their Cp agree to the steady solve's six orders.
+  const int n = 64;
+  for (int i = 0; i < n; ++i) {
+    const int mirror = (n - i) % n;
+    EXPECT_NEAR(y[i], -y[mirror], 1e-12) << i;
+    EXPECT_NEAR(cp[i], cp[mirror], 1e-6) << i;
+    EXPECT_GE(x[i], 0.0);
+    EXPECT_LE(x[i], 1.0);
+  }
+  // The highest Cp is at the leading edge, below the isentropic stagnation value
+  // 2 / (gamma M^2) [(1 + (gamma - 1) M^2 / 2)^(gamma / (gamma - 1)) - 1] = 1.169 at M = 0.796.
+  // Its node value is the mean of the two faces on either side of the stagnation point, which on
+  // 64 cells around are 0.002 chords long and see 0.89; the lower bound 0.7 only says "stagnation".
+  const auto top = std::max_element(cp.begin(), cp.begin() + n) - cp.begin();
+  EXPECT_NEAR(x[top], 0.0, 1e-12);
+  const double mach = 0.796, stagnation = 2 / (1.4 * mach * mach) * (std::pow(1 + 0.2 * mach * mach, 3.5) - 1);
+  EXPECT_LT(cp[top], stagnation);
+  EXPECT_GT(cp[top], 0.7 * stagnation);
+}
+
+TEST(EulerRun, RestartFromTheCommandLineReproducesTheRunBitForBit) {
+  const auto dir = scratch_dir();
+  // 0.2 period: 8 steps, a restart file every 4, output every 2.
+  const std::string sets =
+      " --set simulation.periods=0.2 --set simulation.vtk_every=2 --set simulation.restart_every=4";
+  auto r = run_pitching(dir / "whole", sets);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_pitching(dir / "continued", sets);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto restart_file = dir / "continued" / "restart" / "restart_000004.h5";
+  ASSERT_TRUE(fs::exists(restart_file));
+  r = run_pitching(dir / "continued", sets + " --restart " + quote(restart_file.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* dataset : {"/history/t", "/history/motion", "/history/loads/aerodynamics", "/history/iterations",
+                              "/history/scalars/aerodynamics/cl", "/history/scalars/aerodynamics/cm",
+                              "/history/scalars/aerodynamics/inner_iterations", "/profiles/t",
+                              "/profiles/aerodynamics/surface_cp"}) {
+    const auto a = read_h5_doubles(dir / "whole" / "history.h5", dataset);
+    const auto b = read_h5_doubles(dir / "continued" / "history.h5", dataset);
+    ASSERT_EQ(a.size(), b.size()) << dataset;
+    ASSERT_FALSE(a.empty()) << dataset;
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << dataset << "[" << i << "]";  // exact
+  }
+  EXPECT_EQ(read_text(dir / "whole" / "aerodynamics_flow.pvd"), read_text(dir / "continued" / "aerodynamics_flow.pvd"));
+}
+
+TEST(EulerRun, DivergingFlowStopsWithExitThreeAndKeepsWhatWasWritten) {
+  // An impulsive start from the free stream with a pseudo-time CFL number four times what the
+  // five-stage scheme takes without residual smoothing (about 3): the first step's flow blows up.
+  const auto out = scratch_dir();
+  const auto r = run_pitching(out,
+                              " --set simulation.periods=0.5 --set simulation.vtk_every=2"
+                              " --set aerodynamics.initial='\"free_stream\"' --set aerodynamics.cfl=12"
+                              " --set aerodynamics.smoothing=1");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("the Euler flow diverged"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("in cell"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("try a smaller cfl"), std::string::npos) << r.output;
+  // What was written before stays: the history row of t = 0, its VTK snapshot and its profile.
+  EXPECT_EQ(read_h5_doubles(out / "history.h5", "/history/t"), std::vector<double>{0.0});
+  EXPECT_TRUE(fs::exists(out / "vtk" / "aerodynamics_flow_000000.vtu"));
+  EXPECT_NE(read_text(out / "aerodynamics_flow.pvd").find("<DataSet"), std::string::npos);
+  EXPECT_EQ(h5_dims(out / "history.h5", "/profiles/aerodynamics/surface_cp"),
+            (std::vector<unsigned long long>{1, 64}));
+  EXPECT_NE(read_text(out / "run.log").find("diverged"), std::string::npos);
+}
+
+}  // namespace
