@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace {
 
@@ -48,6 +49,45 @@ TEST(EulerLoads, NoseUpPitchRaisesTheLeadingEdge) {
   EXPECT_GT(pose.velocity_y(rx, ry), 0.0);  // and a nose-up rate moves it up
   pose.rotate(1 + le, 0.0, rx, ry);         // trailing edge
   EXPECT_LT(ry, 0.0);
+}
+
+TEST(EulerLoads, GridPlacementAndMomentAgreeWithTheSdkHelpers) {
+  // The plugin places its grid in solver units (chords, a / c) with its own counter-clockwise turn;
+  // every placed point, its grid velocity and the moment of a force must be what the SDK's
+  // body_point and moment_about give in SI units.
+  ReferenceFlow f;
+  f.semichord = 0.75;
+  f.sound_speed = 300;
+  f.elastic_axis = -0.3;
+  sloshwing::Motion m;
+  m.x = 0.2;
+  m.y = -0.1;
+  m.theta = 0.3;
+  m.vx = 4;
+  m.vy = -7;
+  m.omega = 5;
+  const SectionPose pose = section_pose(m, f, true);
+  const double c = f.chord(), a = f.sound_speed;
+  for (const auto& [bx, by] :
+       {std::pair{-0.35, 0.0}, std::pair{0.65, 0.0}, std::pair{0.1, 0.05}, std::pair{0.0, -0.04}}) {
+    double rx, ry;
+    pose.rotate(bx, by, rx, ry);
+    const sloshwing::PointKinematics sdk = sloshwing::body_point(m, bx * c, by * c);
+    EXPECT_NEAR((pose.x + rx) * c, sdk.x, 1e-14);
+    EXPECT_NEAR((pose.y + ry) * c, sdk.y, 1e-14);
+    EXPECT_NEAR(pose.velocity_x(rx, ry) * a, sdk.vx, 1e-12);
+    EXPECT_NEAR(pose.velocity_y(rx, ry) * a, sdk.vy, 1e-12);
+    // A force (fx, fy) at that point: the plugin's counter-clockwise moment, turned into cm and
+    // mapped to SI loads, is the SDK's nose-up moment.
+    const double fx = 0.3, fy = -0.8, moment_ccw = rx * fy - ry * fx;
+    f.mach = 0.5;
+    const sloshwing::Loads l = section_loads(force_coefficients(fx, fy, moment_ccw, f.mach), f);
+    // Newtons per unit span of one solver force unit (rho a^2 c), over the coefficients' q = M^2 / 2.
+    const double scale = f.density * a * a * c;
+    EXPECT_NEAR(l.fx, fx * scale, 1e-9 * scale);
+    EXPECT_NEAR(l.fy, fy * scale, 1e-9 * scale);
+    EXPECT_NEAR(l.mz, sloshwing::moment_about(rx * c, ry * c, fx * scale, fy * scale), 1e-9 * scale);
+  }
 }
 
 TEST(EulerLoads, AngleOfAttackLiftsAndTheQuarterChordMomentNearlyVanishes) {
