@@ -1,6 +1,7 @@
 // The Euler plugin through the sloshwing command (cases/naca64a010_pitching.toml on a coarse grid,
-// a few steps): what a run leaves (the flow and outline series, surface Cp in the HDF5 history), a
-// restart that reproduces the run bit for bit, and a diverging flow that stops with exit 3.
+// a few steps): what a run leaves (the flow and outline series, surface Cp in the HDF5 history and
+// its plot, viz/plot_surface_cp.py), a restart that reproduces the run bit for bit, and a
+// diverging flow that stops with exit 3.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -74,6 +75,19 @@ TEST(EulerRun, WritesTheFlowTheOutlineAndTheSurfaceCp) {
   const double mach = 0.796, stagnation = 2 / (1.4 * mach * mach) * (std::pow(1 + 0.2 * mach * mach, 3.5) - 1);
   EXPECT_LT(cp[top], stagnation);
   EXPECT_GT(cp[top], 0.7 * stagnation);
+
+  // The plotting script reads the profiles back: a PNG of the step asked for, and a step that is
+  // not an output step is an error that lists those there are.
+  const std::string script = "python3 " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_surface_cp.py") + " ";
+  const auto png = out / "cp.png";
+  auto plot = run_shell(script + quote(h5.string()) + " --step 0 --step 4 -o " + quote(png.string()));
+  ASSERT_EQ(plot.exit_code, 0) << plot.output;
+  const std::string bytes = read_text(png);
+  ASSERT_GT(bytes.size(), 10000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  plot = run_shell(script + quote(h5.string()) + " --step 3");
+  EXPECT_NE(plot.exit_code, 0);
+  EXPECT_NE(plot.output.find("0, 2, 4"), std::string::npos) << plot.output;
 }
 
 TEST(EulerRun, RestartFromTheCommandLineReproducesTheRunBitForBit) {
