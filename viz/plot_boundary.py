@@ -10,6 +10,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("matplotlib")
@@ -37,10 +38,7 @@ def main():
     ax.set_ylabel("flutter speed index")
     ax.grid(alpha=0.3)
     ax.set_title("flutter boundary (time marching)")
-    fig.tight_layout()
-    out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.csv)), "boundary.png")
-    fig.savefig(out, dpi=120)
-    print(out)
+    figure_file.save(fig, args.output, args.csv, "boundary.png")
 
 
 if __name__ == "__main__":

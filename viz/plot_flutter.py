@@ -15,6 +15,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("numpy", "matplotlib")
@@ -94,10 +95,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize="small")
     fig.suptitle(f"{os.path.basename(args.csv)}: {title}")
-    fig.tight_layout()
-    out = args.output or os.path.splitext(os.path.abspath(args.csv))[0] + ".png"
-    fig.savefig(out, dpi=120)
-    print(out)
+    figure_file.save(fig, args.output, args.csv, os.path.splitext(os.path.basename(args.csv))[0] + ".png")
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy", "matplotlib")
@@ -24,7 +25,6 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
 MOTION = ["x", "y", "theta", "vx", "vy", "omega", "ax", "ay", "alpha"]  # /history/motion columns
 LOADS = ["fx", "fy", "mz"]
@@ -83,10 +83,7 @@ def main():
         axes[-1, 0].set_xlabel("t [s]")
         case = os.path.basename(os.path.dirname(os.path.abspath(args.history)))
         fig.suptitle(f"{case}: {len(t) - 1} steps to t = {t[-1]:.4g} s")
-        fig.tight_layout()
-        out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.history)), "history.png")
-        fig.savefig(out, dpi=120)
-        print(out)
+        figure_file.save(fig, args.output, args.history, "history.png")
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ import sys
 import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy", "matplotlib")
@@ -67,10 +68,7 @@ def main():
     ax_l.legend()
     ax_l.set_title("lift over the last period")
     ax_m.set_title("moment over the last period")
-    fig.tight_layout()
-    out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.histories[0])), "loops.png")
-    fig.savefig(out, dpi=120)
-    print(out)
+    figure_file.save(fig, args.output, args.histories[0], "loops.png")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy", "matplotlib")
@@ -49,10 +50,7 @@ def main():
     ax.set_ylabel(args.y)
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.history)), "phase.png")
-    fig.savefig(out, dpi=120)
-    print(out)
+    figure_file.save(fig, args.output, args.history, "phase.png")
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy", "matplotlib")
@@ -65,10 +66,7 @@ def main():
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title("surface pressure coefficient")
-    fig.tight_layout()
-    out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.history)), "surface_cp.png")
-    fig.savefig(out, dpi=120)
-    print(out)
+    figure_file.save(fig, args.output, args.history, "surface_cp.png")
 
 
 if __name__ == "__main__":
