@@ -1,8 +1,12 @@
-// Real-time integration of aero_euler: the BDF coefficients, trial steps that repeat exactly from
+// Real-time integration of aero_euler: the BDF coefficients, the point-implicit real-time term of
+// the pseudo-time steps, trial steps that repeat exactly from
 // the committed state, restarts that reproduce a run bit for bit, results that do not depend on the
 // number of threads, and divergence reported as sloshwing::Unstable.
 #include "aero_euler/dual_time.hpp"
+#include "aero_euler/grid_metrics.hpp"
+#include "aero_euler/jst_scheme.hpp"
 #include "aero_euler/o_grid.hpp"
+#include "aero_euler/pseudo_time_solver.hpp"
 #include "aero_euler/section_flow.hpp"
 
 #include "euler_test_grid.hpp"
@@ -10,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -75,6 +80,66 @@ std::vector<double> saved(const SectionFlow& flow) {
 // With retrial_start = "committed" every trial of a step starts from the committed flow, so a trial
 // does not depend on the ones before it, to the last bit. (The default starts a retrial where the
 // last trial ended: tests/unit/euler_multigrid_test.cpp, WarmRetrial.)
+// Largest |U - V| over every cell and component.
+double largest_difference(const std::vector<Conserved>& U, const Conserved& v) {
+  double worst = 0;
+  for (const Conserved& u : U)
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(u[k] - v[k]));
+  return worst;
+}
+
+// The largest error |U - U*| after each of three pseudo-steps towards U* = the free stream (zero
+// spatial residual on a grid without a body), from a start 1 % off it, with a real time step so
+// short that a0 dtau is over a thousand in every cell. The first entry is the start's error.
+std::vector<double> errors_of_a_stiff_real_time_term(const PseudoTimeSettings& settings) {
+  const BodyMetrics m = body_metrics(test::small_grid(), 0.25);
+  const double mach = 0.5;
+  JstScheme scheme(m, DissipationSettings{}, mach, InnerBoundary::far_field);
+  MovingGeometry placed;
+  place_grid(m, SectionPose{}, placed);
+  scheme.set_geometry(placed);
+  PseudoTimeSolver solver(scheme, settings);
+  const Conserved target = conserved(free_stream(mach));
+  const double real_dt = 1e-7;  // solver time units (chord / sound speed)
+  const double a0 = 1.5 / real_dt;
+  std::vector<Conserved> history(m.cell_count()), U(m.cell_count());
+  for (std::size_t c = 0; c < U.size(); ++c)
+    for (int k = 0; k < 4; ++k) {
+      history[c][k] = -a0 * target[k];
+      U[c][k] = 1.01 * target[k];
+    }
+  const UnsteadyTerm term{a0, &history};
+  ConvergenceControl control;
+  control.max_iterations = 1;
+  control.drop_orders = 14;
+  control.floor = 0;
+  std::vector<double> errors{largest_difference(U, target)};
+  for (int step = 1; step <= 3; ++step) {
+    solver.solve(U, term, control);
+    errors.push_back(largest_difference(U, target));
+  }
+  return errors;
+}
+
+TEST(EulerDualTime, PointImplicitRealTimeTermConvergesFarBeyondTheExplicitLimit) {
+  // Treated explicitly, the BDF2 term a0 (U - U*) would multiply the error by about a0 dtau > 1000
+  // at each stage (the five-stage scheme takes a0 dtau up to about 3 on the real axis). Treated
+  // point-implicitly, each stage divides it by 1 + alpha a0 dtau: without residual smoothing a
+  // pseudo-step leaves under 8 / (a0 dtau) of it (the five stages worked through for a pure source
+  // term), so under 1 % here.
+  PseudoTimeSettings unsmoothed;
+  unsmoothed.cfl = 2.5;
+  unsmoothed.smoothing.cfl_ratio = 1;  // off
+  const std::vector<double> plain = errors_of_a_stiff_real_time_term(unsmoothed);
+  for (int step = 1; step <= 3; ++step) EXPECT_LT(plain[step], 1e-2 * plain[step - 1]) << "pseudo-step " << step;
+  // With the residual smoothing of the default settings the smoothed increment mixes cells of
+  // different dtau, so the damping per step is weaker (measured: 2 to 3 times per step), but the
+  // error still falls at every step.
+  const std::vector<double> smoothed = errors_of_a_stiff_real_time_term(PseudoTimeSettings{});
+  for (int step = 1; step <= 3; ++step) EXPECT_LT(smoothed[step], 0.7 * smoothed[step - 1]) << "pseudo-step " << step;
+  EXPECT_LT(smoothed[3], 0.15 * smoothed[0]);
+}
+
 TEST(EulerDualTime, TrialsRepeatFromTheCommittedStateAndCommitShiftsTheLevels) {
   FlowSettings s = settings();
   s.warm_retrials = false;
