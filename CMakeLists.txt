@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SLOSHWING_BUILD_TESTS "Build the tests" ON)
 option(SLOSHWING_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The flow and fuel solvers are built for the instruction set of the machine that builds them
+# (AVX-512, AVX2, FMA, ...), as simulation codes usually are; see core/cmake/SloshwingArch.cmake.
+option(SLOSHWING_NATIVE_ARCH "Compile the solvers for the building machine's CPU (-march=native)" ON)
 
 # Executables in bin/ and plugins in plugins/ of the build tree: the loader looks for plugins in
 # ../plugins next to the executable, so a build runs without installing.
@@ -22,6 +25,7 @@ set(SLOSHWING_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/core/cmake)
 include(SloshwingWarnings)
+include(SloshwingArch)
 include(SloshwingDependencies)
 include(SloshwingPlugin)
 

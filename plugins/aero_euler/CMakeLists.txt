@@ -22,3 +22,4 @@ sloshwing_warnings(sloshwing_aero_euler_solver)
 
 sloshwing_add_plugin(aero_euler SOURCES aero_euler.cpp LINK sloshwing_aero_euler_solver OpenMP::OpenMP_CXX)
 sloshwing_warnings(sloshwing_aero_euler)
+sloshwing_native_arch(sloshwing_aero_euler_solver sloshwing_aero_euler)

@@ -17,9 +17,10 @@ struct Primitive {
 
 inline Primitive primitive(const Conserved& U) {
   Primitive w;
+  const double per_mass = 1 / U[0];  // one division instead of two
   w.rho = U[0];
-  w.u = U[1] / U[0];
-  w.v = U[2] / U[0];
+  w.u = U[1] * per_mass;
+  w.v = U[2] * per_mass;
   w.p = (gamma_gas - 1) * (U[3] - 0.5 * (U[1] * w.u + U[2] * w.v));
   return w;
 }

@@ -1,5 +1,7 @@
 #include "jst_scheme.hpp"
 
+#include "cube_root.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -82,7 +84,7 @@ void JstScheme::update_spectral_radii() {
       lambda_i_[c] = li;
       lambda_j_[c] = lj;
       // (lj / li)^(2/3) and its reciprocal (li / lj)^(2/3), from one cube root.
-      const double q = std::cbrt((lj * lj) / (li * li));
+      const double q = cube_root((lj * lj) / (li * li));
       scaled_i_[c] = li * (1 + q);
       scaled_j_[c] = lj * (1 + 1 / q);
       sensor_i_[c] = sensor(prim_[m_.cell(i - 1, j)].p, w.p, prim_[m_.cell(i + 1, j)].p);

@@ -10,6 +10,8 @@ foreach(bench euler_bench sph_bench)
     add_dependencies(benchmarks ${bench})
   endif()
 endforeach()
+# Compiled as the solvers are (the SPH pair sums are header code, compiled in sph_bench itself).
+sloshwing_native_arch(euler_bench sph_bench)
 target_link_libraries(euler_bench PRIVATE sloshwing_aero_euler_solver HDF5::HDF5)
 # The coupled flutter run goes through the sloshwing command and its plugins.
 add_dependencies(euler_bench sloshwing)

@@ -2,6 +2,7 @@
 // residual of a uniform flow (zero on any moving grid), discrete conservation (interior fluxes
 // cancel in the sum over all cells) and the residual smoothing's tridiagonal solves.
 #include "aero_euler/boundary_conditions.hpp"
+#include "aero_euler/cube_root.hpp"
 #include "aero_euler/grid_metrics.hpp"
 #include "aero_euler/jst_scheme.hpp"
 #include "aero_euler/o_grid.hpp"
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -162,6 +164,19 @@ TEST(EulerSmoothing, SolvesTheVariableCoefficientSystems) {
   s.set_coefficients(li, lj);
   EXPECT_GT(s.eps_j()[0], 0.5);
   EXPECT_EQ(s.eps_i()[0], 0.0);
+}
+
+TEST(EulerCubeRoot, AgreesWithTheLibraryToAFewUnitsInTheLastPlace) {
+  // The dissipation's directional scaling takes (lambda_j / lambda_i)^(2/3) through cube_root; the
+  // ratios of the spectral radii span many decades on stretched grids.
+  double worst = 0;
+  for (double e = -30; e <= 30; e += 0.001) {
+    const double x = std::pow(10.0, e), exact = std::cbrt(x);
+    worst = std::max(worst, std::abs(cube_root(x) - exact) / exact);
+  }
+  EXPECT_LT(worst, 1e-15);  // about 4.5 units in the last place
+  EXPECT_EQ(cube_root(1.0), 1.0);
+  EXPECT_EQ(cube_root(8.0), 2.0);
 }
 
 }  // namespace
