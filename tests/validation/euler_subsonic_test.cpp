@@ -7,7 +7,8 @@
 // high, so every spacing scales by 1.5 and then by 4/3 (the far field stays at 25 chords). Each
 // solve converges six orders. Observed order p = ln(e_coarse / e_fine) / ln(h_coarse / h_fine).
 // The JST scheme is second order in smooth flow; measured: entropy p = 1.61 and 1.67, drag
-// p = 2.65 and 3.18. The entropy's order is below 2 because the sharp trailing edge and the
+// p = 2.61 and 2.86 (2.65 and 3.18 in the x86-64 baseline build: the finest drag, 5e-5, moves
+// with the rounding). The entropy's order is below 2 because the sharp trailing edge and the
 // stagnation point are singular points where the fourth-difference dissipation and the
 // grid's stretching (it changes with the spacing) do not refine smoothly. Tolerance: p >= 1.5 for
 // both errors at both refinements (a first-order scheme, or a dissipation that does not shrink
