@@ -1,8 +1,9 @@
 #pragma once
-// Cube root of a positive finite number, inlined so that the loop that takes one per cell (the
-// directional scaling of the dissipation) vectorises: the libm call took 5 % of a pseudo-iteration.
-// A first guess from the exponent divided by three (within 10 %), then three Halley steps, each of
-// which triples the number of correct digits: to within a few units in the last place.
+// Cube root of a positive finite number, inlined for the loop that takes one per cell (the
+// directional scaling of the dissipation), where the libm call took 5 % of a pseudo-iteration.
+// A first guess from the exponent divided by three (within 3.2 % over 1e-30 to 1e30), then three
+// Halley steps, each of which triples the number of correct digits: to within a few units in the
+// last place (tests/unit/euler_flux_test.cpp).
 #include <cstdint>
 #include <cstring>
 

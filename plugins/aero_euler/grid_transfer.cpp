@@ -39,37 +39,40 @@ void for_children(const BodyMetrics& fine, int I, int J, Visit&& visit) {
     for (int a = 0; a < 2; ++a) visit(fine.cell(2 * I + a, 2 * J + b));
 }
 
+// Sizes `coarse` to the coarse grid of `fine` and sets each of its cells to what `from_children`
+// makes of the four fine cells below it.
+template <class FromChildren>
+void restrict_cells(const BodyMetrics& fine, std::vector<Conserved>& coarse, FromChildren&& from_children) {
+  const int ni = fine.ni / 2, nj = fine.nj / 2;
+  coarse.resize(static_cast<std::size_t>(ni) * nj);
+#pragma omp parallel for schedule(static)
+  for (int J = 0; J < nj; ++J)
+    for (int I = 0; I < ni; ++I) coarse[static_cast<std::size_t>(I + ni * J)] = from_children(I, J);
+}
+
 }  // namespace
 
 void restrict_average(const BodyMetrics& fine, const std::vector<Conserved>& U, std::vector<Conserved>& coarse) {
-  const int ni = fine.ni / 2, nj = fine.nj / 2;
-  coarse.resize(static_cast<std::size_t>(ni) * nj);
-#pragma omp parallel for schedule(static)
-  for (int J = 0; J < nj; ++J)
-    for (int I = 0; I < ni; ++I) {
-      Conserved sum{0, 0, 0, 0};
-      double area = 0;
-      for_children(fine, I, J, [&](std::size_t c) {
-        area += fine.area[c];
-        for (int k = 0; k < 4; ++k) sum[k] += fine.area[c] * U[c][k];
-      });
-      Conserved& out = coarse[static_cast<std::size_t>(I + ni * J)];
-      for (int k = 0; k < 4; ++k) out[k] = sum[k] / area;
-    }
+  restrict_cells(fine, coarse, [&](int I, int J) {
+    Conserved sum{0, 0, 0, 0};
+    double area = 0;
+    for_children(fine, I, J, [&](std::size_t c) {
+      area += fine.area[c];
+      for (int k = 0; k < 4; ++k) sum[k] += fine.area[c] * U[c][k];
+    });
+    for (int k = 0; k < 4; ++k) sum[k] /= area;
+    return sum;
+  });
 }
 
 void restrict_sum(const BodyMetrics& fine, const std::vector<Conserved>& R, std::vector<Conserved>& coarse) {
-  const int ni = fine.ni / 2, nj = fine.nj / 2;
-  coarse.resize(static_cast<std::size_t>(ni) * nj);
-#pragma omp parallel for schedule(static)
-  for (int J = 0; J < nj; ++J)
-    for (int I = 0; I < ni; ++I) {
-      Conserved& out = coarse[static_cast<std::size_t>(I + ni * J)];
-      out = {0, 0, 0, 0};
-      for_children(fine, I, J, [&](std::size_t c) {
-        for (int k = 0; k < 4; ++k) out[k] += R[c][k];
-      });
-    }
+  restrict_cells(fine, coarse, [&](int I, int J) {
+    Conserved sum{0, 0, 0, 0};
+    for_children(fine, I, J, [&](std::size_t c) {
+      for (int k = 0; k < 4; ++k) sum[k] += R[c][k];
+    });
+    return sum;
+  });
 }
 
 void add_prolonged(const BodyMetrics& coarse, const std::vector<Conserved>& correction, const BodyMetrics& fine,

@@ -21,8 +21,14 @@
 //   /history/converged              int8    (N)        1 if the coupling iterations converged, else 0
 //   /history/scalars/<role>/<name>  float64 (N)        a plugin's scalars ("energy", ...)
 //
-// and, when a plugin reports profiles (arrays along a line of its model, at the output steps
-// only; M = number of output steps):
+// The /history datasets are created by the first append(): the first row fixes the set of load
+// roles and scalar names. A later row that lacks one of them writes NaN there; a later row with
+// a role or name the first row did not have is an error. Every append() is flushed, so a killed
+// process leaves a file that holds every completed row and opens without h5clear (the file uses
+// the default, backwards-compatible format; no SWMR).
+//
+// When a plugin reports profiles (arrays along a line of its model, at the output steps only; M =
+// number of output steps), the file also has:
 //
 //   /profiles/step                  int64   (M)        coupled step number of each profile row
 //   /profiles/t                     float64 (M)        time [s]
@@ -30,11 +36,6 @@
 //
 // The first append_profiles() fixes the profile names and their lengths n, as the first append()
 // fixes the columns. A later profile row that lacks a name writes NaN there.
-// The /history datasets are created by the first append(): the first row fixes the set of load
-// roles and scalar names. A later row that lacks one of them writes NaN there; a later row with
-// a role or name the first row did not have is an error. Every append() is flushed, so a killed
-// process leaves a file that holds every completed row and opens without h5clear (the file uses
-// the default, backwards-compatible format; no SWMR).
 //
 // Reading with h5py:
 //   import h5py

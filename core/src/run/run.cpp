@@ -18,23 +18,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ScalarCollector : public ScalarSink {
+// Puts what a plugin hands a sink (scalars, profiles) into a row's map, by name.
+template <class Sink, class Value>
+class Collector : public Sink {
  public:
-  explicit ScalarCollector(std::map<std::string, double>& out) : out_(out) {}
-  void add(const std::string& name, double value) override { out_[name] = value; }
+  explicit Collector(std::map<std::string, Value>& out) : out_(out) {}
+  void add(const std::string& name, Value value) override { out_[name] = std::move(value); }
 
  private:
-  std::map<std::string, double>& out_;
+  std::map<std::string, Value>& out_;
 };
-
-class ProfileCollector : public ProfileSink {
- public:
-  explicit ProfileCollector(std::map<std::string, std::vector<double>>& out) : out_(out) {}
-  void add(const std::string& name, std::vector<double> values) override { out_[name] = std::move(values); }
-
- private:
-  std::map<std::string, std::vector<double>>& out_;
-};
+using ScalarCollector = Collector<ScalarSink, double>;
+using ProfileCollector = Collector<ProfileSink, std::vector<double>>;
 
 // Everything a run writes, in one place so that an unstable stop can flush it all.
 class RunOutputs {
