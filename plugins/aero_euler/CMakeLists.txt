@@ -1,7 +1,6 @@
 # The solver is a static library so that the unit tests (tests/unit/euler_*_test.cpp) link the code
 # the plugin runs; the plugin module adds only the SDK glue.
 add_library(sloshwing_aero_euler_solver STATIC
-  aerofoil.cpp
   o_grid.cpp
   grid_cache.cpp
   grid_metrics.cpp

@@ -30,7 +30,7 @@
 //                                                (negative: the fine grid's JST)
 // `initial` is ignored in steady mode, which always starts from the steady flow. A step is taken
 // whole (the aerodynamics is not subcycled), with the grid at the pose of its end.
-#include "aerofoil.hpp"
+#include <sloshwing/toolkit/aerofoil.hpp>
 #include "entropy_error.hpp"
 #include "flow_output.hpp"
 #include "grid_transfer.hpp"

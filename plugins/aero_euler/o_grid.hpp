@@ -4,13 +4,15 @@
 // edge (over the upper surface first), periodic; j = 0 .. nj runs outward from the wall (j = 0) to
 // the far-field circle (j = nj), centred at mid-chord. Cell (i, j) lies between node rows j, j+1
 // and node columns i, i+1.
-#include "aerofoil.hpp"
+#include <sloshwing/toolkit/aerofoil.hpp>
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace sloshwing::aero_euler {
+
+using sloshwing::SymmetricAerofoil;  // the toolkit's geometry, shared with the tank reader
 
 struct GridParameters {
   int cells_around = 160;          // ni, even so that the leading edge is a node

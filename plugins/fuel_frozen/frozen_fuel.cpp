@@ -1,13 +1,13 @@
-// Fuel plugin "fuel_frozen": the fuel of a level fill in a rectangular tank, moving rigidly with
-// the body (rigid_fuel.hpp). It has no state of its own: its load follows from the body's motion,
+// Fuel plugin "fuel_frozen": the fuel at rest in its tank (any shape the tank reader knows: the
+// liquid below the level, or a column), moving rigidly with the body (rigid_fuel.hpp). It has no state of its own: its load follows from the body's motion,
 // including the acceleration, so in a coupled run it acts as added mass, static imbalance and
 // inertia of the section, plus the fuel's weight.
 //
-// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/rectangular_tank.hpp:
-// [fuel.tank] width, height, centre; fill in (0, 1] or fill_volume), fuel_density [kg/m^3].
+// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/toolkit/fuel_tank.hpp).
 #include "rigid_fuel.hpp"
 
 #include <sloshwing/sloshwing.hpp>
+#include <sloshwing/toolkit/fuel_tank.hpp>
 
 #include <algorithm>
 #include <array>
@@ -21,13 +21,22 @@ namespace {
 class FrozenFuel final : public Fuel {
  public:
   void configure(const Params& p, const Context& ctx) override {
-    tank_ = read_rectangular_tank(p, /*allow_full=*/true);
-    fuel_ = frozen_liquid(tank_, p.get_number("fuel_density", Bounds::positive()));
+    tank_ = read_fuel_tank(p, ctx);
+    fuel_ = tank_.liquid_mass();
+    fuel_.density = tank_.density;
     gravity_ = ctx.reference.gravity;
     std::ostringstream s;
-    s << "frozen fuel: mass = " << fuel_.mass << " kg/m, cg_x = " << fuel_.cg_x << " m, cg_y = " << fuel_.cg_y
-      << " m, inertia = " << fuel_.inertia << " kg m^2/m about its centre of mass";
+    s << "frozen fuel: mass = " << fuel_.mass << " kg/m, cg_x = " << fuel_.x << " m, cg_y = " << fuel_.y
+      << " m, inertia = " << fuel_.inertia_about_centre() << " kg m^2/m about its centre of mass";
     ctx.log->info(s.str());
+  }
+
+  MassProperties mass_at_rest() const override { return fuel_; }
+
+  void parameters(ScalarSink& out) const override {
+    out.add("fill", tank_.fill);
+    out.add("fuel_density", tank_.density);
+    out.add("fuel_mass", fuel_.mass);
   }
 
   Loads initialize(const Motion& m0) override {
@@ -45,15 +54,13 @@ class FrozenFuel final : public Fuel {
   // The tank and the frozen liquid in it, at the committed pose.
   void fields(FieldSink& out) const override {
     Dataset d;
-    add_tank_outline(d, committed_, tank_);
-    const double x0 = tank_.center_x - 0.5 * tank_.width, x1 = tank_.center_x + 0.5 * tank_.width;
+    add_tank_outline(d, committed_, tank_.geometry);
     std::vector<std::int64_t> ids;
-    for (const auto& [bx, by] : {std::pair{x0, tank_.floor()}, {x1, tank_.floor()}, {x1, tank_.surface()},
-                                 {x0, tank_.surface()}}) {
-      const auto q = body_point(committed_, bx, by);
+    for (const Point& p : tank_.liquid()) {
+      const auto q = body_point(committed_, p.x, p.y);
       ids.push_back(d.add_point(q.x, q.y));
     }
-    d.add_cell(CellShape::quad, ids);
+    d.add_cell(CellShape::polygon, ids);
     out.add("tank", std::move(d));
   }
 
@@ -70,8 +77,8 @@ class FrozenFuel final : public Fuel {
   }
 
  private:
-  RectangularTank tank_;
-  RigidFuel fuel_;
+  FuelTank tank_;
+  MassProperties fuel_;
   double gravity_ = 0;
   Motion committed_, trial_;
 };

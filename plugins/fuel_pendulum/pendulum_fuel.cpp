@@ -3,9 +3,11 @@
 // dynamics): one spring-mass oscillator per lateral slosh mode, equivalent for small motions to a
 // pendulum of length g / omega_n^2, plus the liquid that moves with the tank.
 //
-// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/rectangular_tank.hpp:
-// [fuel.tank] width, height, centre; fill in (0, 1) or fill_volume), fuel_density [kg/m^3],
+// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/toolkit/fuel_tank.hpp),
 // modes (default 3), damping_ratio (default 0.01), initial_displacement (mode 1, [m], default 0).
+// A tank that is not a rectangle is modelled by its equivalent rectangle (same liquid area, the
+// free surface's width and height), which the log states; a full tank or a dam-break column has
+// no linear slosh modes and is refused.
 #include "rectangular_tank_modes.hpp"
 #include "sloshing_tank.hpp"
 
@@ -31,8 +33,20 @@ class PendulumFuel final : public Fuel {
  public:
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;
-    const RectangularTank tank = read_rectangular_tank(p, /*allow_full=*/false);  // a full tank has no free surface
-    const double density = p.get_number("fuel_density", Bounds::positive());
+    fuel_tank_ = read_fuel_tank(p, ctx);
+    if (fuel_tank_.column)
+      throw p.error("column", "a dam-break column is not a small slosh about rest: fuel_pendulum models level fills only");
+    if (fuel_tank_.full())
+      throw p.error(p.has("fill") ? "fill" : "fill_volume",
+                    "a full tank has no free surface to slosh; fuel_frozen is exact for it");
+    const RectangularTank tank = fuel_tank_.equivalent_rectangle();
+    if (fuel_tank_.kind != "rectangle") {
+      std::ostringstream s;
+      s << "the " << fuel_tank_.kind << " tank is modelled by its equivalent rectangle: " << tank.width << " m wide (the "
+        << "free surface), " << tank.depth << " m deep, centred at x = " << tank.center_x << " m";
+      ctx.log->info(s.str());
+    }
+    const double density = fuel_tank_.density;
     // Mode masses fall like (2n - 1)^-3: mode 50 carries 1e-6 of mode 1's mass, on a wave 1 % of
     // the tank wide. More modes add nothing but cost.
     const int modes = static_cast<int>(p.get_integer_or("modes", 3, 1, 50));
@@ -59,6 +73,32 @@ class PendulumFuel final : public Fuel {
       throw p.error("initial_displacement", s.str());
     }
     log_model();
+  }
+
+  // The equivalent model's masses at rest: the fixed mass with its inertia, each mode's mass at
+  // its rest point, all on the tank's centre line.
+  MassProperties mass_at_rest() const override {
+    const EquivalentModel& e = tank_.model();
+    const double x = tank_.tank().center_x;
+    MassProperties m;
+    auto add = [&](double mass, double y, double own_inertia) {
+      m.mass += mass;
+      m.y += mass * y;
+      m.inertia += own_inertia + mass * (x * x + y * y);
+    };
+    add(e.fixed_mass, tank_.fixed_height(), e.fixed_inertia);
+    for (std::size_t i = 0; i < e.modes.size(); ++i) add(e.modes[i].mass, tank_.mode_height(i), 0.0);
+    m.x = x;
+    m.y /= m.mass;
+    m.density = fuel_tank_.density;
+    return m;
+  }
+
+  void parameters(ScalarSink& out) const override {
+    out.add("fill", fuel_tank_.fill);
+    out.add("fuel_density", fuel_tank_.density);
+    out.add("fuel_mass", tank_.model().liquid_mass);
+    out.add("mode1_frequency", tank_.model().modes.front().omega);
   }
 
   Loads initialize(const Motion& m0) override {
@@ -100,7 +140,7 @@ class PendulumFuel final : public Fuel {
   void fields(FieldSink& out) const override {
     const RectangularTank& t = tank_.tank();
     Dataset walls;
-    add_tank_outline(walls, pose_, t);
+    add_tank_outline(walls, pose_, fuel_tank_.geometry);
     std::vector<std::int64_t> surface;
     constexpr int samples = 41;
     for (int j = 0; j < samples; ++j) {
@@ -181,6 +221,7 @@ class PendulumFuel final : public Fuel {
   }
 
   const Log* log_ = nullptr;
+  FuelTank fuel_tank_;
   SloshingTank tank_;
   double initial_displacement_ = 0;
   SloshingTank::State committed_, trial_;

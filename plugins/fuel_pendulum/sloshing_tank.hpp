@@ -16,7 +16,8 @@
 // theory the model comes from); exact in the body's motion.
 #include "mass_loads.hpp"
 #include "rectangular_tank_modes.hpp"
-#include <sloshwing/rectangular_tank.hpp>
+#include <sloshwing/toolkit/fuel_tank.hpp>
+#include <sloshwing/toolkit/newmark.hpp>
 
 #include <sloshwing/sloshwing.hpp>
 

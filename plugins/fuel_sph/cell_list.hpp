@@ -22,25 +22,12 @@
 #include <omp.h>
 #endif
 
+#include <sloshwing/toolkit/tank_geometry.hpp>
+
 namespace sloshwing::fuel_sph {
 
-struct Box {
-  double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
-
-  static Box around(const double* x, const double* y, std::size_t n) {
-    Box b{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-          std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
-    for (std::size_t i = 0; i < n; ++i) {
-      b.x_min = std::min(b.x_min, x[i]);
-      b.x_max = std::max(b.x_max, x[i]);
-      b.y_min = std::min(b.y_min, y[i]);
-      b.y_max = std::max(b.y_max, y[i]);
-    }
-    return b;
-  }
-  Box expanded(double margin) const { return {x_min - margin, y_min - margin, x_max + margin, y_max + margin}; }
-  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
-};
+// The particles' bounding boxes are the toolkit's Box.
+using sloshwing::Box;
 
 class CellList {
  public:

@@ -1,15 +1,13 @@
 // Keys of the fuel_sph plugin (all lengths in metres, body coordinates from the reference point):
 //
-//   [fuel.tank]  kind = "rectangle": width, height, centre = [x, y] (default [0, 0])
-//                kind = "polygon":   points = [[x, y], ...] counter-clockwise (closing point optional)
-//                baffles = [[x1, y1, x2, y2], ...]  optional thin walls inside the tank
-//   fill (depth fraction of the tank height) | fill_volume [m^2 per unit span] | column = [w, h]
+//   the tank, its fill and the fuel's density as every fuel plugin reads them
+//                (sloshwing/toolkit/fuel_tank.hpp: [fuel.tank] kind = "rectangle" | "polygon" |
+//                "aerofoil" | "pod", baffles; fill | fill_volume | column; fuel_density | density_ratio)
 //   initial_wave_amplitude  [m] first-mode tilt of a level fill: a cos(pi (x - x_min) / width)
 //   initial_surface = "level" | "tank"   a level fill's surface at t = 0: level under gravity at
 //                              the initial pose (same volume), or parallel to the tank's floor
 //   dx [m] | particles_across   lattice spacing, or particles across the tank's width
 //   h_factor = 2               h / dx
-//   fuel_density = 800         rho0 [kg/m^3]
 //   viscosity = 1e-6           kinematic nu [m^2/s] in Morris's term
 //   sound_speed | max_speed    c0 directly, or the largest fluid speed expected besides free fall
 //   walls = "dynamic" | "extrapolated"   wall-particle pressure from their own density, or from the fluid
@@ -33,44 +31,13 @@ std::string str(double v) {
   return s.str();
 }
 
-TankGeometry read_tank(const Params& t) {
-  TankGeometry tank;
-  if (t.get_choice("kind", {"rectangle", "polygon"}) == "rectangle") {
-    const double width = t.get_number("width", Bounds::positive());
-    const double height = t.get_number("height", Bounds::positive());
-    Point centre;
-    if (t.has("centre")) {
-      const auto c = t.get_vector("centre");
-      if (c.size() != 2) throw t.error("centre", "expected [x, y] in metres (body coordinates)");
-      centre = {c[0], c[1]};
-    }
-    tank = TankGeometry::rectangle(width, height, centre);
-  } else {
-    for (const auto& row : t.get_rows("points", 2)) tank.outline.push_back({row[0], row[1]});
-    if (tank.outline.size() > 1 && tank.outline.front().x == tank.outline.back().x &&
-        tank.outline.front().y == tank.outline.back().y)
-      tank.outline.pop_back();
-    if (tank.outline.size() < 3) throw t.error("points", "a tank outline needs at least three points");
-    const double area = tank.signed_area();
-    if (!(area > 0))
-      throw t.error("points", area < 0 ? "the outline runs clockwise; list the points counter-clockwise"
-                                       : "the outline encloses no area");
-  }
-  if (t.has("baffles")) {
-    for (const auto& row : t.get_rows("baffles", 4)) {
-      const Segment s{{row[0], row[1]}, {row[2], row[3]}};
-      if (std::hypot(s.b.x - s.a.x, s.b.y - s.a.y) <= 0) throw t.error("baffles", "a baffle has zero length");
-      tank.baffles.push_back(s);
-    }
-  }
-  return tank;
-}
-
 }  // namespace
 
 SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   SphConfiguration cfg;
-  cfg.tank = read_tank(p.get_table("tank"));
+  const FuelTank fuel = read_fuel_tank(p, ctx);
+  cfg.tank = fuel.geometry;
+  cfg.fill_fraction = fuel.fill;
   const Box box = cfg.tank.bounding_box();
   const double width = box.x_max - box.x_min, height = box.y_max - box.y_min;
   const double g = ctx.reference.gravity;
@@ -88,33 +55,26 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // exact to 0.1 % (1.3 dx: 2.6 %). The cost is about 50 neighbours and 4 wall layers instead of
   // 28 and 3, partly repaid by the longer stable time step.
   cfg.h_factor = p.get_number("h_factor", 2.0, Bounds::closed(1.0, 3.0));
+  // The lattice is counted before it is made: a spacing far too fine would otherwise take all the
+  // machine's memory before anything could say so (about 400 bytes per particle).
+  const double lattice_nodes = (width / dx + 12) * (height / dx + 12);
+  if (lattice_nodes > 5e7)
+    throw p.error(dx_key, "dx = " + str(dx) + " m would lay about " + str(lattice_nodes) + " lattice nodes in a tank of " +
+                              str(width) + " x " + str(height) + " m (the limit is 5e7, about 20 GB)");
   if (width < 3 * dx || height < 3 * dx)
     throw p.error(dx_key, "dx = " + str(dx) + " m is too coarse for a tank of " + str(width) + " x " + str(height) + " m");
 
   // Fluid at t = 0.
-  const int fills = int(p.has("fill")) + int(p.has("fill_volume")) + int(p.has("column"));
-  if (fills != 1) throw p.error("fill", "give exactly one of fill (depth fraction), fill_volume [m^2] and column = [width, height]");
-  double depth = 0;
-  if (p.has("column")) {
-    const auto c = p.get_vector("column", Bounds::positive());
-    if (c.size() != 2) throw p.error("column", "expected [width, height] in metres");
-    if (c[0] > width || c[1] > height) throw p.error("column", "the column is larger than the tank");
-    if (c[0] < 3 * dx) throw p.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the column");
+  const double depth = fuel.column ? fuel.column_height : fuel.level - box.y_min;
+  if (fuel.column) {
+    if (fuel.column_width < 3 * dx) throw p.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the column");
     cfg.fill.kind = FillSpec::Kind::column;
-    cfg.fill.column_width = c[0];
-    cfg.fill.column_height = depth = c[1];
+    cfg.fill.column_width = fuel.column_width;
+    cfg.fill.column_height = fuel.column_height;
     if (p.has("initial_wave_amplitude"))
       throw p.error("initial_wave_amplitude", "applies to a level fill (fill or fill_volume), not to a column");
   } else {
-    if (p.has("fill")) {
-      cfg.fill.level = box.y_min + p.get_number("fill", Bounds::open(0, 1)) * height;
-    } else {
-      const double area = p.get_number("fill_volume", Bounds::positive());
-      if (!(area < cfg.tank.signed_area()))
-        throw p.error("fill_volume", "exceeds the tank's area of " + str(cfg.tank.signed_area()) + " m^2");
-      cfg.fill.level = cfg.tank.level_for_area(area);
-    }
-    depth = cfg.fill.level - box.y_min;
+    cfg.fill.level = fuel.level;
     const double a = p.get_number("initial_wave_amplitude", 0.0, Bounds::any());
     if (std::abs(a) > 0 && !(std::abs(a) < depth - dx && std::abs(a) < box.y_max - cfg.fill.level))
       throw p.error("initial_wave_amplitude", "the tilted surface must stay inside the tank and above its floor");
@@ -143,7 +103,7 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
 
   // The paper's physical fuel properties; at coarse resolution the physical viscosity of fuel is
   // far below the numerical dissipation, and a larger (artificial) value may be given.
-  const double rho0 = p.get_number("fuel_density", 800.0, Bounds::positive());
+  const double rho0 = fuel.density;
   const double nu = p.get_number("viscosity", 1e-6, Bounds::non_negative());
   cfg.settings = make_settings(dx, cfg.h_factor, rho0, c0, nu, g);
   cfg.settings.physics.delta = p.get_number("delta_sph", 0.0, Bounds::closed(0, 1));

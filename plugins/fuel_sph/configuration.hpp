@@ -6,6 +6,7 @@
 
 #include <sloshwing/context.hpp>
 #include <sloshwing/params.hpp>
+#include <sloshwing/toolkit/fuel_tank.hpp>
 
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@ struct SphConfiguration {
   SolverSettings settings;
   TankGeometry tank;
   FillSpec fill;
-  double h_factor = 1.5;
+  double h_factor = 2;
+  double fill_fraction = 0;            // liquid depth / tank height at rest
   std::vector<Point> pressure_probes;  // body frame, inside the tank
   std::vector<double> level_probes;    // body-frame abscissae within the tank's width
   std::vector<std::string> warnings;   // for the run log

@@ -40,11 +40,11 @@ class FuelSph final : public Fuel {
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;
     SphConfiguration cfg = read_configuration(p, ctx);
+    fill_ = cfg.fill_fraction;
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
     pressure_probes_ = cfg.pressure_probes;
     level_probes_ = cfg.level_probes;
     if (solver_->fluid_count() < 1) throw p.error("fill", "no particle lies in the filled part of the tank");
-    if (solver_->fluid_count() > 50'000'000) throw p.error("dx", "more than 50 million fluid particles");
     for (const auto& w : cfg.warnings) log_->warn(w);
     const SolverSettings& s = solver_->settings();
     std::ostringstream m;
@@ -54,6 +54,33 @@ class FuelSph final : public Fuel {
       << " kg/m, integrator " << (s.scheme == Scheme::newmark ? "newmark" : "symplectic") << ", walls "
       << (s.physics.walls == WallModel::extrapolated ? "extrapolated" : "dynamic");
     log_->info(m.str());
+  }
+
+  // The particles as laid out, at rest in the body's reference pose: point masses, so the inertia
+  // is that of the fluid the solver moves, sum m r^2.
+  MassProperties mass_at_rest() const override {
+    const double m = solver_->settings().physics.particle_mass;
+    MassProperties out;
+    for (const Point& q : solver_->layout().fluid) {
+      out.mass += m;
+      out.x += m * q.x;
+      out.y += m * q.y;
+      out.inertia += m * (q.x * q.x + q.y * q.y);
+    }
+    out.x /= out.mass;
+    out.y /= out.mass;
+    out.density = solver_->settings().physics.eos.reference_density();
+    return out;
+  }
+
+  void parameters(ScalarSink& out) const override {
+    const SolverSettings& s = solver_->settings();
+    out.add("fill", fill_);
+    out.add("fuel_density", s.physics.eos.reference_density());
+    out.add("fuel_mass", static_cast<double>(solver_->fluid_count()) * s.physics.particle_mass);
+    out.add("particles", static_cast<double>(solver_->fluid_count()));
+    out.add("dx", s.dx);
+    out.add("sound_speed", s.physics.eos.reference_sound_speed());
   }
 
   Loads initialize(const Motion& m0) override { return solver_->initialize(m0); }
@@ -87,7 +114,8 @@ class FuelSph final : public Fuel {
     const Energies e = solver_->committed_energies(), e0 = solver_->initial_energies();
     const Loads& l = solver_->committed_loads();
     const Particles& s = solver_->committed();
-    out.add("kinetic_energy", e.kinetic);
+    // All four relative to t = 0, so that total = kinetic + potential + elastic.
+    out.add("kinetic_energy", e.kinetic - e0.kinetic);
     out.add("potential_energy", e.potential - e0.potential);
     out.add("elastic_energy", e.elastic - e0.elastic);
     out.add("total_energy", e.total() - e0.total());
@@ -151,6 +179,7 @@ class FuelSph final : public Fuel {
   std::unique_ptr<SphSolver> solver_;
   std::vector<Point> pressure_probes_;
   std::vector<double> level_probes_;
+  double fill_ = 0;
   bool warned_ = false;
 };
 

@@ -14,30 +14,49 @@ namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
 
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 class PitchPlunge final : public Structure {
  public:
   void configure(const Params& p, const Context& ctx) override {
-    const SectionParameters s = read_section_parameters(p);
+    params_ = read_section_parameters(p);
+    log_ = ctx.log;
 
     const std::string who = "structure plugin 'pitch_plunge'";
-    const double b = ctx.reference.require(ctx.reference.semichord, "semichord", who);
-    const double rho = ctx.reference.require(ctx.reference.density, "density", who);
+    b_ = ctx.reference.require(ctx.reference.semichord, "semichord", who);
+    rho_ = ctx.reference.require(ctx.reference.density, "density", who);
+    gravity_ = ctx.reference.gravity;
+    // "dry": x_alpha and r_alpha^2 are the structure's own and f_s is given by hand; "with_fuel":
+    // mu, x_alpha and r_alpha^2 are those of structure plus fuel at rest, the paper's choice
+    // (section 5.3.1), and the dry section and f_s follow from the fuel the fuel plugins report.
+    with_fuel_ = p.get_choice_or("section_properties", {"dry", "with_fuel"}, "dry") == "with_fuel";
+    if (with_fuel_ && p.has("fuel_mass_factor"))
+      throw p.error("fuel_mass_factor", "is derived from the fuel's mass with section_properties = \"with_fuel\"; leave it out");
+    // "loaded": the springs are measured from the equilibrium under the fuel's weight at rest, so
+    // a fuelled section at rest stays at rest; "unloaded": the springs are relaxed at the reference
+    // pose and the fuel's weight deflects the section.
+    loaded_ = p.get_choice_or("equilibrium", {"loaded", "unloaded"}, "loaded") == "loaded";
+
     const bool has_speed_index = p.has("speed_index"), has_omega = p.has("omega_alpha");
     if (has_speed_index == has_omega)
       throw p.error("speed_index", "give exactly one of speed_index (V_f, with [reference] speed) and omega_alpha [rad/s]");
-    double omega_alpha;
     if (has_speed_index) {
       speed_index_ = p.get_number("speed_index", Bounds::positive());
       const double U = ctx.reference.require(ctx.reference.speed, "speed", who + " with speed_index");
       if (!(U > 0)) throw p.error("speed_index", "needs a free-stream [reference] speed > 0");
-      omega_alpha = U / (b * speed_index_ * std::sqrt(s.mass_ratio));
+      omega_alpha_ = U / (b_ * speed_index_ * std::sqrt(params_.mass_ratio));
     } else {
-      omega_alpha = p.get_number("omega_alpha", Bounds::positive());
+      omega_alpha_ = p.get_number("omega_alpha", Bounds::positive());
       const double U = std::isnan(ctx.reference.speed) ? 0.0 : ctx.reference.speed;
-      speed_index_ = U / (b * omega_alpha * std::sqrt(s.mass_ratio));
+      speed_index_ = U / (b_ * omega_alpha_ * std::sqrt(params_.mass_ratio));
     }
-    const double total_mass = s.mass_ratio * std::numbers::pi * rho * b * b;
-    section_ = Section(s, SectionScales{b, omega_alpha, total_mass / s.fuel_mass_factor});
+    total_mass_ = params_.mass_ratio * std::numbers::pi * rho_ * b_ * b_;
+    if (!with_fuel_) section_ = Section(params_, SectionScales{b_, omega_alpha_, total_mass_ / params_.fuel_mass_factor});
+    fuel_mass_factor_ = params_.fuel_mass_factor;
 
     initial_.q = Section::Vector(p.get_number("initial_h", 0.0, Bounds::any()),
                                  p.get_number("initial_alpha_deg", 0.0, Bounds::closed(-90, 90)) * degree);
@@ -46,30 +65,93 @@ class PitchPlunge final : public Structure {
     limit_alpha_ = p.get_number("limit_alpha_deg", 90.0, Bounds::positive()) * degree;
     limit_h_ = p.get_number("limit_h", 100.0, Bounds::positive());
     elastic_axis_ = std::isnan(ctx.reference.elastic_axis) ? 0.0 : ctx.reference.elastic_axis;
-    // The paper's slosh index S_f = 1 / (k_sl sqrt(mu_f)), k_sl = sqrt(w_a^2 b / g),
-    // mu_f = (m_d + m_f) / (pi rho_f b^2). The fuel loads arrive dimensional, so S_f does not enter
-    // the equations here (F = f_s S_f^2/pi {2 C_f, 4 C_g} is what the SI conversion produces); it
-    // is reported to compare scenes with the paper's when the fuel density is given.
-    if (p.has("fuel_density")) {
-      const double rho_f = p.get_number("fuel_density", Bounds::positive());
-      const double g = ctx.reference.require(ctx.reference.gravity, "gravity", who);
-      const double mu_f = s.mass_ratio * rho / rho_f;
-      slosh_index_ = 1.0 / (std::sqrt(omega_alpha * omega_alpha * b / g) * std::sqrt(mu_f));
+    if (p.has("fuel_density")) fuel_density_ = p.get_number("fuel_density", Bounds::positive());
+    section_where_ = p.where("section_properties");
+    ctx.log->info("omega_alpha = " + str(omega_alpha_) + " rad/s, V_f = " + str(speed_index_) +
+                  (with_fuel_ ? std::string(", mu, x_alpha, r_alpha^2 of structure plus fuel at rest")
+                              : ", dry mass = " + str(section_.scales().dry_mass) + " kg/m"));
+  }
+
+  // The fuel at rest: with section_properties = "with_fuel" it fixes the dry section; with the
+  // loaded equilibrium its weight is balanced by the springs' preload.
+  void carry_fuel(const std::vector<MassProperties>& fuel) override {
+    double mass = 0, moment_x = 0, inertia = 0;
+    for (const MassProperties& f : fuel) {
+      const bool needed = with_fuel_ || (loaded_ && gravity_ != 0);
+      if (!f.known()) {
+        if (needed)
+          throw InputError(section_where_, "[structure] section_properties",
+                           "a fuel plugin of this case does not report its mass at rest (Fuel::mass_at_rest), which " +
+                               std::string(with_fuel_ ? "section_properties = \"with_fuel\"" : "equilibrium = \"loaded\"") +
+                               " needs");
+        continue;
+      }
+      mass += f.mass;
+      moment_x += f.mass * f.x;
+      inertia += f.inertia;
+      if (f.density > 0 && std::isnan(fuel_density_)) fuel_density_ = f.density;
     }
-    ctx.log->info("omega_alpha = " + std::to_string(omega_alpha) + " rad/s, V_f = " + std::to_string(speed_index_) +
-                  ", dry mass = " + std::to_string(section_.scales().dry_mass) + " kg/m" +
-                  (std::isnan(slosh_index_) ? std::string() : ", S_f = " + std::to_string(slosh_index_)));
+    fuel_mass_ = mass;
+    // The preload that balances the fuel's weight at rest: its weight acts at the fuel's centre of
+    // mass (moment_about of (0, -m g) at arm x is m g x, nose-up).
+    if (loaded_) preload_ = Loads{0, mass * gravity_, -moment_x * gravity_};
+    if (!with_fuel_) return;
+    if (!(mass < total_mass_)) {
+      std::ostringstream s;
+      s << "the fuel's mass " << mass << " kg/m is not less than the total mass mu pi rho b^2 = " << total_mass_
+        << " kg/m that section_properties = \"with_fuel\" makes mass_ratio";
+      throw InputError(section_where_, "[structure] mass_ratio", s.str());
+    }
+    const FuelledSection f = fuelled_matrices(params_, total_mass_, b_, mass, moment_x, inertia);
+    if (!(f.matrices.r_alpha_sq > f.matrices.x_alpha * f.matrices.x_alpha)) {
+      std::ostringstream s;
+      s << "the dry section left after taking out the fuel (" << mass << " kg/m at x = " << moment_x / mass
+        << " m) has r_alpha^2 = " << f.matrices.r_alpha_sq << " <= x_alpha^2 = " << f.matrices.x_alpha * f.matrices.x_alpha
+        << ": no positive-definite mass matrix; less fuel, or a tank nearer the elastic axis";
+      throw InputError(section_where_, "[structure] radius_of_gyration_sq", s.str());
+    }
+    section_ = Section(f.matrices, SectionScales{b_, omega_alpha_, f.dry_mass});
+    fuel_mass_factor_ = f.fuel_mass_factor;
+    dry_ = f.matrices;
+    std::ostringstream s;
+    s << "totals with fuel at rest: mu = " << params_.mass_ratio << ", x_alpha = " << params_.static_imbalance
+      << ", r_alpha^2 = " << params_.radius_of_gyration_sq << "; fuel " << mass << " kg/m ("
+      << 100 * mass / total_mass_ << " % of the total); dry section: x_alpha = " << dry_.x_alpha
+      << ", r_alpha^2 = " << dry_.r_alpha_sq << " (of the dry mass " << f.dry_mass << " kg/m), f_s = " << fuel_mass_factor_;
+    log_->info(s.str());
+  }
+
+  void parameters(ScalarSink& out) const override {
+    out.add("speed_index", speed_index_);
+    out.add("omega_alpha", omega_alpha_);
+    out.add("mass_ratio", params_.mass_ratio);
+    out.add("fuel_mass_factor", fuel_mass_factor_);
+    out.add("dry_mass", section_.scales().dry_mass);
+    out.add("dry_static_imbalance", with_fuel_ ? dry_.x_alpha : params_.static_imbalance);
+    out.add("dry_radius_of_gyration_sq", with_fuel_ ? dry_.r_alpha_sq : params_.radius_of_gyration_sq);
+    if (fuel_mass_ > 0) out.add("fuel_mass_fraction", fuel_mass_ / total_mass_);
+    // The paper's fuel groups (section 4): k_sl = sqrt(w_a^2 b / g), mu_f = (m_d + m_f)/(pi rho_f b^2),
+    // slosh index S_f = 1 / (k_sl sqrt(mu_f)).
+    if (gravity_ > 0) {
+      const double k_sl = std::sqrt(omega_alpha_ * omega_alpha_ * b_ / gravity_);
+      out.add("slosh_frequency", k_sl);
+      if (!std::isnan(fuel_density_)) {
+        const double mu_f = total_mass_ / (std::numbers::pi * fuel_density_ * b_ * b_);
+        out.add("fuel_mass_ratio", mu_f);
+        out.add("slosh_index", 1.0 / (k_sl * std::sqrt(mu_f)));
+      }
+    }
   }
 
   Motion initial_motion() const override { return section_.to_motion(initial_); }
 
   Motion initialize(const Loads& loads0) override {
-    committed_ = trial_ = section_.with_consistent_acceleration(initial_, loads0);
+    committed_ = trial_ = section_.with_consistent_acceleration(initial_, loads0 + preload_);
     return section_.to_motion(committed_);
   }
 
   Motion advance(double t, double dt, const Loads& loads_end) override {
-    trial_ = section_.step(committed_, dt, loads_end);
+    trial_ = section_.step(committed_, dt, loads_end + preload_);
     // A linear section pitched past the limit is no longer a model of anything (a flutter run
     // above the boundary grows without bound): stop with a diagnostic rather than write garbage.
     if (!(std::abs(trial_.q(1)) <= limit_alpha_) || !(std::abs(trial_.q(0)) <= limit_h_)) {
@@ -84,7 +166,7 @@ class PitchPlunge final : public Structure {
 
   void commit() override { committed_ = trial_; }
 
-  double reference_period() const override { return 2 * std::numbers::pi / section_.scales().omega_alpha; }
+  double reference_period() const override { return 2 * std::numbers::pi / omega_alpha_; }
 
   void scalars(ScalarSink& out) const override {
     out.add("h", committed_.q(0));
@@ -92,8 +174,6 @@ class PitchPlunge final : public Structure {
     out.add("h_rate", committed_.v(0));      // dh/dtau
     out.add("alpha_rate", committed_.v(1));  // dalpha/dtau
     out.add("energy", section_.energy(committed_));  // non-dimensional, in units of m_d b^2 w_a^2
-    out.add("speed_index", speed_index_);
-    if (!std::isnan(slosh_index_)) out.add("slosh_index", slosh_index_);
   }
 
   // The chord line and the elastic axis, moving with the section.
@@ -124,11 +204,19 @@ class PitchPlunge final : public Structure {
   }
 
  private:
+  SectionParameters params_;  // as the case gives them
+  const Log* log_ = nullptr;
+  SourceLocation section_where_;
+  bool with_fuel_ = false, loaded_ = true;
+  double b_ = 0, rho_ = 0, gravity_ = 0, omega_alpha_ = 0, total_mass_ = 0;
+  double fuel_mass_ = 0, fuel_mass_factor_ = 1;
+  double fuel_density_ = std::numeric_limits<double>::quiet_NaN();  // for S_f: the fuel's, or fuel_density
+  SectionMatrices dry_;      // with_fuel: the dry section derived from the totals
+  Loads preload_;            // the springs' preload that balances the fuel's weight at rest
   Section section_;
   Section::State initial_, committed_, trial_;
   double speed_index_ = 0, elastic_axis_ = 0;
   double limit_alpha_ = 0, limit_h_ = 0;  // [rad], [semichords]
-  double slosh_index_ = std::numeric_limits<double>::quiet_NaN();  // S_f, when fuel_density is given
 };
 
 }  // namespace

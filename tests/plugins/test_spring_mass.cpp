@@ -2,6 +2,7 @@
 // SDK's Newmark-beta. With test_tuned_mass as its load model the pair is a 2-DOF linear system
 // with an exact solution, so the coupled, iterated, subcycled answer can be checked.
 #include <sloshwing/sloshwing.hpp>
+#include <sloshwing/toolkit/newmark.hpp>
 
 #include <cmath>
 #include <numbers>

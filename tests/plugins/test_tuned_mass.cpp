@@ -2,6 +2,7 @@
 // equivalent-mechanical fuel model). It subcycles: each substep sees the body's position
 // interpolated linearly within the coupled step, and the load is the spring force at the end.
 #include <sloshwing/sloshwing.hpp>
+#include <sloshwing/toolkit/newmark.hpp>
 
 #include <cmath>
 #include <limits>

@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -101,6 +103,19 @@ std::vector<double> read_h5_doubles(const std::filesystem::path& file, const std
   if (count && H5Dread(d.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     throw std::runtime_error("cannot read " + dataset);
   return values;
+}
+
+// A float64 attribute of an object ("/" or a group path), or NaN when it is not there.
+double read_h5_double_attribute(const std::filesystem::path& file, const std::string& object, const std::string& name) {
+  H5 f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (f.id < 0) throw std::runtime_error("cannot open " + file.string());
+  H5 o{H5Oopen(f.id, object.c_str(), H5P_DEFAULT), H5Oclose};
+  if (o.id < 0) throw std::runtime_error("no object " + object + " in " + file.string());
+  if (H5Aexists(o.id, name.c_str()) <= 0) return std::nan("");
+  H5 a{H5Aopen(o.id, name.c_str(), H5P_DEFAULT), H5Aclose};
+  double value = std::nan("");
+  if (H5Aread(a.id, H5T_NATIVE_DOUBLE, &value) < 0) throw std::runtime_error("cannot read attribute " + name);
+  return value;
 }
 
 }  // namespace sloshwing::test

@@ -31,6 +31,9 @@ std::vector<double> read_h5_doubles(const std::filesystem::path& file, const std
 // Its dimensions.
 std::vector<unsigned long long> h5_dims(const std::filesystem::path& file, const std::string& dataset);
 
+// A float64 attribute of an HDF5 object ("/" or a group path); NaN when it is not there.
+double read_h5_double_attribute(const std::filesystem::path& file, const std::string& object, const std::string& name);
+
 // Shell-quotes a word.
 std::string quote(const std::string& word);
 

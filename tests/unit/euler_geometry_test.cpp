@@ -1,6 +1,6 @@
 // The NACA 64A010 section of aero_euler: the tabulated ordinates, the thickness of a 64A010 (10 %
 // at about 40 % chord), the closed trailing edge and the round nose.
-#include "aero_euler/aerofoil.hpp"
+#include <sloshwing/toolkit/aerofoil.hpp>
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 namespace {
 
-using sloshwing::aero_euler::SymmetricAerofoil;
+using sloshwing::SymmetricAerofoil;
 
 TEST(EulerAerofoil, MaximumThicknessIsTenPercentNearFortyPercentChord) {
   const auto a = SymmetricAerofoil::naca64a010();

@@ -6,6 +6,8 @@
 #include "fuel_pendulum/rectangular_tank_modes.hpp"
 #include "fuel_pendulum/sloshing_tank.hpp"
 
+#include <sloshwing/toolkit/fuel_tank.hpp>
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -124,21 +126,22 @@ TEST(RectangularTankModes, TheRigidPartHasAPositiveInertia) {
 
 // ---- frozen fuel ------------------------------------------------------------------------------
 
-sloshwing::RectangularTank tank_for_frozen_fuel() {
-  sloshwing::RectangularTank t;
-  t.center_x = 0.2;
-  t.center_y = -0.1;
-  t.width = 0.5;
-  t.height = 0.3;
-  t.depth = 0.12;  // fill 0.4
-  return t;
+// A 0.5 m x 0.3 m tank centred at (0.2, -0.1), 0.4 full of fuel of density 800 kg/m^3, as the
+// shared tank reader describes it; the frozen fuel is its liquid at rest.
+sloshwing::MassProperties frozen_fuel_of_the_tank() {
+  sloshwing::FuelTank t;
+  t.kind = "rectangle";
+  t.geometry = sloshwing::TankGeometry::rectangle(0.5, 0.3, {0.2, -0.1});
+  t.density = 800.0;
+  t.level = -0.1 - 0.15 + 0.12;
+  return t.liquid_mass();
 }
 
 TEST(FrozenFuel, TheLiquidIsARectangleOnTheTankFloor) {
-  const auto f = ff::frozen_liquid(tank_for_frozen_fuel(), 800.0);
+  const auto f = frozen_fuel_of_the_tank();
   EXPECT_DOUBLE_EQ(f.mass, 800.0 * 0.5 * 0.12);
-  EXPECT_DOUBLE_EQ(f.cg_x, 0.2);
-  EXPECT_NEAR(f.cg_y, -0.1 - 0.15 + 0.06, 1e-15);
+  EXPECT_DOUBLE_EQ(f.x, 0.2);
+  EXPECT_NEAR(f.y, -0.1 - 0.15 + 0.06, 1e-15);
   // The polar moment about the centroid, integrated over the rectangle with 2-point Gauss-Legendre
   // rules on 10 x 10 cells, exact for the quadratic integrand up to rounding.
   const int cells = 10;
@@ -151,15 +154,15 @@ TEST(FrozenFuel, TheLiquidIsARectangleOnTheTankFloor) {
           const double x = w * ((i + 0.5 + gx) / cells - 0.5), y = d * ((j + 0.5 + gy) / cells - 0.5);
           inertia += 800.0 * (x * x + y * y) * 0.25 * (w / cells) * (d / cells);
         }
-  EXPECT_NEAR(f.inertia, inertia, 1e-12 * inertia);
+  EXPECT_NEAR(f.inertia_about_centre(), inertia, 1e-12 * inertia);
 }
 
 TEST(FrozenFuel, AtRestTheLoadIsTheWeightAtTheCentreOfMass) {
-  const auto f = ff::frozen_liquid(tank_for_frozen_fuel(), 800.0);
+  const auto f = frozen_fuel_of_the_tank();
   const auto l = ff::rigid_fuel_loads(f, sloshwing::Motion{}, g);
   EXPECT_EQ(l.fx, 0.0);
   EXPECT_DOUBLE_EQ(l.fy, -f.mass * g);
-  EXPECT_DOUBLE_EQ(l.mz, f.mass * g * f.cg_x);  // nose-up positive: weight behind the reference point (x > 0)
+  EXPECT_DOUBLE_EQ(l.mz, f.mass * g * f.x);  // nose-up positive: weight behind the reference point (x > 0)
 }
 
 // A smooth motion of the body with its exact derivatives.
@@ -180,20 +183,20 @@ sloshwing::Motion trajectory(double t) {
 TEST(FrozenFuel, LoadsAreMinusTheRateOfChangeOfMomentumPlusTheWeight) {
   // Momentum and angular momentum (about the inertial origin) of the fuel from the SDK's
   // body_point, differentiated by central differences (error O(dt^2) ~ 1e-8 of the values).
-  const auto f = ff::frozen_liquid(tank_for_frozen_fuel(), 800.0);
+  const auto f = frozen_fuel_of_the_tank();
   auto momentum = [&](double t) {
-    const auto p = sloshwing::body_point(trajectory(t), f.cg_x, f.cg_y);
+    const auto p = sloshwing::body_point(trajectory(t), f.x, f.y);
     // Angular momentum nose-up (clockwise) positive, like omega: the orbital part is r x v with
     // the sign turned, y vx - x vy.
     return std::array<double, 3>{f.mass * p.vx, f.mass * p.vy,
-                                 f.inertia * trajectory(t).omega + f.mass * (p.y * p.vx - p.x * p.vy)};
+                                 f.inertia_about_centre() * trajectory(t).omega + f.mass * (p.y * p.vx - p.x * p.vy)};
   };
   const double t = 0.7, dt = 1e-4;
   const auto before = momentum(t - dt), after = momentum(t + dt);
   const double dPx = (after[0] - before[0]) / (2 * dt), dPy = (after[1] - before[1]) / (2 * dt);
   const double dH = (after[2] - before[2]) / (2 * dt);
   const sloshwing::Motion m = trajectory(t);
-  const auto cg = sloshwing::body_point(m, f.cg_x, f.cg_y);
+  const auto cg = sloshwing::body_point(m, f.x, f.y);
   // The structure feels F = weight - dP/dt and, about the reference point at (m.x, m.y),
   // M = (torque of the weight about the origin - dH/dt) - (moment of F about the origin at r_ref).
   const double Fx = -dPx, Fy = -f.mass * g - dPy;

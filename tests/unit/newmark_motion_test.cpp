@@ -1,6 +1,6 @@
 // Newmark-beta and the rigid-body kinematics helpers of the SDK.
 #include <sloshwing/motion.hpp>
-#include <sloshwing/newmark.hpp>
+#include <sloshwing/toolkit/newmark.hpp>
 
 #include <gtest/gtest.h>
 

@@ -10,6 +10,7 @@
 // hook that a plugin does not provide fails loudly (NotProvided) when the case needs it.
 #include <sloshwing/context.hpp>
 #include <sloshwing/errors.hpp>
+#include <sloshwing/mass.hpp>
 #include <sloshwing/motion.hpp>
 #include <sloshwing/output.hpp>
 #include <sloshwing/params.hpp>
@@ -53,6 +54,10 @@ class SLOSHWING_VISIBLE Plugin {
   // Profiles for the HDF5 history at an output step (the steps of the VTK output), from the
   // committed state.
   virtual void profiles(ProfileSink&) const {}
+  // The numbers that describe the scene and stay constant through the run (a section's speed
+  // index, a tank's fill), by name. Called once after initialisation; the core logs them and
+  // writes them as attributes "<role>.<name>" of the group /parameters in the HDF5 history.
+  virtual void parameters(ScalarSink&) const {}
 
   // Committed state for restart files. A case with restart output needs both.
   virtual void save_state(StateStore&) const { throw NotProvided("this plugin does not write restart state"); }
@@ -70,6 +75,14 @@ class SLOSHWING_VISIBLE Structure : public Plugin {
   // Trial step from the committed state at t to t + dt under `loads_end`, the sum of all load
   // models' loads at t + dt. Returns the motion at t + dt.
   virtual Motion advance(double t, double dt, const Loads& loads_end) = 0;
+
+  // The fuel each fuel plugin carries, at rest with the body at its reference pose (one entry per
+  // fuel plugin, from Fuel::mass_at_rest; an entry whose mass is NaN stands for a fuel plugin that
+  // does not report it). Called once, after every plugin is configured and
+  // before initial_motion(), so that a structure can hold the totals of structure plus fuel fixed
+  // or balance the fuel's weight. The default ignores it: a structure whose definition does not
+  // depend on the fuel.
+  virtual void carry_fuel(const std::vector<MassProperties>& fuel) { (void)fuel; }
 
   // True when the motion does not depend on the loads (prescribed motion): the scheduler then
   // needs no coupling iterations.
@@ -111,6 +124,12 @@ class SLOSHWING_VISIBLE LoadModel : public Plugin {
 class SLOSHWING_VISIBLE Aerodynamics : public LoadModel {};
 // Fuel in tanks carried by the section. The scheduler sizes `substeps` from stable_dt() or from
 // [coupling] fuel_substeps.
-class SLOSHWING_VISIBLE Fuel : public LoadModel {};
+class SLOSHWING_VISIBLE Fuel : public LoadModel {
+ public:
+  // The fuel at rest with the body at its reference pose, as configured: its mass, centre of mass
+  // and moment of inertia about the reference point (see Structure::carry_fuel). A structure that
+  // needs it refuses a fuel plugin that does not provide it.
+  virtual MassProperties mass_at_rest() const { throw NotProvided("this fuel plugin does not report its mass at rest"); }
+};
 
 }  // namespace sloshwing

@@ -71,6 +71,16 @@ ReferenceScales read_reference(const Params* table, const CaseFile& c) {
   optional("sound_speed", r.sound_speed, Bounds::positive());
   optional("gravity", r.gravity, Bounds::non_negative());
   optional("elastic_axis", r.elastic_axis, Bounds::any());
+  // The paper fixes g b / c^2 (5.435e-4 in its section 6) rather than the semichord: with gravity
+  // and the speed of sound it gives b.
+  if (p.has("gravity_number")) {
+    const double number = p.get_number("gravity_number", Bounds{0, 1, true, false});
+    if (p.has("semichord"))
+      throw p.error("gravity_number", "give either semichord or gravity_number (g b / c^2, which fixes the semichord), not both");
+    const double c = r.require(r.sound_speed, "sound_speed", "[reference] gravity_number");
+    if (!(r.gravity > 0)) throw p.error("gravity_number", "needs gravity > 0");
+    r.semichord = number * c * c / r.gravity;
+  }
   if (p.has("mach")) {
     const double mach = p.get_number("mach", Bounds::non_negative());
     if (p.has("speed")) throw p.error("mach", "give either speed or mach, not both");

@@ -1,6 +1,6 @@
 #include "flutter/flutter_case_reader.hpp"
 
-#include <sloshwing/section_parameters.hpp>
+#include <sloshwing/toolkit/section_parameters.hpp>
 
 namespace sloshwing::flutter {
 

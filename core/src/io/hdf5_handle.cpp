@@ -260,6 +260,17 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
   check(H5Awrite(attr.get(), type.get(), &text), "cannot write " + what, object, file);
 }
 
+void write_double_attribute(hid_t obj, const std::string& name, double value) {
+  const std::string object = object_name_of(obj), file = file_name_of(obj);
+  const std::string what = "attribute '" + name + "' of";
+  if (attribute_exists(obj, name))
+    check(H5Adelete(obj, name.c_str()), "cannot replace " + what, object, file);
+  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "cannot make the dataspace of " + what, object, file);
+  Handle attr = checked(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                        H5Aclose, "cannot create " + what, object, file);
+  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "cannot write " + what, object, file);
+}
+
 std::string read_string_attribute(hid_t obj, const std::string& name) {
   const std::string object = object_name_of(obj), file = file_name_of(obj);
   const std::string what = "attribute '" + name + "' of";

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -254,6 +255,11 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
     write_string_attribute(root.get(), "case_text", info.case_text);
     write_string_attribute(root.get(), "case_path", info.case_path);
     write_string_attribute(root.get(), "sloshwing_version", info.sloshwing_version);
+    if (std::isfinite(info.reference_period)) write_double_attribute(root.get(), "reference_period", info.reference_period);
+  }
+  {
+    Handle parameters = create_group(file, "parameters");
+    for (const auto& [name, value] : info.parameters) write_double_attribute(parameters.get(), name, value);
   }
   {
     Handle plugins = create_group(file, "plugins");

@@ -9,8 +9,13 @@
 //                                     case_text         the case file as read
 //                                     case_path         where it was read from
 //                                     sloshwing_version
+//                                     reference_period  float64: the structure's reference period [s]
+//                                                       (2 pi / omega_alpha for pitch_plunge), when it has one
 //   /plugins                        group; one string attribute per role,
 //                                     e.g. fuel = "<name> <version> <path>"
+//   /parameters                     group; one float64 attribute per number that describes the
+//                                     scene, "<role>.<name>" (structure.speed_index, fuel.fill,
+//                                     reference.gravity_number, ...)
 //   /history/step                   int64   (N)        coupled step number
 //   /history/t                      float64 (N)        time [s]
 //   /history/motion                 float64 (N x 9)    attribute columns = "x y theta vx vy omega ax ay alpha"
@@ -63,6 +68,8 @@ struct RunInfo {
   std::string case_path;
   std::map<std::string, std::string> plugins;  // role -> "name version path"
   std::string sloshwing_version;
+  double reference_period = 0;                 // [s]; NaN when the structure has none
+  std::map<std::string, double> parameters;    // "<role>.<name>" -> value
 };
 
 struct HistoryRow {

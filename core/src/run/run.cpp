@@ -31,6 +31,22 @@ class Collector : public Sink {
 using ScalarCollector = Collector<ScalarSink, double>;
 using ProfileCollector = Collector<ProfileSink, std::vector<double>>;
 
+// The numbers that describe the scene, "<role>.<name>": every plugin's parameters, and the
+// paper's ratio of wave speeds g b / c^2 where the reference scales give it.
+std::map<std::string, double> scene_parameters(const Scene& scene) {
+  std::map<std::string, double> out;
+  for (const auto& p : scene.plugins) {
+    std::map<std::string, double> values;
+    ScalarCollector sink(values);
+    p.object->parameters(sink);
+    for (const auto& [name, value] : values) out[p.role + "." + name] = value;
+  }
+  const ReferenceScales& r = scene.settings.reference;
+  if (std::isfinite(r.semichord) && std::isfinite(r.sound_speed))
+    out["reference.gravity_number"] = r.gravity * r.semichord / (r.sound_speed * r.sound_speed);
+  return out;
+}
+
 // Everything a run writes, in one place so that an unstable stop can flush it all.
 class RunOutputs {
  public:
@@ -49,6 +65,12 @@ class RunOutputs {
     info.case_path = fs::absolute(scene_.case_file.path).string();
     info.sloshwing_version = sloshwing_version();
     for (const auto& p : scene_.plugins) info.plugins[p.role] = p.name + " " + p.info.version + " " + p.info.path.string();
+    info.parameters = scene_parameters(scene_);
+    try {
+      info.reference_period = scene_.structure()->reference_period();
+    } catch (const NotProvided&) {
+      info.reference_period = NAN;
+    }
     history_.emplace(io::HistoryFile::create(file, info));
     if (resume_rows) vtk_.resume_at(scheduler_.committed().t);
   }
@@ -206,6 +228,9 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   for (const auto& p : scene->plugins) roles += " " + p.role + "=" + p.name;
   spdlog::info("case {}:{}; dt = {} s, {} steps, output in {}", scene->case_file.path.string(), roles, grid.dt,
                grid.steps, summary.output_dir.string());
+  std::string groups;
+  for (const auto& [name, value] : scene_parameters(*scene)) groups += fmt::format(" {} = {:.6g};", name, value);
+  if (!groups.empty()) spdlog::info("scene:{}", groups);
 
   const long first = scheduler.committed().step;
   if (!options.restart) {

@@ -1,5 +1,6 @@
 #include "run/scene.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace sloshwing {
@@ -31,6 +32,32 @@ std::filesystem::path cache_directory() {
   if (const char* d = std::getenv("HOME"); d && *d) return std::filesystem::path(d) / ".cache" / "sloshwing";
   return std::filesystem::temp_directory_path() / "sloshwing-cache";
 }
+
+namespace {
+
+// Every fuel plugin's fuel at rest goes to the structure (Structure::carry_fuel) before anything
+// is initialised; a fuel plugin that does not report it is passed on as unknown (NaN mass).
+void hand_fuel_to_structure(Scene& scene) {
+  std::vector<MassProperties> fuel;
+  for (const auto& p : scene.plugins) {
+    if (p.role != "fuel") continue;
+    try {
+      fuel.push_back(std::dynamic_pointer_cast<Fuel>(p.object)->mass_at_rest());
+    } catch (const NotProvided&) {
+      fuel.push_back(MassProperties{NAN, 0, 0, 0, 0});
+    }
+  }
+  const LoadedPlugin& s = scene.plugins.front();
+  try {
+    scene.structure()->carry_fuel(fuel);
+  } catch (const InputError& e) {
+    throw InputError(e);  // a core-made copy, as in configure
+  } catch (const std::exception& e) {
+    throw PluginError("structure plugin '" + s.name + "' failed in carry_fuel: " + e.what());
+  }
+}
+
+}  // namespace
 
 std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
   auto scene = std::make_unique<Scene>();
@@ -74,6 +101,7 @@ std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
     selection.table->reject_unused(who);
     scene->plugins.push_back({selection.role, selection.plugin, infos[selection.plugin], object});
   }
+  hand_fuel_to_structure(*scene);
   return scene;
 }
 

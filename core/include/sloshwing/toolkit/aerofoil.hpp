@@ -1,12 +1,45 @@
-#include "aerofoil.hpp"
-
+#pragma once
+// Toolkit (not part of the versioned interface): the NACA 64A010 section, shared by the Euler
+// plugin (its grid) and the tank reader (tanks inside or under the aerofoil).
+// The NACA 64A010 section as a smooth function y_t(x) (half thickness against chordwise position,
+// both in chords, leading edge at x = 0, trailing edge at x = 1, closed).
+//
+// Ordinates: the NACA 64A010 table of Abbott & von Doenhoff, Theory of Wing Sections, Appendix I,
+// as recomputed by R. Carmichael (Public Domain Aeronautical Software, naca456) with the
+// construction of Ladson & Brooks, NASA TM X-3069; leading-edge radius 0.735 % chord.
+//
+// Interpolation: a cubic spline of y_t in s = sqrt(x). Near the leading edge y_t ~ sqrt(2 r x),
+// which is linear in s, so the spline resolves the nose with the table's stations and the slope
+// dy/ds(0) = sqrt(2 r) (clamped). The 6A-series aft part is nearly straight, so the trailing-edge
+// end is clamped to the slope of the last table interval.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
-namespace sloshwing::aero_euler {
+namespace sloshwing {
 
-SymmetricAerofoil::SymmetricAerofoil(std::vector<double> x, std::vector<double> y, double leading_edge_radius,
+class SymmetricAerofoil {
+ public:
+  // Stations x_k and half thicknesses y_k in chords, x_0 = 0 ... x_n = 1, and the nose radius.
+  SymmetricAerofoil(std::vector<double> x, std::vector<double> y, double leading_edge_radius, std::string name);
+
+  static SymmetricAerofoil naca64a010();
+
+  double half_thickness(double x) const;  // x in [0, 1]; 0 outside
+  const std::string& name() const { return name_; }
+  double leading_edge_radius() const { return radius_; }
+
+ private:
+  std::vector<double> s_, y_, m_;  // knots in sqrt(x), values, second derivatives in s
+  double radius_;
+  std::string name_;
+};
+
+
+inline SymmetricAerofoil::SymmetricAerofoil(std::vector<double> x, std::vector<double> y, double leading_edge_radius,
                                      std::string name)
     : radius_(leading_edge_radius), name_(std::move(name)) {
   const std::size_t n = x.size();
@@ -44,7 +77,7 @@ SymmetricAerofoil::SymmetricAerofoil(std::vector<double> x, std::vector<double> 
   for (std::size_t k = n - 1; k-- > 0;) m_[k] = (r[k] - c[k] * m_[k + 1]) / b[k];
 }
 
-double SymmetricAerofoil::half_thickness(double x) const {
+inline double SymmetricAerofoil::half_thickness(double x) const {
   if (!(x > 0.0) || !(x < 1.0)) return 0.0;
   const double s = std::sqrt(x);
   const auto it = std::upper_bound(s_.begin(), s_.end(), s);
@@ -53,7 +86,7 @@ double SymmetricAerofoil::half_thickness(double x) const {
   return A * y_[k] + B * y_[k + 1] + ((A * A * A - A) * m_[k] + (B * B * B - B) * m_[k + 1]) * h * h / 6.0;
 }
 
-SymmetricAerofoil SymmetricAerofoil::naca64a010() {
+inline SymmetricAerofoil SymmetricAerofoil::naca64a010() {
   // Stations and half thicknesses in per cent chord.
   static const double x_pc[] = {0,  0.5, 0.75, 1.25, 2.5, 5,  7.5, 10, 15, 20, 25, 30, 35,
                                 40, 45,  50,   55,   60,  65, 70,  75, 80, 85, 90, 95, 100};
@@ -68,4 +101,4 @@ SymmetricAerofoil SymmetricAerofoil::naca64a010() {
   return SymmetricAerofoil(std::move(x), std::move(y), 0.735 / 100, "NACA 64A010");
 }
 
-}  // namespace sloshwing::aero_euler
+}  // namespace sloshwing

@@ -1,0 +1,147 @@
+// Fuelled sections (pitch_plunge with section_properties = "with_fuel"): the fuel's mass at rest
+// reaches the structure before anything starts. Frozen fuel under fixed totals is the unfuelled
+// section; a fuelled section at rest, wind off, stays at rest for every fuel plugin; the groups that
+// describe the scene are in the history's attributes.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sloshwing::test;
+namespace fs = std::filesystem;
+
+const std::string cases = std::string(SLOSHWING_SOURCE_DIR) + "/tests/integration/cases/";
+
+fs::path run(const std::string& case_path, const std::string& tag, const std::string& sets) {
+  const auto out = scratch_dir() / tag;
+  const auto r = run_sloshwing("run " + quote(case_path) + " -q --no-progress --out " + quote(out.string()) + " " + sets);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out / "history.h5";
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+// max |a - b| / max |a|
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double diff = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) diff = std::max(diff, std::abs(a[i] - b[i]));
+  return diff / max_abs(a);
+}
+
+// The paper's section 5.3.1: with the totals of section plus fuel at rest held fixed, frozen fuel
+// gives exactly the unfuelled section, whatever the fill and wherever the tank. The unfuelled run
+// is frozen_full_section.toml (the Isogai section wind off, a pitch rate of 1e-5 per unit tau); the
+// fuelled ones give the same keys plus section_properties = "with_fuel" and a frozen fuel. The
+// linear section and the exact rigid-body loads of the frozen fuel agree to the square of the
+// amplitude (1e-10 of it); the coupling tolerances take the iterations far below that, so 1e-9 of
+// the response is the test.
+TEST(FuelledSection, FrozenFuelUnderFixedTotalsIsTheUnfuelledSection) {
+  const auto reference = run(cases + "frozen_full_section.toml", "unfuelled", "");
+  const auto alpha0 = read_h5_doubles(reference, "/history/scalars/structure/alpha");
+  const auto h0 = read_h5_doubles(reference, "/history/scalars/structure/h");
+  struct Tank {
+    const char* tag;
+    double fill, x, y, width, height;
+  };
+  const Tank tanks[] = {{"fill20_aft", 0.2, 1.5, 0.075, 0.5, 0.3},
+                        {"fill50_ahead", 0.5, 0.4, -0.1, 0.6, 0.2},
+                        {"fill90_far", 0.9, 2.3, 0.0, 0.8, 0.1},
+                        {"full_low", 1.0, 1.0, -0.3, 0.4, 0.2}};
+  for (const Tank& t : tanks) {
+    char sets[512];
+    std::snprintf(sets, sizeof sets,
+                  "--set structure.section_properties='\"with_fuel\"' --set fuel.plugin='\"fuel_frozen\"' "
+                  "--set fuel.fill=%.17g --set fuel.fuel_density=800 --set fuel.tank.width=%.17g "
+                  "--set fuel.tank.height=%.17g --set 'fuel.tank.centre=[%.17g, %.17g]' "
+                  "--set coupling.tolerance=1e-12 --set coupling.absolute_tolerance=1e-15 --set coupling.max_iterations=100",
+                  t.fill, t.width, t.height, t.x, t.y);
+    const auto fuelled = run(cases + "frozen_full_section.toml", t.tag, sets);
+    EXPECT_LT(relative_difference(alpha0, read_h5_doubles(fuelled, "/history/scalars/structure/alpha")), 1e-9) << t.tag;
+    EXPECT_LT(relative_difference(h0, read_h5_doubles(fuelled, "/history/scalars/structure/h")), 1e-9) << t.tag;
+    // The fuel is a real share of the total: the test is not of a vanishing fuel.
+    const double fraction = read_h5_double_attribute(fuelled, "/parameters", "structure.fuel_mass_fraction");
+    EXPECT_GT(fraction, 0.05) << t.tag;
+  }
+}
+
+// Wind off, at rest, gravity on: the springs measured from the loaded equilibrium hold the fuel's
+// weight, so the section stays where it is. The unloaded springs let the same weight deflect it:
+// the response then swings about the static deflection, and that swing is the scale the loaded
+// runs are held to.
+struct AtRestCase {
+  const char* plugin;
+  const char* extra;
+  double tolerance;  // of the unloaded run's largest |alpha|
+};
+
+class FuelledSectionAtRest : public ::testing::TestWithParam<AtRestCase> {};
+
+TEST_P(FuelledSectionAtRest, StaysAtRestUnderItsFuelsWeight) {
+  const AtRestCase c = GetParam();
+  const std::string base = std::string("--set fuel.plugin='\"") + c.plugin + "\"' " + c.extra;
+  const auto loaded = run(cases + "fuelled_section_at_rest.toml", "loaded", base);
+  const auto unloaded =
+      run(cases + "fuelled_section_at_rest.toml", "unloaded", base + " --set structure.equilibrium='\"unloaded\"'");
+  const double sag = max_abs(read_h5_doubles(unloaded, "/history/scalars/structure/alpha"));
+  const double h_sag = max_abs(read_h5_doubles(unloaded, "/history/scalars/structure/h"));
+  // The weight does deflect the unloaded section, nose-up (the fuel lies aft of the elastic axis)
+  // by about 2 m_f g x_f / K_alpha at the extreme of the swing.
+  ASSERT_GT(sag, 1e-4) << c.plugin;
+  const double still = max_abs(read_h5_doubles(loaded, "/history/scalars/structure/alpha"));
+  const double h_still = max_abs(read_h5_doubles(loaded, "/history/scalars/structure/h"));
+  EXPECT_LT(still, c.tolerance * sag) << c.plugin << ": largest |alpha| " << still << " rad against a swing of " << sag;
+  EXPECT_LT(h_still, c.tolerance * h_sag) << c.plugin << ": largest |h| " << h_still << " against " << h_sag;
+}
+
+// Frozen and pendulum fuel at rest are exactly in equilibrium (their loads at rest are the weight at
+// the reported centre of mass): round-off. SPH fuel starts hydrostatic on its lattice, and its
+// residual acoustic motion (pressure waves of a few 1e-3 of the hydrostatic head, plugins/fuel_sph/
+// README.md) moves the section by a fraction of a per cent of the unloaded swing: 2 % is held.
+INSTANTIATE_TEST_SUITE_P(
+    EveryFuelPlugin, FuelledSectionAtRest,
+    ::testing::Values(AtRestCase{"fuel_frozen", "", 1e-9}, AtRestCase{"fuel_pendulum", "", 1e-9},
+                      AtRestCase{"fuel_sph", "--set fuel.dx=0.01 --set fuel.integrator='\"symplectic\"' --set fuel.delta_sph=0.1",
+                                 0.02}),
+    [](const auto& info) { return std::string(info.param.plugin); });
+
+TEST(FuelledSection, HistoryHoldsTheGroupsThatDescribeTheScene) {
+  const auto h = run(cases + "fuelled_section_at_rest.toml", "groups", "--set simulation.periods=0.1");
+  auto attribute = [&](const char* name) { return read_h5_double_attribute(h, "/parameters", name); };
+  const double b = 1, g = 9.80665, omega = 20, rho = 1.225, mu = 60, rho_f = 800;
+  EXPECT_DOUBLE_EQ(attribute("structure.omega_alpha"), omega);
+  EXPECT_NEAR(read_h5_double_attribute(h, "/", "reference_period"), 2 * M_PI / omega, 1e-15);
+  // k_sl = sqrt(w_a^2 b / g), mu_f = (m_d + m_f) / (pi rho_f b^2), S_f = 1 / (k_sl sqrt(mu_f)).
+  const double k_sl = std::sqrt(omega * omega * b / g), mu_f = mu * rho / rho_f;
+  EXPECT_NEAR(attribute("structure.slosh_frequency"), k_sl, 1e-12);
+  EXPECT_NEAR(attribute("structure.fuel_mass_ratio"), mu_f, 1e-12);
+  EXPECT_NEAR(attribute("structure.slosh_index"), 1 / (k_sl * std::sqrt(mu_f)), 1e-12);
+  EXPECT_DOUBLE_EQ(attribute("fuel.fill"), 0.5);
+  EXPECT_DOUBLE_EQ(attribute("fuel.fuel_density"), rho_f);
+  const double fuel = attribute("fuel.fuel_mass"), total = mu * M_PI * rho * b * b;
+  EXPECT_NEAR(attribute("structure.fuel_mass_fraction"), fuel / total, 1e-12);
+  EXPECT_NEAR(attribute("structure.fuel_mass_factor"), total / (total - fuel), 1e-12);
+}
+
+TEST(FuelledSection, TheDrySectionMustStayAPositiveMass) {
+  // 60 % of a heavy fuel ahead of the elastic axis: the dry section left would need a negative
+  // inertia.
+  const auto r = run_sloshwing("check " + quote(cases + "fuelled_section_at_rest.toml") +
+                               " --set fuel.fuel_density=90000 --set fuel.fill=1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("fuelled_section_at_rest.toml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mass_ratio"), std::string::npos) << r.output;
+}
+
+}  // namespace
