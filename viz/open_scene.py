@@ -2,8 +2,8 @@
 
 Needs only the standard library:
 
-    /usr/bin/python3 viz/open_scene.py output/isogai_fuel
-    paraview --script=output/isogai_fuel/open_in_paraview.py
+    /usr/bin/python3 viz/open_scene.py output/isogai_fuel_internal_40
+    paraview --script=output/isogai_fuel_internal_40/open_in_paraview.py
 
 The written script loads every *.pvd series of the directory it lies in (or, moved elsewhere, of
 the directory it was written for) and shows them in one view: the Euler flow coloured by Mach
@@ -13,7 +13,7 @@ in ParaView's default way. The view looks at the section (not at the 20-chord gr
 and the animation runs over the series' time steps. It also runs in pvbatch, loading and
 rendering once (headless under Xvfb):
 
-    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch output/isogai_fuel/open_in_paraview.py
+    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch output/isogai_fuel_internal_40/open_in_paraview.py
 
 Prints the path it wrote. Exit code 2 for a directory without *.pvd series.
 """
@@ -75,12 +75,14 @@ def colour_by(display, source, array, preset, title, view):
     lut.ApplyPreset(preset, True)
     bar = GetScalarBar(lut, view)
     bar.Title, bar.ComponentTitle = title, ""
+    bar.TitleColor = bar.LabelColor = [0, 0, 0]  # on the white background
+    bar.WindowLocation = "Upper Right Corner" if array == "mach" else "Lower Right Corner"
     display.SetScalarBarVisibility(view, True)
 
 
 def solid(display, colour, representation="Surface"):
     display.SetRepresentationType(representation)
-    ColorBy(display, None)
+    display.ColorArrayName = ["POINTS", ""]  # (ColorBy(display, None) fails in ParaView 5.11)
     display.AmbientColor = display.DiffuseColor = colour
 
 
@@ -118,7 +120,8 @@ view.OrientationAxesVisibility = 0
 loaded = [show_series(path, view) for path in sorted(glob.glob(os.path.join(RUN_DIR, "*.pvd")))]
 
 # Look at the section, not at the whole grid: the bounds of everything but the flow (all of it
-# when there is only the flow), with a margin.
+# when there is only the flow), with a margin. After a first render, which resets the camera.
+Render(view)
 boxes = [r.GetDataInformation().GetBounds() for n, r in loaded if not n.endswith("_flow")]
 boxes = [b for b in boxes if b[0] <= b[1]] or [r.GetDataInformation().GetBounds() for n, r in loaded]
 if boxes:

@@ -1,12 +1,12 @@
-"""Renders a whole sloshwing scene, flow, aerofoil, tank, fuel and section, one picture per frame.
+r"""Renders a whole sloshwing scene, flow, aerofoil, tank, fuel and section, one picture per frame.
 
 Runs under ParaView's pvbatch (Debian's ParaView 5.11), headless under Xvfb:
 
-    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch viz/render_scene.py output/isogai_fuel
-    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch viz/render_scene.py output/isogai_fuel \
+    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch viz/render_scene.py output/isogai_fuel_internal_40
+    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch viz/render_scene.py output/isogai_fuel_internal_40 \
         --field cp --fuel-color speed --body-frame --frames 50 --mp4
-    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch viz/render_scene.py output/isogai_fuel \
-        --step 300,340 --out slam --zoom 2          # a pre- and post-slam pair, same colour ranges
+    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" pvbatch viz/render_scene.py output/isogai_fuel_internal_40 \
+        --step 300,340 --focus tank --body-frame --out slam   # a pre- and post-slam pair
 
 OUTPUT_DIR is a run's output directory. The script draws whichever of these series it finds there:
 aerodynamics_flow.pvd (the Euler grid, coloured by Mach number or Cp and clipped to a window
@@ -25,7 +25,9 @@ to spare either side: 1.5 chords wide for an axis on the chord, 2 for Isogai's a
 half a chord ahead of the leading edge); --zoom 2 halves it. The flow is clipped to the window;
 the colour bars stand on the right of it. --body-frame turns every frame back by the chord line's
 angle (leading to trailing edge), about the same point, with a Transform filter per series: the
-aerofoil and the tank stay still and the fuel is seen relative to the tank.
+aerofoil and the tank stay still and the fuel is seen relative to the tank, its speed too (the
+particle's velocity less the tank's there, fitted to the wall particles' velocities). --focus tank
+centres and sizes the window on the tank instead.
 
 The time label reads "T = 7.50 T_alpha": the time in torsional periods, T_alpha from --period or
 the root attribute `reference_period` [s] of OUTPUT_DIR/history.h5; without either it is in
@@ -55,7 +57,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from render_slosh import particle_spacing  # noqa: E402
 
 PROGRAM = "render_scene.py"
-# The series drawn, by role; drawn back to front in this order (each a little nearer the camera).
+# The series drawn, by role.
 FLOW, WALLS, PARTICLES, TANK, OUTLINE, SECTION = ("aerodynamics_flow", "fuel_walls", "fuel_particles", "fuel_tank",
                                                   "aerodynamics_outline", "structure_section")
 WINDOW_CHORDS = 1.5  # default window width, in chords, for a section whose pivot lies on the chord
@@ -231,9 +233,11 @@ def pick_frames(args, series):
         steps = [(k, t) for k, t in steps if k is not None]
         if not steps:
             fail("the series' file names carry no step numbers (<name>_<step>.vtp); use --time")
-        return [min(steps, key=lambda s: (abs(s[0] - k), s[0]))[1] for k in args.step]
+        picks = [min(steps, key=lambda s: (abs(s[0] - k), s[0]))[1] for k in args.step]
+        return list(dict.fromkeys(picks))  # in the order asked for, each once
     if args.time:
-        return [min(times, key=lambda t: (abs(t - wanted), t)) for wanted in args.time]
+        picks = [min(times, key=lambda t: (abs(t - wanted), t)) for wanted in args.time]
+        return list(dict.fromkeys(picks))
     count = args.frames
     if count <= 0 or count >= len(times):
         return times
@@ -322,6 +326,21 @@ def outline_pose(series, time):
     return Pose(centre, None, extent, centre, extent)
 
 
+def tank_motion(series, time):
+    """The tank's rigid velocity field at `time`, (a_x, a_y, w) with v = a + w (-y, x) (w counter-
+    clockwise), fitted to the wall particles' velocities (they move with the tank), or None."""
+    points, velocity = read_points(series.at(time)[1], "velocity")
+    if velocity is None or len(points) < 3:
+        return None
+    x, y = points[:, 0], points[:, 1]
+    a = np.zeros((2 * len(x), 3))
+    a[0::2, 0], a[0::2, 2] = 1.0, -y
+    a[1::2, 1], a[1::2, 2] = 1.0, x
+    b = np.empty(2 * len(x))
+    b[0::2], b[1::2] = velocity[:, 0], velocity[:, 1]
+    return np.linalg.lstsq(a, b, rcond=None)[0]
+
+
 def poses(series, times):
     if SECTION in series:
         return [section_pose(series[SECTION], t) for t in times]
@@ -400,7 +419,7 @@ def widen(low, high):
     return low - pad, high + pad
 
 
-def style_lut(array, preset, low, high, title, view, position, length):
+def style_lut(array, preset, low, high, title, view, position, length, font_scale):
     lut = GetColorTransferFunction(array)
     lut.ApplyPreset(preset, True)
     lut.AutomaticRescaleRangeMode = "Never"
@@ -408,9 +427,10 @@ def style_lut(array, preset, low, high, title, view, position, length):
     bar = GetScalarBar(lut, view)
     bar.Title, bar.ComponentTitle = title, ""
     bar.TitleColor = bar.LabelColor = [0, 0, 0]
-    bar.TitleFontSize, bar.LabelFontSize = 18, 15
+    bar.TitleFontSize, bar.LabelFontSize = max(7, round(18 * font_scale)), max(6, round(15 * font_scale))
+    bar.ScalarBarThickness = max(6, round(16 * font_scale))
     bar.HorizontalTitle = 1
-    bar.RangeLabelFormat = "%-#.4g"
+    bar.RangeLabelFormat = "%-.4g"
     bar.WindowLocation = "Any Location"
     bar.Orientation = "Vertical"
     bar.Position = position
@@ -454,8 +474,9 @@ def main():
         fail(f"{args.output_dir}: no such directory")
     found = find_series(args.output_dir)
     structures = sorted(n for n in found if n.startswith("structure_"))
-    drawn = [n for n in (FLOW, WALLS, PARTICLES, TANK, OUTLINE) if n in found and not (n == WALLS and args.no_walls)]
-    drawn += structures
+    # Back to front (each layer a little nearer the camera): the fuel over everything else.
+    drawn = [n for n in [FLOW] + structures + [WALLS, TANK, OUTLINE, PARTICLES]
+             if n in found and not (n == WALLS and args.no_walls)]
     if not drawn:
         fail(f"{args.output_dir}: none of the series {FLOW}, {OUTLINE}, {PARTICLES}, {WALLS}, {TANK}, "
              f"structure_*.pvd is there (was the run made with vtk_every > 0?)")
@@ -482,7 +503,7 @@ def main():
         s.reader = PVDReader(registrationName=name, FileName=s.path)
         upstream = s.reader
         if name == PARTICLES and args.fuel_color == "speed":
-            upstream = Calculator(Input=upstream, ResultArrayName="speed", Function="mag(velocity)")
+            upstream = speed = Calculator(Input=upstream, ResultArrayName="speed", Function="mag(velocity)")
         t = Transform(Input=upstream)
         t.Transform = "Transform"
         t.TransformAllInputVectors = 1
@@ -494,8 +515,21 @@ def main():
             transforms.append((dots, (layer + 0.5) * layer_shift))
             sources[name + "/points"] = dots
 
+    # In the body frame the fuel's speed is that relative to the tank: the particle's velocity less
+    # the tank's there (inertial coordinates, ahead of the transform).
+    tank_motions = None
+    if PARTICLES in series and args.fuel_color == "speed" and args.body_frame:
+        tank_motions = [tank_motion(found[WALLS], t) for t in times] if WALLS in found else [None]
+        if any(m is None for m in tank_motions):
+            print(f"{PROGRAM}: no wall particle velocities to take the tank's motion from: the fuel's speed is "
+                  "the inertial one", file=sys.stderr)
+            tank_motions = None
+
     def place(k):
-        """Sets every transform for frame k; returns the window's centre there."""
+        """Sets every transform (and the relative speed) for frame k; returns the window's centre there."""
+        if tank_motions is not None:
+            ax, ay, w = (float(v) for v in tank_motions[k])
+            speed.Function = (f"mag(velocity - (({ax!r}) - ({w!r})*coordsY)*iHat - (({ay!r}) + ({w!r})*coordsX)*jHat)")
         pose = frame_poses[k] if frame_poses is not None else None
         turn = -pose.angle if (args.body_frame and pose is not None) else 0.0
         shift = pose.pivot - rotation(turn) @ pose.pivot if pose is not None else np.zeros(2)
@@ -514,7 +548,8 @@ def main():
         elif args.field in reader.CellData.keys():
             flow_association = "CELLS"
         else:
-            fail(f"{series[FLOW].path}: no array '{args.field}' (has {', '.join(reader.CellData.keys())})")
+            names = sorted(set(reader.CellData.keys()) | set(reader.PointData.keys()))
+            fail(f"{series[FLOW].path}: no array '{args.field}' (has {', '.join(names) or 'none'})")
         clip = Clip(Input=sources[FLOW], ClipType="Box")
         clip.Exact = 1
         clip.Invert = 1  # keep the inside
@@ -533,8 +568,9 @@ def main():
     field_range, fuel_range = [math.inf, -math.inf], [math.inf, -math.inf]
     for k, t in enumerate(times):
         place_window(k)
-        for name, association, array, bounds, given in [(FLOW, flow_association, args.field, field_range, args.field_range),
-                                                        (PARTICLES, "POINTS", fuel_array, fuel_range, args.fuel_range)]:
+        for name, association, array, bounds, given in [
+                (FLOW, flow_association, args.field, field_range, args.field_range),
+                (PARTICLES, "POINTS", fuel_array, fuel_range, args.fuel_range)]:
             if name in series and given is None:
                 r = value_range(sources[name], association, array, t)
                 if r is not None:
@@ -557,23 +593,28 @@ def main():
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
 
+    # The colour bars, one above the other in the strip right of the window when there are two.
     both = FLOW in series and PARTICLES in series
+    bar_x, bar_length = 1.0 - BAR_STRIP + 0.045, 0.38 if both else 0.7
+    font_scale = min(width / 1280, height / 720)  # the fonts' pixel sizes suit 1280 x 720
     if FLOW in series:
         d = Show(sources[FLOW], view)
         d.SetRepresentationType("Surface")
         ColorBy(d, (flow_association, args.field))
         title = "Mach" if args.field == "mach" else "Cp"
         style_lut(args.field, "Turbo" if args.field == "mach" else "Cool to Warm", *field_range, title, view,
-                  [1.0 - BAR_STRIP + 0.03, 0.55 if both else 0.15], 0.38 if both else 0.7)
+                  [bar_x, 0.55 if both else 0.15], bar_length, font_scale)
         d.SetScalarBarVisibility(view, True)
+    pixel = window_height / height  # particles are drawn at least a pixel or two across
     if WALLS in series:
-        show_points(sources[WALLS], view, 0.3 * spacing, [0.62, 0.62, 0.62])
+        show_points(sources[WALLS], view, max(0.3 * spacing, 0.8 * pixel), [0.62, 0.62, 0.62])
     if PARTICLES in series:
-        d = show_points(sources[PARTICLES], view, 0.5 * spacing)
+        d = show_points(sources[PARTICLES], view, max(0.5 * spacing, 1.6 * pixel))
         ColorBy(d, ("POINTS", fuel_array))
-        title = "fuel speed [m/s]" if args.fuel_color == "speed" else "fuel pressure [Pa]"
+        title = ("fuel speed [m/s]\nin the tank" if tank_motions is not None else "fuel speed [m/s]") \
+            if args.fuel_color == "speed" else "fuel pressure [Pa]"
         style_lut(fuel_array, "Plasma (matplotlib)" if args.fuel_color == "speed" else "Viridis (matplotlib)",
-                  *fuel_range, title, view, [1.0 - BAR_STRIP + 0.03, 0.08 if both else 0.15], 0.38 if both else 0.7)
+                  *fuel_range, title, view, [bar_x, 0.08 if both else 0.15], bar_length, font_scale)
         d.SetScalarBarVisibility(view, True)
     if TANK in series:
         show_lines(sources[TANK], view, [0.3, 0.3, 0.3], 2.5)
@@ -594,7 +635,7 @@ def main():
     label = Text(Text="")
     label_display = Show(label, view)
     label_display.Color = [0, 0, 0]
-    label_display.FontSize = 26
+    label_display.FontSize = max(8, round(26 * font_scale))
     label_display.WindowLocation = "Upper Left Corner"
     label_display.BackgroundColor = [1, 1, 1, 0.8]  # drawn only with a border, white too
     label_display.ShowBorder, label_display.BorderColor = "Always", [1, 1, 1]
@@ -623,7 +664,7 @@ def main():
         path = os.path.join(out_dir, f"scene_{k:05d}.png")
         SaveScreenshot(path, view, ImageResolution=[width, height])
         step = step_of(list(series.values()), t)
-        print(f"{path}  t = {t:.6g} s" + (f", step {step}" if step is not None else ""), flush=True)
+        print(f"{path}  t = {t:.6g} s" + (f", step {step}" if step is not None else "") + f": {label.Text}", flush=True)
     if FLOW in series:
         print(f"{PROGRAM}: {args.field} colours span [{field_range[0]:.4g}, {field_range[1]:.4g}]")
     if PARTICLES in series:
@@ -632,9 +673,9 @@ def main():
     if args.mp4:
         fps = args.fps
         if not fps:
-            step = (times[-1] - times[0]) / (len(times) - 1) if len(times) > 1 else 0.0
+            interval = (times[-1] - times[0]) / (len(times) - 1) if len(times) > 1 else 0.0
             playback = 2.0 / period if period else 1.0  # seconds of film per simulated second
-            fps = min(60.0, max(5.0, 1.0 / (step * playback) if step > 0 else 25.0))
+            fps = min(60.0, max(5.0, 1.0 / (interval * playback) if interval > 0 else 25.0))
         movie = os.path.join(out_dir, "scene.mp4")
         subprocess.run([ffmpeg, "-y", "-loglevel", "error", "-framerate", f"{fps:g}", "-i",
                         os.path.join(out_dir, "scene_%05d.png"), "-pix_fmt", "yuv420p",

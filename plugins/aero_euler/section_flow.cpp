@@ -83,10 +83,21 @@ ForceCoefficients SectionFlow::initialize(const Motion& motion0) {
   committed_.motion = motion0;
   if (settings_.steady_mode || settings_.steady_start) {
     place(section_pose(motion0, reference_, false), settings_.multigrid.levels);  // a steady flow: no grid velocity
-    ConvergenceControl c = settings_.steady;
-    c.reference = std::nan("");
-    committed_.report = solve(U, UnsteadyTerm{}, c, 0.0, settings_.multigrid.levels);
-    steady_reference_ = committed_.report.first_residual;
+    // The core initialises again with better initial accelerations; the steady flow depends on
+    // the pose alone, so a repeat at the same pose takes the flow already found.
+    const std::array<double, 3> pose{motion0.x, motion0.y, motion0.theta};
+    if (!steady_start_.empty() && pose == steady_start_pose_) {
+      U = steady_start_;
+      committed_.report = steady_start_report_;
+    } else {
+      ConvergenceControl c = settings_.steady;
+      c.reference = std::nan("");
+      committed_.report = solve(U, UnsteadyTerm{}, c, 0.0, settings_.multigrid.levels);
+      steady_reference_ = committed_.report.first_residual;
+      steady_start_ = U;
+      steady_start_pose_ = pose;
+      steady_start_report_ = committed_.report;
+    }
   }
   levels_.reset(U);
   committed_.coefficients = section_coefficients(metrics_, U, pose(), reference_.mach);

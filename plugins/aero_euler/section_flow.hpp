@@ -17,6 +17,7 @@
 
 #include <sloshwing/plugin.hpp>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -100,6 +101,10 @@ class SectionFlow {
   TimeLevels levels_;
   Level committed_;
   double steady_reference_ = 0;  // residual of the free stream at the initial pose: the steady target's scale
+  // The steady flow of the last initialisation and the pose it is for (see initialize).
+  std::vector<Conserved> steady_start_;
+  std::array<double, 3> steady_start_pose_{};
+  SolveReport steady_start_report_;
 
   Level trial_;
   std::vector<Conserved> trial_state_, history_;

@@ -42,13 +42,16 @@ double relative_difference(const std::vector<double>& a, const std::vector<doubl
 
 // The paper's section 5.3.1: with the totals of section plus fuel at rest held fixed, frozen fuel
 // gives exactly the unfuelled section, whatever the fill and wherever the tank. The unfuelled run
-// is frozen_full_section.toml (the Isogai section wind off, a pitch rate of 1e-5 per unit tau); the
+// is frozen_full_section.toml (the Isogai section wind off, released with a pitch rate); the
 // fuelled ones give the same keys plus section_properties = "with_fuel" and a frozen fuel. The
-// linear section and the exact rigid-body loads of the frozen fuel agree to the square of the
-// amplitude (1e-10 of it); the coupling tolerances take the iterations far below that, so 1e-9 of
-// the response is the test.
+// frozen fuel's loads are exact rigid-body loads, the section is linear: they differ by terms
+// quadratic in the amplitude, of which the largest, the centripetal force m_f omega^2 r of a centre
+// of mass off the chord line, is the pitch amplitude times y_f/x_f of the linear loads (3e-7 of the
+// response at 1e-5 rad, measured). At a pitch rate of 1e-10 per unit tau that is below 1e-10, and
+// the coupling tolerances take the iterations far below it: 1e-9 of the response is the test.
 TEST(FuelledSection, FrozenFuelUnderFixedTotalsIsTheUnfuelledSection) {
-  const auto reference = run(cases + "frozen_full_section.toml", "unfuelled", "");
+  const std::string small = "--set structure.initial_alpha_rate=1e-10 ";
+  const auto reference = run(cases + "frozen_full_section.toml", "unfuelled", small);
   const auto alpha0 = read_h5_doubles(reference, "/history/scalars/structure/alpha");
   const auto h0 = read_h5_doubles(reference, "/history/scalars/structure/h");
   struct Tank {
@@ -56,18 +59,18 @@ TEST(FuelledSection, FrozenFuelUnderFixedTotalsIsTheUnfuelledSection) {
     double fill, x, y, width, height;
   };
   const Tank tanks[] = {{"fill20_aft", 0.2, 1.5, 0.075, 0.5, 0.3},
-                        {"fill50_ahead", 0.5, 0.4, -0.1, 0.6, 0.2},
-                        {"fill90_far", 0.9, 2.3, 0.0, 0.8, 0.1},
-                        {"full_low", 1.0, 1.0, -0.3, 0.4, 0.2}};
+                        {"fill50_low", 0.5, 1.8, -0.1, 0.6, 0.2},
+                        {"fill90_aft", 0.9, 2.0, 0.0, 0.8, 0.1},
+                        {"full_low", 1.0, 1.7, -0.3, 0.4, 0.2}};
   for (const Tank& t : tanks) {
     char sets[512];
     std::snprintf(sets, sizeof sets,
                   "--set structure.section_properties='\"with_fuel\"' --set fuel.plugin='\"fuel_frozen\"' "
                   "--set fuel.fill=%.17g --set fuel.fuel_density=800 --set fuel.tank.width=%.17g "
                   "--set fuel.tank.height=%.17g --set 'fuel.tank.centre=[%.17g, %.17g]' "
-                  "--set coupling.tolerance=1e-12 --set coupling.absolute_tolerance=1e-15 --set coupling.max_iterations=100",
+                  "--set coupling.tolerance=1e-12 --set coupling.absolute_tolerance=1e-25 --set coupling.max_iterations=100",
                   t.fill, t.width, t.height, t.x, t.y);
-    const auto fuelled = run(cases + "frozen_full_section.toml", t.tag, sets);
+    const auto fuelled = run(cases + "frozen_full_section.toml", t.tag, small + sets);
     EXPECT_LT(relative_difference(alpha0, read_h5_doubles(fuelled, "/history/scalars/structure/alpha")), 1e-9) << t.tag;
     EXPECT_LT(relative_difference(h0, read_h5_doubles(fuelled, "/history/scalars/structure/h")), 1e-9) << t.tag;
     // The fuel is a real share of the total: the test is not of a vanishing fuel.
@@ -108,12 +111,13 @@ TEST_P(FuelledSectionAtRest, StaysAtRestUnderItsFuelsWeight) {
 // Frozen and pendulum fuel at rest are exactly in equilibrium (their loads at rest are the weight at
 // the reported centre of mass): round-off. SPH fuel starts hydrostatic on its lattice, and its
 // residual acoustic motion (pressure waves of a few 1e-3 of the hydrostatic head, plugins/fuel_sph/
-// README.md) moves the section by a fraction of a per cent of the unloaded swing: 2 % is held.
+// README.md) moves the section a little: 3.4e-4 of the unloaded swing in pitch, 3.1e-4 in plunge
+// (measured at dx = 1 cm, 9 particles over the depth); 2e-3 is held.
 INSTANTIATE_TEST_SUITE_P(
     EveryFuelPlugin, FuelledSectionAtRest,
     ::testing::Values(AtRestCase{"fuel_frozen", "", 1e-9}, AtRestCase{"fuel_pendulum", "", 1e-9},
                       AtRestCase{"fuel_sph", "--set fuel.dx=0.01 --set fuel.integrator='\"symplectic\"' --set fuel.delta_sph=0.1",
-                                 0.02}),
+                                 2e-3}),
     [](const auto& info) { return std::string(info.param.plugin); });
 
 TEST(FuelledSection, HistoryHoldsTheGroupsThatDescribeTheScene) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace {
@@ -87,6 +88,79 @@ TEST(Relaxation, AitkenStartsTheNextStepFromTheFactorItEndedWith) {
   restored.set_carried(0.625);
   restored.restart();
   EXPECT_DOUBLE_EQ(restored.omega(), 0.625);
+}
+
+// A map whose groups contract at different rates and live on different scales, as the motion's do:
+// the displacement (x, y; errors of 1e-3 m) flips sign and shrinks by 0.8 per iteration, the
+// accelerations (ax, ay, alpha; errors of 1e3) shrink by 0.5, the rest by 0.2. Iterations until
+// every group has fallen 1e-6 below its first error, as the convergence measure asks.
+int grouped_iterations(RelaxationKind kind, bool scaled) {
+  const std::array<double, Motion::size> rate{-0.8, -0.8, 0.2, 0.2, 0.2, 0.2, 0.5, 0.5, 0.5};
+  const std::array<double, Motion::size> size{1e-3, 1e-3, 1e-2, 1e-1, 1e-1, 1e-1, 1e3, 1e3, 1e3};
+  auto map = [&](const Motion& y) {
+    auto a = y.as_array();
+    for (int i = 0; i < Motion::size; ++i) a[i] = rate[i] * a[i];  // the fixed point is 0
+    return Motion::from_array(a);
+  };
+  CouplingSettings s;
+  s.relaxation = kind;
+  s.relaxation_factor = 0.5;
+  s.group_scaling = scaled;
+  Relaxation r(s);
+  r.restart();
+  Motion y = Motion::from_array(size);
+  for (int it = 1; it <= 200; ++it) {
+    y = r.next(y, map(y));
+    const auto a = y.as_array();
+    bool done = true;
+    for (int i = 0; i < Motion::size; ++i) done = done && std::abs(a[i]) < 1e-6 * size[i];
+    if (done) return it;
+  }
+  return 1000;
+}
+
+TEST(Relaxation, GroupsThatContractAtDifferentRates) {
+  // One factor cannot suit three rates, so Aitken takes several iterations either way. Unscaled,
+  // the accelerations' thousands decide its factor first; once they have converged the next
+  // largest group does, and so on: a secant step per group in turn, 7 iterations here. Scaled by
+  // each group's first residual, every group weighs alike and the factor is a compromise between
+  // them: 13 iterations. (Which is better on the coupled problems is measured, not assumed: see
+  // the README's coupling table.)
+  const int unscaled = grouped_iterations(RelaxationKind::aitken, false);
+  const int scaled = grouped_iterations(RelaxationKind::aitken, true);
+  EXPECT_GE(unscaled, 4);
+  EXPECT_LE(unscaled, 10);
+  EXPECT_GE(scaled, 8);
+  EXPECT_LE(scaled, 20);
+  // IQN-ILS learns the three rates from its residual differences: a linear map with three distinct
+  // rates is solved once three columns are in, whatever the scaling.
+  EXPECT_LE(grouped_iterations(RelaxationKind::iqn_ils, true), 5);
+  EXPECT_LE(grouped_iterations(RelaxationKind::iqn_ils, false), 5);
+}
+
+TEST(Relaxation, QuasiNewtonSolvesALinearMapAndReusesItsColumns) {
+  // y -> c + k (y - c) in every component: one column is the whole inverse Jacobian.
+  EXPECT_LE(iterations_to_converge(RelaxationKind::iqn_ils, 0.5, 0.9), 3);
+  EXPECT_LE(iterations_to_converge(RelaxationKind::iqn_ils, 0.5, -1.5), 3);  // diverges unrelaxed
+  // Columns kept from the step before make the next step's first guess exact.
+  CouplingSettings s;
+  s.relaxation = RelaxationKind::iqn_ils;
+  s.iqn_reuse_steps = 1;
+  Relaxation r(s);
+  r.restart();
+  Motion y;
+  for (int it = 0; it < 4; ++it) y = r.next(y, linear_map(y, -1.5));
+  r.end_step();
+  r.restart();
+  EXPECT_NEAR(distance_to_fixed_point(r.next(Motion{}, linear_map(Motion{}, -1.5))), 0.0, 1e-9);
+  // Without reuse the next step starts with a constant relaxation step.
+  s.iqn_reuse_steps = 0;
+  Relaxation fresh(s);
+  fresh.restart();
+  for (int it = 0; it < 4; ++it) y = fresh.next(y, linear_map(y, -1.5));
+  fresh.end_step();
+  fresh.restart();
+  EXPECT_GT(distance_to_fixed_point(fresh.next(Motion{}, linear_map(Motion{}, -1.5))), 0.1);
 }
 
 TEST(Relaxation, ConstantRelaxationConvergesAtItsContractionRate) {

@@ -142,7 +142,7 @@ TEST(FuelTank, OutlineThatCrossesItselfIsRefused) {
 
 TEST(FuelTank, FillsAreReadOneWay) {
   const std::string tank = "[fuel.tank]\nwidth = 1\nheight = 0.5\n";
-  EXPECT_NEAR(read("[fuel]\nfill_volume = 0.1\n" + tank).fill, 0.4, 1e-12);
+  EXPECT_NEAR(read("[fuel]\nfill_volume = 0.1\n" + tank).fill, 0.2, 1e-12);  // 0.1 m^2 over a 1 m floor: 0.1 m of 0.5
   EXPECT_DOUBLE_EQ(read("[fuel]\nfill = 1\n" + tank).fill, 1.0);  // full: every model takes (0, 1]
   EXPECT_TRUE(read("[fuel]\nfill = 1\n" + tank).full());
   EXPECT_NE(error_of("[fuel]\nfill = 0\n" + tank).find("fill"), std::string::npos);

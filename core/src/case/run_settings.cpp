@@ -40,9 +40,13 @@ CouplingSettings read_coupling(const Params* table) {
   s.max_iterations = p.get_integer_or("max_iterations", s.max_iterations, 1, 100000);
   s.tolerance = p.get_number("tolerance", s.tolerance, Bounds::open(0, 1));
   s.absolute_tolerance = p.get_number("absolute_tolerance", s.absolute_tolerance, Bounds::non_negative());
-  const std::string relax = p.get_choice_or("relaxation", {"aitken", "constant", "none"}, "aitken");
+  const std::string relax = p.get_choice_or("relaxation", {"aitken", "iqn_ils", "constant", "none"}, "aitken");
   s.relaxation = relax == "aitken" ? RelaxationKind::aitken
+               : relax == "iqn_ils" ? RelaxationKind::iqn_ils
                : relax == "constant" ? RelaxationKind::constant : RelaxationKind::none;
+  s.group_scaling = p.get_choice_or("relaxation_scaling", {"groups", "none"}, "groups") == "groups";
+  s.iqn_reuse_steps = p.get_integer_or("iqn_reuse_steps", s.iqn_reuse_steps, 0, 100);
+  s.load_models_side_by_side = p.get_choice_or("load_models", {"in_turn", "side_by_side"}, "in_turn") == "side_by_side";
   s.relaxation_factor = p.get_number("relaxation_factor", s.relaxation_factor, Bounds{0, 2, true, false});
   s.aitken_carry_over = p.get_choice_or("aitken_start", {"previous", "factor"}, "previous") == "previous";
   if (p.has("fuel_substeps")) {

@@ -29,7 +29,7 @@ struct SimulationSettings {
   std::string period_key;
 };
 
-enum class RelaxationKind { none, constant, aitken };
+enum class RelaxationKind { none, constant, aitken, iqn_ils };
 enum class Predictor { constant, linear, quadratic };
 
 struct CouplingSettings {
@@ -42,6 +42,12 @@ struct CouplingSettings {
   // to (0, 1]) instead of relaxation_factor. The coupling changes little from one step to the
   // next, so the last factor is already near the best one and one iteration per step is saved.
   bool aitken_carry_over = true;
+  // Aitken's and IQN-ILS's dot products over residuals scaled per group by the step's first ones.
+  bool group_scaling = true;
+  std::int64_t iqn_reuse_steps = 0;  // IQN-ILS: earlier steps whose columns are kept
+  // Advance the aerodynamics and the fuel at the same time, each on its own thread (they see the
+  // same motion guess and nothing of each other within an iteration), instead of in turn.
+  bool load_models_side_by_side = false;
   std::optional<std::int64_t> fuel_substeps;  // empty: automatic from the fuel plugin's stable_dt
   double fuel_dt_safety = 0.9;       // automatic substeps keep dt_sub <= safety * stable_dt
   bool fail_on_max_iterations = false;

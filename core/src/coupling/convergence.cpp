@@ -29,7 +29,7 @@ void ConvergenceMeasure::record(const Motion& g, const Motion& r,
   names_ = {"displacement", "rotation", "velocity", "angular velocity"};
   for (std::size_t i = 0; i < quantity_changes.size(); ++i) {
     changes.push_back(norm(quantity_changes[i]));
-    names_.push_back("load model " + std::to_string(i + 1) + " quantities");
+    names_.push_back(i < model_names_.size() ? model_names_[i] : "load model " + std::to_string(i + 1) + " quantities");
   }
   if (first_.empty()) first_ = changes;
   last_ = changes;

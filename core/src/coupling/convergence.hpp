@@ -17,6 +17,8 @@ class ConvergenceMeasure {
   ConvergenceMeasure(double tolerance, double absolute_tolerance)
       : tolerance_(tolerance), absolute_(absolute_tolerance) {}
 
+  // Names of the load models' quantities in the log, in order ("fuel fuel_sph quantities").
+  void name_model_quantities(std::vector<std::string> names) { model_names_ = std::move(names); }
   // Start a new time step.
   void restart();
   // Record one iteration: the change of the structural motion (result - guess) and the changes of
@@ -33,7 +35,7 @@ class ConvergenceMeasure {
  private:
   double tolerance_, absolute_;
   std::vector<double> first_, last_;
-  std::vector<std::string> names_;
+  std::vector<std::string> names_, model_names_;
 };
 
 }  // namespace sloshwing

@@ -1,34 +1,133 @@
 #include "coupling/relaxation.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
 namespace sloshwing {
+namespace {
+
+// The motion's components in groups of one kind: x y | theta | vx vy | omega | ax ay | alpha.
+constexpr std::array<int, Motion::size> group_of{0, 0, 1, 2, 2, 3, 4, 4, 5};
+constexpr int group_count = 6;
+
+double dot(const Relaxation::Vector& a, const Relaxation::Vector& b) {
+  double s = 0;
+  for (int i = 0; i < Motion::size; ++i) s += a[i] * b[i];
+  return s;
+}
+
+}  // namespace
+
+void Relaxation::restart() {
+  have_previous_ = false;
+  omega_ = carry_over_ && kind_ == RelaxationKind::aitken && carried_ > 0 ? carried_ : factor_;
+  columns_this_step_ = 0;
+  // Columns of earlier steps beyond those kept are dropped.
+  while (static_cast<int>(columns_per_step_.size()) > reuse_steps_) {
+    for (int k = 0; k < columns_per_step_.back(); ++k) {
+      v_.pop_back();
+      w_.pop_back();
+    }
+    columns_per_step_.pop_back();
+  }
+}
+
+Relaxation::Vector Relaxation::scaled(const Vector& v) const {
+  Vector s;
+  for (int i = 0; i < Motion::size; ++i) s[i] = v[i] * scale_[i];
+  return s;
+}
 
 Motion Relaxation::next(const Motion& guess, const Motion& result) {
   if (kind_ == RelaxationKind::none) return result;
-  auto g = guess.as_array();
-  const auto r = result.as_array();
-  std::array<double, Motion::size> residual{};
+  const Vector g = guess.as_array(), r = result.as_array();
+  Vector residual{};
   for (int i = 0; i < Motion::size; ++i) residual[i] = r[i] - g[i];
-
-  if (kind_ == RelaxationKind::aitken && have_previous_) {
-    // omega_k = -omega_{k-1} * r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2
-    double numerator = 0, denominator = 0;
+  if (!have_previous_) {
+    // The step's first residual fixes each group's scale (the earlier steps' columns are scaled by
+    // their own step's, which differs little from one step to the next).
+    std::array<double, group_count> norm2{};
+    for (int i = 0; i < Motion::size; ++i) norm2[group_of[i]] += residual[i] * residual[i];
     for (int i = 0; i < Motion::size; ++i) {
-      const double d = residual[i] - previous_residual_[i];
-      numerator += previous_residual_[i] * d;
-      denominator += d * d;
+      const double n = std::sqrt(norm2[group_of[i]]);
+      scale_[i] = scaled_ && n > 0 && std::isfinite(1 / n) ? 1 / n : 1.0;
     }
+  }
+  Vector out;
+  if (kind_ == RelaxationKind::iqn_ils) out = quasi_newton(g, r, residual);
+  else out = kind_ == RelaxationKind::aitken ? aitken(g, residual) : g;
+  if (kind_ != RelaxationKind::iqn_ils)
+    for (int i = 0; i < Motion::size; ++i) out[i] += omega_ * residual[i];
+  previous_residual_ = residual;
+  previous_result_ = r;
+  have_previous_ = true;
+  return Motion::from_array(out);
+}
+
+Relaxation::Vector Relaxation::aitken(const Vector& guess, const Vector& residual) {
+  if (have_previous_) {
+    // omega_k = -omega_{k-1} * r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2, on scaled residuals.
+    const Vector now = scaled(residual), before = scaled(previous_residual_);
+    Vector d;
+    for (int i = 0; i < Motion::size; ++i) d[i] = now[i] - before[i];
+    const double numerator = dot(before, d), denominator = dot(d, d);
     if (denominator > 0 && std::isfinite(numerator / denominator)) omega_ = -omega_ * numerator / denominator;
   }
-  previous_residual_ = residual;
-  have_previous_ = true;
-  for (int i = 0; i < Motion::size; ++i) g[i] += omega_ * residual[i];
-  return Motion::from_array(g);
+  return guess;
+}
+
+Relaxation::Vector Relaxation::quasi_newton(const Vector& guess, const Vector& result, const Vector& residual) {
+  if (have_previous_) {
+    Vector dv, dw;
+    const Vector now = scaled(residual), before = scaled(previous_residual_);
+    for (int i = 0; i < Motion::size; ++i) {
+      dv[i] = now[i] - before[i];
+      dw[i] = result[i] - previous_result_[i];
+    }
+    v_.push_front(dv);
+    w_.push_front(dw);
+    ++columns_this_step_;
+  }
+  if (v_.empty()) {  // nothing learnt yet: a constant relaxation step
+    Vector out = guess;
+    for (int i = 0; i < Motion::size; ++i) out[i] += factor_ * residual[i];
+    return out;
+  }
+  // Least squares V c = -r by a column-pivoted QR, which also drops columns that add nothing new
+  // (linearly dependent on newer ones): the next guess is the result plus W c.
+  const int n = static_cast<int>(std::min<std::size_t>(v_.size(), Motion::size));
+  Eigen::Matrix<double, Motion::size, Eigen::Dynamic> V(Motion::size, n), W(Motion::size, n);
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < Motion::size; ++i) {
+      V(i, k) = v_[k][i];
+      W(i, k) = w_[k][i];
+    }
+  Eigen::Matrix<double, Motion::size, 1> r;
+  const Vector now = scaled(residual);
+  for (int i = 0; i < Motion::size; ++i) r(i) = -now[i];
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(V);
+  qr.setThreshold(1e-10);
+  const Eigen::VectorXd c = qr.solve(r);
+  const Eigen::VectorXd step = W * c;
+  Vector out = result;
+  for (int i = 0; i < Motion::size; ++i) out[i] += std::isfinite(step(i)) ? step(i) : 0.0;
+  return out;
 }
 
 void Relaxation::end_step() {
+  if (kind_ == RelaxationKind::iqn_ils) {
+    if (reuse_steps_ > 0 && columns_this_step_ > 0) columns_per_step_.push_front(columns_this_step_);
+    else {
+      for (int k = 0; k < columns_this_step_; ++k) {
+        v_.pop_front();
+        w_.pop_front();
+      }
+    }
+    columns_this_step_ = 0;
+    return;
+  }
   // Only a factor that Aitken's rule produced this step carries over; a non-positive or
   // non-finite one (a step that oscillated) restarts from the case's.
   if (kind_ != RelaxationKind::aitken || !carry_over_ || !have_previous_) return;

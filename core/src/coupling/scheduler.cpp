@@ -1,6 +1,8 @@
 #include "coupling/scheduler.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <exception>
 #include <sstream>
 
 namespace sloshwing {
@@ -20,12 +22,49 @@ std::vector<double> difference(const std::vector<double>& a, const std::vector<d
   return d;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
+
+void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads) {
+  const auto phase = std::chrono::steady_clock::now();
+  auto advance = [&](std::size_t i) {
+    const auto start = std::chrono::steady_clock::now();
+    loads[i] = models_[i].model->advance(steps[i]);
+    cost_.models[i] += seconds_since(start);
+  };
+  if (settings_.load_models_side_by_side && models_.size() > 1) {
+    // One thread per load model; the plugins' own OpenMP regions inside run on that thread alone
+    // (nested parallelism is off), so two models share the cores instead of each taking both in
+    // turn. An exception on either thread is carried out and rethrown here.
+    std::vector<std::exception_ptr> failures(models_.size());
+#pragma omp parallel for num_threads(static_cast<int>(models_.size())) schedule(static, 1)
+    for (std::size_t i = 0; i < models_.size(); ++i) {
+      try {
+        advance(i);
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    }
+    for (const auto& f : failures)
+      if (f) std::rethrow_exception(f);
+  } else {
+    for (std::size_t i = 0; i < models_.size(); ++i) advance(i);
+  }
+  cost_.load_models += seconds_since(phase);
+}
 
 Scheduler::Scheduler(std::shared_ptr<Structure> structure, std::string structure_name,
                      std::vector<CoupledLoadModel> models, CouplingSettings settings, const Log& log)
     : structure_(std::move(structure)), structure_name_(std::move(structure_name)), models_(std::move(models)),
-      settings_(settings), log_(log), relaxation_(settings), convergence_(settings.tolerance, settings.absolute_tolerance) {}
+      settings_(settings), log_(log), relaxation_(settings), convergence_(settings.tolerance, settings.absolute_tolerance) {
+  cost_.models.assign(models_.size(), 0.0);
+  std::vector<std::string> names;
+  for (const auto& m : models_) names.push_back(m.role + " " + m.name + " quantities");
+  convergence_.name_model_quantities(names);
+}
 
 void Scheduler::initialize() {
   // The load models see the initial motion, the structure answers with accelerations consistent
@@ -123,6 +162,7 @@ Motion Scheduler::predict(double dt) const {
 }
 
 StepReport Scheduler::step(double dt) {
+  const auto step_start = std::chrono::steady_clock::now();
   StepReport report;
   report.fuel_substeps = fuel_substeps(dt);
   const double t = committed_.t;
@@ -141,10 +181,11 @@ StepReport Scheduler::step(double dt) {
   for (int k = 1;; ++k) {
     Loads total;
     std::vector<std::vector<double>> quantity_changes;
+    std::vector<Step> steps;
+    for (const auto& m : models_) steps.push_back(Step{t, dt, committed_.motion, guess, m.subcycled ? report.fuel_substeps : 1});
+    advance_load_models(steps, loads);
     for (std::size_t i = 0; i < models_.size(); ++i) {
       auto& m = models_[i];
-      const Step s{t, dt, committed_.motion, guess, m.subcycled ? report.fuel_substeps : 1};
-      loads[i] = m.model->advance(s);
       if (!loads[i].finite())
         throw Unstable(m.role + " plugin '" + m.name + "' gave non-finite loads at t = " + std::to_string(t + dt) +
                        " (" + describe(loads[i]) + ")");
@@ -153,7 +194,9 @@ StepReport Scheduler::step(double dt) {
       quantity_changes.push_back(difference(q, previous_quantities[i], m.role + " plugin '" + m.name + "'"));
       previous_quantities[i] = std::move(q);
     }
+    const auto structure_start = std::chrono::steady_clock::now();
     result = structure_->advance(t, dt, total);
+    cost_.structure += seconds_since(structure_start);
     if (!result.finite())
       throw Unstable("structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
                      std::to_string(t + dt) + " under loads " + describe(total));
@@ -188,6 +231,7 @@ StepReport Scheduler::step(double dt) {
   committed_.model_loads = loads;
   committed_.model_quantities = previous_quantities;
   committed_.relaxation = relaxation_.carried();
+  cost_.total += seconds_since(step_start);
   return report;
 }
 

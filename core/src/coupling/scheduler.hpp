@@ -29,6 +29,14 @@ struct StepReport {
   int fuel_substeps = 1;
 };
 
+// Wall time spent in each part of the coupled steps so far [s].
+struct CostBreakdown {
+  std::vector<double> models;  // in each load model's advance, in the order of models()
+  double load_models = 0;      // the load models' phase of the iterations (less than their sum when side by side)
+  double structure = 0;        // in the structure's advance
+  double total = 0;            // in step() altogether (prediction, relaxation, commits included)
+};
+
 // What the scheduler commits; also what a restart file restores.
 struct CommittedState {
   long step = 0;
@@ -62,10 +70,14 @@ class Scheduler {
   const std::vector<CoupledLoadModel>& models() const { return models_; }
   const Structure& structure() const { return *structure_; }
   long steps_not_converged() const { return not_converged_; }
+  const CostBreakdown& cost() const { return cost_; }
 
  private:
   Motion predict(double dt) const;
   int fuel_substeps(double dt) const;
+  // Every load model's trial step under `guess`, in turn or side by side; loads[i] and the time
+  // each took.
+  void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads);
 
   std::shared_ptr<Structure> structure_;
   std::string structure_name_;
@@ -76,6 +88,7 @@ class Scheduler {
   ConvergenceMeasure convergence_;
   CommittedState committed_;
   long not_converged_ = 0;
+  CostBreakdown cost_;
 };
 
 }  // namespace sloshwing

@@ -167,6 +167,23 @@ void restore(const io::RestartData& data, Scene& scene, Scheduler& scheduler, co
   scheduler.resume(state);
 }
 
+// Where the coupled steps' time went: each load model, the structure, the rest (prediction,
+// relaxation, commits, outputs are outside step() and not counted).
+void log_cost(const Scheduler& scheduler) {
+  const CostBreakdown& c = scheduler.cost();
+  if (!(c.total > 0)) return;
+  std::string parts;
+  double sum = 0;
+  for (double m : c.models) sum += m;
+  for (std::size_t i = 0; i < c.models.size(); ++i)
+    parts += fmt::format("{} {} {:.1f} %, ", scheduler.models()[i].role, scheduler.models()[i].name, 100 * c.models[i] / c.total);
+  const double rest = c.total - c.load_models - c.structure;
+  spdlog::info("time in the coupled steps ({}): {}structure {:.1f} %, coupling {:.1f} %{}", format_duration(c.total), parts,
+               100 * c.structure / c.total, 100 * rest / c.total,
+               sum > 1.05 * c.load_models ? fmt::format(" (the load models side by side: {:.1f} % together)", 100 * c.load_models / c.total)
+                   : std::string());
+}
+
 }  // namespace
 
 TimeGrid resolve_time_grid(const SimulationSettings& s, const Structure& structure) {
@@ -266,6 +283,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   spdlog::info("done: {} steps in {}, {:.2f} coupling iterations per step, {} steps not converged; output in {}",
                summary.steps, format_duration(summary.wall_seconds), summary.mean_iterations, summary.not_converged,
                summary.output_dir.string());
+  log_cost(scheduler);
   return summary;
 }
 
