@@ -46,8 +46,7 @@ Motion Relaxation::next(const Motion& guess, const Motion& result) {
   Vector residual{};
   for (int i = 0; i < Motion::size; ++i) residual[i] = r[i] - g[i];
   if (!have_previous_) {
-    // The step's first residual fixes each group's scale (the earlier steps' columns are scaled by
-    // their own step's, which differs little from one step to the next).
+    // The step's first residual fixes each group's scale.
     std::array<double, group_count> norm2{};
     for (int i = 0; i < Motion::size; ++i) norm2[group_of[i]] += residual[i] * residual[i];
     for (int i = 0; i < Motion::size; ++i) {
@@ -81,9 +80,8 @@ Relaxation::Vector Relaxation::aitken(const Vector& guess, const Vector& residua
 Relaxation::Vector Relaxation::quasi_newton(const Vector& guess, const Vector& result, const Vector& residual) {
   if (have_previous_) {
     Vector dv, dw;
-    const Vector now = scaled(residual), before = scaled(previous_residual_);
     for (int i = 0; i < Motion::size; ++i) {
-      dv[i] = now[i] - before[i];
+      dv[i] = residual[i] - previous_residual_[i];
       dw[i] = result[i] - previous_result_[i];
     }
     v_.push_front(dv);
@@ -101,7 +99,7 @@ Relaxation::Vector Relaxation::quasi_newton(const Vector& guess, const Vector& r
   Eigen::Matrix<double, Motion::size, Eigen::Dynamic> V(Motion::size, n), W(Motion::size, n);
   for (int k = 0; k < n; ++k)
     for (int i = 0; i < Motion::size; ++i) {
-      V(i, k) = v_[k][i];
+      V(i, k) = v_[k][i] * scale_[i];  // this step's scales, for the columns of earlier steps too
       W(i, k) = w_[k][i];
     }
   Eigen::Matrix<double, Motion::size, 1> r;

@@ -57,7 +57,8 @@ class Relaxation {
   bool have_previous_ = false;
   Vector scale_{};                 // 1 / the group's first residual norm of the step
   Vector previous_residual_{}, previous_result_{};
-  // IQN-ILS columns: differences of the scaled residuals (V) and of the results (W), newest first;
+  // IQN-ILS columns: differences of the residuals (V, scaled when used) and of the results (W),
+  // newest first;
   // those of the current step and, per earlier step kept, its own.
   std::deque<Vector> v_, w_;
   std::deque<int> columns_per_step_;
