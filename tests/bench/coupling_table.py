@@ -34,7 +34,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 METHODS = {
     "aitken": ("Aitken, residuals scaled per group", ['coupling.relaxation="aitken"', 'coupling.relaxation_scaling="groups"']),
     "aitken_si": ("Aitken, raw SI residuals", ['coupling.relaxation="aitken"', 'coupling.relaxation_scaling="none"']),
-    "iqn_ils": ("IQN-ILS", ['coupling.relaxation="iqn_ils"']),
+    "iqn_ils": ("IQN-ILS", ['coupling.relaxation="iqn_ils"', "coupling.iqn_reuse_steps=0"]),
     "iqn_ils_reuse": ("IQN-ILS, columns of 4 steps kept", ['coupling.relaxation="iqn_ils"', "coupling.iqn_reuse_steps=4"]),
 }
 

@@ -149,3 +149,63 @@ TEST(FuelledSection, TheDrySectionMustStayAPositiveMass) {
 }
 
 }  // namespace
+
+namespace {
+
+// fuelled_section_at_rest.toml in the wind (linear aerodynamics, 60 m/s) with a pendulum fuel and
+// a pitch rate: the three plugins, two of them load models.
+const std::string in_the_wind = "--set reference.speed=60 --set aerodynamics.plugin='\"aero_linear\"' "
+                                "--set fuel.plugin='\"fuel_pendulum\"' --set structure.initial_alpha_rate=0.01 ";
+
+TEST(FuelledSection, LoadModelsSideBySideGiveTheSameRunAsInTurn) {
+  // The aerodynamics and the fuel see the same guess and nothing of each other within an
+  // iteration, so advancing them on two threads at once changes nothing but the time.
+  const auto in_turn = run(cases + "fuelled_section_at_rest.toml", "in_turn", in_the_wind);
+  const auto side = run(cases + "fuelled_section_at_rest.toml", "side_by_side",
+                        in_the_wind + "--set coupling.load_models='\"side_by_side\"'");
+  const auto a = read_h5_doubles(in_turn, "/history/motion"), b = read_h5_doubles(side, "/history/motion");
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_GT(max_abs(a), 1e-4);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(read_h5_doubles(in_turn, "/history/loads/total"), read_h5_doubles(side, "/history/loads/total"));
+  // The log says where a step's time went, per load model.
+  const std::string log = read_text(side.parent_path() / "run.log");
+  EXPECT_NE(log.find("time in the coupled steps"), std::string::npos) << log;
+  EXPECT_NE(log.find("aerodynamics aero_linear"), std::string::npos) << log;
+  EXPECT_NE(log.find("fuel fuel_pendulum"), std::string::npos) << log;
+  EXPECT_NE(log.find("the load models side by side"), std::string::npos) << log;
+}
+
+TEST(FuelledSection, QuasiNewtonConvergesToTheSameMotion) {
+  // IQN-ILS and Aitken stop at the same tolerance, so their motions agree to about it.
+  const std::string tight = "--set coupling.tolerance=1e-9 ";
+  const auto aitken = run(cases + "fuelled_section_at_rest.toml", "aitken", in_the_wind + tight);
+  const auto iqn = run(cases + "fuelled_section_at_rest.toml", "iqn",
+                       in_the_wind + tight + "--set coupling.relaxation='\"iqn_ils\"'");
+  const auto a = read_h5_doubles(aitken, "/history/scalars/structure/alpha");
+  EXPECT_LT(relative_difference(a, read_h5_doubles(iqn, "/history/scalars/structure/alpha")), 1e-6);
+  const auto iterations = read_h5_doubles(iqn, "/history/iterations");
+  EXPECT_EQ(read_h5_doubles(iqn, "/history/converged"), std::vector<double>(iterations.size(), 1.0));
+}
+
+TEST(FuelledSection, GravityNumberGivesTheSemichord) {
+  // g b / c^2 = 5.435e-4 with c = 340.3 m/s and g = 9.80665 m/s^2: b = 6.4177 m.
+  const std::string sets =
+      "--set simulation.periods=0.1 --set reference.gravity_number=5.435e-4 --set reference.sound_speed=340.3";
+  const auto c = scratch_dir() / "case.toml";
+  std::string text = read_text(cases + "fuelled_section_at_rest.toml");
+  text.replace(text.find("semichord = 1.0\n"), 16, "");
+  write_file(c, text);
+  const auto h = run(c.string(), "groups", sets);
+  EXPECT_NEAR(read_h5_double_attribute(h, "/parameters", "reference.gravity_number"), 5.435e-4, 1e-15);
+  const double b = 5.435e-4 * 340.3 * 340.3 / 9.80665;
+  // The total mass mu pi rho b^2 scales with b^2: so does the dry mass.
+  const double fuel = read_h5_double_attribute(h, "/parameters", "fuel.fuel_mass");
+  EXPECT_NEAR(read_h5_double_attribute(h, "/parameters", "structure.dry_mass"), 60 * M_PI * 1.225 * b * b - fuel, 1e-6);
+  // Both the semichord and the number: refused, naming the key.
+  const auto r = run_sloshwing("check " + quote(cases + "fuelled_section_at_rest.toml") + " " + sets);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("gravity_number"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -35,7 +35,7 @@ void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<
     loads[i] = models_[i].model->advance(steps[i]);
     cost_.models[i] += seconds_since(start);
   };
-  if (settings_.load_models_side_by_side && models_.size() > 1) {
+  if (cost_.side_by_side) {
     // One thread per load model; the plugins' own OpenMP regions inside run on that thread alone
     // (nested parallelism is off), so two models share the cores instead of each taking both in
     // turn. An exception on either thread is carried out and rethrown here.
@@ -61,6 +61,7 @@ Scheduler::Scheduler(std::shared_ptr<Structure> structure, std::string structure
     : structure_(std::move(structure)), structure_name_(std::move(structure_name)), models_(std::move(models)),
       settings_(settings), log_(log), relaxation_(settings), convergence_(settings.tolerance, settings.absolute_tolerance) {
   cost_.models.assign(models_.size(), 0.0);
+  cost_.side_by_side = settings_.load_models_side_by_side && models_.size() > 1;
   std::vector<std::string> names;
   for (const auto& m : models_) names.push_back(m.role + " " + m.name + " quantities");
   convergence_.name_model_quantities(names);

@@ -35,6 +35,7 @@ struct CostBreakdown {
   double load_models = 0;      // the load models' phase of the iterations (less than their sum when side by side)
   double structure = 0;        // in the structure's advance
   double total = 0;            // in step() altogether (prediction, relaxation, commits included)
+  bool side_by_side = false;   // the load models advanced at once, one thread each
 };
 
 // What the scheduler commits; also what a restart file restores.

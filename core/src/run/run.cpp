@@ -173,14 +173,12 @@ void log_cost(const Scheduler& scheduler) {
   const CostBreakdown& c = scheduler.cost();
   if (!(c.total > 0)) return;
   std::string parts;
-  double sum = 0;
-  for (double m : c.models) sum += m;
   for (std::size_t i = 0; i < c.models.size(); ++i)
     parts += fmt::format("{} {} {:.1f} %, ", scheduler.models()[i].role, scheduler.models()[i].name, 100 * c.models[i] / c.total);
   const double rest = c.total - c.load_models - c.structure;
   spdlog::info("time in the coupled steps ({}): {}structure {:.1f} %, coupling {:.1f} %{}", format_duration(c.total), parts,
                100 * c.structure / c.total, 100 * rest / c.total,
-               sum > 1.05 * c.load_models ? fmt::format(" (the load models side by side: {:.1f} % together)", 100 * c.load_models / c.total)
+               c.side_by_side ? fmt::format(" (the load models side by side: {:.1f} % together)", 100 * c.load_models / c.total)
                    : std::string());
 }
 
