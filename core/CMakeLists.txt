@@ -24,6 +24,7 @@ add_library(sloshwing_core STATIC
   src/run/progress.cpp
   src/run/scene.cpp
   src/run/run.cpp
+  src/run/output_lock.cpp
   src/run/version.cpp
   src/flutter/theodorsen.cpp
   src/flutter/typical_section.cpp

@@ -17,10 +17,12 @@ rendering once (headless under Xvfb):
 
 Prints the path it wrote. Exit code 2 for a directory without *.pvd series.
 """
-import argparse
 import glob
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import script_cli  # noqa: E402
 
 PROGRAM = "open_scene.py"
 SCRIPT_NAME = "open_in_paraview.py"
@@ -142,17 +144,11 @@ print("open_in_paraview.py: loaded " + str(len(loaded)) + " series from " + RUN_
 
 
 def fail(message):
-    print(f"{PROGRAM}: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):  # one line on stderr, exit code 2
-        fail(f"{message} (see --help)")
+    script_cli.fail(PROGRAM, message)
 
 
 def main():
-    ap = Parser(prog=PROGRAM, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = script_cli.parser(PROGRAM, __doc__)
     ap.add_argument("output_dir", help="a sloshwing run's output directory (with its *.pvd series)")
     ap.add_argument("-o", "--output", help=f"the script to write (default OUTPUT_DIR/{SCRIPT_NAME})")
     args = ap.parse_args()

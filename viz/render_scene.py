@@ -44,7 +44,6 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
 
@@ -55,6 +54,7 @@ from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from render_slosh import particle_spacing  # noqa: E402
+import script_cli  # noqa: E402
 
 PROGRAM = "render_scene.py"
 # The series drawn, by role.
@@ -65,13 +65,7 @@ BAR_STRIP = 0.16     # share of the picture's width on the right kept for the co
 
 
 def fail(message):
-    print(f"{PROGRAM}: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):  # one line on stderr, exit code 2
-        fail(f"{message} (see --help)")
+    script_cli.fail(PROGRAM, message)
 
 
 def number_pair(text):
@@ -114,7 +108,7 @@ def positive(text):
 
 
 def parse_arguments():
-    ap = Parser(prog=PROGRAM, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = script_cli.parser(PROGRAM, __doc__)
     ap.add_argument("output_dir", help="a sloshwing run's output directory (with its *.pvd series)")
     ap.add_argument("--field", choices=["mach", "cp"], default="mach", help="flow colouring (default mach)")
     ap.add_argument("--fuel-color", choices=["pressure", "speed"], default="pressure",
@@ -676,11 +670,7 @@ def main():
             interval = (times[-1] - times[0]) / (len(times) - 1) if len(times) > 1 else 0.0
             playback = 2.0 / period if period else 1.0  # seconds of film per simulated second
             fps = min(60.0, max(5.0, 1.0 / (interval * playback) if interval > 0 else 25.0))
-        movie = os.path.join(out_dir, "scene.mp4")
-        subprocess.run([ffmpeg, "-y", "-loglevel", "error", "-framerate", f"{fps:g}", "-i",
-                        os.path.join(out_dir, "scene_%05d.png"), "-pix_fmt", "yuv420p",
-                        "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", movie], check=True)
-        print(movie)
+        script_cli.join_frames(ffmpeg, os.path.join(out_dir, "scene_%05d.png"), os.path.join(out_dir, "scene.mp4"), fps)
 
 
 if __name__ == "__main__":

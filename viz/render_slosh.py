@@ -20,13 +20,15 @@ import glob
 import math
 import os
 import shutil
-import subprocess
 import sys
 
 from paraview.simple import *  # noqa: F401,F403  (pvbatch's own module)
 from paraview import servermanager
 from vtk.numpy_interface import dataset_adapter as dsa
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import script_cli  # noqa: E402
 
 
 def parse_arguments():
@@ -197,11 +199,7 @@ def main():
         if fps <= 0:
             step = (times[-1] - times[0]) / (len(times) - 1) if len(times) > 1 else 0.04
             fps = min(60.0, max(5.0, 1.0 / step if step > 0 else 25.0))
-        movie = os.path.join(out_dir, "slosh.mp4")
-        subprocess.run([ffmpeg, "-y", "-loglevel", "error", "-framerate", f"{fps:g}", "-i",
-                        os.path.join(out_dir, "frame_%05d.png"), "-pix_fmt", "yuv420p",
-                        "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", movie], check=True)
-        print(movie)
+        script_cli.join_frames(ffmpeg, os.path.join(out_dir, "frame_%05d.png"), os.path.join(out_dir, "slosh.mp4"), fps)
 
 
 if __name__ == "__main__":

@@ -17,14 +17,15 @@ import argparse
 import csv
 import os
 import re
-import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy")
+
+from sloshwing_runs import run_case  # noqa: E402
 
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
@@ -59,14 +60,7 @@ def without_fuel(case_path, out_dir):
 
 
 def run(sloshwing, case, sets, out_dir):
-    command = [sloshwing, "run", case, "-q", "--no-progress", "--out", out_dir]
-    for s in sets:
-        command += ["--set", s]
-    start = time.monotonic()
-    r = subprocess.run(command, capture_output=True, text=True)
-    wall = time.monotonic() - start
-    if r.returncode != 0:
-        raise SystemExit(f"coupling_table: {' '.join(command)} failed ({r.returncode}):\n{r.stdout}{r.stderr}")
+    _, wall = run_case(sloshwing, case, out_dir, sets, "coupling_table")
     with h5py.File(os.path.join(out_dir, "history.h5"), "r") as h:
         iterations = h["history/iterations"][1:]
         converged = h["history/converged"][1:]

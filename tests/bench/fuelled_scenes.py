@@ -21,12 +21,14 @@ import re
 import shutil
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy")
+
+from sloshwing_runs import run_case  # noqa: E402
 
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
@@ -35,15 +37,10 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 CASES = ["isogai_fuel_internal_40", "isogai_fuel_internal_67", "isogai_fuel_external_30"]
 
 
-def run_case(sloshwing, case, out, sets):
-    command = [sloshwing, "run", os.path.join(ROOT, "cases", case + ".toml"), "--no-progress", "-q", "--out", out]
-    for s in sets:
-        command += ["--set", s]
-    start = time.monotonic()
-    r = subprocess.run(command, capture_output=True, text=True)
-    print(f"{case}: exit {r.returncode} after {time.monotonic() - start:.0f} s", flush=True)
-    if r.returncode not in (0, 3):  # 3: the run went unstable, what it wrote is kept and reported
-        raise SystemExit(f"fuelled_scenes: {' '.join(command)} failed:\n{r.stdout}{r.stderr}")
+def run_scene(sloshwing, case, out, sets):
+    # Exit code 3: the run went unstable; what it wrote is kept and reported.
+    code, wall = run_case(sloshwing, os.path.join(ROOT, "cases", case + ".toml"), out, sets, "fuelled_scenes", (0, 3))
+    print(f"{case}: exit {code} after {wall:.0f} s", flush=True)
 
 
 def log_figures(out):
@@ -115,7 +112,7 @@ def main():
     for case in [c for c in args.cases.split(",") if c]:
         out = os.path.join(args.out, case)
         if not args.report_only:
-            run_case(args.sloshwing, case, out, sets)
+            run_scene(args.sloshwing, case, out, sets)
         figures = log_figures(out)
         png = os.path.join(args.out, case + ".png")
         rendered = render(out, png)

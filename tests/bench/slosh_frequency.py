@@ -17,14 +17,15 @@ is the reference of the table's error column. Writes OUT/slosh_frequency.md.
 import argparse
 import math
 import os
-import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy")
+
+from sloshwing_runs import run_case  # noqa: E402
 
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
@@ -58,13 +59,8 @@ def case_for(tank, out, drop, name):
 def theory_period(sloshwing, tank, sets, out):
     """Linear theory for the equivalent rectangle, as fuel_pendulum builds it for this tank."""
     run_dir = os.path.join(out, f"theory_{tank}")
-    command = [sloshwing, "run", case_for(tank, out, SPH_ONLY, "theory"), "-q", "--no-progress", "--out", run_dir,
-               "--set", 'fuel.plugin="fuel_pendulum"', "--set", "simulation.end_time=0.05"]
-    for s in sets:
-        command += ["--set", s]
-    r = subprocess.run(command, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SystemExit(f"slosh_frequency: {' '.join(command)} failed:\n{r.stdout}{r.stderr}")
+    run_case(sloshwing, case_for(tank, out, SPH_ONLY, "theory"), run_dir,
+             ['fuel.plugin="fuel_pendulum"', "simulation.end_time=0.05"] + sets, "slosh_frequency")
     with h5py.File(os.path.join(run_dir, "history.h5"), "r") as f:
         return 2 * math.pi / float(f["parameters"].attrs["fuel.mode1_frequency"])
 
@@ -98,15 +94,8 @@ def main():
         for factor in [float(f) for f in args.spacings.split(",")]:
             for walls in ("dynamic", "extrapolated"):
                 out = os.path.join(args.out, f"{tank}_{walls}_{factor:g}")
-                command = [args.sloshwing, "run", case, "-q", "--no-progress", "--out", out,
-                           "--set", f"fuel.dx={scene_dx * factor:g}", "--set", f'fuel.walls="{walls}"']
-                for s in sets:
-                    command += ["--set", s]
-                start = time.monotonic()
-                r = subprocess.run(command, capture_output=True, text=True)
-                wall = time.monotonic() - start
-                if r.returncode != 0:
-                    raise SystemExit(f"slosh_frequency: {' '.join(command)} failed:\n{r.stdout}{r.stderr}")
+                _, wall = run_case(args.sloshwing, case, out,
+                                   [f"fuel.dx={scene_dx * factor:g}", f'fuel.walls="{walls}"'] + sets, "slosh_frequency")
                 with h5py.File(os.path.join(out, "history.h5"), "r") as f:
                     t = f["history/t"][:]
                     sway = f["history/scalars/fuel/centre_of_mass_x"][:]

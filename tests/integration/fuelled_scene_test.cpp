@@ -209,3 +209,43 @@ TEST(FuelledSection, GravityNumberGivesTheSemichord) {
 }
 
 }  // namespace
+
+namespace {
+
+// The section's first wind-off mode, 0.7134 omega_alpha for Isogai's case A (det(K - w^2 M) = 0
+// with mu, x_alpha, r_alpha^2 of structure plus fuel), with frozen fuel and with SPH fuel, released
+// with a pitch rate small enough (1e-3 per unit tau: 2 mm at the tank) that no slosh worth the name
+// is excited. The liquid then moves with its tank in plunge and pitch, except that it need not turn
+// with it: a liquid's own rotational inertia about its centre is not that of the frozen block. For
+// this tank (35 kg/m of fuel, 0.5 m x 0.09 m) that inertia is 0.094 % of the section's pitch
+// inertia about the elastic axis (804 kg m^2/m), so the first mode could move by at most about
+// half of it; the slosh modes (5.8 rad/s and up, against 14.3 rad/s for the section's mode) are
+// excited little. Measured: -0.040 %; 0.2 % is held.
+TEST(FuelledSection, SphFuelAtRestKeepsTheUnfuelledWindOffFrequency) {
+  const std::string release = "--set structure.initial_alpha_rate=1e-3 --set simulation.periods=6 ";
+  const auto frozen = run(cases + "fuelled_section_at_rest.toml", "frozen", release);
+  const auto sph = run(cases + "fuelled_section_at_rest.toml", "sph",
+                       release + "--set fuel.plugin='\"fuel_sph\"' --set fuel.dx=0.01 --set fuel.integrator='\"symplectic\"' "
+                                 "--set fuel.delta_sph=0.1");
+  const double omega_alpha = 20, w1 = 0.7134 * omega_alpha;
+  auto period = [&](const fs::path& h) {
+    return fitted_period(read_h5_doubles(h, "/history/t"), read_h5_doubles(h, "/history/scalars/structure/alpha"), w1);
+  };
+  const double frozen_period = period(frozen), sph_period = period(sph);
+  std::printf("first wind-off mode: frozen %.5f s, SPH %.5f s (%+.3f %%), theory %.5f s\n", frozen_period, sph_period,
+              100 * (sph_period / frozen_period - 1), 2 * M_PI / w1);
+  // Frozen fuel is the unfuelled section (tested to 1e-9 above): its mode is theory's, less the
+  // Newmark scheme's period error (w dt)^2 / 12 = 0.04 % at 40 steps per pitch period.
+  EXPECT_NEAR(frozen_period, 2 * M_PI / w1, 2e-3 * frozen_period);
+  EXPECT_NEAR(sph_period, frozen_period, 2e-3 * frozen_period);
+
+  // The fuel's energies are all relative to t = 0 and add up to its total.
+  auto scalar = [&](const char* name) { return read_h5_doubles(sph, std::string("/history/scalars/fuel/") + name); };
+  const auto kinetic = scalar("kinetic_energy"), potential = scalar("potential_energy"), elastic = scalar("elastic_energy"),
+             total = scalar("total_energy");
+  EXPECT_EQ(kinetic.front(), 0.0);
+  for (std::size_t i = 0; i < total.size(); ++i)
+    EXPECT_NEAR(total[i], kinetic[i] + potential[i] + elastic[i], 1e-9 * (std::abs(kinetic[i]) + std::abs(potential[i]) + 1e-12));
+}
+
+}  // namespace

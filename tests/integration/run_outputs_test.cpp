@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <regex>
 #include <thread>
 
 namespace {
@@ -87,6 +88,47 @@ TEST(Kill, HistoryAfterSigkillOpensAndHoldsEveryCompletedStep) {
   ASSERT_EQ(motion.size(), t.size() * 9);
   for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(t[i], 0.01 * double(i), 1e-12);
   for (double v : motion) EXPECT_TRUE(std::isfinite(v));
+}
+
+// While a run goes: h5py opens its history and reads the rows written so far (the history is
+// written without HDF5's file lock, every row flushed); a second run into the same output
+// directory is refused (exit 2) while the first holds it; viz/plot_history.py --follow redraws
+// until the run has ended. The probe run: 200 steps of 20 ms each, about 4 s.
+TEST(LiveHistory, ReadWhileTheRunGoesAndOneRunPerDirectory) {
+  const auto dir = scratch_dir();
+  const auto marker = dir / "committed";
+  const auto out = dir / "out";
+  const std::string exe = "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " " + quote(SLOSHWING_EXE) + " ";
+  const std::string wait_for_ten_steps =
+      "for i in $(seq 1200); do c=$(cat " + quote(marker.string()) +
+      " 2>/dev/null); [ \"${c:-0}\" -ge 10 ] 2>/dev/null && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; ";
+  const std::string read_rows =
+      "/usr/bin/python3 -c 'import h5py, sys; f = h5py.File(sys.argv[1], \"r\"); print(\"rows\", len(f[\"history/t\"]))' " +
+      quote((out / "history.h5").string()) + "; ";
+  const std::string second = exe + run_command("probe.toml", out) + " > " + quote((dir / "second.txt").string()) +
+                             " 2>&1; echo second exit $?; ";
+  const std::string follow = "/usr/bin/python3 " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_history.py") + " " +
+                             quote((out / "history.h5").string()) + " --follow 0.3 -o " +
+                             quote((dir / "live.png").string()) + " | wc -l | sed 's/^/redraws /'; ";
+  const auto r = run_shell(exe +
+                           run_command("probe.toml", out,
+                                       "--set simulation.steps=200 --set aerodynamics.sleep_ms=20 --set aerodynamics.commit_marker=" +
+                                           quote("\"" + marker.string() + "\"")) +
+                           " > /dev/null 2>&1 & pid=$!; " + wait_for_ten_steps + read_rows + second + follow +
+                           "wait $pid; echo first exit $?");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("rows ([0-9]+)"))) << r.output;
+  EXPECT_GE(std::stol(m[1]), 11) << r.output;    // t = 0 and at least ten steps, mid-run
+  EXPECT_LT(std::stol(m[1]), 201) << r.output;   // not yet the whole run
+  EXPECT_NE(r.output.find("second exit 2"), std::string::npos) << r.output;
+  const std::string refused = read_text(dir / "second.txt");
+  EXPECT_NE(refused.find("another sloshwing run is writing into this output directory"), std::string::npos) << refused;
+  EXPECT_NE(refused.find(out.string()), std::string::npos) << refused;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("redraws ([0-9]+)"))) << r.output;
+  EXPECT_GE(std::stol(m[1]), 2) << r.output;     // at least once while running and once at the end
+  EXPECT_TRUE(fs::exists(dir / "live.png"));
+  EXPECT_NE(r.output.find("first exit 0"), std::string::npos) << r.output;
+  EXPECT_EQ(read_h5_doubles(out / "history.h5", "/history/t").size(), 201u);
 }
 
 TEST(Unstable, StopsWithExitThreeAndKeepsWhatWasWritten) {

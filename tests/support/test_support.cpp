@@ -1,11 +1,10 @@
 #include "test_support.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -116,6 +115,44 @@ double read_h5_double_attribute(const std::filesystem::path& file, const std::st
   double value = std::nan("");
   if (H5Aread(a.id, H5T_NATIVE_DOUBLE, &value) < 0) throw std::runtime_error("cannot read attribute " + name);
   return value;
+}
+
+// Period [s] of the sinusoid a cos(w t) + b sin(w t) + c closest to y in least squares, w searched
+// within 10 % of w0 (the fit is linear in a, b, c for each w; 4001 trial frequencies resolve the
+// period to 0.005 %).
+double fitted_period(const std::vector<double>& t, const std::vector<double>& y, double w0) {
+  double best_w = w0, best_residual = INFINITY;
+  for (int k = 0; k <= 4000; ++k) {
+    const double w = w0 * (0.9 + 0.2 * k / 4000.0);
+    // Normal equations of the three-term fit.
+    double m[3][3] = {}, r[3] = {}, yy = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double f[3] = {std::cos(w * t[i]), std::sin(w * t[i]), 1.0};
+      for (int p = 0; p < 3; ++p) {
+        r[p] += f[p] * y[i];
+        for (int q = 0; q < 3; ++q) m[p][q] += f[p] * f[q];
+      }
+      yy += y[i] * y[i];
+    }
+    // Solve m c = r by Cramer's rule; the residual is |y|^2 - c . r.
+    auto det = [](const double a[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double d = det(m);
+    double explained = 0;
+    for (int p = 0; p < 3; ++p) {
+      double mp[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) mp[a][b] = b == p ? r[a] : m[a][b];
+      explained += det(mp) / d * r[p];
+    }
+    if (yy - explained < best_residual) {
+      best_residual = yy - explained;
+      best_w = w;
+    }
+  }
+  return 2 * std::numbers::pi / best_w;
 }
 
 }  // namespace sloshwing::test

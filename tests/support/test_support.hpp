@@ -34,6 +34,10 @@ std::vector<unsigned long long> h5_dims(const std::filesystem::path& file, const
 // A float64 attribute of an HDF5 object ("/" or a group path); NaN when it is not there.
 double read_h5_double_attribute(const std::filesystem::path& file, const std::string& object, const std::string& name);
 
+// Period [s] of the sinusoid a cos(w t) + b sin(w t) + c closest to y in least squares, w searched
+// within 10 % of w0.
+double fitted_period(const std::vector<double>& t, const std::vector<double>& y, double w0);
+
 // Shell-quotes a word.
 std::string quote(const std::string& word);
 

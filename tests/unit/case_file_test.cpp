@@ -133,3 +133,21 @@ TEST(Overrides, MalformedAssignmentsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CaseFile, MissingRequiredKeyNamesTheMisspeltOneBesideIt) {
+  const sloshwing::CaseFile c = sloshwing::parse_case_text("[structure]\nplugin = \"x\"\nmass_ratoi = 60\n", "typo.toml");
+  std::string m;
+  try {
+    c.table("structure")->get_number("mass_ratio", sloshwing::Bounds::positive());
+  } catch (const sloshwing::InputError& e) {
+    m = e.what();
+  }
+  EXPECT_NE(m.find("typo.toml:3"), std::string::npos) << m;  // the misspelt key's line
+  EXPECT_NE(m.find("mass_ratio"), std::string::npos) << m;
+  EXPECT_NE(m.find("'mass_ratoi'"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean 'mass_ratio'"), std::string::npos) << m;
+}
+
+}  // namespace

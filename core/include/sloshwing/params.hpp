@@ -203,7 +203,17 @@ class Params {
   const Entry& require(const std::string& key) const {
     asked_.insert(key);
     auto it = entries_.find(key);
-    if (it == entries_.end()) throw InputError(where_, label(key), "required key is missing");
+    if (it == entries_.end()) {
+      // A key of the table that nobody asks for and that is spelt like this one is most likely it,
+      // misspelt: say so, at its line.
+      for (const auto& [other, entry] : entries_) {
+        if (asked_.count(other) || detail::did_you_mean(other, {key}).empty()) continue;
+        throw InputError(entry.where, label(key),
+                         "required key is missing; this table has '" + other + "', which is not a key here: did you mean '" +
+                             key + "'?");
+      }
+      throw InputError(where_, label(key), "required key is missing");
+    }
     return it->second;
   }
   double number_at(const Entry& e, const std::string& key) const {

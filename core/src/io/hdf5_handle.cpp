@@ -166,15 +166,31 @@ void check(herr_t status, const std::string& what, const std::string& object, co
 
 // ---- files and groups ---------------------------------------------------------------------------
 
+namespace {
+
+// File access without HDF5's own file lock (HDF5 1.10.7 and later), so that h5py and the plotting
+// scripts can open a history while its run writes it: every append is flushed whole, so a reader
+// sees the rows up to the last flush. One writer at a time is what the run's output-directory
+// lock (run/output_lock.hpp) guarantees instead.
+Handle unlocked_access(const std::string& file) {
+  Handle fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot make the access properties of", "/", file);
+  check(H5Pset_file_locking(fapl.get(), 0, 1), "cannot turn off file locking for", "/", file);
+  return fapl;
+}
+
+}  // namespace
+
 Handle create_file(const std::filesystem::path& path) {
   silence_hdf5_errors();
-  return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+  const Handle fapl = unlocked_access(path.string());
+  return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
                  "cannot create file", "/", path.string());
 }
 
 Handle open_file(const std::filesystem::path& path, bool writable) {
   silence_hdf5_errors();
-  return checked(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+  const Handle fapl = unlocked_access(path.string());
+  return checked(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get()), H5Fclose,
                  writable ? "cannot open for writing file" : "cannot open file", "/", path.string());
 }
 

@@ -4,6 +4,7 @@
 #include "io/restart_file.hpp"
 #include "plugins/plugin_exceptions.hpp"
 #include "io/vtk_series_writer.hpp"
+#include "run/output_lock.hpp"
 #include "run/progress.hpp"
 #include "run/version.hpp"
 
@@ -219,6 +220,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   RunSummary summary;
   summary.output_dir = resolve_output_dir(options, sim);
   fs::create_directories(summary.output_dir);
+  const OutputLock lock(summary.output_dir);
   add_log_file(summary.output_dir / "run.log", options.restart.has_value());
 
   Scheduler scheduler(scene->structure(), scene->plugin("structure")->name, scene->load_models(),
