@@ -53,7 +53,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from render_slosh import particle_spacing  # noqa: E402
+from render_slosh import particle_spacing, white_view  # noqa: E402
 import script_cli  # noqa: E402
 
 PROGRAM = "render_scene.py"
@@ -579,13 +579,7 @@ def main():
                 spacing = particle_spacing(points)
     spacing = spacing or 0.005 * window_width
 
-    view = CreateView("RenderView")
-    view.ViewSize = [width, height]
-    view.Background = [1, 1, 1]
-    view.OrientationAxesVisibility = 0
-    # ParaView 5.10+ draws a colour palette background unless told to use the view's own.
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
+    view = white_view(width, height)
 
     # The colour bars, one above the other in the strip right of the window when there are two.
     both = FLOW in series and PARTICLES in series

@@ -90,6 +90,18 @@ def show_particles(source, view, radius):
     return display
 
 
+def white_view(width, height):
+    """A render view of the given size on a plain white background, without orientation axes."""
+    view = CreateView("RenderView")
+    view.ViewSize = [width, height]
+    view.Background = [1, 1, 1]
+    view.OrientationAxesVisibility = 0
+    # ParaView 5.10+ draws a colour palette background unless told to use the view's own.
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    return view
+
+
 def main():
     args = parse_arguments()
     width, height = (int(v) for v in args.size.lower().split("x"))
@@ -127,13 +139,7 @@ def main():
     if not low < high:
         low, high = (low - 1, low + 1) if math.isfinite(low) else (0.0, 1.0)
 
-    view = CreateView("RenderView")
-    view.ViewSize = [width, height]
-    view.Background = [1, 1, 1]
-    view.OrientationAxesVisibility = 0
-    # ParaView 5.10+ draws a colour palette background unless told to use the view's own.
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
+    view = white_view(width, height)
 
     fluid = show_particles(coloured, view, 0.5 * spacing)
     ColorBy(fluid, ("POINTS", array))

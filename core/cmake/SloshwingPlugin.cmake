@@ -11,6 +11,9 @@ function(sloshwing_add_plugin name)
   add_library(${target} MODULE ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE sloshwing::sdk ${ARG_LINK})
   target_compile_features(${target} PRIVATE cxx_std_20)
+  # A plugin built without a build type (CMake's default for a new project) is still optimised:
+  # an unoptimised solver is ten times slower and nothing in the run says why.
+  target_compile_options(${target} PRIVATE "$<$<CONFIG:>:-O2>")
   set_target_properties(${target} PROPERTIES
     PREFIX "lib" OUTPUT_NAME "sloshwing_${name}" SUFFIX ".so"
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -65,6 +65,20 @@ std::vector<BadCase> bad_cases() {
       {"structure_plugin_as_fuel", valid_case + "[fuel]\nplugin = \"test_spring_mass\"\n", "structure"},
       {"date_value", replace(valid_case, "mass = 1.0", "mass = 1979-05-27"), "bad.toml:7"},
       {"empty_file", "", "required table is missing"},
+      // Absurd scales a real case never has: bad input, not an unstable run.
+      {"gravity_1e308", valid_case + "[reference]\ngravity = 1e308\n", "bad.toml:10: [reference] gravity"},
+      {"semichord_1e_minus_308", valid_case + "[reference]\nsemichord = 1e-308\n", "bad.toml:10: [reference] semichord"},
+      {"mach_1e6", valid_case + "[reference]\nsound_speed = 340\nmach = 1e6\n",
+       "bad.toml:11: [reference] mach"},
+      {"density_1e308", valid_case + "[reference]\ndensity = 1e308\n", "bad.toml:10: [reference] density"},
+      // Particle counts are known before they are allocated: a spacing far too fine, or a tank a
+      // million metres wide, is refused at once, naming the key.
+      {"sph_spacing_far_too_fine",
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\ndx = 1e-7\n[fuel.tank]\nwidth = 1.0\nheight = 1.0\n",
+       "bad.toml:12: [fuel] dx"},
+      {"sph_tank_a_million_metres_wide",
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\ndx = 0.01\n[fuel.tank]\nwidth = 1e6\nheight = 1.0\n",
+       "bad.toml:12: [fuel] dx"},
   };
 }
 
@@ -140,6 +154,9 @@ TEST(Loader, ThrowInConfigureIsAnError) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("probe asked to fail in configure"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("test_probe"), std::string::npos) << r.output;
+  // The plugin's path, so that a user with two builds knows which one failed.
+  EXPECT_NE(r.output.find(std::string(SLOSHWING_TEST_PLUGIN_DIR) + "/libsloshwing_test_probe.so"), std::string::npos)
+      << r.output;
 }
 
 TEST(Loader, PluginsCommandListsNameRoleVersionAndPath) {

@@ -10,7 +10,6 @@
 
 #include <cstdio>
 #include <regex>
-#include <sstream>
 #include <string>
 
 namespace {
@@ -116,17 +115,9 @@ TEST(SceneRender, FlowAerofoilTankAndFuelInOneFrame) {
   // colours and the share of pixels that are not background white. A blank or one-colour image
   // has 0, 1 and 0 or 1; the flow fills the window left of the colour bars, so most pixels are
   // coloured (measured on this frame: spread 0.31, 2900 colours, 0.85 drawn).
-  const std::string script =
-      "import sys, numpy as np, matplotlib.image as im\n"
-      "a = im.imread(sys.argv[1])[..., :3]\n"
-      "q = (a * 255).round().astype(int).reshape(-1, 3)\n"
-      "print(a.shape[1], a.shape[0], a.std(), len(np.unique(q, axis=0)), (a.min(axis=2) < 0.9).mean())\n";
-  const auto script_file = write_file(out / "image_statistics.py", script);
-  r = run_shell("/usr/bin/python3 " + quote(script_file.string()) + " " + quote(png.string()));
-  ASSERT_EQ(r.exit_code, 0) << "decoding the PNG needs python3-matplotlib: " << r.output;
-  std::istringstream values(r.output);
-  double width = 0, height = 0, spread = 0, colours = 0, drawn = 0;
-  values >> width >> height >> spread >> colours >> drawn;
+  const ImageStatistics image = image_statistics(png);
+  const double width = image.width, height = image.height, spread = image.spread, colours = image.colours,
+               drawn = image.drawn;
   std::printf("rendered scene: %gx%g, pixel std %.3f, %g colours, %.3f drawn\n", width, height, spread, colours, drawn);
   EXPECT_EQ(width, 640.0);
   EXPECT_EQ(height, 360.0);

@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <numbers>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -128,22 +127,10 @@ TEST(SloshBox, RendersAFrameHeadless) {
   const auto png = frames / "frame_00000.png";
   ASSERT_TRUE(fs::exists(png)) << r.output;
 
-  // Decoded by matplotlib (zlib-compressed PNG): the spread of the pixel values, the number of
-  // distinct colours, the share of pixels that are not background white and of strongly coloured
-  // ones (the particles and the colour bar). A blank or single-colour image has 0, 1, 0 and 0;
-  // this frame has about 0.18, 2600, 0.09 and 0.013.
-  const std::string script =
-      "import sys, numpy as np, matplotlib.image as im\n"
-      "a = im.imread(sys.argv[1])[..., :3]\n"
-      "q = (a * 255).round().astype(int).reshape(-1, 3)\n"
-      "print(a.std(), len(np.unique(q, axis=0)), (a.min(axis=2) < 0.9).mean(), "
-      "((a.max(axis=2) - a.min(axis=2)) > 0.3).mean())\n";
-  const auto script_file = write_file(out / "image_statistics.py", script);
-  r = run_shell("/usr/bin/python3 " + quote(script_file.string()) + " " + quote(png.string()));
-  ASSERT_EQ(r.exit_code, 0) << "decoding the PNG needs python3-matplotlib: " << r.output;
-  std::istringstream values(r.output);
-  double spread = 0, colours = 0, drawn = 0, coloured = 0;
-  values >> spread >> colours >> drawn >> coloured;
+  // A blank or single-colour image has spread 0, 1 colour, 0 drawn and 0 coloured; this frame has
+  // about 0.18, 2600, 0.09 and 0.013.
+  const ImageStatistics image = image_statistics(png);
+  const double spread = image.spread, colours = image.colours, drawn = image.drawn, coloured = image.coloured;
   std::printf("rendered frame: pixel std %.3f, %g colours, %.3f drawn, %.4f coloured\n", spread, colours, drawn, coloured);
   EXPECT_GT(spread, 0.05);
   EXPECT_GT(colours, 100);

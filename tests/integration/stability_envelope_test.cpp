@@ -45,7 +45,7 @@ std::vector<Extreme> extremes() {
        Outcome::refused, "[aerodynamics] multigrid_levels"},
       // SPH fuel.
       {"sph_step_beyond_limit", "hydrostatic.toml", sph_short + " --set coupling.fuel_substeps=1 --set simulation.dt=0.01",
-       Outcome::refused, "allows a time step of at most"},
+       Outcome::refused, "[simulation] dt: fuel plugin 'fuel_sph' (with 1 substeps"},
       {"sph_nearly_empty", "hydrostatic.toml", sph_short + " --set fuel.fill=0.02", Outcome::refused, "[fuel]"},
       {"sph_nearly_full", "hydrostatic.toml", sph_short + " --set fuel.fill=0.97", Outcome::bounded, ""},
       // Equivalent-mechanical fuel.

@@ -155,4 +155,22 @@ double fitted_period(const std::vector<double>& t, const std::vector<double>& y,
   return 2 * std::numbers::pi / best_w;
 }
 
+ImageStatistics image_statistics(const std::filesystem::path& png) {
+  const auto script = write_file(png.parent_path() / "image_statistics.py",
+                                 "import sys, numpy as np, matplotlib.image as im\n"
+                                 "a = im.imread(sys.argv[1])[..., :3]\n"
+                                 "q = (a * 255).round().astype(int).reshape(-1, 3)\n"
+                                 "print(a.shape[1], a.shape[0], a.std(), len(np.unique(q, axis=0)), "
+                                 "(a.min(axis=2) < 0.9).mean(), ((a.max(axis=2) - a.min(axis=2)) > 0.3).mean())\n");
+  const auto r = run_shell("/usr/bin/python3 " + quote(script.string()) + " " + quote(png.string()));
+  ImageStatistics s;
+  if (r.exit_code != 0) {
+    ADD_FAILURE() << "decoding " << png << " needs python3-matplotlib: " << r.output;
+    return s;
+  }
+  std::istringstream values(r.output);
+  values >> s.width >> s.height >> s.spread >> s.colours >> s.drawn >> s.coloured;
+  return s;
+}
+
 }  // namespace sloshwing::test

@@ -38,7 +38,7 @@ class SLOSHWING_VISIBLE Plugin {
   virtual ~Plugin() = default;
 
   // Read this plugin's table. Every key the plugin does not ask for is rejected by the core
-  // afterwards, so read each key the plugin understands (use the *_or getters for defaults).
+  // afterwards, so read each key the plugin understands (the getters with a fallback give defaults).
   virtual void configure(const Params& params, const Context& context) = 0;
 
   // Accept the last trial step as the new committed state.

@@ -28,6 +28,8 @@ SimulationSettings read_simulation(const Params& p, const CaseFile& c) {
   if (s.dt && s.steps_per_period)
     throw p.error("steps_per_period", "give either dt or steps_per_period, not both");
   if (!s.dt && !s.steps_per_period) throw p.error("dt", "required (or steps_per_period)");
+  s.step_key = std::string("[simulation] ") + (s.dt ? "dt" : "steps_per_period");
+  s.step_where = p.where(s.dt ? "dt" : "steps_per_period");
   if (lengths == 0) throw p.error("end_time", "required (or periods, or steps)");
   if (lengths > 1) throw p.error(p.has("periods") ? "periods" : "steps", "give only one of end_time, periods and steps");
   return s;
@@ -69,12 +71,14 @@ ReferenceScales read_reference(const Params* table, const CaseFile& c) {
   if (!table) return r;
   const Params& p = *table;
   auto optional = [&](const char* key, double& out, Bounds b) { if (p.has(key)) out = p.get_number(key, b); };
-  optional("semichord", r.semichord, Bounds::positive());
-  optional("density", r.density, Bounds::positive());
-  optional("speed", r.speed, Bounds::non_negative());
-  optional("sound_speed", r.sound_speed, Bounds::positive());
-  optional("gravity", r.gravity, Bounds::non_negative());
-  optional("elastic_axis", r.elastic_axis, Bounds::any());
+  // Bounds that no real case leaves (README, "Errors and exit codes"): beyond them a case cannot
+  // even be initialised, which is bad input rather than an unstable run.
+  optional("semichord", r.semichord, Bounds{1e-4, 1e3, false, false});    // 0.1 mm to 1 km [m]
+  optional("density", r.density, Bounds{1e-6, 1e4, false, false});        // [kg/m^3]
+  optional("speed", r.speed, Bounds::closed(0, 1e4));                     // [m/s]
+  optional("sound_speed", r.sound_speed, Bounds::closed(1, 1e5));         // [m/s]
+  optional("gravity", r.gravity, Bounds::closed(0, 1e3));                 // up to 100 g [m/s^2]
+  optional("elastic_axis", r.elastic_axis, Bounds::closed(-100, 100));    // [semichords]
   // The paper fixes g b / c^2 (5.435e-4 in its section 6) rather than the semichord: with gravity
   // and the speed of sound it gives b.
   if (p.has("gravity_number")) {
@@ -86,7 +90,7 @@ ReferenceScales read_reference(const Params* table, const CaseFile& c) {
     r.semichord = number * c * c / r.gravity;
   }
   if (p.has("mach")) {
-    const double mach = p.get_number("mach", Bounds::non_negative());
+    const double mach = p.get_number("mach", Bounds::closed(0, 10));
     if (p.has("speed")) throw p.error("mach", "give either speed or mach, not both");
     r.speed = mach * r.require(r.sound_speed, "sound_speed", "[reference] mach");
   }

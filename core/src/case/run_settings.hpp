@@ -27,6 +27,8 @@ struct SimulationSettings {
   // Where steps_per_period or periods was given, for the error when the structure has no period.
   SourceLocation period_where;
   std::string period_key;
+  SourceLocation step_where;   // the key that sets the time step (dt or steps_per_period)
+  std::string step_key;
 };
 
 enum class RelaxationKind { none, constant, aitken, iqn_ils };

@@ -71,7 +71,7 @@ int check_case(const std::string& case_path, const CommonOptions& o) {
     Scheduler scheduler(scene->structure(), scene->plugin("structure")->name, scene->load_models(),
                         scene->settings.coupling, *scene->logs.front());
     scheduler.initialize();
-    scheduler.check_time_step(grid.dt);
+    scheduler.check_time_step(grid.dt, scene->settings.simulation.step_where, scene->settings.simulation.step_key);
     std::printf("%s: valid\n", case_path.c_str());
     for (const auto& p : scene->plugins)
       std::printf("  %-13s %s %s (%s)\n", p.role.c_str(), p.name.c_str(), p.info.version.c_str(), p.info.path.c_str());

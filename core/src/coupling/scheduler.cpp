@@ -121,12 +121,12 @@ int Scheduler::fuel_substeps(double dt) const {
   return n;
 }
 
-void Scheduler::check_time_step(double dt) const {
+void Scheduler::check_time_step(double dt, const SourceLocation& where, const std::string& key) const {
   auto refuse = [&](const std::string& who, double limit, double used) {
     std::ostringstream s;
     s << who << " allows a time step of at most " << limit << " s at the initial state, but the case uses "
-      << used << " s; reduce [simulation] dt";
-    throw InputError(s.str());
+      << used << " s; reduce the time step";
+    throw InputError(where, key, s.str());
   };
   if (dt > structure_->stable_dt()) refuse("structure plugin '" + structure_name_ + "'", structure_->stable_dt(), dt);
   const int substeps = fuel_substeps(dt);

@@ -58,8 +58,9 @@ class Scheduler {
   // Continue from a restart: the plugins' states are loaded by the caller.
   void resume(const CommittedState& state);
 
-  // Refuses (InputError) a time step that a plugin's stable_dt rules out, with the numbers.
-  void check_time_step(double dt) const;
+  // Refuses (InputError at `where`, naming `key`) a time step that a plugin's stable_dt rules out,
+  // with the numbers.
+  void check_time_step(double dt, const SourceLocation& where, const std::string& key) const;
 
   // One coupled step of size dt from the committed state; commits it. Throws Unstable when a
   // plugin produces non-finite loads or motion, or when the iterations do not converge and the

@@ -54,19 +54,23 @@ class RunOutputs {
   RunOutputs(const Scene& scene, const Scheduler& scheduler, fs::path dir, const SimulationSettings& s)
       : scene_(scene), scheduler_(scheduler), dir_(std::move(dir)), settings_(s), vtk_(dir_) {}
 
-  void start_history(std::optional<long> resume_rows) {
+  void start_history(std::optional<long> resume_rows, const std::map<std::string, double>& parameters) {
     const fs::path file = dir_ / "history.h5";
     if (resume_rows && fs::exists(file)) {
       history_.emplace(io::HistoryFile::resume(file, *resume_rows));
       vtk_.resume_at(scheduler_.committed().t);
       return;
     }
+    if (resume_rows)
+      spdlog::warn("{} has no history.h5 to continue: the new history starts at the restart step {} (give --out the "
+                   "directory of the run the restart file comes from to continue its history)",
+                   dir_.string(), *resume_rows - 1);
     io::RunInfo info;
     info.case_text = scene_.case_file.text;
     info.case_path = fs::absolute(scene_.case_file.path).string();
     info.sloshwing_version = sloshwing_version();
     for (const auto& p : scene_.plugins) info.plugins[p.role] = p.name + " " + p.info.version + " " + p.info.path.string();
-    info.parameters = scene_parameters(scene_);
+    info.parameters = parameters;
     try {
       info.reference_period = scene_.structure()->reference_period();
     } catch (const NotProvided&) {
@@ -238,15 +242,16 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   } else {
     scheduler.initialize();
   }
-  scheduler.check_time_step(grid.dt);
-  outputs.start_history(resume_rows);
+  scheduler.check_time_step(grid.dt, scene->settings.simulation.step_where, scene->settings.simulation.step_key);
+  const auto parameters = scene_parameters(*scene);
+  outputs.start_history(resume_rows, parameters);
 
   std::string roles;
   for (const auto& p : scene->plugins) roles += " " + p.role + "=" + p.name;
   spdlog::info("case {}:{}; dt = {} s, {} steps, output in {}", scene->case_file.path.string(), roles, grid.dt,
                grid.steps, summary.output_dir.string());
   std::string groups;
-  for (const auto& [name, value] : scene_parameters(*scene)) groups += fmt::format(" {} = {:.6g};", name, value);
+  for (const auto& [name, value] : parameters) groups += fmt::format(" {} = {:.6g};", name, value);
   if (!groups.empty()) spdlog::info("scene:{}", groups);
 
   const long first = scheduler.committed().step;

@@ -88,7 +88,7 @@ std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
     context.log = scene->logs.back().get();
     context.cache_dir = cache_directory().string();
     context.case_dir = scene->case_file.directory().string();
-    const std::string who = selection.role + " plugin '" + selection.plugin + "'";
+    const std::string who = selection.role + " plugin '" + selection.plugin + "' (" + infos[selection.plugin].path.string() + ")";
     try {
       object->configure(*selection.table, context);
     } catch (const InputError& e) {

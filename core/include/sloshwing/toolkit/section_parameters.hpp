@@ -19,13 +19,14 @@ struct SectionParameters {
 // fuel_mass_factor, damping_ratio_h, damping_ratio_alpha (optional), checked.
 inline SectionParameters read_section_parameters(const Params& p) {
   SectionParameters s;
-  s.mass_ratio = p.get_number("mass_ratio", Bounds::positive());
-  s.static_imbalance = p.get_number("static_imbalance");
-  s.radius_of_gyration_sq = p.get_number("radius_of_gyration_sq", Bounds::positive());
+  // Bounds that no real section leaves (mass ratios of wings are 10 to 1000).
+  s.mass_ratio = p.get_number("mass_ratio", Bounds{0, 1e6, true, false});
+  s.static_imbalance = p.get_number("static_imbalance", Bounds::closed(-100, 100));
+  s.radius_of_gyration_sq = p.get_number("radius_of_gyration_sq", Bounds{0, 1e4, true, false});
   if (s.radius_of_gyration_sq <= s.static_imbalance * s.static_imbalance)
     throw p.error("radius_of_gyration_sq", "must exceed static_imbalance^2 for a positive-definite mass matrix "
                                            "(note: Isogai's 3.48 is r_alpha squared)");
-  s.frequency_ratio = p.get_number("frequency_ratio", Bounds::non_negative());
+  s.frequency_ratio = p.get_number("frequency_ratio", Bounds::closed(0, 100));
   s.fuel_mass_factor = p.get_number("fuel_mass_factor", 1.0, Bounds::closed(1.0, 1e6));
   s.damping_ratio_h = p.get_number("damping_ratio_h", 0.0, Bounds::closed(0, 10));
   s.damping_ratio_alpha = p.get_number("damping_ratio_alpha", 0.0, Bounds::closed(0, 10));
