@@ -121,8 +121,14 @@ std::string read_attribute(hid_t file, const std::string& object, const std::str
   return value;
 }
 
+// Opened as the history writer opens its files, without HDF5's file lock: HDF5 refuses to open a
+// file again in the same process with other locking than it is open with, and these tests read
+// histories whose writer is still open.
 hid_t open_read_only(const fs::path& path) {
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_file_locking(fapl, 0, 1);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+  H5Pclose(fapl);
   EXPECT_GE(f, 0) << path;
   return f;
 }
