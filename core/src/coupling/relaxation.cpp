@@ -54,18 +54,20 @@ Motion Relaxation::next(const Motion& guess, const Motion& result) {
       scale_[i] = scaled_ && n > 0 && std::isfinite(1 / n) ? 1 / n : 1.0;
     }
   }
-  Vector out;
-  if (kind_ == RelaxationKind::iqn_ils) out = quasi_newton(g, r, residual);
-  else out = kind_ == RelaxationKind::aitken ? aitken(g, residual) : g;
-  if (kind_ != RelaxationKind::iqn_ils)
+  Vector out = g;
+  if (kind_ == RelaxationKind::iqn_ils) {
+    out = quasi_newton(g, r, residual);
+  } else {
+    if (kind_ == RelaxationKind::aitken) update_aitken_factor(residual);
     for (int i = 0; i < Motion::size; ++i) out[i] += omega_ * residual[i];
+  }
   previous_residual_ = residual;
   previous_result_ = r;
   have_previous_ = true;
   return Motion::from_array(out);
 }
 
-Relaxation::Vector Relaxation::aitken(const Vector& guess, const Vector& residual) {
+void Relaxation::update_aitken_factor(const Vector& residual) {
   if (have_previous_) {
     // omega_k = -omega_{k-1} * r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2, on scaled residuals.
     const Vector now = scaled(residual), before = scaled(previous_residual_);
@@ -74,7 +76,6 @@ Relaxation::Vector Relaxation::aitken(const Vector& guess, const Vector& residua
     const double numerator = dot(before, d), denominator = dot(d, d);
     if (denominator > 0 && std::isfinite(numerator / denominator)) omega_ = -omega_ * numerator / denominator;
   }
-  return guess;
 }
 
 Relaxation::Vector Relaxation::quasi_newton(const Vector& guess, const Vector& result, const Vector& residual) {

@@ -45,7 +45,8 @@ class Relaxation {
 
  private:
   Vector scaled(const Vector& v) const;
-  Vector aitken(const Vector& guess, const Vector& residual);
+  // Aitken's secant update of omega_ from this residual and the previous one.
+  void update_aitken_factor(const Vector& residual);
   Vector quasi_newton(const Vector& guess, const Vector& result, const Vector& residual);
 
   RelaxationKind kind_;
