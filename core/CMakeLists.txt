@@ -39,6 +39,8 @@ add_library(sloshwing_core STATIC
   src/analysis/oscillation_fit.cpp
   src/analysis/response_analysis.cpp
   src/analysis/lyapunov.cpp
+  src/analysis/spectral_peaks.cpp
+  src/analysis/tank_acceleration.cpp
   src/sweep/sweep_grid.cpp
   src/sweep/child_process.cpp
   src/sweep/sweep_runner.cpp

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Plots a flutter boundary written by `sloshwing boundary`: speed index at zero damping against
-Mach number.
+"""Plots the flutter boundaries written by `sloshwing boundary`: the onset (speed index where the
+response stops decaying) against Mach number, with the band of limit cycles above it shaded up to
+where growth begins.
 
     viz/plot_boundary.py output/isogai_boundary/boundary.csv -o boundary.png
 """
@@ -30,10 +31,16 @@ def main():
         rows = [r for r in csv.DictReader(f) if r["found"] == "1" and r["mach"] not in ("", "nan")]
     if not rows:
         sys.exit(f"{args.csv}: no boundary points with a Mach number to plot")
+    rows.sort(key=lambda r: float(r["mach"]))
     mach = [float(r["mach"]) for r in rows]
     speed = [float(r["speed_index"]) for r in rows]
+    # band_end is empty when the limit cycles reach the top of the searched interval.
+    end = [float(r["band_end"]) if r.get("band_end") else float("nan") for r in rows]
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.plot(mach, speed, "o-")
+    ax.plot(mach, speed, "o-", label="onset")
+    if any(e > s for e, s in zip(end, speed)):
+        ax.fill_between(mach, speed, end, alpha=0.25, label="limit cycles")
+        ax.legend()
     ax.set_xlabel("Mach number")
     ax.set_ylabel("flutter speed index")
     ax.grid(alpha=0.3)

@@ -46,7 +46,7 @@ def run_scene(sloshwing, case, out, sets):
 def log_figures(out):
     """Coupling iterations, steps, wall time and the cost split from the run's log."""
     text = open(os.path.join(out, "run.log")).read()
-    done = re.search(r"done: (\d+) steps in ([\d:]+), ([\d.]+) coupling iterations per step", text)
+    done = re.search(r"(?:done|stopped): (\d+) steps in ([\d:]+), ([\d.]+) coupling iterations per step", text)
     cost = re.search(r"time in the coupled steps \(([\d:]+)\): (.*)", text)
     stopped = re.search(r"run stopped at step (\d+)", text)
     return {"steps": done.group(1) if done else (stopped.group(1) if stopped else "?"),
@@ -60,7 +60,8 @@ def response(sloshwing, out):
     for line in r.stdout.splitlines():
         if line.startswith("structure/alpha"):
             parts = line.split()
-            return f"{parts[1]} (growth {float(parts[2]):.3g} /s, amplitude {float(parts[5]):.3g} rad)"
+            shape = "" if parts[2] == "-" else f" {parts[2]}"
+            return f"{parts[1]}{shape} (growth {float(parts[3]):.3g} /s, amplitude {float(parts[6]):.3g} rad)"
     return "?"
 
 

@@ -114,8 +114,8 @@ def analyze(exe, history, quantity):
     for line in out.splitlines():
         if line.startswith(quantity):
             f = line.split()
-            # quantity, response kind (one or two words), growth, damping, frequency, amplitude
-            return float(f[-4]), float(f[-2])
+            # quantity, response, shape, growth, damping ratio, frequency, amplitude, peak
+            return float(f[3]), float(f[5])
     return float("nan"), float("nan")
 
 

@@ -1,13 +1,17 @@
 // The Rosenstein estimator of the largest Lyapunov exponent, on the Lorenz system (sigma 10,
 // rho 28, beta 8/3), whose exponent is 0.906 (Sprott, Chaos and Time-Series Analysis, 2003),
 // checked here against a Benettin tangent-space computation on the same trajectory. Required:
-// 0.9 +/- 0.1 from the x signal alone. A periodic signal must give no positive exponent.
+// 0.9 +/- 0.1 from the x signal alone (Rosenstein et al. report errors within about 10 % for the
+// Lorenz system's x on records of a few thousand points, their Table 3), on 200 time units and on
+// 60. And the verdict "no log-linear region" (the paper's NC) for what is not chaotic: a periodic
+// signal, a decaying oscillation, two incommensurate tones (quasi-periodic) and white noise.
 #include "analysis/lyapunov.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace {
 
@@ -36,6 +40,17 @@ void rk4(State& s, State& v, double h) {
   }
 }
 
+std::vector<double> lorenz_x(int samples, double dt) {
+  State s{1, 1, 1}, v{1, 0, 0};
+  for (int i = 0; i < 5000; ++i) rk4(s, v, 0.01);  // onto the attractor
+  std::vector<double> x;
+  for (int i = 0; i < samples; ++i) {
+    rk4(s, v, dt);
+    x.push_back(s[0]);
+  }
+  return x;
+}
+
 TEST(Lyapunov, LorenzAgreesWithBenettinAndTheKnownValue) {
   const double dt = 0.01;
   State s{1, 1, 1}, v{1, 0, 0};
@@ -60,21 +75,49 @@ TEST(Lyapunov, LorenzAgreesWithBenettinAndTheKnownValue) {
   EXPECT_NEAR(benettin, 0.906, 0.1);  // 200 time units of a tangent vector: within 0.1 of Sprott's
   EXPECT_NEAR(rosenstein.exponent, 0.9, 0.1);
   EXPECT_NEAR(rosenstein.exponent, benettin, 0.1);
+  EXPECT_TRUE(rosenstein.log_linear) << rosenstein.verdict;
+}
+
+TEST(Lyapunov, LorenzOnAShortRecord) {
+  // 60 time units, sampled at 100 and 50 per unit, embedding 3 (the command's default).
+  for (const double dt : {0.01, 0.02}) {
+    const auto x = lorenz_x(int(60 / dt), dt);
+    const auto e = sloshwing::analysis::largest_lyapunov_exponent(x, dt);
+    EXPECT_TRUE(e.log_linear) << "dt " << dt << ": " << e.verdict;
+    EXPECT_NEAR(e.exponent, 0.906, 0.1) << "dt " << dt;
+  }
 }
 
 TEST(Lyapunov, PeriodicSignalHasNoPositiveExponent) {
   std::vector<double> x;
   for (int i = 0; i < 20000; ++i) x.push_back(std::sin(0.05 * i));
   const auto e = sloshwing::analysis::largest_lyapunov_exponent(x, 0.01);
-  // Neighbours on a closed orbit keep their distance: the slope is zero up to the resolution of
-  // the nearest-neighbour distances, far below the chaotic 0.9.
-  EXPECT_LT(e.exponent, 0.05);
+  // Neighbours on a closed orbit keep their distance: the curve is flat.
+  EXPECT_FALSE(e.log_linear) << e.exponent;
+  EXPECT_NE(e.verdict.find("no log-linear region"), std::string::npos) << e.verdict;
+  EXPECT_LT(std::abs(e.exponent), 0.05);
+}
+
+TEST(Lyapunov, QuasiPeriodicAndNoiseAreNotChaotic) {
+  std::vector<double> beating, noise;
+  std::uint32_t state = 12345;
+  for (int i = 0; i < 20000; ++i) {
+    beating.push_back(std::sin(0.1 * i) + 0.8 * std::sin(0.11 * i));  // 10 and 11 rad/s at dt 0.01
+    state = state * 1664525u + 1013904223u;  // a linear congruential generator: reproducible noise
+    noise.push_back(double(state) / 4294967296.0);
+  }
+  const auto b = sloshwing::analysis::largest_lyapunov_exponent(beating, 0.01);
+  EXPECT_FALSE(b.log_linear) << b.verdict;
+  const auto n = sloshwing::analysis::largest_lyapunov_exponent(noise, 0.01);
+  EXPECT_FALSE(n.log_linear) << n.verdict;
 }
 
 TEST(Lyapunov, DecayingOscillationHasNoPositiveExponent) {
   std::vector<double> x;
   for (int i = 0; i < 20000; ++i) x.push_back(std::exp(-2e-4 * i) * std::sin(0.05 * i));
-  EXPECT_LT(sloshwing::analysis::largest_lyapunov_exponent(x, 0.01).exponent, 0.05);
+  const auto e = sloshwing::analysis::largest_lyapunov_exponent(x, 0.01);
+  EXPECT_FALSE(e.log_linear) << e.verdict;
+  EXPECT_LT(e.exponent, 0.05);
 }
 
 TEST(Lyapunov, TooShortARecordIsRefused) {

@@ -1,32 +1,95 @@
-// Classification of a response: decaying, neutral, limit cycle (grown to a saturated amplitude),
-// growing.
+// Classification of a response (the rule in analysis/response_analysis.hpp) on constructed records
+// whose kind is known by construction: decay, growth, a linear system at its boundary (neutral), a
+// limit cycle grown from rest, a steady amplitude reached from above, a beating limit cycle (two close
+// frequencies), an irregular one (amplitude scattered from cycle to cycle), and a beating record
+// too short to judge.
 #include "analysis/response_analysis.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <random>
 
 namespace {
 
 using namespace sloshwing::analysis;
 
-QuantityResponse classify(double (*signal)(double)) {
+QuantityResponse classify(const std::function<double(double)>& signal, double duration = 200, double dt = 0.02) {
   std::vector<double> t, y;
-  for (double s = 0; s < 200; s += 0.02) {
+  for (double s = 0; s < duration; s += dt) {
     t.push_back(s);
     y.push_back(signal(s));
   }
   return analyze_series("x", t, y, ResponseOptions{});
 }
 
-TEST(ResponseAnalysis, Classification) {
+TEST(ResponseAnalysis, DecayGrowthAndNeutral) {
   EXPECT_EQ(classify([](double t) { return std::exp(-0.02 * t) * std::sin(3 * t); }).kind, ResponseKind::decaying);
   EXPECT_EQ(classify([](double t) { return std::exp(0.02 * t) * std::sin(3 * t); }).kind, ResponseKind::growing);
-  EXPECT_EQ(classify([](double t) { return 0.01 * std::sin(3 * t); }).kind, ResponseKind::neutral);
+  const auto neutral = classify([](double t) { return 0.01 * std::sin(3 * t); });
+  EXPECT_EQ(neutral.kind, ResponseKind::neutral);
+  EXPECT_EQ(neutral.shape, CycleShape::none);
+}
+
+TEST(ResponseAnalysis, LimitCycleGrownFromRest) {
   // Van der Pol-like: grows from 0.01 and saturates at amplitude 1 by t = 40.
   const auto lco = classify([](double t) { return std::sin(3 * t) / std::sqrt(1 + 1e4 * std::exp(-0.25 * t)); });
   EXPECT_EQ(lco.kind, ResponseKind::limit_cycle);
+  EXPECT_EQ(lco.shape, CycleShape::steady);
   EXPECT_NEAR(lco.amplitude, 1.0, 0.01);
+  // Grown from rest within the record's first fifth: the window sees a steady amplitude, and the
+  // start it is compared with is the record's first period, not the window's.
+  const auto quick = classify([](double t) { return 0.05 * (1 - std::exp(-t / 10)) * std::sin(3 * t); });
+  EXPECT_EQ(quick.kind, ResponseKind::limit_cycle);
+  EXPECT_NEAR(quick.amplitude, 0.05, 0.001);
+}
+
+TEST(ResponseAnalysis, SettlingFromAboveIsNeutral) {
+  // A steady amplitude reached from a larger start: a linear system at its boundary whose faster
+  // mode decayed looks the same, so it is not called a limit cycle.
+  const auto r = classify([](double t) { return 0.2 * std::sin(3 * t) + 0.8 * std::exp(-t / 10) * std::sin(2 * t); });
+  EXPECT_EQ(r.kind, ResponseKind::neutral);
+}
+
+TEST(ResponseAnalysis, BeatingLimitCycle) {
+  // Two close frequencies, 10 and 11 rad/s, of amplitudes 1 and 0.6, grown from rest: the envelope
+  // swings between 0.4 and 1.6 with the period 2 pi / 1.
+  const auto r = classify([](double t) {
+    return (1 - std::exp(-t / 5)) * (std::sin(10 * t) + 0.6 * std::sin(11 * t + 0.3));
+  });
+  ASSERT_TRUE(r.beating.beating);
+  EXPECT_NEAR(r.beating.first.frequency, 10, 0.02);
+  EXPECT_NEAR(r.beating.second.frequency, 11, 0.02);
+  EXPECT_NEAR(r.beating.envelope_period, 2 * M_PI, 0.05);
+  EXPECT_NEAR(r.beating.second.amplitude / r.beating.first.amplitude, 0.6, 0.02);
+  EXPECT_EQ(r.kind, ResponseKind::limit_cycle) << r.log_change;
+  EXPECT_EQ(r.shape, CycleShape::beating);
+  EXPECT_NEAR(r.peak, 1.6, 0.02);
+}
+
+TEST(ResponseAnalysis, BeatingRecordTooShortToJudgeSaysSo) {
+  // 12 s: the window (9 s) resolves 10 and 11.2 rad/s but holds fewer than three envelope
+  // periods (2 pi / 1.2 = 5.2 s).
+  const auto r = classify([](double t) { return std::sin(10 * t) + 0.6 * std::sin(11.2 * t); }, 12, 0.005);
+  EXPECT_EQ(r.kind, ResponseKind::undetermined);
+  EXPECT_NE(r.problem.find("envelope"), std::string::npos) << r.problem;
+}
+
+TEST(ResponseAnalysis, IrregularLimitCycle) {
+  // A steady mean amplitude whose cycles scatter by +/-40 % at random (a slamming fuel's kicks).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> scatter(0.6, 1.4);
+  std::vector<double> cycle_amplitude(400);
+  for (auto& a : cycle_amplitude) a = scatter(random);
+  const double period = 2 * M_PI / 3;
+  const auto r = classify([&](double t) {
+    const double grown = 1 - std::exp(-t / 10);
+    return grown * cycle_amplitude[std::size_t(t / period)] * std::sin(3 * t);
+  });
+  EXPECT_EQ(r.kind, ResponseKind::limit_cycle) << r.log_change;
+  EXPECT_EQ(r.shape, CycleShape::irregular) << r.amplitude_spread;
+  EXPECT_GT(r.amplitude_spread, 0.15);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Sweep grids from --vary specifications, and the boundary search on growth curves with a known
-// zero crossing.
+// Sweep grids from --vary specifications, and the boundary search on constructed runs with known
+// boundaries: a smooth growth curve (a hard crossing) and a band of limit cycles (a soft one).
 #include "sweep/boundary_search.hpp"
 #include "sweep/sweep_grid.hpp"
 
@@ -12,6 +12,8 @@
 namespace {
 
 using namespace sloshwing::sweep;
+using sloshwing::analysis::CycleShape;
+using sloshwing::analysis::ResponseKind;
 
 TEST(SweepGrid, RangeIncludesBothEnds) {
   const auto a = parse_vary("structure.speed_index=0.5:1.5:5");
@@ -39,31 +41,77 @@ TEST(SweepGrid, MalformedSpecificationsAreRefused) {
     EXPECT_THROW(parse_vary(bad), sloshwing::InputError) << bad;
 }
 
+// A run's verdict made from a growth curve: decaying below zero growth, growing above, except in a
+// band [lco_from, lco_to) where the response is a limit cycle of amplitude 0.1 (v - lco_from).
+RunVerdict verdict(double v, double growth, double lco_from = INFINITY, double lco_to = INFINITY) {
+  RunVerdict r;
+  r.frequency = 2.0;
+  if (v >= lco_from && v < lco_to) {
+    r.kind = ResponseKind::limit_cycle;
+    r.shape = CycleShape::steady;
+    r.growth = 0.001;
+    r.amplitude = 0.1 * (v - lco_from);
+    return r;
+  }
+  r.growth = growth;
+  r.kind = growth < -1e-3 ? ResponseKind::decaying : growth > 1e-3 ? ResponseKind::growing : ResponseKind::neutral;
+  return r;
+}
+
 TEST(BoundarySearch, FindsTheCrossingOfASmoothGrowthCurve) {
   BoundaryOptions o;
   o.speed_low = 0.5;
   o.speed_high = 3.0;
   o.scan_points = 6;
   o.tolerance = 1e-6;
-  auto growth = [](double v, double& f) {
-    f = 2.0;
-    return 0.3 * (v - 2.37) + 0.05 * (v - 2.37) * (v - 2.37);  // negative below 2.37 only
-  };
-  const auto b = search_crossing(growth, o);
+  auto run = [](double v) { return verdict(v, 0.3 * (v - 2.37) + 0.05 * (v - 2.37) * (v - 2.37)); };
+  const auto b = search_boundaries(run, o);
   ASSERT_TRUE(b.found) << b.problem;
   EXPECT_NEAR(b.speed, 2.37, 1e-5);
   EXPECT_LT(b.evaluations, 20);
   EXPECT_EQ(b.frequency, 2.0);
+  EXPECT_FALSE(b.soft);  // no limit cycles: the band has no width
+  EXPECT_EQ(b.band_end, b.speed);
+}
+
+TEST(BoundarySearch, FindsBothEndsOfABandOfLimitCycles) {
+  // Decay below 0.8 (growth -0.1 there), limit cycles on [0.8, 1.05), growth above.
+  BoundaryOptions o;
+  o.speed_low = 0.5;
+  o.speed_high = 1.5;
+  o.scan_points = 5;
+  o.tolerance = 0.005;
+  auto run = [](double v) { return verdict(v, v < 0.8 ? -0.1 : 0.2, 0.8, 1.05); };
+  const auto b = search_boundaries(run, o);
+  ASSERT_TRUE(b.found) << b.problem;
+  EXPECT_TRUE(b.soft);
+  // Bisection on both: each within its final bracket, half the tolerance either side.
+  EXPECT_NEAR(b.speed, 0.8, 0.005 * 0.8);
+  EXPECT_NEAR(b.band_end, 1.05, 0.005 * 1.05);
+  EXPECT_LE(b.evaluations, o.max_evaluations);
+  int cycles = 0;
+  for (const auto& r : b.runs) cycles += r.kind == ResponseKind::limit_cycle;
+  EXPECT_GE(cycles, 2);
+}
+
+TEST(BoundarySearch, ReportsLimitCyclesThatReachTheTopOfTheInterval) {
+  BoundaryOptions o;
+  o.speed_low = 0.5;
+  o.speed_high = 1.0;
+  o.tolerance = 0.01;
+  const auto b = search_boundaries([](double v) { return verdict(v, -0.1, 0.7, INFINITY); }, o);
+  ASSERT_TRUE(b.found) << b.problem;
+  EXPECT_TRUE(b.soft);
+  EXPECT_TRUE(std::isnan(b.band_end));
+  EXPECT_NE(b.problem.find("top of the interval"), std::string::npos) << b.problem;
 }
 
 TEST(BoundarySearch, ReportsWhenThereIsNoCrossing) {
   BoundaryOptions o;
   o.speed_low = 0.5;
   o.speed_high = 1.0;
-  auto decaying = [](double, double&) { return -1.0; };
-  EXPECT_FALSE(search_crossing(decaying, o).found);
-  auto growing = [](double, double&) { return 1.0; };
-  const auto b = search_crossing(growing, o);
+  EXPECT_FALSE(search_boundaries([](double v) { return verdict(v, -1.0); }, o).found);
+  const auto b = search_boundaries([](double v) { return verdict(v, 1.0); }, o);
   EXPECT_FALSE(b.found);
   EXPECT_NE(b.problem.find("lower end"), std::string::npos) << b.problem;
 }

@@ -1,6 +1,7 @@
 #include "analysis/lyapunov.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -37,6 +38,49 @@ int mean_period_samples(const std::vector<double>& x) {
   for (std::size_t i = 1; i < x.size(); ++i)
     if ((x[i - 1] - mean) * (x[i] - mean) < 0) ++crossings;
   return crossings < 2 ? int(x.size() / 10) : int(2.0 * double(x.size()) / crossings);
+}
+
+// The fitted region and the verdict on it (see LyapunovOptions).
+void select_log_linear_region(LyapunovEstimate& e, double dt, const LyapunovOptions& o) {
+  const std::vector<double>& y = e.divergence;
+  const int K = int(y.size());
+  const double y0 = y.front(), plateau = *std::max_element(y.begin(), y.end());
+  const double lo = y0 + o.fit_from * (plateau - y0), hi = y0 + o.fit_to * (plateau - y0);
+  int first = 0;
+  while (first + 1 < K && y[std::size_t(first)] < lo) ++first;
+  int last = first;
+  while (last + 1 < K && y[std::size_t(last + 1)] <= hi) ++last;
+  const int samples = last - first + 1;
+  double st = 0, sy = 0, stt = 0, sty = 0, syy = 0;
+  for (int k = first; k <= last; ++k) {
+    const double tk = k * dt, yk = y[std::size_t(k)];
+    st += tk, sy += yk, stt += tk * tk, sty += tk * yk, syy += yk * yk;
+  }
+  const double n = samples, vt = stt - st * st / n, cty = sty - st * sy / n, vy = syy - sy * sy / n;
+  const double slope = vt > 0 ? cty / vt : 0;
+  const double residual = vt > 0 ? std::sqrt(std::max(0.0, (vy - slope * cty) / n)) : 0;
+  const double rise = slope * (last - first) * dt;
+  e.fit_first = first;
+  e.fit_last = last;
+  e.exponent = slope;
+  char text[640];
+  if (samples < o.min_samples || rise < o.min_rise || residual > o.linearity * rise) {
+    e.log_linear = false;
+    std::snprintf(text, sizeof text,
+                  "no log-linear region: between %.0f%% and %.0f%% of its way to its plateau (which it reaches "
+                  "%.3g above its start) the divergence curve spans %d samples and a line through them rises by "
+                  "%.3g with an rms residual of %.2g; a log-linear region needs %d samples, a rise of %.3g and a "
+                  "residual within %.2g of the rise",
+                  100 * o.fit_from, 100 * o.fit_to, plateau - y0, samples, rise, residual, o.min_samples, o.min_rise,
+                  o.linearity);
+  } else {
+    e.log_linear = true;
+    std::snprintf(text, sizeof text,
+                  "log-linear over samples %d-%d of the divergence curve (%.4g to %.4g after the pairs' start): "
+                  "rise %.3g, rms residual %.2g",
+                  first, last, first * dt, last * dt, rise, residual);
+  }
+  e.verdict = text;
 }
 
 }  // namespace
@@ -91,25 +135,7 @@ LyapunovEstimate largest_lyapunov_exponent(const std::vector<double>& x, double 
     }
     e.divergence[std::size_t(k)] = count ? sum / double(count) : NAN;
   }
-  // The linear region: from the start of the curve's rise to a fraction of the way to its plateau.
-  const double y0 = e.divergence.front();
-  const double plateau = *std::max_element(e.divergence.begin(), e.divergence.end());
-  const double lo = y0 + o.fit_from * (plateau - y0), hi = y0 + o.fit_to * (plateau - y0);
-  e.fit_first = 0;
-  while (e.fit_first + 1 < K && e.divergence[std::size_t(e.fit_first)] < lo) ++e.fit_first;
-  e.fit_last = e.fit_first;
-  while (e.fit_last + 1 < K && e.divergence[std::size_t(e.fit_last + 1)] <= hi) ++e.fit_last;
-  if (e.fit_last < e.fit_first + 2) e.fit_last = std::min(K - 1, e.fit_first + 2);
-  double st = 0, sy = 0, stt = 0, sty = 0;
-  const double n = double(e.fit_last - e.fit_first + 1);
-  for (int k = e.fit_first; k <= e.fit_last; ++k) {
-    const double tk = k * dt, yk = e.divergence[std::size_t(k)];
-    st += tk;
-    sy += yk;
-    stt += tk * tk;
-    sty += tk * yk;
-  }
-  e.exponent = (n * sty - st * sy) / (n * stt - st * st);
+  select_log_linear_region(e, dt, o);
   return e;
 }
 

@@ -75,12 +75,13 @@ double mean_of(const std::vector<double>& y, std::size_t begin, std::size_t end)
 
 }  // namespace
 
-double rms_growth_rate(const std::vector<double>& t, const std::vector<double>& y, FitWindow window, int pieces) {
+RmsTrend rms_trend(const std::vector<double>& t, const std::vector<double>& y, FitWindow window, int pieces) {
   if (t.size() != y.size()) throw std::invalid_argument("rms_growth_rate: t and y differ in length");
   if (pieces < 2) throw std::invalid_argument("rms_growth_rate: needs at least 2 pieces");
-  if (t.size() < std::size_t(4 * pieces)) return NAN;
+  const RmsTrend none{NAN, NAN};
+  if (t.size() < std::size_t(4 * pieces)) return none;
   const auto [begin, end] = window_range(t, window);
-  if (end < begin + std::size_t(4 * pieces)) return NAN;
+  if (end < begin + std::size_t(4 * pieces)) return none;
   const double mean = mean_of(y, begin, end);
   std::vector<double> centres, log_rms;
   const std::size_t span = (end - begin) / std::size_t(pieces);
@@ -93,8 +94,25 @@ double rms_growth_rate(const std::vector<double>& t, const std::vector<double>& 
     centres.push_back(0.5 * (t[a] + t[b - 1]));
     log_rms.push_back(std::log(rms));
   }
-  if (centres.size() < 2) return NAN;
-  return least_squares(centres, log_rms).slope;
+  if (centres.size() < 2) return none;
+  const Line line = least_squares(centres, log_rms);
+  RmsTrend trend{line.slope, 0};
+  if (centres.size() > 2) {
+    double rss = 0, sxx = 0, cm = 0;
+    for (double c : centres) cm += c;
+    cm /= double(centres.size());
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      const double r = log_rms[i] - (line.intercept + line.slope * centres[i]);
+      rss += r * r;
+      sxx += (centres[i] - cm) * (centres[i] - cm);
+    }
+    trend.standard_error = std::sqrt(rss / double(centres.size() - 2) / sxx);
+  }
+  return trend;
+}
+
+double rms_growth_rate(const std::vector<double>& t, const std::vector<double>& y, FitWindow window, int pieces) {
+  return rms_trend(t, y, window, pieces).slope;
 }
 
 OscillationFit fit_oscillation(const std::vector<double>& t, const std::vector<double>& y, FitWindow window) {

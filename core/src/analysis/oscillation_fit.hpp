@@ -42,4 +42,11 @@ OscillationFit fit_oscillation(const std::vector<double>& t, const std::vector<d
 double rms_growth_rate(const std::vector<double>& t, const std::vector<double>& y, FitWindow window = {},
                        int pieces = 8);
 
+// The same line with the standard error of its slope (from the scatter of ln(rms) about it): how
+// far an irregular amplitude lets the trend be trusted. Both NaN where rms_growth_rate is.
+struct RmsTrend {
+  double slope = 0, standard_error = 0;  // [1/time]
+};
+RmsTrend rms_trend(const std::vector<double>& t, const std::vector<double>& y, FitWindow window = {}, int pieces = 8);
+
 }  // namespace sloshwing::analysis

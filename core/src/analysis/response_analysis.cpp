@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
 
 namespace sloshwing::analysis {
 namespace {
@@ -48,45 +51,166 @@ const char* response_kind_name(ResponseKind k) {
   switch (k) {
     case ResponseKind::decaying: return "decaying";
     case ResponseKind::neutral: return "neutral";
-    case ResponseKind::limit_cycle: return "limit cycle";
+    case ResponseKind::limit_cycle: return "limit-cycle";
     case ResponseKind::growing: return "growing";
     case ResponseKind::undetermined: return "undetermined";
   }
   return "?";
 }
 
+const char* cycle_shape_name(CycleShape s) {
+  switch (s) {
+    case CycleShape::none: return "-";
+    case CycleShape::steady: return "steady";
+    case CycleShape::beating: return "beating";
+    case CycleShape::irregular: return "irregular";
+  }
+  return "?";
+}
+
+namespace {
+
+struct Range {
+  std::size_t begin, end;
+};
+
+Range samples_after(const std::vector<double>& t, double from) {
+  return {std::size_t(std::lower_bound(t.begin(), t.end(), from) - t.begin()), t.size()};
+}
+
+double mean_over(const std::vector<double>& y, Range r) {
+  double m = 0;
+  for (std::size_t i = r.begin; i < r.end; ++i) m += y[i];
+  return m / double(r.end - r.begin);
+}
+
+double largest_excursion(const std::vector<double>& y, Range r, double about) {
+  double e = 0;
+  for (std::size_t i = r.begin; i < r.end; ++i) e = std::max(e, std::abs(y[i] - about));
+  return e;
+}
+
+// Coefficient of variation of the magnitudes of the local extrema of y - about in r.
+double extrema_spread(const std::vector<double>& y, Range r, double about) {
+  std::vector<double> m;
+  for (std::size_t i = r.begin + 1; i + 1 < r.end; ++i) {
+    const double a = y[i - 1] - about, b = y[i] - about, c = y[i + 1] - about;
+    if ((b > a && b >= c && b > 0) || (b < a && b <= c && b < 0)) m.push_back(std::abs(b));
+  }
+  if (m.size() < 4) return 0;
+  double mean = 0, sq = 0;
+  for (double v : m) mean += v;
+  mean /= double(m.size());
+  for (double v : m) sq += (v - mean) * (v - mean);
+  return mean > 0 ? std::sqrt(sq / double(m.size())) / mean : 0;
+}
+
+// A record too short for spans of rms (a run that blew up within a few steps): the largest
+// excursion of its last third against that of its first.
+double short_record_growth(const std::vector<double>& t, const std::vector<double>& y) {
+  const std::size_t third = t.size() / 3;
+  double first = 0, last = 0;
+  for (std::size_t i = 0; i < third; ++i) first = std::max(first, std::abs(y[i] - y.front()));
+  for (std::size_t i = t.size() - third; i < t.size(); ++i) last = std::max(last, std::abs(y[i] - y.front()));
+  return first > 0 && last > 0 ? std::log(last / first) / (t[t.size() - third] - t[third - 1]) : NAN;
+}
+
+}  // namespace
+
 QuantityResponse analyze_series(const std::string& name, const std::vector<double>& t, const std::vector<double>& y,
                                 const ResponseOptions& options) {
   QuantityResponse r;
   r.name = name;
-  r.fit = fit_oscillation(t, y, options.window);
-  r.rms_growth = rms_growth_rate(t, y, options.window);
-  // Amplitude of the end of the record: sqrt(2) x rms over its last tenth, about its mean.
-  const std::size_t from = y.size() - std::max<std::size_t>(1, y.size() / 10);
-  double mean = 0, sq = 0;
-  for (std::size_t i = from; i < y.size(); ++i) mean += y[i];
-  mean /= double(y.size() - from);
-  for (std::size_t i = from; i < y.size(); ++i) sq += (y[i] - mean) * (y[i] - mean);
-  r.amplitude = std::sqrt(2 * sq / double(y.size() - from));
-  if (std::isnan(r.rms_growth) && t.size() >= 6) {
-    // Too short a record for spans of rms (a run that blew up within a few steps): compare the
-    // largest excursion of its last third with that of its first.
-    const std::size_t third = t.size() / 3;
-    double first = 0, last = 0;
-    for (std::size_t i = 0; i < third; ++i) first = std::max(first, std::abs(y[i] - y.front()));
-    for (std::size_t i = t.size() - third; i < t.size(); ++i) last = std::max(last, std::abs(y[i] - y.front()));
-    if (first > 0 && last > 0) r.rms_growth = std::log(last / first) / (t[t.size() - third] - t[third - 1]);
+  if (t.size() != y.size()) throw std::invalid_argument("analyze_series: t and y differ in length");
+  if (t.size() < 6) {
+    r.problem = "fewer than 6 samples";
+    return r;
   }
-  if (std::isnan(r.rms_growth) || t.size() < 2) return r;
-  const double duration = (options.window.end_fraction - options.window.skip_fraction) * (t.back() - t.front());
-  const double log_change = r.rms_growth * duration;
-  if (std::abs(log_change) < options.neutral_log_change) {
-    // The amplitude of the start: the largest excursion in the first twentieth of the record.
-    double early = 0;
-    for (std::size_t i = 0; i < std::max<std::size_t>(2, y.size() / 20); ++i) early = std::max(early, std::abs(y[i] - y.front()));
-    r.kind = r.amplitude > 1.5 * early ? ResponseKind::limit_cycle : ResponseKind::neutral;
+  r.fit = fit_oscillation(t, y, options.window);
+  const double duration = t.back() - t.front();
+  const double window_from = t.front() + options.window.skip_fraction * duration;
+  const double window_to = t.front() + options.window.end_fraction * duration;
+  const double window = window_to - window_from;
+  const Range in_window{samples_after(t, window_from).begin,
+                        std::size_t(std::upper_bound(t.begin(), t.end(), window_to) - t.begin())};
+
+  // 1. Spectrum of the window.
+  if (in_window.end > in_window.begin + 8) {
+    const std::vector<double> tw(t.begin() + long(in_window.begin), t.begin() + long(in_window.end));
+    const std::vector<double> yw(y.begin() + long(in_window.begin), y.begin() + long(in_window.end));
+    r.peaks = dominant_frequencies(tw, yw);
+    r.beating = detect_beating(r.peaks, options.beating);
+  }
+  const double mean = in_window.end > in_window.begin ? mean_over(y, in_window) : y.back();
+  r.peak = largest_excursion(y, in_window, mean);
+  r.amplitude_spread = extrema_spread(y, in_window, mean);
+
+  // Amplitude at the end: over the last tenth of the record, or its last envelope period.
+  const double tail = std::max(0.1 * duration, r.beating.beating ? r.beating.envelope_period : 0.0);
+  const Range end_range = samples_after(t, t.back() - std::min(tail, duration));
+  {
+    const double m = mean_over(y, end_range);
+    double sq = 0;
+    for (std::size_t i = end_range.begin; i < end_range.end; ++i) sq += (y[i] - m) * (y[i] - m);
+    r.amplitude = std::sqrt(2 * sq / double(end_range.end - end_range.begin));
+  }
+  // Amplitude at the start: the record's first period (of its dominant frequency).
+  const double first_period = r.peaks.empty() ? 0.05 * duration : 2 * std::numbers::pi / r.peaks.front().frequency;
+  const Range start_range{0, samples_after(t, t.front() + std::min(first_period, duration)).begin};
+  r.start_amplitude = largest_excursion(y, {0, std::max<std::size_t>(2, start_range.end)}, mean);
+
+  // 2. The trend, over spans of whole envelope periods when the record beats (the window is cut
+  // short to a whole number of them; three spans at least, so that the trend has a standard
+  // error). A window of fewer than three envelope periods is cut into the usual spans; their trend
+  // is then believed only where it exceeds the envelope's own swing, ln((a1 + a2) / (a1 - a2)).
+  int pieces = 8;
+  FitWindow trend_window = options.window;
+  double believable = options.bounded_log_change;
+  if (r.beating.beating) {
+    const int whole = int(window / r.beating.envelope_period);
+    if (whole >= 3) {
+      pieces = std::min(whole, 8);
+      const double used = pieces * (whole / pieces) * r.beating.envelope_period;
+      trend_window.end_fraction = options.window.skip_fraction + used / duration;
+    } else {
+      const double a1 = r.beating.first.amplitude, a2 = r.beating.second.amplitude;
+      believable = std::max(believable, a2 < a1 ? std::log((a1 + a2) / (a1 - a2)) : INFINITY);
+    }
+  }
+  const RmsTrend trend = rms_trend(t, y, trend_window, pieces);
+  r.rms_growth = std::isnan(trend.slope) ? short_record_growth(t, y) : trend.slope;
+  if (std::isnan(r.rms_growth)) {
+    r.problem = "no amplitude trend: the record is constant or too short";
+    return r;
+  }
+  r.log_change = r.rms_growth * window;
+  if (std::abs(r.log_change) <= believable && believable > options.bounded_log_change) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the record beats with an envelope period of %.4g and its window (%.4g) holds fewer than three: "
+                  "run longer",
+                  r.beating.envelope_period, window);
+    r.problem = text;
+    return r;
+  }
+  // A trend within twice its standard error of zero is not told from the scatter of an irregular
+  // amplitude.
+  const double threshold =
+      std::max(options.bounded_log_change, std::isfinite(trend.standard_error) ? 2 * trend.standard_error * window : 0.0);
+  if (r.log_change > threshold) {
+    r.kind = ResponseKind::growing;
+  } else if (r.log_change < -threshold) {
+    r.kind = ResponseKind::decaying;
   } else {
-    r.kind = log_change > 0 ? ResponseKind::growing : ResponseKind::decaying;
+    // 3. Bounded: a limit cycle if it grew to its amplitude.
+    const double ratio = r.start_amplitude > 0 ? r.amplitude / r.start_amplitude : INFINITY;
+    const bool reached = ratio > options.limit_cycle_ratio;
+    r.kind = reached ? ResponseKind::limit_cycle : ResponseKind::neutral;
+    // 4. Its shape.
+    if (reached)
+      r.shape = r.beating.beating ? CycleShape::beating
+                : r.amplitude_spread > options.irregular_spread ? CycleShape::irregular
+                                                                : CycleShape::steady;
   }
   return r;
 }

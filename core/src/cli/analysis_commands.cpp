@@ -2,6 +2,8 @@
 
 #include "analysis/lyapunov.hpp"
 #include "analysis/response_analysis.hpp"
+#include "analysis/tank_acceleration.hpp"
+#include "io/hdf5_handle.hpp"
 #include "run/viz_scripts.hpp"
 #include "sweep/boundary_search.hpp"
 #include "sweep/sweep_command.hpp"
@@ -9,9 +11,11 @@
 
 #include <sloshwing/errors.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -32,7 +36,7 @@ struct AnalysisCommands::Options {
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
   std::string machs, speeds, speed_key = "structure.speed_index", mach_key = "reference.mach";
   double tolerance = 1e-3;
-  int scan = 5;
+  int scan = 5, max_runs = 30;
 };
 
 namespace {
@@ -67,6 +71,51 @@ sweep::SweepOptions sweep_options(const AnalysisCommands::Options& o, const char
   return s;
 }
 
+// boundary.csv: one row per Mach number; runs.csv: every run the searches made, classified.
+void write_boundary_tables(const fs::path& dir, const std::vector<sweep::BoundaryPoint>& points,
+                           const std::string& speed_key) {
+  auto value = [](double v) { return std::isfinite(v) ? sweep::format_value(v) : std::string(); };
+  auto mach_name = [](double m) { return std::isnan(m) ? std::string("case") : sweep::format_value(m); };
+  const fs::path csv = dir / "boundary.csv", runs_csv = dir / "runs.csv";
+  std::ofstream out(csv), runs(runs_csv);
+  out << "mach,found,speed_index,band_end,crossing,frequency,lco_amplitudes,evaluations,problem\n";
+  runs << "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem\n";
+  for (const auto& p : points) {
+    // The limit cycles' amplitudes by speed, "speed:amplitude" separated by spaces.
+    std::vector<const sweep::RunVerdict*> sorted;
+    for (const auto& r : p.runs) sorted.push_back(&r);
+    std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->speed < b->speed; });
+    std::string cycles;
+    for (const auto* r : sorted)
+      if (r->kind == analysis::ResponseKind::limit_cycle)
+        cycles += (cycles.empty() ? "" : " ") + sweep::format_value(r->speed) + ":" + sweep::format_value(r->amplitude);
+    const char* crossing = !p.found ? "" : p.soft ? "soft" : "hard";
+    out << value(p.mach) << "," << int(p.found) << "," << (p.found ? value(p.speed) : "") << ","
+        << (p.found ? value(p.band_end) : "") << "," << crossing << "," << (p.found ? value(p.frequency) : "") << ","
+        << cycles << "," << p.evaluations << "," << p.problem << "\n";
+    for (const auto* r : sorted)
+      runs << value(p.mach) << "," << value(r->speed) << "," << analysis::response_kind_name(r->kind) << ","
+           << analysis::cycle_shape_name(r->shape) << "," << value(r->growth) << "," << value(r->frequency) << ","
+           << value(r->amplitude) << "," << value(r->peak) << "," << (r->envelope_period > 0 ? value(r->envelope_period) : "")
+           << "," << r->problem << "\n";
+    const std::string m = mach_name(p.mach);
+    if (!p.found) {
+      std::printf("Mach %-6s no boundary: %s\n", m.c_str(), p.problem.c_str());
+      continue;
+    }
+    std::printf("Mach %-6s onset at %s = %.6g (response frequency %.4g rad/s), %d runs\n", m.c_str(), speed_key.c_str(),
+                p.speed, p.frequency, p.evaluations);
+    if (!p.soft)
+      std::printf("Mach %-6s hard crossing: no limit cycles between decay and growth\n", m.c_str());
+    else if (std::isfinite(p.band_end))
+      std::printf("Mach %-6s limit cycles up to %s = %.6g, growth beyond; amplitudes %s\n", m.c_str(),
+                  speed_key.c_str(), p.band_end, cycles.c_str());
+    else
+      std::printf("Mach %-6s %s; amplitudes %s\n", m.c_str(), p.problem.c_str(), cycles.c_str());
+  }
+  std::printf("written: %s and %s\n", csv.string().c_str(), runs_csv.string().c_str());
+}
+
 int boundary(const AnalysisCommands::Options& o) {
   const sweep::SweepOptions run = sweep_options(o, "_boundary");
   sweep::BoundaryOptions b;
@@ -80,31 +129,70 @@ int boundary(const AnalysisCommands::Options& o) {
   b.speed_high = range[1];
   b.tolerance = o.tolerance;
   b.scan_points = o.scan;
+  b.max_evaluations = o.max_runs;
   fs::create_directories(run.out_dir);
   const auto points = sweep::find_boundary(run, b);
-  const fs::path csv = run.out_dir / "boundary.csv";
-  std::ofstream out(csv);
-  out << "mach,found,speed_index,frequency,lco_from,evaluations,problem\n";
-  for (const auto& p : points) {
-    out << sweep::format_value(p.mach) << "," << int(p.found) << "," << (p.found ? sweep::format_value(p.speed) : "")
-        << "," << (p.found ? sweep::format_value(p.frequency) : "") << ","
-        << (std::isnan(p.lco_onset) ? "" : sweep::format_value(p.lco_onset)) << "," << p.evaluations << ","
-        << p.problem << "\n";
-    if (!std::isnan(p.lco_onset))
-      std::printf("Mach %-6s limit cycles from %s = %.6g on (lowest such run)\n",
-                  std::isnan(p.mach) ? "case" : sweep::format_value(p.mach).c_str(), b.speed_key.c_str(), p.lco_onset);
-    if (p.found)
-      std::printf("Mach %-6s flutter at %s = %.6g (response frequency %.4g rad/s), %d runs\n",
-                  std::isnan(p.mach) ? "case" : sweep::format_value(p.mach).c_str(), b.speed_key.c_str(), p.speed,
-                  p.frequency, p.evaluations);
-    else
-      std::printf("Mach %-6s no boundary: %s\n", std::isnan(p.mach) ? "case" : sweep::format_value(p.mach).c_str(),
-                  p.problem.c_str());
-  }
-  out.close();
-  std::printf("written: %s\n", csv.string().c_str());
-  if (o.plot) run_viz_script("plot_boundary.py", {csv.string()}, "boundary --plot");
+  write_boundary_tables(run.out_dir, points, b.speed_key);
+  if (o.plot) run_viz_script("plot_boundary.py", {(run.out_dir / "boundary.csv").string()}, "boundary --plot");
   return 0;
+}
+
+void print_spectrum(const analysis::QuantityResponse& q) {
+  if (q.peaks.empty()) return;
+  std::printf("  %s: dominant frequencies [rad/s] (amplitude):", q.name.c_str());
+  for (const auto& p : q.peaks) std::printf(" %.4g (%.3g)", p.frequency, p.amplitude);
+  std::printf("\n");
+  if (q.beating.beating)
+    std::printf("  %s: beating: %.4g and %.4g rad/s, envelope period %.4g s\n", q.name.c_str(),
+                q.beating.first.frequency, q.beating.second.frequency, q.beating.envelope_period);
+}
+
+void print_tank_acceleration(const std::string& history) {
+  const auto a = analysis::tank_acceleration_of_run(history);
+  if (!a.known) return;
+  std::printf("tank (the fuel's centre at rest): peak acceleration %.3g g; peak downward acceleration along the "
+              "floor's normal %.3g of gravity's component",
+              a.value.peak_g, a.value.peak_floor_ratio);
+  if (a.value.lift_offs > 0)
+    std::printf(", above it %d times, first at t = %.4g s (the fuel can leave the floor)\n", a.value.lift_offs,
+                a.value.first_lift_off);
+  else
+    std::printf(" (the fuel stays pressed to the floor)\n");
+}
+
+// The reference period the history stores (2 pi / omega_alpha for pitch_plunge), NaN if none.
+double reference_period_of(const std::string& history) {
+  io::silence_hdf5_errors();
+  const io::Handle f = io::open_file(history, false);
+  return io::attribute_exists(f.get(), "reference_period") ? io::read_double_attribute(f.get(), "reference_period")
+                                                             : NAN;
+}
+
+void print_lyapunov(const AnalysisCommands::Options& o, const analysis::QuantityResponse& q) {
+  // On the response after the transient, with the history's own (uniform) step.
+  analysis::LyapunovOptions l;
+  l.embedding_dimension = o.embedding;
+  const auto series = analysis::read_history_series(o.history, q.name);
+  const std::size_t from = std::size_t(o.skip * double(series.t.size()));
+  std::vector<double> x(series.y.begin() + long(from), series.y.end());
+  const double dt = (series.t.back() - series.t[from]) / double(x.size() - 1);
+  const auto e = analysis::largest_lyapunov_exponent(x, dt, l);
+  std::printf("largest Lyapunov exponent of %s (embedding %d, delay %d samples, Theiler window %d): ", q.name.c_str(),
+              o.embedding, e.delay, e.min_separation);
+  if (!e.log_linear) {
+    std::printf("NC (non-chaotic): %s\n", e.verdict.c_str());
+    return;
+  }
+  // The paper's unit of time is tau = omega_alpha t (its figures' time axis), so per unit tau the
+  // exponent is the one per second over omega_alpha = 2 pi / reference period.
+  const double period = reference_period_of(o.history);
+  std::printf("%.6g 1/s", e.exponent);
+  if (std::isfinite(period)) std::printf(" = %.4g per unit tau = omega_alpha t", e.exponent * period / (2 * std::numbers::pi));
+  std::printf("; %s\n", e.verdict.c_str());
+  if (q.kind == analysis::ResponseKind::growing)
+    std::printf("  (the response grows: nearby states part at its growth rate, %.4g 1/s, whether or not it is "
+                "chaotic)\n",
+                q.rms_growth);
 }
 
 int analyze(const AnalysisCommands::Options& o) {
@@ -114,25 +202,18 @@ int analyze(const AnalysisCommands::Options& o) {
   const auto summary = analysis::analyze_history(o.history, r);
   std::printf("%s: %ld steps to t = %.6g s, window from %.0f%% of the record\n", o.history.c_str(), summary.steps,
               summary.t_end, 100 * o.skip);
-  std::printf("%-22s %-13s %14s %14s %16s %12s\n", "quantity", "response", "growth [1/s]", "damping ratio",
-              "frequency [r/s]", "amplitude");
+  std::printf("%-22s %-13s %-9s %14s %14s %16s %12s %12s\n", "quantity", "response", "shape", "growth [1/s]",
+              "damping ratio", "frequency [r/s]", "amplitude", "peak");
   for (const auto& q : summary.quantities) {
-    std::printf("%-22s %-13s %14.6g %14.6g %16.6g %12.6g\n", q.name.c_str(), analysis::response_kind_name(q.kind),
-                q.rms_growth, q.fit.damping_ratio, q.fit.frequency, q.amplitude);
+    std::printf("%-22s %-13s %-9s %14.6g %14.6g %16.6g %12.6g %12.6g\n", q.name.c_str(),
+                analysis::response_kind_name(q.kind), analysis::cycle_shape_name(q.shape), q.rms_growth,
+                q.fit.damping_ratio, q.fit.frequency, q.amplitude, q.peak);
+    if (!q.problem.empty()) std::printf("  (%s)\n", q.problem.c_str());
     if (!q.fit.valid) std::printf("  (extrema fit: %s)\n", q.fit.problem.c_str());
   }
-  if (o.lyapunov) {
-    // On the response after the transient, with the history's own (uniform) step.
-    analysis::LyapunovOptions l;
-    l.embedding_dimension = o.embedding;
-    const auto series = analysis::read_history_series(o.history, summary.quantities.front().name);
-    const std::size_t from = std::size_t(o.skip * double(series.t.size()));
-    std::vector<double> x(series.y.begin() + long(from), series.y.end());
-    const double dt = (series.t.back() - series.t[from]) / double(x.size() - 1);
-    const auto e = analysis::largest_lyapunov_exponent(x, dt, l);
-    std::printf("largest Lyapunov exponent of %s: %.6g 1/s (embedding %d, delay %d samples, Theiler window %d)\n",
-                summary.quantities.front().name.c_str(), e.exponent, o.embedding, e.delay, e.min_separation);
-  }
+  for (const auto& q : summary.quantities) print_spectrum(q);
+  print_tank_acceleration(o.history);
+  if (o.lyapunov) print_lyapunov(o, summary.quantities.front());
   if (o.plot) {
     run_viz_script("plot_history.py", {o.history}, "analyze --plot");
     run_viz_script("plot_phase.py", {o.history, "--skip", sweep::format_value(o.skip)}, "analyze --plot");
@@ -173,13 +254,15 @@ AnalysisCommands::AnalysisCommands(CLI::App& app, bool& quiet, bool& verbose) : 
   o.sweep->add_option("--vary", o.vary, "table.key=start:stop:count or table.key=v1,v2,... (repeatable)")
       ->expected(1)->take_all()->required();
 
-  o.boundary = app.add_subcommand("boundary", "flutter boundary by time marching: speed index of zero growth per Mach");
+  o.boundary = app.add_subcommand("boundary", "flutter boundaries by time marching per Mach: the onset and the end of the limit-cycle band");
   add_run_options(o.boundary);
   o.boundary->add_option("--vf", o.speeds, "search interval low,high of the speed index")->required();
   o.boundary->add_option("--mach", o.machs, "Mach numbers, comma-separated (default: the case's)");
   o.boundary->add_option("--key", o.speed_key, "the speed key (default structure.speed_index)");
   o.boundary->add_option("--mach-key", o.mach_key, "the Mach key (default reference.mach)");
-  o.boundary->add_option("--tolerance", o.tolerance, "relative width of the final bracket (default 1e-3)");
+  o.boundary->add_option("--tolerance", o.tolerance, "relative width of the final brackets (default 1e-3)");
+  o.boundary->add_option("--max-runs", o.max_runs, "runs per Mach number, both boundaries together (default 30)")
+      ->check(CLI::Range(2, 1000));
   o.boundary->add_option("--scan", o.scan, "runs of the coarse scan that brackets the boundary (default 5)")
       ->check(CLI::Range(2, 100));
   o.boundary->add_flag("--plot", o.plot, "plot the boundary with viz/plot_boundary.py");

@@ -287,6 +287,15 @@ void write_double_attribute(hid_t obj, const std::string& name, double value) {
   check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "cannot write " + what, object, file);
 }
 
+double read_double_attribute(hid_t obj, const std::string& name) {
+  const std::string object = object_name_of(obj), file = file_name_of(obj);
+  const std::string what = "attribute '" + name + "' of";
+  Handle attr = checked(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "cannot open " + what, object, file);
+  double value = 0;
+  check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &value), "cannot read " + what, object, file);
+  return value;
+}
+
 std::string read_string_attribute(hid_t obj, const std::string& name) {
   const std::string object = object_name_of(obj), file = file_name_of(obj);
   const std::string what = "attribute '" + name + "' of";

@@ -105,6 +105,8 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
 void write_double_attribute(hid_t obj, const std::string& name, double value);
 // Reads a scalar string attribute (variable- or fixed-length).
 std::string read_string_attribute(hid_t obj, const std::string& name);
+// Reads a scalar numeric attribute as a double.
+double read_double_attribute(hid_t obj, const std::string& name);
 
 // ---- fixed-size datasets ------------------------------------------------------------------------
 

@@ -45,6 +45,13 @@ std::map<std::string, double> scene_parameters(const Scene& scene) {
   const ReferenceScales& r = scene.settings.reference;
   if (std::isfinite(r.semichord) && std::isfinite(r.sound_speed))
     out["reference.gravity_number"] = r.gravity * r.semichord / (r.sound_speed * r.sound_speed);
+  out["reference.gravity"] = r.gravity;
+  // Where the (first) fuel's centre of mass sits at rest, in body coordinates: `analyze` follows
+  // that point of the tank for its acceleration in units of g.
+  if (!scene.fuel_at_rest.empty() && scene.fuel_at_rest.front().known()) {
+    out["fuel.rest_centre_x"] = scene.fuel_at_rest.front().x;
+    out["fuel.rest_centre_y"] = scene.fuel_at_rest.front().y;
+  }
   return out;
 }
 
@@ -277,6 +284,11 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
     // Keep the last good state for inspection; the history already holds every completed step.
     const CommittedState& c = scheduler.committed();
     if (sim.vtk_every > 0) outputs.write_output_step();
+    // What the steps that did complete cost, as a finished run reports it.
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    spdlog::info("stopped: {} steps in {}, {:.2f} coupling iterations per step", summary.steps, format_duration(wall),
+                 summary.steps ? double(iterations) / double(summary.steps) : 0.0);
+    log_cost(scheduler);
     throw Unstable(fmt::format("run stopped at step {} (t = {} s): {}\nthe history up to step {} and the last good "
                                "VTK snapshot are in {}",
                                c.step + 1, c.t, e.what(), c.step, summary.output_dir.string()));

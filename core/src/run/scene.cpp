@@ -47,6 +47,7 @@ void hand_fuel_to_structure(Scene& scene) {
       fuel.push_back(MassProperties{NAN, 0, 0, 0, 0});
     }
   }
+  scene.fuel_at_rest = fuel;
   const LoadedPlugin& s = scene.plugins.front();
   try {
     scene.structure()->carry_fuel(fuel);

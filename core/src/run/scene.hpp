@@ -7,6 +7,8 @@
 #include "plugins/plugin_loader.hpp"
 #include "run/logging.hpp"
 
+#include <sloshwing/mass.hpp>
+
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -32,6 +34,7 @@ struct Scene {
   RunSettings settings;
   std::vector<std::unique_ptr<PluginLog>> logs;  // outlive the plugins that point at them
   std::vector<LoadedPlugin> plugins;             // structure first
+  std::vector<MassProperties> fuel_at_rest;      // per fuel plugin, as handed to the structure
 
   std::shared_ptr<Structure> structure() const;
   std::vector<CoupledLoadModel> load_models() const;

@@ -1,97 +1,162 @@
 #include "sweep/boundary_search.hpp"
 
-#include "analysis/response_analysis.hpp"
 #include "sweep/sweep_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sloshwing::sweep {
 namespace fs = std::filesystem;
+using analysis::ResponseKind;
 
 namespace {
 // "speed_1.25": built by appending, since GCC 12 warns falsely (-Wrestrict) on "literal" + string.
 std::string labelled(const char* prefix, double value) { return std::string(prefix).append(format_value(value)); }
+
+bool is_limit_cycle(const RunVerdict& r) { return r.kind == ResponseKind::limit_cycle; }
+bool usable(const RunVerdict& r) { return r.kind != ResponseKind::undetermined && std::isfinite(r.growth); }
+// Past the onset: a limit cycle, or a point of the smooth growth curve at or above zero.
+bool past_onset(const RunVerdict& r) { return is_limit_cycle(r) || r.growth >= 0; }
+bool narrow(double lo, double hi, double tolerance) { return hi - lo <= tolerance * std::abs(hi); }
+
+// Zero of the line through (lo, g_lo) and (hi, g_hi).
+double false_position(double lo, double g_lo, double hi, double g_hi) { return (lo * g_hi - hi * g_lo) / (g_hi - g_lo); }
+
 }  // namespace
 
-BoundaryPoint search_crossing(const GrowthAt& growth, const BoundaryOptions& o) {
+BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
   BoundaryPoint b;
   b.mach = NAN;
-  auto evaluate = [&](double v, double& frequency) {
-    const double g = growth(v, frequency);
+  b.band_end = NAN;
+  auto evaluate = [&](double v) {
+    RunVerdict r = run(v);
+    r.speed = v;
     ++b.evaluations;
-    b.samples.emplace_back(v, g);
-    return g;
+    b.runs.push_back(r);
+    return r;
   };
-  // Coarse scan for the first sign change from decaying to growing.
+  auto budget_left = [&] { return b.evaluations < o.max_evaluations; };
+
+  // Coarse scan: the onset's bracket (the last decaying run before the first past the onset),
+  // then on until the first growing run, which bounds the band of limit cycles from above.
   const int n = std::max(2, o.scan_points);
-  double lo = o.speed_low, g_lo = NAN, f_lo = 0, hi = NAN, g_hi = NAN, f_hi = 0;
-  for (int i = 0; i < n; ++i) {
+  std::optional<RunVerdict> lo, hi;
+  for (int i = 0; i < n && budget_left(); ++i) {
     const double v = o.speed_low + (o.speed_high - o.speed_low) * double(i) / double(n - 1);
-    double f = 0;
-    const double g = evaluate(v, f);
-    if (std::isnan(g)) continue;
-    if (g < 0) {
-      lo = v, g_lo = g, f_lo = f;
-    } else if (!std::isnan(g_lo)) {
-      hi = v, g_hi = g, f_hi = f;
-      break;
-    } else {
-      b.problem = labelled("the response already grows at the lower end of the interval, speed ", v);
-      return b;
+    const RunVerdict r = evaluate(v);
+    if (!usable(r)) continue;
+    if (!hi) {
+      if (!past_onset(r)) {
+        lo = r;
+        continue;
+      }
+      if (!lo) {
+        b.problem = labelled("the response does not decay even at the lower end of the interval, speed ", v);
+        return b;
+      }
+      hi = r;
     }
+    if (r.kind == ResponseKind::growing) break;
   }
-  if (std::isnan(g_lo) || std::isnan(g_hi)) {
-    if (b.problem.empty()) b.problem = "no crossing from decaying to growing between the interval's ends";
+  if (!lo || !hi) {
+    b.problem = "no crossing from decaying between the interval's ends";
     return b;
   }
-  // Illinois regula falsi on [lo, hi].
+
+  // The onset: regula falsi while both ends lie on the growth curve, bisection once the upper end
+  // is a limit cycle. Illinois: an end kept twice in a row has its value halved.
+  double g_lo = lo->growth, g_hi = hi->growth;
   int side = 0;
-  while (b.evaluations < o.max_evaluations && (hi - lo) > o.tolerance * std::abs(hi)) {
-    const double v = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    double f = 0;
-    const double g = evaluate(v, f);
-    if (std::isnan(g)) break;
-    if (g < 0) {
-      lo = v, g_lo = g, f_lo = f;
-      if (side == -1) g_hi /= 2;
-      side = -1;
-    } else {
-      hi = v, g_hi = g, f_hi = f;
+  while (budget_left() && !narrow(lo->speed, hi->speed, o.tolerance)) {
+    const bool falsi = !is_limit_cycle(*hi);
+    const double v = falsi ? false_position(lo->speed, g_lo, hi->speed, g_hi) : 0.5 * (lo->speed + hi->speed);
+    const RunVerdict r = evaluate(v);
+    if (!usable(r)) break;
+    if (past_onset(r)) {
+      hi = r;
+      g_hi = r.growth;
       if (side == 1) g_lo /= 2;
       side = 1;
+    } else {
+      lo = r;
+      g_lo = r.growth;
+      if (side == -1) g_hi /= 2;
+      side = -1;
     }
   }
   b.found = true;
-  b.speed = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-  b.frequency = std::abs(g_lo) < std::abs(g_hi) ? f_lo : f_hi;
+  b.speed = is_limit_cycle(*hi) ? 0.5 * (lo->speed + hi->speed)
+                                : false_position(lo->speed, lo->growth, hi->speed, hi->growth);
+  b.frequency = is_limit_cycle(*hi) || std::abs(hi->growth) < std::abs(lo->growth) ? hi->frequency : lo->frequency;
+
+  // The band's end: between the highest limit cycle below the lowest growing run and that run.
+  double lowest_growing = INFINITY;
+  for (const auto& r : b.runs)
+    if (r.kind == ResponseKind::growing) lowest_growing = std::min(lowest_growing, r.speed);
+  double highest_cycle = -INFINITY;
+  for (const auto& r : b.runs)
+    if (is_limit_cycle(r) && r.speed < lowest_growing) highest_cycle = std::max(highest_cycle, r.speed);
+  if (!std::isfinite(highest_cycle)) {
+    b.band_end = b.speed;  // no limit cycles: a hard crossing
+    return b;
+  }
+  b.soft = true;
+  if (!std::isfinite(lowest_growing)) {
+    b.problem = labelled("limit cycles up to the top of the interval, speed ", o.speed_high);
+    return b;
+  }
+  double bounded = highest_cycle, growing = lowest_growing;
+  while (budget_left() && !narrow(bounded, growing, o.tolerance)) {
+    const double v = 0.5 * (bounded + growing);
+    const RunVerdict r = evaluate(v);
+    if (!usable(r)) break;
+    (r.kind == ResponseKind::growing ? growing : bounded) = v;
+  }
+  b.band_end = 0.5 * (bounded + growing);
   return b;
+}
+
+RunVerdict verdict_of_run(double speed, const fs::path& history, const std::string& quantity) {
+  analysis::ResponseOptions options;
+  options.quantities = {quantity};
+  const auto summary = analysis::analyze_history(history, options);
+  const auto& q = summary.quantities.front();
+  RunVerdict r;
+  r.speed = speed;
+  r.kind = q.kind;
+  r.shape = q.shape;
+  r.growth = q.rms_growth;
+  r.frequency = q.peaks.empty() ? q.fit.frequency : q.peaks.front().frequency;
+  r.amplitude = q.amplitude;
+  r.peak = q.peak;
+  r.envelope_period = q.beating.beating ? q.beating.envelope_period : 0;
+  r.problem = q.problem;
+  return r;
 }
 
 std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const BoundaryOptions& o) {
   std::vector<double> machs = o.machs;
   if (machs.empty()) machs.push_back(NAN);
   std::vector<BoundaryPoint> out;
-  analysis::ResponseOptions response;
-  response.quantities = {o.quantity};
   for (double mach : machs) {
     const fs::path mach_dir = run.out_dir / (std::isnan(mach) ? std::string("case_mach") : labelled("mach_", mach));
-    double lco_onset = NAN;
-    auto growth = [&](double speed, double& frequency) {
+    auto run_at = [&](double speed) {
       SweepPoint p;
       if (!std::isnan(mach)) p.assignments.emplace_back(o.mach_key, format_value(mach));
       p.assignments.emplace_back(o.speed_key, format_value(speed));
       const fs::path dir = mach_dir / labelled("speed_", speed);
       const int code = run_point_in(run, p, dir);
-      if (!(code == 0 || code == 3)) return double(NAN);
-      const auto summary = analysis::analyze_history(dir / "history.h5", response);
-      const auto& q = summary.quantities.front();
-      frequency = q.fit.frequency;
-      if (q.kind == analysis::ResponseKind::limit_cycle && !(speed >= lco_onset)) lco_onset = speed;
-      return q.rms_growth;
+      if (!(code == 0 || code == 3)) {
+        RunVerdict failed;
+        failed.problem = "the run ended with exit code " + std::to_string(code) + "; see " + (dir / "console.log").string();
+        failed.growth = NAN;
+        return failed;
+      }
+      return verdict_of_run(speed, dir / "history.h5", o.quantity);
     };
-    BoundaryPoint b = search_crossing(growth, o);
+    BoundaryPoint b = search_boundaries(run_at, o);
     b.mach = mach;
-    b.lco_onset = lco_onset;
     out.push_back(std::move(b));
   }
   return out;

@@ -1,9 +1,19 @@
 #pragma once
-// The flutter boundary by time marching, the paper's method: at each Mach number, the speed index
-// at which the response stops decaying. The growth rate of the least damped component of the pitch
-// response (analysis::rms_growth_rate) is a smooth function of the speed index that crosses zero at
-// the boundary; it is bracketed on a coarse scan, then the bracket is narrowed by regula falsi
-// (Illinois variant, so it never stalls on one side) until it is narrower than the tolerance.
+// The flutter boundaries by time marching, the paper's method, at each Mach number:
+//   - the onset, where the response stops decaying: the growth rate of the least damped
+//     component of the pitch response (analysis::rms_growth_rate) is a smooth function of the
+//     speed index that crosses zero there; or, with fuel, where the response turns into a limit
+//     cycle;
+//   - the end of the limit-cycle band, where a bounded response turns into unbounded growth.
+// Without fuel the two coincide (a hard crossing); with fuel there can be a band of limit cycles
+// between them (a soft crossing). Each run is classified by analysis::analyze_series (its rule is
+// in response_analysis.hpp). A coarse scan brackets both; the onset's bracket is narrowed by regula
+// falsi on the growth rate (Illinois variant, so it never stalls on one side) while both its ends
+// are runs on the smooth growth curve, and by bisection once one end is a limit cycle (whose
+// growth rate is zero by definition and carries no distance); the band's end by bisection on
+// "growing or not". Both stop when the bracket is narrower than the tolerance. A band narrower than
+// the onset's final bracket is not seen: the crossing is then reported as hard.
+#include "analysis/response_analysis.hpp"
 #include "sweep/sweep_runner.hpp"
 
 #include <functional>
@@ -17,28 +27,45 @@ struct BoundaryOptions {
   std::string mach_key = "reference.mach";
   std::vector<double> machs;                    // empty: the case's own Mach number only
   double speed_low = 0, speed_high = 0;         // the search interval
-  int scan_points = 5;                          // coarse scan to bracket the crossing
-  double tolerance = 1e-3;                      // relative width of the final bracket
-  int max_evaluations = 30;
+  int scan_points = 5;                          // coarse scan to bracket the crossings
+  double tolerance = 1e-3;                      // relative width of the final brackets
+  int max_evaluations = 30;                     // per Mach number, both boundaries together
   std::string quantity = "structure/alpha";
+};
+
+// What one run at one speed did.
+struct RunVerdict {
+  double speed = 0;
+  analysis::ResponseKind kind = analysis::ResponseKind::undetermined;
+  analysis::CycleShape shape = analysis::CycleShape::none;
+  double growth = 0;     // [1/s]
+  double frequency = 0;  // [rad/s]
+  double amplitude = 0;  // at the end of the record
+  double peak = 0;       // largest excursion after the transient
+  double envelope_period = 0;  // when beating, else 0
+  std::string problem;   // why undetermined
 };
 
 struct BoundaryPoint {
   double mach = 0;                // NaN when the case's own
-  bool found = false;
+  bool found = false;             // the onset was bracketed and narrowed
   std::string problem;            // when not found: no crossing in the interval, ...
-  double speed = 0;               // speed index at zero growth
-  double frequency = 0;           // of the response nearest the boundary [rad/s]
-  double lco_onset = 0;           // lowest speed run whose response was a limit cycle; NaN if none
+  double speed = 0;               // onset [speed index]
+  bool soft = false;              // limit cycles were seen above the onset
+  double band_end = 0;            // where growth begins; = speed for a hard crossing; NaN if the
+                                  // limit cycles reach the top of the interval
+  double frequency = 0;           // of the response nearest the onset [rad/s]
   int evaluations = 0;
-  std::vector<std::pair<double, double>> samples;  // (speed, growth rate), in evaluation order
+  std::vector<RunVerdict> runs;   // in evaluation order
 };
 
-// Growth rate [1/s] of the response at one speed (one run); NaN if it could not be determined.
-using GrowthAt = std::function<double(double speed, double& frequency)>;
+using RunAt = std::function<RunVerdict(double speed)>;
 
-// The zero crossing of growth(speed) in [low, high] (pure: used by find_boundary and tested alone).
-BoundaryPoint search_crossing(const GrowthAt& growth, const BoundaryOptions& options);
+// Both boundaries of run(speed) in [low, high] (pure: used by find_boundary and tested alone).
+BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& options);
+
+// The verdict of one finished run from its history.h5.
+RunVerdict verdict_of_run(double speed, const std::filesystem::path& history, const std::string& quantity);
 
 // Runs the search with real runs: points go to out_dir/mach_<M>/speed_<V>/ and are reused when a
 // search is repeated (resumable like a sweep).

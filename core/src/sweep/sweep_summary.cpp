@@ -26,7 +26,8 @@ fs::path write_summary(const SweepOptions& o, const std::vector<SweepPoint>& poi
   std::ofstream out(tmp);
   out << "point";
   for (const auto& a : o.axes) out << "," << a.key;
-  out << ",exit_code,status,steps,t_end,quantity,growth_rate,damping_ratio,frequency,response,amplitude\n";
+  out << ",exit_code,status,steps,t_end,quantity,growth_rate,damping_ratio,frequency,response,amplitude,shape,peak,"
+         "envelope_period\n";
   for (const auto& p : points) {
     const fs::path dir = point_directory(o.out_dir, p.index);
     const int code = finished_exit_code(dir);
@@ -42,13 +43,14 @@ fs::path write_summary(const SweepOptions& o, const std::vector<SweepPoint>& poi
         out << "," << summary.steps << "," << format_value(summary.t_end) << "," << q.name << ","
             << format_value(q.rms_growth) << "," << format_value(q.fit.damping_ratio) << ","
             << format_value(q.fit.frequency) << "," << analysis::response_kind_name(q.kind) << ","
-            << format_value(q.amplitude);
+            << format_value(q.amplitude) << "," << analysis::cycle_shape_name(q.shape) << ","
+            << format_value(q.peak) << "," << (q.beating.beating ? format_value(q.beating.envelope_period) : "");
         analysed = true;
       } catch (const std::exception&) {
         // A history that cannot be analysed (too short) leaves the columns empty.
       }
     }
-    if (!analysed) out << ",,,,,,,,";
+    if (!analysed) out << ",,,,,,,,,,,";
     out << "\n";
   }
   out.close();

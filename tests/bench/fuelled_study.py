@@ -1,0 +1,513 @@
+#!/usr/bin/env python3
+"""The fuelled flutter study (the paper's sections 6 and 7), as resumable runs, with its tables
+and figures: flutter boundaries with and without fuel, the band of limit cycles between them,
+LCO amplitudes, phase plots, a pre- and post-slam pair, Lyapunov exponents, the external tank's
+beating, the trade of fuel models in the flutter loop and the paper's Fig. 5 (substeps).
+
+    /usr/bin/python3 tests/bench/fuelled_study.py --size reduced --out output/study      # ~2 h, 2 cores
+    /usr/bin/python3 tests/bench/fuelled_study.py --size full --out output/study_full
+    mpirun -n 4 /usr/bin/python3 tests/bench/fuelled_study.py --size full --out /shared/study --tasks-only
+    /usr/bin/python3 tests/bench/fuelled_study.py --size full --out /shared/study --report-only
+    /usr/bin/python3 tests/bench/fuelled_study.py --size smoke --out /tmp/study       # the pipeline, minutes
+
+Every run is a point of `sloshwing boundary` or `sloshwing sweep` in OUT, which skip the points
+an earlier invocation finished: a killed study goes on where it stopped when run again with the
+same arguments. Under mpirun (Open MPI sets OMPI_COMM_WORLD_RANK and _SIZE) the tasks (one
+boundary search per configuration and Mach number, one sweep per group of runs) are dealt out
+round robin to the ranks, each run with all of its machine's threads unless --threads says
+otherwise; then one --report-only pass on the shared OUT writes the tables and figures.
+
+Sizes (SIZES below): `full` is the cases as shipped (SPH dx 4 cm, 12 particles over the 40 %
+tank's depth, 128 x 40 Euler cells, 20 pitch periods a run) at five Mach numbers for every tank;
+`reduced` halves the SPH resolution (dx 8 cm, 6 particles over the depth; the first slosh mode is
+then 6 % fast, docs/tables/slosh_frequency.md), runs 16 periods, and takes M 0.825 for the three
+tanks with M 0.75 and 0.9 for the 40 % tank and for frozen fuel; `smoke` is for checking the
+pipeline only (its numbers mean nothing).
+
+How long a run must be: the classifier (src/analysis/response_analysis.hpp) judges the last three
+quarters of the record. At 16 periods that is 12 T_alpha = 12 s at the scenes' omega_alpha, which
+holds two envelope periods of a beating response whose two frequencies differ by 17 % or more,
+and over which a 10 % change of amplitude (the threshold between bounded and growing) is a growth
+rate of 0.008 /s, a tenth of the slowest growth measured in the scenes (0.063 /s).
+
+Writes OUT/study.md (every table, with the figures' names) and OUT/figures/*.png.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+import pyenv  # noqa: E402
+
+pyenv.require("h5py", "numpy", "matplotlib")
+
+import h5py  # noqa: E402
+import matplotlib  # noqa: E402
+import numpy as np  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+# Keys of fuel_sph that fuel_frozen and fuel_pendulum do not take: removed from their case copies.
+SPH_ONLY = ("dx", "integrator", "delta_sph", "walls", "max_speed", "viscosity")
+
+# Configurations: (case file, extra --set, keys to drop for the plugin swap).
+CONFIGURATIONS = {
+    "frozen": ("isogai_fuel_internal_40.toml", ['fuel.plugin="fuel_frozen"'], SPH_ONLY),
+    "internal_40": ("isogai_fuel_internal_40.toml", [], ()),
+    "internal_67": ("isogai_fuel_internal_67.toml", [], ()),
+    "external_30": ("isogai_fuel_external_30.toml", [], ()),
+    "pendulum_40": ("isogai_fuel_internal_40.toml", ['fuel.plugin="fuel_pendulum"'], SPH_ONLY),
+}
+
+SIZES = {
+    "smoke": {
+        "sets": ["fuel.dx=0.16", "simulation.periods=3", "aerodynamics.cells_around=64",
+                 "aerodynamics.cells_normal=20", "aerodynamics.inner_iterations=30"],
+        "external_sets": ["fuel.dx=0.12"],
+        "boundaries": {"frozen": [0.825], "internal_40": [0.825]},
+        "speeds": (0.5, 1.4), "scan": 3, "tolerance": 0.2, "max_runs": 4,
+        "trade": {"sph_fine_dx": 0.12, "models": []},
+        "substeps": {"counts": [16, 32], "product": 1440, "periods": 1},
+    },
+    "reduced": {
+        "sets": ["fuel.dx=0.08", "simulation.periods=16"],
+        "external_sets": ["fuel.dx=0.064"],
+        "boundaries": {"frozen": [0.75, 0.825, 0.9], "internal_40": [0.75, 0.825, 0.9],
+                       "internal_67": [0.825], "external_30": [0.825]},
+        "speeds": (0.5, 1.4), "scan": 7, "tolerance": 0.08, "max_runs": 9,
+        "trade": {"sph_fine_dx": 0.056, "models": ["pendulum_40"]},
+        "substeps": {"counts": [16, 32, 64], "product": 2880, "periods": 4},
+    },
+    "full": {
+        "sets": [],
+        "external_sets": [],
+        "boundaries": {name: [0.75, 0.8, 0.825, 0.85, 0.9]
+                       for name in ("frozen", "internal_40", "internal_67", "external_30")},
+        "speeds": (0.4, 1.5), "scan": 12, "tolerance": 0.02, "max_runs": 20,
+        "trade": {"sph_fine_dx": 0.028, "models": ["pendulum_40"]},
+        "substeps": {"counts": [16, 32, 64], "product": 5760, "periods": 10},
+    },
+}
+
+# The paper's phase plots (Fig. 20) and time histories (Fig. 21): M 0.825, these speed indices.
+PHASE_MACH = 0.825
+PHASE_SPEEDS = [0.8, 0.95, 1.1]
+
+
+# ---- running ------------------------------------------------------------------------------------
+
+def mpi_rank():
+    return int(os.environ.get("OMPI_COMM_WORLD_RANK", "0")), int(os.environ.get("OMPI_COMM_WORLD_SIZE", "1"))
+
+
+def case_file(name, out):
+    """The configuration's case: the shipped file, or a copy without the keys its plugin lacks."""
+    case, _, drop = CONFIGURATIONS[name]
+    path = os.path.join(ROOT, "cases", case)
+    if not drop:
+        return path
+    os.makedirs(os.path.join(out, "cases"), exist_ok=True)
+    copy = os.path.join(out, "cases", name + ".toml")
+    with open(path) as src:
+        lines = [line for line in src if line.split("=")[0].strip() not in drop]
+    with open(copy + ".tmp", "w") as dst:
+        dst.writelines(lines)
+    os.replace(copy + ".tmp", copy)
+    return copy
+
+
+def sets_for(name, size, extra=()):
+    s = SIZES[size]
+    sets = list(CONFIGURATIONS[name][1]) + list(s["sets"]) + ["simulation.vtk_every=0"]
+    if name == "external_30":
+        sets += s["external_sets"]
+    if CONFIGURATIONS[name][2]:  # a swapped fuel model has no fuel.dx
+        sets = [x for x in sets if not x.startswith("fuel.dx")]
+    return sets + list(extra)
+
+
+def sloshwing(args, log):
+    """Runs a sloshwing command, its output appended to `log`; returns (exit code, wall seconds)."""
+    os.makedirs(os.path.dirname(log), exist_ok=True)
+    start = time.monotonic()
+    with open(log, "a") as f:
+        f.write("$ " + " ".join(args) + "\n")
+        f.flush()
+        code = subprocess.run(args, stdout=f, stderr=subprocess.STDOUT).returncode
+    return code, time.monotonic() - start
+
+
+def set_arguments(sets):
+    out = []
+    for s in sets:
+        out += ["--set", s]
+    return out
+
+
+def boundary_task(exe, out, size, name, mach, extra=(), label=None):
+    s = SIZES[size]
+    label = label or name
+    folder = os.path.join(out, "boundaries", label)
+    args = [exe, "boundary", case_file(name, out), "--out", folder, "--vf", "%g,%g" % s["speeds"], "--scan",
+            str(s["scan"]), "--tolerance", str(s["tolerance"]), "--max-runs", str(s["max_runs"]), "--mach",
+            "%g" % mach, "-q"] + set_arguments(sets_for(name, size, extra))
+    return ("boundary %s M %g" % (label, mach), args, os.path.join(folder, "mach_%g" % mach, "search.log"))
+
+
+def sweep_task(exe, out, size, name, folder, vary, extra=()):
+    args = [exe, "sweep", case_file(name, out), "--out", os.path.join(out, folder), "--jobs", "1", "-q"]
+    for v in vary:
+        args += ["--vary", v]
+    args += set_arguments(sets_for(name, size, extra))
+    return ("sweep " + folder, args, os.path.join(out, folder, "sweep.log"))
+
+
+def substep_task(exe, out, size):
+    """The paper's Fig. 5: M 0.85, V_f 0.95, 40 %, the SPH substep held fixed and 16, 32 or 64 of
+    them per coupled step, so that fewer substeps mean more coupled steps: steps per period x
+    substeps = `product`, chosen so that the substep (T_alpha / product) stays within the fuel's
+    stable step at the size's dx."""
+    s = SIZES[size]["substeps"]
+    return [sweep_task(exe, out, size, "internal_40", "substeps/n_%d" % n, ["coupling.fuel_substeps=%d" % n],
+                       ["reference.mach=0.85", "structure.speed_index=0.95",
+                        "simulation.steps_per_period=%d" % (s["product"] // n), "simulation.periods=%g" % s["periods"]])
+            for n in s["counts"]]
+
+
+def tasks(exe, out, size):
+    s = SIZES[size]
+    t = []
+    for name, machs in s["boundaries"].items():
+        for m in machs:
+            t.append(boundary_task(exe, out, size, name, m))
+    # The phase plots' runs, unless a boundary search made them (see phase_runs).
+    for name in ("internal_40", "internal_67"):
+        t.append(sweep_task(exe, out, size, name, "phase/" + name,
+                            ["structure.speed_index=" + ",".join("%g" % v for v in PHASE_SPEEDS)],
+                            ["reference.mach=%g" % PHASE_MACH]))
+    # The pre- and post-slam pair: the 40 % tank at V_f 1.1 with frames every other step.
+    t.append(sweep_task(exe, out, size, "internal_40", "slam",
+                        ["structure.speed_index=1.1"], ["reference.mach=%g" % PHASE_MACH, "simulation.vtk_every=2"]))
+    # The trade: the same boundary from cheaper and finer fuel models.
+    for model in s["trade"]["models"] + ["frozen"]:
+        if model == "frozen" and PHASE_MACH in s["boundaries"].get("frozen", []):
+            continue
+        t.append(boundary_task(exe, out, size, model if model != "frozen" else "frozen", PHASE_MACH))
+    t.append(boundary_task(exe, out, size, "internal_40", PHASE_MACH, ["fuel.dx=%g" % s["trade"]["sph_fine_dx"]],
+                           label="internal_40_fine"))
+    t += substep_task(exe, out, size)
+    return t
+
+
+def run_tasks(exe, out, size, threads):
+    rank, ranks = mpi_rank()
+    env_threads = str(threads) if threads else str(os.cpu_count() or 1)
+    os.environ["OMP_NUM_THREADS"] = env_threads
+    all_tasks = tasks(exe, out, size)
+    mine = [task for i, task in enumerate(all_tasks) if i % ranks == rank]
+    timing_file = os.path.join(out, "timings", "rank_%d.json" % rank)
+    timings = json.load(open(timing_file)) if os.path.exists(timing_file) else {}
+    for i, (label, args, log) in enumerate(mine):
+        print("[rank %d/%d] %d/%d %s" % (rank, ranks, i + 1, len(mine), label), flush=True)
+        code, wall = sloshwing(args, log)
+        if code != 0:
+            print("  exit %d: see %s" % (code, log), flush=True)
+        # Wall time of the invocation; a resumed task that found its runs done takes seconds.
+        timings[label] = max(wall, timings.get(label, 0.0)) if code == 0 else timings.get(label, 0.0)
+        os.makedirs(os.path.dirname(timing_file), exist_ok=True)
+        with open(timing_file + ".tmp", "w") as f:
+            json.dump(timings, f, indent=1)
+        os.replace(timing_file + ".tmp", timing_file)
+
+
+# ---- reading ------------------------------------------------------------------------------------
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def boundary_rows(out, label):
+    rows = []
+    for path in sorted(glob.glob(os.path.join(out, "boundaries", label, "boundary.csv"))):
+        rows += read_csv(path)
+    return rows
+
+
+def run_rows(out, label):
+    return read_csv(os.path.join(out, "boundaries", label, "runs.csv"))
+
+
+def run_seconds(run_dir):
+    """The wall time a finished run recorded (the sweep runner's `finished` file)."""
+    try:
+        return float(open(os.path.join(run_dir, "finished")).read().split()[1])
+    except (OSError, IndexError, ValueError):
+        return float("nan")
+
+
+def search_seconds(out, label, mach):
+    return sum(run_seconds(d) for d in glob.glob(os.path.join(out, "boundaries", label, "mach_%g" % mach, "speed_*")))
+
+
+def history(path):
+    with h5py.File(path, "r") as f:
+        t = f["history/t"][:]
+        motion = f["history/motion"][:]
+        period = float(f.attrs.get("reference_period", float("nan")))
+    return t, motion, period
+
+
+def phase_run(out, name, speed):
+    """The history of `name` at M 0.825 and `speed`: from the boundary search if it ran there, else
+    from the phase sweep."""
+    d = os.path.join(out, "boundaries", name, "mach_%g" % PHASE_MACH, "speed_%g" % speed)
+    if os.path.exists(os.path.join(d, "finished")):
+        return os.path.join(d, "history.h5")
+    for p in sorted(glob.glob(os.path.join(out, "phase", name, "point_*"))):
+        sweep_txt = open(os.path.join(out, "phase", name, "sweep.txt")).read()
+        values = re.search(r"vary structure.speed_index = (.*)", sweep_txt).group(1).split()
+        index = int(os.path.basename(p).split("_")[1])
+        if abs(float(values[index]) - speed) < 1e-9 and os.path.exists(os.path.join(p, "finished")):
+            return os.path.join(p, "history.h5")
+    return None
+
+
+def analyze(exe, history_path, lyapunov=False):
+    args = [exe, "analyze", history_path, "-Q", "structure/alpha"] + (["--lyapunov"] if lyapunov else [])
+    return subprocess.run(args, capture_output=True, text=True).stdout
+
+
+# ---- tables and figures ---------------------------------------------------------------------------
+
+def fmt(v, digits=3):
+    try:
+        v = float(v)
+    except (TypeError, ValueError):
+        return "-"
+    return "-" if not math.isfinite(v) else ("%." + str(digits) + "g") % v
+
+
+def boundary_table(out, size):
+    lines = ["| configuration | Mach | onset V_f | end of LCO band | crossing | runs | wall time of the search |",
+             "|---|---|---|---|---|---|---|"]
+    for label in ["frozen", "internal_40", "internal_67", "external_30", "pendulum_40", "internal_40_fine"]:
+        for r in boundary_rows(out, label):
+            mach = float(r["mach"])
+            minutes = search_seconds(out, label, mach) / 60
+            onset = fmt(r["speed_index"]) if r["found"] == "1" else "not found: " + r["problem"]
+            lines.append("| %s | %g | %s | %s | %s | %s | %s min |" % (
+                label, mach, onset, fmt(r["band_end"]), r["crossing"] or "-", r["evaluations"], fmt(minutes)))
+    return lines
+
+
+def plot_boundaries(out, figures):
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    styles = {"frozen": ("k", "s", "frozen fuel (= unfuelled, fixed totals)"), "internal_40": ("C0", "o", "internal 40 %"),
+              "internal_67": ("C1", "^", "internal 67 %"), "external_30": ("C2", "v", "external 30 %")}
+    for label, (color, marker, name) in styles.items():
+        rows = sorted((r for r in boundary_rows(out, label) if r["found"] == "1"), key=lambda r: float(r["mach"]))
+        if not rows:
+            continue
+        m = [float(r["mach"]) for r in rows]
+        onset = [float(r["speed_index"]) for r in rows]
+        end = [float(r["band_end"]) if r["band_end"] else float("nan") for r in rows]
+        ax.plot(m, onset, marker=marker, color=color, label=name + ": onset")
+        if any(math.isfinite(e) and e > o for e, o in zip(end, onset)):
+            ax.fill_between(m, onset, end, color=color, alpha=0.2, label=name + ": LCO band")
+    ax.set_xlabel("Mach number")
+    ax.set_ylabel("speed index V_f")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title("flutter boundaries by time marching")
+    return save(fig, figures, "boundaries.png")
+
+
+def plot_lco_amplitude(out, figures):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for label, color in (("internal_40", "C0"), ("internal_67", "C1")):
+        rows = [r for r in run_rows(out, label) if abs(float(r["mach"]) - PHASE_MACH) < 1e-9]
+        lco = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows if r["response"] == "limit-cycle")
+        if lco:
+            ax.plot(*zip(*lco), "o-", color=color, label=label.replace("_", " ") + " %")
+    ax.set_xlabel("speed index V_f")
+    ax.set_ylabel("LCO amplitude of alpha [rad]")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("LCO amplitude, M %g (the paper's Fig. 24)" % PHASE_MACH)
+    return save(fig, figures, "lco_amplitude.png")
+
+
+def plot_phase(out, figures):
+    fig, axes = plt.subplots(len(PHASE_SPEEDS), 2, figsize=(7, 9), squeeze=False)
+    for j, name in enumerate(("internal_40", "internal_67")):
+        for i, v in enumerate(PHASE_SPEEDS):
+            ax = axes[i][j]
+            path = phase_run(out, name, v)
+            if path:
+                t, m, period = history(path)
+                keep = t > 0.25 * t[-1]
+                omega_alpha = 2 * math.pi / period
+                ax.plot(m[keep, 2], m[keep, 5] / omega_alpha, lw=0.5)
+            ax.set_title("%s, V_f %g" % (name.replace("_", " ") + " %", v), fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.set_xlabel("alpha [rad]", fontsize=7)
+            ax.set_ylabel("d alpha / d tau", fontsize=7)
+    return save(fig, figures, "phase_plots.png")
+
+
+def plot_beating(out, figures):
+    rows = [r for r in run_rows(out, "external_30") if r["response"] in ("limit-cycle", "neutral", "growing")]
+    beating = [r for r in rows if r["shape"] == "beating"] or [r for r in rows if r["envelope_period"]]
+    fig, ax = plt.subplots(figsize=(7, 3))
+    chosen = (beating or rows or [None])[0]
+    if chosen:
+        path = os.path.join(out, "boundaries", "external_30", "mach_%g" % float(chosen["mach"]),
+                            "speed_%s" % chosen["speed_index"], "history.h5")
+        t, m, period = history(path)
+        ax.plot(t / period, m[:, 2], lw=0.6)
+        ax.set_title("external 30 %%, M %s, V_f %s: %s %s" % (chosen["mach"], chosen["speed_index"], chosen["response"],
+                                                           chosen["shape"]), fontsize=9)
+    ax.set_xlabel("T / T_alpha")
+    ax.set_ylabel("alpha [rad]")
+    ax.grid(alpha=0.3)
+    return save(fig, figures, "external_beating.png")
+
+
+def lyapunov_table(exe, out):
+    lines = ["| fill | V_f | response | largest Lyapunov exponent |", "|---|---|---|---|"]
+    for name in ("internal_40", "internal_67"):
+        for v in PHASE_SPEEDS:
+            path = phase_run(out, name, v)
+            if not path:
+                continue
+            text = analyze(exe, path, lyapunov=True)
+            response = next((line.split()[1] + " " + line.split()[2] for line in text.splitlines()
+                             if line.startswith("structure/alpha")), "?")
+            found = re.search(r"largest Lyapunov exponent.*?: (.*)", text)
+            verdict = found.group(1) if found else "?"
+            if verdict.startswith("NC"):
+                value = "NC"
+            else:
+                per_tau = re.search(r"= ([-\d.e+]+) per unit tau", verdict)
+                value = (per_tau.group(1) + " per unit tau") if per_tau else verdict.split(";")[0]
+            lines.append("| %s | %g | %s | %s |" % (name.split("_")[1] + " %", v, response.replace(" -", ""), value))
+    return lines
+
+
+def substep_table(out, size):
+    lines = ["| SPH substeps per coupled step | coupled steps per period | coupling iterations per step | "
+             "max alpha [rad] | rms difference of alpha from 64 substeps | wall time |", "|---|---|---|---|---|---|"]
+    records = {}
+    for n in SIZES[size]["substeps"]["counts"]:
+        point = os.path.join(out, "substeps", "n_%d" % n, "point_00000")
+        path = os.path.join(point, "history.h5")
+        if not os.path.exists(path):
+            continue
+        with h5py.File(path, "r") as f:
+            records[n] = (f["history/t"][:], f["history/motion"][:, 2], f["history/iterations"][:],
+                          run_seconds(point))
+    finest = max(records) if records else None
+    for n, (t, alpha, iterations, seconds) in sorted(records.items()):
+        t_ref, a_ref = records[finest][0], records[finest][1]
+        diff = np.sqrt(np.mean((np.interp(t_ref, t, alpha) - a_ref) ** 2)) / max(np.abs(a_ref).max(), 1e-300)
+        steps = SIZES[size]["substeps"]["product"] // n
+        lines.append("| %d | %d | %s | %s | %s | %s s |" % (n, steps, fmt(np.mean(iterations[1:])),
+                                                           fmt(np.abs(alpha).max()), fmt(diff), fmt(seconds)))
+    return lines
+
+
+def slam_pair(out, figures):
+    """Frames just before and after the first lift-off of the slam run (where the tank's floor
+    first accelerates downwards faster than gravity), rendered by viz/render_scene.py."""
+    point = os.path.join(out, "slam", "point_00000")
+    path = os.path.join(point, "history.h5")
+    if not os.path.exists(path):
+        return []
+    t, m, period = history(path)
+    with h5py.File(path, "r") as f:
+        p = f["parameters"].attrs
+        bx, by, g = float(p["fuel.rest_centre_x"]), float(p["fuel.rest_centre_y"]), float(p["reference.gravity"])
+    theta, omega, alpha = m[:, 2], m[:, 5], m[:, 8]
+    c, s = np.cos(theta), np.sin(theta)
+    rx, ry = c * bx + s * by, -s * bx + c * by
+    ax_ = m[:, 6] + alpha * ry - omega ** 2 * rx
+    ay_ = m[:, 7] - alpha * rx - omega ** 2 * ry
+    ratio = -(ax_ * s + ay_ * c) / (g * c)
+    late = np.nonzero((ratio > 1) & (t > 0.5 * t[-1]))[0]
+    if len(late) == 0:
+        return []
+    k = int(late[0])
+    steps = [max(0, k - 4), k + 4]
+    pvbatch = subprocess.run(["sh", "-c", "command -v pvbatch && command -v xvfb-run"], capture_output=True).returncode
+    if pvbatch != 0:
+        return []
+    frames = os.path.join(out, "slam_frames")
+    subprocess.run(["xvfb-run", "-a", "-s", "-noreset -screen 0 1280x1024x24", "pvbatch",
+                    os.path.join(ROOT, "viz", "render_scene.py"), point, "--step", ",".join(str(x) for x in steps),
+                    "--focus", "tank", "--body-frame", "--fuel-color", "speed", "--size", "700x300", "--out", frames],
+                   capture_output=True)
+    made = sorted(glob.glob(os.path.join(frames, "*.png")))
+    names = []
+    for tag, src in zip(("pre_slam", "post_slam"), made):
+        dst = os.path.join(figures, "%s.png" % tag)
+        os.replace(src, dst)
+        names.append(dst)
+    return names
+
+
+def save(fig, figures, name):
+    os.makedirs(figures, exist_ok=True)
+    path = os.path.join(figures, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def report(exe, out, size, command):
+    figures = os.path.join(out, "figures")
+    made = [plot_boundaries(out, figures), plot_lco_amplitude(out, figures), plot_phase(out, figures),
+            plot_beating(out, figures)] + slam_pair(out, figures)
+    lines = ["# Fuelled flutter study (%s)" % size, "", "Made by `%s` on %s." % (command, time.strftime("%Y-%m-%d")),
+             "", "## Boundaries", ""] + boundary_table(out, size)
+    lines += ["", "## Largest Lyapunov exponents (M %g; the paper's Table 1)" % PHASE_MACH, ""] + lyapunov_table(exe, out)
+    lines += ["", "## SPH substeps per coupled step (M 0.85, V_f 0.95, 40 %; the paper's Fig. 5)", ""]
+    lines += substep_table(out, size)
+    lines += ["", "## Figures", ""] + ["- `%s`" % os.path.relpath(p, out) for p in made]
+    with open(os.path.join(out, "study.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(os.path.join(out, "study.md"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sloshwing", default=os.path.join(ROOT, "build", "bin", "sloshwing"))
+    ap.add_argument("--size", choices=sorted(SIZES), default="reduced")
+    ap.add_argument("--out", default=os.path.join(ROOT, "output", "study"))
+    ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per run (default: all)")
+    what = ap.add_mutually_exclusive_group()
+    what.add_argument("--tasks-only", action="store_true", help="run this rank's tasks, write no report")
+    what.add_argument("--report-only", action="store_true", help="write the report from the runs in OUT")
+    args = ap.parse_args()
+    out = os.path.abspath(args.out)
+    if not args.report_only:
+        run_tasks(args.sloshwing, out, args.size, args.threads)
+    if not args.tasks_only and mpi_rank()[0] == 0:
+        report(args.sloshwing, out, args.size, " ".join(["tests/bench/fuelled_study.py"] + sys.argv[1:]))
+
+
+if __name__ == "__main__":
+    main()
