@@ -16,6 +16,13 @@ option(SLOSHWING_BUILD_BENCHMARKS "Build the benchmarks" ON)
 # The flow and fuel solvers are built for the instruction set of the machine that builds them
 # (AVX-512, AVX2, FMA, ...), as simulation codes usually are; see core/cmake/SloshwingArch.cmake.
 option(SLOSHWING_NATIVE_ARCH "Compile the solvers for the building machine's CPU (-march=native)" ON)
+# Sanitizers for everything built here, the plugins too (they are loaded into the sanitized
+# executable at run time): e.g. "address,undefined" (the `asan` preset, `make sanitize`).
+set(SLOSHWING_SANITIZE "" CACHE STRING "Sanitizers to build with, as for -fsanitize= (empty: none)")
+if(SLOSHWING_SANITIZE)
+  add_compile_options(-fsanitize=${SLOSHWING_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SLOSHWING_SANITIZE})
+endif()
 
 # Executables in bin/ and plugins in plugins/ of the build tree: the loader looks for plugins in
 # ../plugins next to the executable, so a build runs without installing.

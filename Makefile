@@ -1,6 +1,7 @@
 # Thin wrapper over CMake so that set-up is two commands (see README.md):
 #   make run    installs what is missing, builds, runs the default case
 #   make test   installs what is missing, builds, runs the default test suite
+#   make sanitize   the default suite built with AddressSanitizer and UBSan (in build-asan)
 # Everything here is also reachable with cmake/ctest directly.
 BUILD ?= build
 JOBS  ?= 2
@@ -9,7 +10,7 @@ OUT   ?= output/$(basename $(notdir $(CASE)))
 # Default suite: everything but the runs labelled "slow" (those run with `make validation`).
 CTEST_ARGS ?= -LE slow
 
-.PHONY: all deps configure build run test validation bench install clean
+.PHONY: all deps configure build run test validation sanitize bench install clean
 
 all: build
 
@@ -30,6 +31,11 @@ test: build
 
 validation: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure -L validation  # with validation-slow
+
+sanitize: deps
+	cmake --preset asan
+	cmake --build --preset asan
+	ctest --preset asan
 
 bench: build
 	cmake --build $(BUILD) --target benchmarks -j $(JOBS)

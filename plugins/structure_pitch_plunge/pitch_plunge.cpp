@@ -13,6 +13,8 @@ namespace sloshwing::pitch_plunge {
 namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
+// Torsional frequencies a section can have, from a slow model to a stiff rotor blade [rad/s].
+const Bounds omega_alpha_range = Bounds::closed(1e-3, 1e5);
 
 std::string str(double v) {
   std::ostringstream s;
@@ -45,12 +47,18 @@ class PitchPlunge final : public Structure {
     if (has_speed_index == has_omega)
       throw p.error("speed_index", "give exactly one of speed_index (V_f, with [reference] speed) and omega_alpha [rad/s]");
     if (has_speed_index) {
-      speed_index_ = p.get_number("speed_index", Bounds::positive());
+      speed_index_ = p.get_number("speed_index", Bounds::closed(1e-3, 1e3));
       const double U = ctx.reference.require(ctx.reference.speed, "speed", who + " with speed_index");
       if (!(U > 0)) throw p.error("speed_index", "needs a free-stream [reference] speed > 0");
       omega_alpha_ = U / (b_ * speed_index_ * std::sqrt(params_.mass_ratio));
+      // The same range as a given omega_alpha: a derived one outside it (a speed of 1e-300 m/s)
+      // would make every time scale of the run degenerate.
+      if (!(omega_alpha_ >= omega_alpha_range.lo && omega_alpha_ <= omega_alpha_range.hi))
+        throw p.error("speed_index", "with [reference] speed = " + str(U) + " m/s and semichord " + str(b_) +
+                                         " m gives omega_alpha = " + str(omega_alpha_) + " rad/s, outside [" +
+                                         str(omega_alpha_range.lo) + ", " + str(omega_alpha_range.hi) + "]");
     } else {
-      omega_alpha_ = p.get_number("omega_alpha", Bounds::positive());
+      omega_alpha_ = p.get_number("omega_alpha", omega_alpha_range);
       const double U = std::isnan(ctx.reference.speed) ? 0.0 : ctx.reference.speed;
       speed_index_ = U / (b_ * omega_alpha_ * std::sqrt(params_.mass_ratio));
     }

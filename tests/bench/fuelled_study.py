@@ -20,15 +20,16 @@ otherwise; then one --report-only pass on the shared OUT writes the tables and f
 Sizes (SIZES below): `full` is the cases as shipped (SPH dx 4 cm, 12 particles over the 40 %
 tank's depth, 128 x 40 Euler cells, 20 pitch periods a run) at five Mach numbers for every tank;
 `reduced` halves the SPH resolution (dx 8 cm, 6 particles over the depth; the first slosh mode is
-then 6 % fast, docs/tables/slosh_frequency.md), runs 16 periods, and takes M 0.825 for the three
+then 6 % fast, docs/tables/slosh_frequency.md), runs 14 periods, and takes M 0.825 for the three
 tanks with M 0.75 and 0.9 for the 40 % tank and for frozen fuel; `smoke` is for checking the
 pipeline only (its numbers mean nothing).
 
-How long a run must be: the classifier (src/analysis/response_analysis.hpp) judges the last three
-quarters of the record. At 16 periods that is 12 T_alpha = 12 s at the scenes' omega_alpha, which
-holds two envelope periods of a beating response whose two frequencies differ by 17 % or more,
-and over which a 10 % change of amplitude (the threshold between bounded and growing) is a growth
-rate of 0.008 /s, a tenth of the slowest growth measured in the scenes (0.063 /s).
+How long a run must be: the classifier (core/src/analysis/response_analysis.hpp) judges the last
+three quarters of the record. At 14 periods that is 10.5 T_alpha (about 10.5 s at the scenes'
+omega_alpha): two frequencies resolve in it when they differ by 20 % of omega_alpha (4 pi / 10.5 s),
+the trend over three whole envelope periods needs 29 %, and a 10 % change of amplitude over it
+(the threshold between bounded and growing) is a growth rate of 0.0095 /s, a seventh of the
+slowest growth measured in the scenes (0.063 /s).
 
 Writes OUT/study.md (every table, with the figures' names) and OUT/figures/*.png.
 """
@@ -71,22 +72,22 @@ CONFIGURATIONS = {
 
 SIZES = {
     "smoke": {
-        "sets": ["fuel.dx=0.16", "simulation.periods=3", "aerodynamics.cells_around=64",
-                 "aerodynamics.cells_normal=20", "aerodynamics.inner_iterations=30"],
+        "sets": ["fuel.dx=0.12", "simulation.periods=3", "aerodynamics.cells_around=80",
+                 "aerodynamics.inner_iterations=30"],
         "external_sets": ["fuel.dx=0.12"],
         "boundaries": {"frozen": [0.825], "internal_40": [0.825]},
         "speeds": (0.5, 1.4), "scan": 3, "tolerance": 0.2, "max_runs": 4,
-        "trade": {"sph_fine_dx": 0.12, "models": []},
-        "substeps": {"counts": [16, 32], "product": 1440, "periods": 1},
+        "trade": {"sph_second_dx": 0.15, "models": []},
+        "substeps": {"counts": [16, 32], "product": 2880, "periods": 1},
     },
     "reduced": {
-        "sets": ["fuel.dx=0.08", "simulation.periods=16"],
+        "sets": ["fuel.dx=0.08", "simulation.periods=14"],
         "external_sets": ["fuel.dx=0.064"],
         "boundaries": {"frozen": [0.75, 0.825, 0.9], "internal_40": [0.75, 0.825, 0.9],
                        "internal_67": [0.825], "external_30": [0.825]},
-        "speeds": (0.5, 1.4), "scan": 7, "tolerance": 0.08, "max_runs": 9,
-        "trade": {"sph_fine_dx": 0.056, "models": ["pendulum_40"]},
-        "substeps": {"counts": [16, 32, 64], "product": 2880, "periods": 4},
+        "speeds": (0.5, 1.4), "scan": 7, "tolerance": 0.1, "max_runs": 8,
+        "trade": {"sph_second_dx": 0.113, "models": ["pendulum_40"]},
+        "substeps": {"counts": [16, 32, 64], "product": 3200, "periods": 4},
     },
     "full": {
         "sets": [],
@@ -94,8 +95,8 @@ SIZES = {
         "boundaries": {name: [0.75, 0.8, 0.825, 0.85, 0.9]
                        for name in ("frozen", "internal_40", "internal_67", "external_30")},
         "speeds": (0.4, 1.5), "scan": 12, "tolerance": 0.02, "max_runs": 20,
-        "trade": {"sph_fine_dx": 0.028, "models": ["pendulum_40"]},
-        "substeps": {"counts": [16, 32, 64], "product": 5760, "periods": 10},
+        "trade": {"sph_second_dx": 0.028, "models": ["pendulum_40"]},
+        "substeps": {"counts": [16, 32, 64], "product": 6400, "periods": 10},
     },
 }
 
@@ -198,13 +199,13 @@ def tasks(exe, out, size):
     # The pre- and post-slam pair: the 40 % tank at V_f 1.1 with frames every other step.
     t.append(sweep_task(exe, out, size, "internal_40", "slam",
                         ["structure.speed_index=1.1"], ["reference.mach=%g" % PHASE_MACH, "simulation.vtk_every=2"]))
-    # The trade: the same boundary from cheaper and finer fuel models.
+    # The trade: the same boundary from the cheaper fuel models and SPH at a second spacing.
     for model in s["trade"]["models"] + ["frozen"]:
         if model == "frozen" and PHASE_MACH in s["boundaries"].get("frozen", []):
             continue
         t.append(boundary_task(exe, out, size, model if model != "frozen" else "frozen", PHASE_MACH))
-    t.append(boundary_task(exe, out, size, "internal_40", PHASE_MACH, ["fuel.dx=%g" % s["trade"]["sph_fine_dx"]],
-                           label="internal_40_fine"))
+    t.append(boundary_task(exe, out, size, "internal_40", PHASE_MACH, ["fuel.dx=%g" % s["trade"]["sph_second_dx"]],
+                           label="internal_40_dx2"))
     t += substep_task(exe, out, size)
     return t
 
@@ -274,13 +275,14 @@ def phase_run(out, name, speed):
     """The history of `name` at M 0.825 and `speed`: from the boundary search if it ran there, else
     from the phase sweep."""
     d = os.path.join(out, "boundaries", name, "mach_%g" % PHASE_MACH, "speed_%g" % speed)
-    if os.path.exists(os.path.join(d, "finished")):
+    if os.path.exists(os.path.join(d, "finished")) and os.path.exists(os.path.join(d, "history.h5")):
         return os.path.join(d, "history.h5")
     for p in sorted(glob.glob(os.path.join(out, "phase", name, "point_*"))):
         sweep_txt = open(os.path.join(out, "phase", name, "sweep.txt")).read()
         values = re.search(r"vary structure.speed_index = (.*)", sweep_txt).group(1).split()
         index = int(os.path.basename(p).split("_")[1])
-        if abs(float(values[index]) - speed) < 1e-9 and os.path.exists(os.path.join(p, "finished")):
+        done = os.path.exists(os.path.join(p, "finished")) and os.path.exists(os.path.join(p, "history.h5"))
+        if abs(float(values[index]) - speed) < 1e-9 and done:
             return os.path.join(p, "history.h5")
     return None
 
@@ -303,13 +305,43 @@ def fmt(v, digits=3):
 def boundary_table(out, size):
     lines = ["| configuration | Mach | onset V_f | end of LCO band | crossing | runs | wall time of the search |",
              "|---|---|---|---|---|---|---|"]
-    for label in ["frozen", "internal_40", "internal_67", "external_30", "pendulum_40", "internal_40_fine"]:
+    for label in ["frozen", "internal_40", "internal_67", "external_30", "pendulum_40", "internal_40_dx2"]:
         for r in boundary_rows(out, label):
             mach = float(r["mach"])
             minutes = search_seconds(out, label, mach) / 60
             onset = fmt(r["speed_index"]) if r["found"] == "1" else "not found: " + r["problem"]
             lines.append("| %s | %g | %s | %s | %s | %s | %s min |" % (
                 label, mach, onset, fmt(r["band_end"]), r["crossing"] or "-", r["evaluations"], fmt(minutes)))
+    return lines
+
+
+def trade_table(out, size):
+    """The fuel models in the flutter loop at M 0.825, 40 %: each one's boundaries and largest LCO
+    amplitude against the finer of the two SPH resolutions', with the wall time of its search."""
+    second = SIZES[size]["trade"]["sph_second_dx"]
+    study = float(next((x for x in SIZES[size]["sets"] if x.startswith("fuel.dx=")), "fuel.dx=0.04").split("=")[1])
+    labels = [("internal_40", "SPH, dx %g m" % study), ("internal_40_dx2", "SPH, dx %g m" % second),
+              ("pendulum_40", "pendulum"), ("frozen", "frozen")]
+    finer = "internal_40" if study < second else "internal_40_dx2"
+    found = {}
+    for label, _ in labels:
+        rows = [r for r in boundary_rows(out, label) if abs(float(r["mach"]) - PHASE_MACH) < 1e-9]
+        if rows and rows[0]["found"] == "1":
+            found[label] = rows[0]
+    reference = found.get(finer)
+    lines = ["| fuel model | onset V_f | against the finer SPH | end of LCO band | largest LCO amplitude [rad] | "
+             "wall time of the search |", "|---|---|---|---|---|---|"]
+    for label, name in labels:
+        r = found.get(label)
+        if not r:
+            continue
+        amplitudes = [float(x.split(":")[1]) for x in r["lco_amplitudes"].split()] if r["lco_amplitudes"] else []
+        difference = "-"
+        if reference and label != finer:
+            difference = "%+.1f %%" % (100 * (float(r["speed_index"]) / float(reference["speed_index"]) - 1))
+        lines.append("| %s | %s | %s | %s | %s | %s min |" % (
+            name, fmt(r["speed_index"]), difference, fmt(r["band_end"]), fmt(max(amplitudes)) if amplitudes else "-",
+            fmt(search_seconds(out, label, PHASE_MACH) / 60)))
     return lines
 
 
@@ -483,6 +515,7 @@ def report(exe, out, size, command):
             plot_beating(out, figures)] + slam_pair(out, figures)
     lines = ["# Fuelled flutter study (%s)" % size, "", "Made by `%s` on %s." % (command, time.strftime("%Y-%m-%d")),
              "", "## Boundaries", ""] + boundary_table(out, size)
+    lines += ["", "## Fuel models in the flutter loop (M %g, 40 %%)" % PHASE_MACH, ""] + trade_table(out, size)
     lines += ["", "## Largest Lyapunov exponents (M %g; the paper's Table 1)" % PHASE_MACH, ""] + lyapunov_table(exe, out)
     lines += ["", "## SPH substeps per coupled step (M 0.85, V_f 0.95, 40 %; the paper's Fig. 5)", ""]
     lines += substep_table(out, size)

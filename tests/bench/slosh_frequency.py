@@ -83,6 +83,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "output", "slosh_frequency"))
     ap.add_argument("--tanks", default=",".join(TANKS))
     ap.add_argument("--spacings", default="2,1,0.5", help="dx as multiples of the scene's (default 2,1,0.5)")
+    ap.add_argument("--walls", default="dynamic,extrapolated", help="wall treatments (default both)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     rows = []
@@ -92,7 +93,7 @@ def main():
         theory = theory_period(args.sloshwing, tank, sets, args.out)
         results = []
         for factor in [float(f) for f in args.spacings.split(",")]:
-            for walls in ("dynamic", "extrapolated"):
+            for walls in [w for w in args.walls.split(",") if w]:
                 out = os.path.join(args.out, f"{tank}_{walls}_{factor:g}")
                 _, wall = run_case(args.sloshwing, case, out,
                                    [f"fuel.dx={scene_dx * factor:g}", f'fuel.walls="{walls}"'] + sets, "slosh_frequency")
@@ -103,8 +104,9 @@ def main():
                 results.append({"dx": scene_dx * factor, "walls": walls, "t": t, "sway": sway, "wall": wall,
                                 "particles": int(particles)})
                 print(f"{tank} dx = {scene_dx * factor:g} m, {walls}: {int(particles)} particles, {wall:.0f} s", flush=True)
-        # The finest extrapolated-wall run is the reference.
-        finest = min((r for r in results if r["walls"] == "extrapolated"), key=lambda r: r["dx"])
+        # The finest extrapolated-wall run is the reference (the finest run without one).
+        finest = min((r for r in results if r["walls"] == "extrapolated"), key=lambda r: r["dx"], default=None) or \
+            min(results, key=lambda r: r["dx"])
         reference = fitted_period(finest["t"], finest["sway"], theory)
         for r in results:
             period = fitted_period(r["t"], r["sway"], reference)

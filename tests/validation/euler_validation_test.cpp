@@ -2,6 +2,7 @@
 // cases/isogai_flutter.toml and cases/isogai_flutter_above.toml), through the sloshwing command.
 // The steady case on three grids takes about half a minute; the flutter runs take minutes and
 // are labelled slow.
+#include "analysis/response_analysis.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -77,6 +78,7 @@ TEST(EulerFlutter, IsogaiCaseAAtMach0825DecaysBelowAndGrowsAboveSlow) {
   // asserts the sign of the growth only; the ratios are printed.
   const char* names[2] = {"isogai_flutter", "isogai_flutter_above"};
   double ratio[2];
+  sloshwing::analysis::ResponseKind kind[2];
   for (int i = 0; i < 2; ++i) {
     const auto out = scratch_dir() / names[i];
     const auto r = run_sloshwing("run " + quote(cases + names[i] + ".toml") + " -q --no-progress --out " +
@@ -84,9 +86,13 @@ TEST(EulerFlutter, IsogaiCaseAAtMach0825DecaysBelowAndGrowsAboveSlow) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     ratio[i] = growth_ratio(out / "history.h5");
     std::cout << names[i] << ": |alpha| last third / first third = " << ratio[i] << "\n";
+    // The classifier on these real records (its rule: analysis/response_analysis.hpp).
+    kind[i] = sloshwing::analysis::analyze_history(out / "history.h5", {}).quantities.front().kind;
   }
   EXPECT_LT(ratio[0], 1.0);
   EXPECT_GT(ratio[1], 1.0);
+  EXPECT_EQ(kind[0], sloshwing::analysis::ResponseKind::decaying);
+  EXPECT_EQ(kind[1], sloshwing::analysis::ResponseKind::growing);
 }
 
 }  // namespace

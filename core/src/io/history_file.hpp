@@ -15,7 +15,8 @@
 //                                     e.g. fuel = "<name> <version> <path>"
 //   /parameters                     group; one float64 attribute per number that describes the
 //                                     scene, "<role>.<name>" (structure.speed_index, fuel.fill,
-//                                     reference.gravity_number, ...)
+//                                     reference.gravity_number, reference.gravity,
+//                                     fuel.rest_centre_x/_y, ...)
 //   /history/step                   int64   (N)        coupled step number
 //   /history/t                      float64 (N)        time [s]
 //   /history/motion                 float64 (N x 9)    attribute columns = "x y theta vx vy omega ax ay alpha"

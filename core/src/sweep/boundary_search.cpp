@@ -61,6 +61,11 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
   }
   if (!lo || !hi) {
     b.problem = "no crossing from decaying between the interval's ends";
+    for (const auto& r : b.runs)
+      if (!usable(r)) {
+        b.problem += labelled("; the run at speed ", r.speed) + " could not be judged: " + r.problem;
+        break;
+      }
     return b;
   }
 
