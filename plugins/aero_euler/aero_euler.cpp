@@ -31,6 +31,7 @@
 // `initial` is ignored in steady mode, which always starts from the steady flow. A step is taken
 // whole (the aerodynamics is not subcycled), with the grid at the pose of its end.
 #include <sloshwing/toolkit/aerofoil.hpp>
+#include <sloshwing/toolkit/memory_limit.hpp>
 #include "entropy_error.hpp"
 #include "flow_output.hpp"
 #include "grid_transfer.hpp"
@@ -89,6 +90,14 @@ class AeroEuler final : public Aerodynamics {
     g.cells_around = static_cast<int>(p.get_integer_or("cells_around", g.cells_around, 16, 100000));
     g.cells_normal = static_cast<int>(p.get_integer_or("cells_normal", g.cells_normal, 4, 100000));
     if (g.cells_around % 2 != 0) throw p.error("cells_around", "must be even (the leading edge is a grid node)");
+    // About 1 KiB a cell with the coarser multigrid levels and the dual-time history (measured:
+    // 0.82 KiB between 128 x 40 and 512 x 160), counted before anything is allocated.
+    const double cells = double(g.cells_around) * double(g.cells_normal);
+    if (const double bytes = 1024.0 * cells, limit = toolkit::memory_limit_bytes(); bytes > limit)
+      throw p.error("cells_normal", std::to_string(g.cells_around) + " x " + std::to_string(g.cells_normal) +
+                                        " cells would take about " + toolkit::gigabytes(bytes) + ", more than the memory "
+                                        "limit of " + toolkit::gigabytes(limit) + " (--memory-limit raises it)");
+    cells_ = cells;
     g.far_field_radius = p.get_number("far_field_radius_chords", g.far_field_radius, Bounds::closed(5, 200));
     g.wall_spacing = p.get_number("wall_spacing_chords", g.wall_spacing, Bounds::open(0, 0.05));
     g.max_stretching = p.get_number("max_stretching", g.max_stretching, Bounds::open(1, 2));
@@ -165,6 +174,8 @@ class AeroEuler final : public Aerodynamics {
   // Implicit in real time: any step is stable (accuracy is the case's business).
   double stable_dt() const override { return std::numeric_limits<double>::infinity(); }
 
+  void parameters(ScalarSink& out) const override { out.add("cells", cells_); }
+
   void scalars(ScalarSink& out) const override {
     const ForceCoefficients& k = flow_->coefficients();
     out.add("cl", k.cl);
@@ -197,6 +208,7 @@ class AeroEuler final : public Aerodynamics {
  private:
   const Log* log_ = nullptr;
   std::unique_ptr<SectionFlow> flow_;
+  double cells_ = 0;
   int unconverged_warnings_ = 0;
 };
 

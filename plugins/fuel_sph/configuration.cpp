@@ -19,6 +19,8 @@
 //   level_probes = [x, ...]           body-frame abscissae: history scalars level_probe_1, ...
 #include "configuration.hpp"
 
+#include <sloshwing/toolkit/memory_limit.hpp>
+
 #include <cmath>
 #include <sstream>
 
@@ -58,9 +60,12 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // The lattice is counted before it is made: a spacing far too fine would otherwise take all the
   // machine's memory before anything could say so (about 400 bytes per particle).
   const double lattice_nodes = (width / dx + 12) * (height / dx + 12);
-  if (lattice_nodes > 5e7)
+  const double bytes = 400.0 * lattice_nodes, limit = toolkit::memory_limit_bytes();
+  if (lattice_nodes > 5e7 || bytes > limit)
     throw p.error(dx_key, "dx = " + str(dx) + " m would lay about " + str(lattice_nodes) + " lattice nodes in a tank of " +
-                              str(width) + " x " + str(height) + " m (the limit is 5e7, about 20 GB)");
+                              str(width) + " x " + str(height) + " m, about " + toolkit::gigabytes(bytes) +
+                              " (the limit is 5e7 nodes and " + toolkit::gigabytes(limit) +
+                              ", the memory limit: --memory-limit raises it)");
   if (width < 3 * dx || height < 3 * dx)
     throw p.error(dx_key, "dx = " + str(dx) + " m is too coarse for a tank of " + str(width) + " x " + str(height) + " m");
 

@@ -116,6 +116,23 @@ TEST(BadInput, BadOverride) {
   }
 }
 
+TEST(BadInput, PlannedMemoryBeyondTheLimitIsRefusedNamingTheKey) {
+  // The plugins count what they would allocate before they allocate it: the fuel's lattice
+  // (slosh_box: 2400 nodes, about 1 MB) against --memory-limit, and the Euler grid's cells
+  // (isogai_flutter: 7680 cells, about 8 MB) against [simulation] memory_limit_gb.
+  const std::string cases = std::string(SLOSHWING_SOURCE_DIR) + "/cases/";
+  const auto fuel = run_sloshwing("check " + quote(cases + "slosh_box.toml") + " --memory-limit 1e-4");
+  EXPECT_EQ(fuel.exit_code, 2) << fuel.output;
+  EXPECT_NE(fuel.output.find("slosh_box.toml"), std::string::npos) << fuel.output;
+  EXPECT_NE(fuel.output.find("[fuel] dx"), std::string::npos) << fuel.output;
+  EXPECT_NE(fuel.output.find("memory limit"), std::string::npos) << fuel.output;
+  EXPECT_EQ(run_sloshwing("check " + quote(cases + "slosh_box.toml") + " --memory-limit 1").exit_code, 0);
+  const auto flow = run_sloshwing("check " + quote(cases + "isogai_flutter.toml") +
+                                  " --set simulation.memory_limit_gb=0.001 --set 'aerodynamics.initial=\"free_stream\"'");
+  EXPECT_EQ(flow.exit_code, 2) << flow.output;
+  EXPECT_NE(flow.output.find("[aerodynamics] cells_normal"), std::string::npos) << flow.output;
+}
+
 TEST(BadInput, UnknownCommandLineOption) {
   const auto r = run_sloshwing("run --no-such-option x.toml");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -14,6 +14,7 @@ SimulationSettings read_simulation(const Params& p, const CaseFile& c) {
   s.output_dir = p.get_string_or("output_dir", "");
   s.vtk_every = p.get_integer_or("vtk_every", 10, 0);
   s.restart_every = p.get_integer_or("restart_every", 0, 0);
+  s.memory_limit_gb = p.get_number("memory_limit_gb", 0.0, Bounds::closed(0, 1e6));
   s.name = p.get_string_or("name", std::filesystem::path(c.path).stem().string());
   if (s.name.empty() || s.name.find('/') != std::string::npos)
     throw p.error("name", "must be a plain name without '/'");
@@ -85,9 +86,9 @@ ReferenceScales read_reference(const Params* table, const CaseFile& c) {
     const double number = p.get_number("gravity_number", Bounds{0, 1, true, false});
     if (p.has("semichord"))
       throw p.error("gravity_number", "give either semichord or gravity_number (g b / c^2, which fixes the semichord), not both");
-    const double c = r.require(r.sound_speed, "sound_speed", "[reference] gravity_number");
+    const double sound = r.require(r.sound_speed, "sound_speed", "[reference] gravity_number");
     if (!(r.gravity > 0)) throw p.error("gravity_number", "needs gravity > 0");
-    r.semichord = number * c * c / r.gravity;
+    r.semichord = number * sound * sound / r.gravity;
   }
   if (p.has("mach")) {
     const double mach = p.get_number("mach", Bounds::closed(0, 10));

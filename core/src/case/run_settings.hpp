@@ -24,6 +24,9 @@ struct SimulationSettings {
   std::int64_t vtk_every = 10;                // steps between VTK snapshots; 0 = none
   std::int64_t restart_every = 0;             // steps between restart files; 0 = none
   std::string name;                           // the run's name (default: case file stem)
+  // What the plugins may plan to allocate [GB]; 0: the machine's memory (toolkit/memory_limit.hpp).
+  // --memory-limit on the command line takes precedence.
+  double memory_limit_gb = 0;
   // Where steps_per_period or periods was given, for the error when the structure has no period.
   SourceLocation period_where;
   std::string period_key;

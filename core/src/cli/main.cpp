@@ -12,6 +12,8 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+
+#include <sys/resource.h>
 #include <iostream>
 
 namespace {
@@ -32,9 +34,16 @@ void add_common(CLI::App& cmd, CommonOptions& o, bool with_overrides) {
   // One value per occurrence, so that `--set a.b=1 case.toml` does not take the case as a value.
   cmd.add_option("--plugin-path", o.plugin_path, "directory searched for plugins before all others (repeatable)")
       ->expected(1)->take_all();
-  if (with_overrides)
+  if (with_overrides) {
     cmd.add_option("--set", o.overrides, "override a case value: table.key=value in TOML syntax (repeatable)")
         ->expected(1)->take_all();
+    // Through the environment, which the plugins read (toolkit/memory_limit.hpp).
+    cmd.add_option_function<double>(
+           "--memory-limit",
+           [](double gb) { setenv("SLOSHWING_MEMORY_LIMIT_GB", std::to_string(gb).c_str(), 1); },
+           "memory the plugins may plan to take [GB] (default: [simulation] memory_limit_gb, else the machine's)")
+        ->check(CLI::PositiveNumber);
+  }
 }
 
 SceneOptions scene_options(const std::string& case_path, const CommonOptions& o) {
@@ -76,6 +85,16 @@ int check_case(const std::string& case_path, const CommonOptions& o) {
     for (const auto& p : scene->plugins)
       std::printf("  %-13s %s %s (%s)\n", p.role.c_str(), p.name.c_str(), p.info.version.c_str(), p.info.path.c_str());
     std::printf("  time step %g s, %ld steps\n", grid.dt, grid.steps);
+    for (const auto& p : scene->plugins)
+      if (p.role == "fuel") std::printf("  fuel substeps per step %d\n", scheduler.fuel_substeps(grid.dt));
+    // What the scene holds (particles, cells, ...) and what loading and initialising it took: the
+    // memory a run starts from; its outputs and histories grow from there.
+    std::string sizes;
+    for (const auto& [name, value] : scene_parameters(*scene)) sizes += fmt::format(" {} = {:.6g};", name, value);
+    if (!sizes.empty()) std::printf("  scene:%s\n", sizes.c_str());
+    struct rusage usage {};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("  peak memory after initialisation %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);
     return ok;
   } catch (...) {
     rethrow_from_core();  // while the plugins' libraries are still loaded

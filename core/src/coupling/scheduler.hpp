@@ -73,10 +73,12 @@ class Scheduler {
   const Structure& structure() const { return *structure_; }
   long steps_not_converged() const { return not_converged_; }
   const CostBreakdown& cost() const { return cost_; }
+  // Substeps a subcycled (fuel) model takes per step of size dt: [coupling] fuel_substeps, or
+  // enough for its stable_dt at the committed state.
+  int fuel_substeps(double dt) const;
 
  private:
   Motion predict(double dt) const;
-  int fuel_substeps(double dt) const;
   // Every load model's trial step under `guess`, in turn or side by side; loads[i] and the time
   // each took.
   void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads);

@@ -32,29 +32,6 @@ class Collector : public Sink {
 using ScalarCollector = Collector<ScalarSink, double>;
 using ProfileCollector = Collector<ProfileSink, std::vector<double>>;
 
-// The numbers that describe the scene, "<role>.<name>": every plugin's parameters, and the
-// paper's ratio of wave speeds g b / c^2 where the reference scales give it.
-std::map<std::string, double> scene_parameters(const Scene& scene) {
-  std::map<std::string, double> out;
-  for (const auto& p : scene.plugins) {
-    std::map<std::string, double> values;
-    ScalarCollector sink(values);
-    p.object->parameters(sink);
-    for (const auto& [name, value] : values) out[p.role + "." + name] = value;
-  }
-  const ReferenceScales& r = scene.settings.reference;
-  if (std::isfinite(r.semichord) && std::isfinite(r.sound_speed))
-    out["reference.gravity_number"] = r.gravity * r.semichord / (r.sound_speed * r.sound_speed);
-  out["reference.gravity"] = r.gravity;
-  // Where the (first) fuel's centre of mass sits at rest, in body coordinates: `analyze` follows
-  // that point of the tank for its acceleration in units of g.
-  if (!scene.fuel_at_rest.empty() && scene.fuel_at_rest.front().known()) {
-    out["fuel.rest_centre_x"] = scene.fuel_at_rest.front().x;
-    out["fuel.rest_centre_y"] = scene.fuel_at_rest.front().y;
-  }
-  return out;
-}
-
 // Everything a run writes, in one place so that an unstable stop can flush it all.
 class RunOutputs {
  public:
@@ -195,6 +172,30 @@ void log_cost(const Scheduler& scheduler) {
 }
 
 }  // namespace
+
+// The numbers that describe the scene, "<role>.<name>": every plugin's parameters, and the
+// paper's ratio of wave speeds g b / c^2 where the reference scales give it.
+std::map<std::string, double> scene_parameters(const Scene& scene) {
+  std::map<std::string, double> out;
+  for (const auto& p : scene.plugins) {
+    std::map<std::string, double> values;
+    ScalarCollector sink(values);
+    p.object->parameters(sink);
+    for (const auto& [name, value] : values) out[p.role + "." + name] = value;
+  }
+  const ReferenceScales& r = scene.settings.reference;
+  if (std::isfinite(r.semichord) && std::isfinite(r.sound_speed))
+    out["reference.gravity_number"] = r.gravity * r.semichord / (r.sound_speed * r.sound_speed);
+  out["reference.gravity"] = r.gravity;
+  // Where the (first) fuel's centre of mass sits at rest, in body coordinates: `analyze` follows
+  // that point of the tank for its acceleration in units of g.
+  if (!scene.fuel_at_rest.empty() && scene.fuel_at_rest.front().known()) {
+    out["fuel.rest_centre_x"] = scene.fuel_at_rest.front().x;
+    out["fuel.rest_centre_y"] = scene.fuel_at_rest.front().y;
+  }
+  return out;
+}
+
 
 TimeGrid resolve_time_grid(const SimulationSettings& s, const Structure& structure) {
   TimeGrid g;

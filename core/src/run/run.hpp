@@ -5,6 +5,7 @@
 #include "run/scene.hpp"
 
 #include <filesystem>
+#include <map>
 #include <optional>
 
 namespace sloshwing {
@@ -36,5 +37,10 @@ TimeGrid resolve_time_grid(const SimulationSettings& s, const Structure& structu
 std::filesystem::path resolve_output_dir(const RunOptions& options, const SimulationSettings& s);
 
 RunSummary run_case(const RunOptions& options);
+
+// The numbers that describe a loaded scene, "<role>.<name>": every plugin's parameters (particles,
+// cells, ...), g b / c^2 and gravity, and where the fuel sits at rest. A run logs them and stores
+// them in history.h5's /parameters; `check` prints them.
+std::map<std::string, double> scene_parameters(const Scene& scene);
 
 }  // namespace sloshwing

@@ -65,6 +65,10 @@ std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
   scene->case_file = read_case_file(options.case_path);
   for (const auto& o : options.overrides) apply_override(scene->case_file, o);
   scene->settings = read_run_settings(scene->case_file);
+  // The plugins read the memory limit from the environment (toolkit/memory_limit.hpp); the
+  // command line's --memory-limit has set it already and wins over the case.
+  if (const double gb = scene->settings.simulation.memory_limit_gb; gb > 0 && !std::getenv("SLOSHWING_MEMORY_LIMIT_GB"))
+    setenv("SLOSHWING_MEMORY_LIMIT_GB", std::to_string(gb).c_str(), 1);
 
   std::vector<std::filesystem::path> first = options.plugin_path;
   first.insert(first.end(), scene->settings.plugin_path.begin(), scene->settings.plugin_path.end());
