@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <random>
 #include <regex>
@@ -158,6 +159,8 @@ TEST_P(CaseFuzz, EveryMutantIsValidOrRefusedNamingTheFile) {
                                                                             << context;
     }
   }
+  std::cout << GetParam() << ": " << mutants.size() << " mutants, " << refused << " refused, "
+            << mutants.size() - std::size_t(refused) << " still valid\n";
   // Most mutants break the case; if none did, the mutations are not reaching it.
   EXPECT_GT(refused, int(mutants.size()) / 4) << "of " << mutants.size();
 }
