@@ -12,19 +12,32 @@ namespace {
 
 using namespace sloshwing;
 
-TEST(TankAcceleration, PlungePassingGravityLiftsTheFuelOncePerPeriod) {
-  const double g = 9.81, w = 6.0, A = 1.5 * g / (w * w);
+// A sinusoid amplitude sin(w t) of one coordinate (plunge y or pitch theta), with its rate and
+// acceleration, sampled every millisecond over `periods` periods.
+struct Record {
   std::vector<double> t;
-  std::vector<Motion> m;
-  for (double s = 0; s < 3 * 2 * M_PI / w - 1e-9; s += 0.001) {
-    t.push_back(s);
+  std::vector<Motion> motion;
+};
+Record sinusoid(bool pitch, double amplitude, double w, double periods) {
+  Record r;
+  for (double s = 0; s < periods * 2 * M_PI / w - 1e-9; s += 0.001) {
     Motion q;
-    q.y = A * std::sin(w * s);
-    q.vy = A * w * std::cos(w * s);
-    q.ay = -A * w * w * std::sin(w * s);
-    m.push_back(q);
+    const double x = amplitude * std::sin(w * s), v = amplitude * w * std::cos(w * s), a = -w * w * x;
+    if (pitch) {
+      q.theta = x, q.omega = v, q.alpha = a;
+    } else {
+      q.y = x, q.vy = v, q.ay = a;
+    }
+    r.t.push_back(s);
+    r.motion.push_back(q);
   }
-  const auto a = analysis::tank_acceleration(t, m, 1.0, -0.2, g);
+  return r;
+}
+
+TEST(TankAcceleration, PlungePassingGravityLiftsTheFuelOncePerPeriod) {
+  const double g = 9.81, w = 6.0;
+  const Record r = sinusoid(false, 1.5 * g / (w * w), w, 3);
+  const auto a = analysis::tank_acceleration(r.t, r.motion, 1.0, -0.2, g);
   EXPECT_NEAR(a.peak_g, 1.5, 1e-6);
   EXPECT_NEAR(a.peak_floor_ratio, 1.5, 1e-6);
   EXPECT_EQ(a.lift_offs, 3);
@@ -34,17 +47,8 @@ TEST(TankAcceleration, PlungePassingGravityLiftsTheFuelOncePerPeriod) {
 
 TEST(TankAcceleration, PitchAccelerationGrowsWithTheArm) {
   const double g = 9.81, w = 6.0, theta0 = 0.01, bx = 3.0;
-  std::vector<double> t;
-  std::vector<Motion> m;
-  for (double s = 0; s < 2 * 2 * M_PI / w; s += 0.001) {
-    t.push_back(s);
-    Motion q;
-    q.theta = theta0 * std::sin(w * s);
-    q.omega = theta0 * w * std::cos(w * s);
-    q.alpha = -theta0 * w * w * std::sin(w * s);
-    m.push_back(q);
-  }
-  const auto a = analysis::tank_acceleration(t, m, bx, 0.0, g);
+  const Record r = sinusoid(true, theta0, w, 2);
+  const auto a = analysis::tank_acceleration(r.t, r.motion, bx, 0.0, g);
   const double expected = theta0 * w * w * bx / g;  // 0.11
   EXPECT_NEAR(a.peak_floor_ratio, expected, 0.01 * expected);
   EXPECT_EQ(a.lift_offs, 0);
