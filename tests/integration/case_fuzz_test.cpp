@@ -34,7 +34,13 @@ namespace fs = std::filesystem;
 
 constexpr int random_mutants_per_case = 16;
 constexpr int seconds_per_check = 30;
-constexpr long memory_cap_kib = 4L * 1024 * 1024;  // 4 GiB of address space
+// 4 GiB of address space. Not under AddressSanitizer, whose shadow memory reserves terabytes of
+// address space by design (the sanitizer build catches bad allocations itself).
+#if defined(__SANITIZE_ADDRESS__)
+const std::string memory_cap;
+#else
+const std::string memory_cap = "ulimit -v " + std::to_string(4L * 1024 * 1024) + "; ";
+#endif
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -148,8 +154,8 @@ TEST_P(CaseFuzz, EveryMutantIsValidOrRefusedNamingTheFile) {
   int refused = 0;
   for (std::size_t i = 0; i < mutants.size(); ++i) {
     const fs::path file = write_file(dir / ("mutant_" + std::to_string(i) + ".toml"), mutants[i].text);
-    const auto r = run_shell("ulimit -v " + std::to_string(memory_cap_kib) + "; timeout " +
-                             std::to_string(seconds_per_check) + " " + quote(SLOSHWING_EXE) + " check " +
+    const auto r = run_shell(memory_cap + "timeout " + std::to_string(seconds_per_check) + " " +
+                             quote(SLOSHWING_EXE) + " check " +
                              quote(file.string()) + " -q </dev/null");
     const std::string context = mutants[i].what + " (" + file.string() + "):\n" + r.output;
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "exit " << r.exit_code << " for " << context;
