@@ -461,34 +461,28 @@ def substep_table(out, size):
     return lines
 
 
-def slam_pair(out, figures):
-    """Frames just before and after the first lift-off of the slam run (where the tank's floor
-    first accelerates downwards faster than gravity), rendered by viz/render_scene.py."""
+def slam_pair(exe, out, figures):
+    """Frames just before and after the first lift-off in the second half of the slam run (where
+    the tank's floor first accelerates downwards faster than gravity: `sloshwing analyze --skip
+    0.5`), rendered by viz/render_scene.py."""
     point = os.path.join(out, "slam", "point_00000")
     path = os.path.join(point, "history.h5")
     if not os.path.exists(path):
         return []
-    t, m, period = history(path)
-    with h5py.File(path, "r") as f:
-        p = f["parameters"].attrs
-        bx, by, g = float(p["fuel.rest_centre_x"]), float(p["fuel.rest_centre_y"]), float(p["reference.gravity"])
-    theta, omega, alpha = m[:, 2], m[:, 5], m[:, 8]
-    c, s = np.cos(theta), np.sin(theta)
-    rx, ry = c * bx + s * by, -s * bx + c * by
-    ax_ = m[:, 6] + alpha * ry - omega ** 2 * rx
-    ay_ = m[:, 7] - alpha * rx - omega ** 2 * ry
-    ratio = -(ax_ * s + ay_ * c) / (g * c)
-    late = np.nonzero((ratio > 1) & (t > 0.5 * t[-1]))[0]
-    if len(late) == 0:
+    text = subprocess.run([exe, "analyze", path, "--skip", "0.5"], capture_output=True, text=True).stdout
+    found = re.search(r"first at t = ([-\d.e+]+) s", text)
+    if not found:
         return []
-    k = int(late[0])
-    steps = [max(0, k - 4), k + 4]
+    with h5py.File(path, "r") as f:
+        t = f["history/t"][:]
+        steps = f["history/step"][:]
+    k = int(steps[np.searchsorted(t, float(found.group(1)))])
     pvbatch = subprocess.run(["sh", "-c", "command -v pvbatch && command -v xvfb-run"], capture_output=True).returncode
     if pvbatch != 0:
         return []
     frames = os.path.join(out, "slam_frames")
     subprocess.run(["xvfb-run", "-a", "-s", "-noreset -screen 0 1280x1024x24", "pvbatch",
-                    os.path.join(ROOT, "viz", "render_scene.py"), point, "--step", ",".join(str(x) for x in steps),
+                    os.path.join(ROOT, "viz", "render_scene.py"), point, "--step", "%d,%d" % (max(0, k - 4), k + 4),
                     "--focus", "tank", "--body-frame", "--fuel-color", "speed", "--size", "700x300", "--out", frames],
                    capture_output=True)
     made = sorted(glob.glob(os.path.join(frames, "*.png")))
@@ -512,7 +506,7 @@ def save(fig, figures, name):
 def report(exe, out, size, command):
     figures = os.path.join(out, "figures")
     made = [plot_boundaries(out, figures), plot_lco_amplitude(out, figures), plot_phase(out, figures),
-            plot_beating(out, figures)] + slam_pair(out, figures)
+            plot_beating(out, figures)] + slam_pair(exe, out, figures)
     lines = ["# Fuelled flutter study (%s)" % size, "", "Made by `%s` on %s." % (command, time.strftime("%Y-%m-%d")),
              "", "## Boundaries", ""] + boundary_table(out, size)
     lines += ["", "## Fuel models in the flutter loop (M %g, 40 %%)" % PHASE_MACH, ""] + trade_table(out, size)

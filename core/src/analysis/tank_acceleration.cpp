@@ -28,7 +28,7 @@ TankAcceleration tank_acceleration(const std::vector<double>& t, const std::vect
   return out;
 }
 
-TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history) {
+TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction) {
   io::silence_hdf5_errors();
   TankAccelerationOfRun out;
   const io::Handle file = io::open_file(history, false);
@@ -44,14 +44,18 @@ TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& hist
   const std::vector<double> t = io::read_doubles(h.get(), "t");
   std::array<std::vector<double>, Motion::size> columns;
   for (int c = 0; c < Motion::size; ++c) columns[std::size_t(c)] = io::read_column(h.get(), "motion", hsize_t(c));
-  std::vector<Motion> motion(t.size());
+  const double from = t.empty() ? 0 : t.front() + skip_fraction * (t.back() - t.front());
+  std::vector<double> kept;
+  std::vector<Motion> motion;
   for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from) continue;
     std::array<double, Motion::size> row{};
     for (int c = 0; c < Motion::size; ++c) row[std::size_t(c)] = columns[std::size_t(c)][i];
-    motion[i] = Motion::from_array(row);
+    kept.push_back(t[i]);
+    motion.push_back(Motion::from_array(row));
   }
   out.known = true;
-  out.value = tank_acceleration(t, motion, bx, by, g);
+  out.value = tank_acceleration(kept, motion, bx, by, g);
   return out;
 }
 

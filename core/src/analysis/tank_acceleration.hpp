@@ -31,6 +31,7 @@ struct TankAccelerationOfRun {
   bool known = false;
   TankAcceleration value;
 };
-TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history);
+// Over the record after its first `skip_fraction` (the transient `analyze` skips).
+TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction = 0);
 
 }  // namespace sloshwing::analysis

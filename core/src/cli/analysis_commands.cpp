@@ -147,11 +147,11 @@ void print_spectrum(const analysis::QuantityResponse& q) {
                 q.beating.first.frequency, q.beating.second.frequency, q.beating.envelope_period);
 }
 
-void print_tank_acceleration(const std::string& history) {
-  const auto a = analysis::tank_acceleration_of_run(history);
+void print_tank_acceleration(const std::string& history, double skip) {
+  const auto a = analysis::tank_acceleration_of_run(history, skip);
   if (!a.known) return;
-  std::printf("tank (the fuel's centre at rest): peak acceleration %.3g g; peak downward acceleration along the "
-              "floor's normal %.3g of gravity's component",
+  std::printf("tank (the fuel's centre at rest), in the window: peak acceleration %.3g g; peak downward acceleration "
+              "along the floor's normal %.3g of gravity's component",
               a.value.peak_g, a.value.peak_floor_ratio);
   if (a.value.lift_offs > 0)
     std::printf(", above it %d times, first at t = %.4g s (the fuel can leave the floor)\n", a.value.lift_offs,
@@ -212,7 +212,7 @@ int analyze(const AnalysisCommands::Options& o) {
     if (!q.fit.valid) std::printf("  (extrema fit: %s)\n", q.fit.problem.c_str());
   }
   for (const auto& q : summary.quantities) print_spectrum(q);
-  print_tank_acceleration(o.history);
+  print_tank_acceleration(o.history, o.skip);
   if (o.lyapunov) print_lyapunov(o, summary.quantities.front());
   if (o.plot) {
     run_viz_script("plot_history.py", {o.history}, "analyze --plot");
