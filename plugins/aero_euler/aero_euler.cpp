@@ -16,6 +16,8 @@
 //   kappa2 = 0.5, kappa4 = 1/64                  JST dissipation coefficients
 //   inner_iterations = 100, inner_residual_drop = 3     per real step (orders of magnitude below
 //                                                the residual of the committed flow U^n)
+//   on_unconverged = "warn" | "error"            a step whose inner iterations stop at their cap:
+//                                                warn (the scalar inner_converged is 0) or stop (exit 3)
 //   inner_start = "extrapolated" | "previous"    where the inner iterations start: U^n + w (U^n - U^{n-1})
 //                                                (fewer iterations to the same target) or U^n
 //   retrial_start = "last_trial" | "committed"   where the next coupling iteration of the same step
@@ -113,6 +115,9 @@ class AeroEuler final : public Aerodynamics {
     s.dissipation.kappa2 = p.get_number("kappa2", s.dissipation.kappa2, Bounds::closed(0, 2));
     s.dissipation.kappa4 = p.get_number("kappa4", s.dissipation.kappa4, Bounds::closed(0, 0.1));
     s.inner = read_convergence(p, "inner_iterations", 100, "inner_residual_drop", 3);
+    // A step whose inner iterations stop at their cap passes its loads on ("warn", counted in the
+    // scalar inner_converged) or stops the run ("error", exit 3).
+    stop_on_unconverged_ = p.get_choice_or("on_unconverged", {"warn", "error"}, "warn") == "error";
     s.extrapolated_start = p.get_choice_or("inner_start", {"extrapolated", "previous"}, "extrapolated") == "extrapolated";
     s.warm_retrials = p.get_choice_or("retrial_start", {"last_trial", "committed"}, "last_trial") == "last_trial";
     s.steady = read_convergence(p, "steady_iterations", 6000, "steady_residual_drop", 6);
@@ -169,7 +174,14 @@ class AeroEuler final : public Aerodynamics {
     return section_loads(k, flow_->reference());
   }
 
-  void commit() override { flow_->commit(); }
+  void commit() override {
+    flow_->commit();
+    const SolveReport& r = flow_->report();
+    if (!r.converged && stop_on_unconverged_)
+      throw Unstable("aerodynamics plugin 'aero_euler': the inner iterations stopped at " + std::to_string(r.iterations) +
+                     " with the residual down " + std::to_string(std::log10(r.first_residual / r.final_residual)) +
+                     " orders ([aerodynamics] on_unconverged = \"error\")");
+  }
 
   // Implicit in real time: any step is stable (accuracy is the case's business).
   double stable_dt() const override { return std::numeric_limits<double>::infinity(); }
@@ -183,6 +195,7 @@ class AeroEuler final : public Aerodynamics {
     out.add("cm", k.cm);  // nose-up about the elastic axis, on the chord
     out.add("inner_iterations", flow_->report().iterations);
     out.add("inner_residual", flow_->report().final_residual);
+    out.add("inner_converged", flow_->report().converged ? 1.0 : 0.0);
     out.add("entropy_error", entropy_error(flow_->metrics(), flow_->state()));  // rms of s / s_inf - 1
   }
 
@@ -210,6 +223,7 @@ class AeroEuler final : public Aerodynamics {
   std::unique_ptr<SectionFlow> flow_;
   double cells_ = 0;
   int unconverged_warnings_ = 0;
+  bool stop_on_unconverged_ = false;
 };
 
 }  // namespace

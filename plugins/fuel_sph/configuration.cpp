@@ -12,6 +12,8 @@
 //   sound_speed | max_speed    c0 directly, or the largest fluid speed expected besides free fall
 //   walls = "dynamic" | "extrapolated"   wall-particle pressure from their own density, or from the fluid
 //   integrator = "newmark" | "symplectic";  newmark_tolerance = 1e-8, newmark_max_iterations = 20
+//   on_unconverged = "warn" | "error"   a Newmark substep at newmark_max_iterations: warn (counted in
+//                                       the scalar unconverged_substeps) or stop the run (exit 3)
 //   delta_sph = 0              density diffusion coefficient (0.1 is usual)
 //   density_min_ratio = 0.5, density_max_ratio = 2   the run stops outside these (times rho0)
 //   sloshing_speed             threshold of the sloshing-mass scalar [m/s], default c0 / 1000

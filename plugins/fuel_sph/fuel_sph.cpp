@@ -40,6 +40,9 @@ class FuelSph final : public Fuel {
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;
     SphConfiguration cfg = read_configuration(p, ctx);
+    // A Newmark substep that ends at newmark_max_iterations passes its loads on ("warn", counted in
+    // the scalar unconverged_substeps), or stops the run ("error", exit 3).
+    stop_on_unconverged_ = p.get_choice_or("on_unconverged", {"warn", "error"}, "warn") == "error";
     fill_ = cfg.fill_fraction;
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
     pressure_probes_ = cfg.pressure_probes;
@@ -89,9 +92,13 @@ class FuelSph final : public Fuel {
   void commit() override {
     solver_->commit();
     const int missed = solver_->committed_summary().unconverged_substeps;
+    if (missed > 0 && stop_on_unconverged_)
+      throw Unstable("fuel plugin 'fuel_sph': " + std::to_string(missed) + " Newmark substeps of the step reached "
+                     "newmark_max_iterations without meeting newmark_tolerance ([fuel] on_unconverged = \"error\")");
     if (missed > 0 && !warned_) {
       log_->warn(std::to_string(missed) + " Newmark substeps reached newmark_max_iterations without meeting "
-                 "newmark_tolerance (reported once; the scalar newmark_iterations shows each step's passes)");
+                 "newmark_tolerance (reported once; the scalar unconverged_substeps counts them each step, "
+                 "on_unconverged = \"error\" stops the run instead)");
       warned_ = true;
     }
   }
@@ -124,6 +131,7 @@ class FuelSph final : public Fuel {
     out.add("max_density_ratio", largest_fluid_density(s) / st.physics.eos.reference_density());
     out.add("neighbour_pairs", static_cast<double>(solver_->committed_summary().pairs.total()));
     out.add("newmark_iterations", static_cast<double>(solver_->committed_summary().most_iterations));
+    out.add("unconverged_substeps", static_cast<double>(solver_->committed_summary().unconverged_substeps));
     const Motion& pose = solver_->committed_motion();
     const Point c = fluid_centre_of_mass(s, pose);
     out.add("centre_of_mass_x", c.x);
@@ -180,7 +188,7 @@ class FuelSph final : public Fuel {
   std::vector<Point> pressure_probes_;
   std::vector<double> level_probes_;
   double fill_ = 0;
-  bool warned_ = false;
+  bool warned_ = false, stop_on_unconverged_ = false;
 };
 
 }  // namespace

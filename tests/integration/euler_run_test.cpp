@@ -137,4 +137,18 @@ TEST(EulerRun, DivergingFlowStopsWithExitThreeAndKeepsWhatWasWritten) {
   EXPECT_NE(read_text(out / "run.log").find("diverged"), std::string::npos);
 }
 
+TEST(EulerRun, UnconvergedInnerIterationsAreCountedOrStopTheRun) {
+  // Two inner iterations cannot drop the residual three orders: every step stops at the cap.
+  const std::string capped = " --set simulation.periods=0.1 --set aerodynamics.inner_iterations=2";
+  const auto warned_dir = scratch_dir() / "warn";
+  const auto warned = run_pitching(warned_dir, capped);
+  ASSERT_EQ(warned.exit_code, 0) << warned.output;
+  const auto converged = read_h5_doubles(warned_dir / "history.h5", "/history/scalars/aerodynamics/inner_converged");
+  ASSERT_GT(converged.size(), 1u);
+  for (std::size_t i = 1; i < converged.size(); ++i) EXPECT_EQ(converged[i], 0.0) << "step " << i;
+  const auto stopped = run_pitching(scratch_dir() / "error", capped + " --set 'aerodynamics.on_unconverged=\"error\"'");
+  EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
+  EXPECT_NE(stopped.output.find("on_unconverged"), std::string::npos) << stopped.output;
+}
+
 }  // namespace

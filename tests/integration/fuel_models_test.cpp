@@ -323,4 +323,22 @@ TEST(FuelPlugins, RefuseTanksThatCannotHoldTheirFuel) {
   EXPECT_EQ(run_sloshwing("check " + quote(frozen) + " --set fuel.fill=1.0").exit_code, 0);
 }
 
+TEST(SphFuel, UnconvergedNewmarkSubstepsAreCountedOrStopTheRun) {
+  // One fixed-point pass cannot meet a tolerance of 1e-14: every Newmark substep stops at the cap.
+  const std::string box = std::string(SLOSHWING_SOURCE_DIR) + "/cases/slosh_box.toml";
+  const std::string capped = " -q --no-progress --set simulation.vtk_every=0 --set simulation.end_time=0.0367"
+                             " --set 'fuel.integrator=\"newmark\"'"
+                             " --set fuel.newmark_max_iterations=1 --set fuel.newmark_tolerance=1e-14";
+  const auto out = scratch_dir();
+  const auto warned = run_sloshwing("run " + quote(box) + " --out " + quote((out / "warn").string()) + capped);
+  ASSERT_EQ(warned.exit_code, 0) << warned.output;
+  const auto counts = read_h5_doubles(out / "warn" / "history.h5", "/history/scalars/fuel/unconverged_substeps");
+  ASSERT_GE(counts.size(), 4u);  // t = 0 and the steps to 36.7 ms
+  for (std::size_t i = 1; i < counts.size(); ++i) EXPECT_GT(counts[i], 0.0) << "step " << i;
+  const auto stopped = run_sloshwing("run " + quote(box) + " --out " + quote((out / "error").string()) + capped +
+                                     " --set 'fuel.on_unconverged=\"error\"'");
+  EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
+  EXPECT_NE(stopped.output.find("on_unconverged"), std::string::npos) << stopped.output;
+}
+
 }  // namespace

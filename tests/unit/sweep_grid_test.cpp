@@ -1,6 +1,7 @@
 // Sweep grids from --vary specifications, and the boundary search on constructed runs with known
 // boundaries: a smooth growth curve (a hard crossing) and a band of limit cycles (a soft one).
 #include "sweep/boundary_search.hpp"
+#include "sweep/child_process.hpp"
 #include "sweep/sweep_grid.hpp"
 
 #include <sloshwing/errors.hpp>
@@ -114,6 +115,12 @@ TEST(BoundarySearch, ReportsWhenThereIsNoCrossing) {
   const auto b = search_boundaries([](double v) { return verdict(v, 1.0); }, o);
   EXPECT_FALSE(b.found);
   EXPECT_NE(b.problem.find("lower end"), std::string::npos) << b.problem;
+}
+
+TEST(SweepRunner, ARebuiltExecutableIsStartedFromItsPath) {
+  EXPECT_EQ(path_of_rebuilt("/opt/sw/bin/sloshwing (deleted)"), "/opt/sw/bin/sloshwing");
+  EXPECT_EQ(path_of_rebuilt("/opt/sw/bin/sloshwing"), "/opt/sw/bin/sloshwing");
+  EXPECT_EQ(path_of_rebuilt(" (deleted)"), " (deleted)");  // nothing before it: left alone
 }
 
 }  // namespace

@@ -36,7 +36,18 @@ std::vector<std::string> child_environment() {
 
 }  // namespace
 
-std::filesystem::path this_executable() { return boost::dll::program_location().string(); }
+std::filesystem::path path_of_rebuilt(std::string reported) {
+  const std::string deleted = " (deleted)";
+  if (reported.size() > deleted.size() && reported.compare(reported.size() - deleted.size(), deleted.size(), deleted) == 0)
+    reported.resize(reported.size() - deleted.size());
+  return reported;
+}
+
+std::filesystem::path this_executable() {
+  // Taken once, when the first point starts; see path_of_rebuilt for an executable rebuilt since.
+  static const std::filesystem::path path = path_of_rebuilt(boost::dll::program_location().string());
+  return path;
+}
 
 ChildProcess::ChildProcess(const std::filesystem::path& program, const std::vector<std::string>& arguments,
                            const std::filesystem::path& log_file) {

@@ -26,7 +26,11 @@ class ChildProcess {
   int pid_ = -1;
 };
 
-// The path of the running executable.
+// The path of a running executable as the kernel reports it, less the " (deleted)" it appends
+// once the file has been replaced: a long sweep whose executable is rebuilt meanwhile starts its
+// later points from the same path, the new build.
+std::filesystem::path path_of_rebuilt(std::string reported);
+// The path of the running executable (taken once, through path_of_rebuilt).
 std::filesystem::path this_executable();
 
 }  // namespace sloshwing::sweep
