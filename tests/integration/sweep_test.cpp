@@ -103,4 +103,25 @@ TEST(Sweep, BadVaryKeyIsReportedOnceBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(out / "point_00000"));
 }
 
+TEST(Boundary, SearchesAtOtherMachNumbersAddToTheTables) {
+  // Two searches into one folder, each at one value of the "Mach" axis (here the frequency ratio,
+  // through --mach-key, so that the section's linear aerodynamics need no Mach number): the
+  // second keeps the first's rows; repeating one replaces its own.
+  const auto out = scratch_dir();
+  auto search = [&](const char* value) {
+    const auto r = run_sloshwing("boundary " + quote(case_file) + " --out " + quote(out.string()) +
+                                 " --vf 1.0,2.8 --scan 3 --tolerance 0.05 --mach-key structure.frequency_ratio --mach " +
+                                 value + " -q");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  };
+  search("1");
+  search("0.9");
+  search("1");
+  const auto rows = csv_rows(out / "boundary.csv");
+  ASSERT_EQ(rows.size(), 3u);  // the header and one row per value
+  EXPECT_EQ(rows[1][0], "0.9");
+  EXPECT_EQ(rows[2][0], "1");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][1], "1") << "found";
+}
+
 }  // namespace

@@ -71,15 +71,35 @@ sweep::SweepOptions sweep_options(const AnalysisCommands::Options& o, const char
   return s;
 }
 
+// The rows of an earlier table in `file` whose first column (the Mach number) is none of `machs`,
+// when the file has `header`: searches at other Mach numbers into the same folder add to the
+// tables instead of replacing them.
+std::string rows_of_other_machs(const fs::path& file, const std::string& header, const std::vector<std::string>& machs) {
+  std::ifstream in(file);
+  std::string line, kept;
+  if (!std::getline(in, line) || line != header) return kept;
+  while (std::getline(in, line)) {
+    const std::string mach = line.substr(0, line.find(','));
+    if (std::find(machs.begin(), machs.end(), mach) == machs.end()) kept += line + "\n";
+  }
+  return kept;
+}
+
 // boundary.csv: one row per Mach number; runs.csv: every run the searches made, classified.
 void write_boundary_tables(const fs::path& dir, const std::vector<sweep::BoundaryPoint>& points,
                            const std::string& speed_key) {
   auto value = [](double v) { return std::isfinite(v) ? sweep::format_value(v) : std::string(); };
   auto mach_name = [](double m) { return std::isnan(m) ? std::string("case") : sweep::format_value(m); };
   const fs::path csv = dir / "boundary.csv", runs_csv = dir / "runs.csv";
+  const std::string header = "mach,found,speed_index,band_end,crossing,frequency,lco_amplitudes,evaluations,problem";
+  const std::string runs_header = "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem";
+  std::vector<std::string> machs;
+  for (const auto& p : points) machs.push_back(value(p.mach));
+  const std::string earlier = rows_of_other_machs(csv, header, machs);
+  const std::string earlier_runs = rows_of_other_machs(runs_csv, runs_header, machs);
   std::ofstream out(csv), runs(runs_csv);
-  out << "mach,found,speed_index,band_end,crossing,frequency,lco_amplitudes,evaluations,problem\n";
-  runs << "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem\n";
+  out << header << "\n" << earlier;
+  runs << runs_header << "\n" << earlier_runs;
   for (const auto& p : points) {
     // The limit cycles' amplitudes by speed, "speed:amplitude" separated by spaces.
     std::vector<const sweep::RunVerdict*> sorted;
