@@ -241,10 +241,7 @@ def read_csv(path):
 
 
 def boundary_rows(out, label):
-    rows = []
-    for path in sorted(glob.glob(os.path.join(out, "boundaries", label, "boundary.csv"))):
-        rows += read_csv(path)
-    return rows
+    return read_csv(os.path.join(out, "boundaries", label, "boundary.csv"))
 
 
 def run_rows(out, label):
@@ -277,12 +274,15 @@ def phase_run(out, name, speed):
     d = os.path.join(out, "boundaries", name, "mach_%g" % PHASE_MACH, "speed_%g" % speed)
     if os.path.exists(os.path.join(d, "finished")) and os.path.exists(os.path.join(d, "history.h5")):
         return os.path.join(d, "history.h5")
-    for p in sorted(glob.glob(os.path.join(out, "phase", name, "point_*"))):
-        sweep_txt = open(os.path.join(out, "phase", name, "sweep.txt")).read()
-        values = re.search(r"vary structure.speed_index = (.*)", sweep_txt).group(1).split()
-        index = int(os.path.basename(p).split("_")[1])
+    sweep = os.path.join(out, "phase", name)
+    if not os.path.exists(os.path.join(sweep, "sweep.txt")):
+        return None
+    # The sweep's points are numbered in the order of its one --vary list.
+    values = re.search(r"vary structure.speed_index = (.*)", open(os.path.join(sweep, "sweep.txt")).read()).group(1)
+    for index, value in enumerate(values.split()):
+        p = os.path.join(sweep, "point_%05d" % index)
         done = os.path.exists(os.path.join(p, "finished")) and os.path.exists(os.path.join(p, "history.h5"))
-        if abs(float(values[index]) - speed) < 1e-9 and done:
+        if abs(float(value) - speed) < 1e-9 and done:
             return os.path.join(p, "history.h5")
     return None
 
