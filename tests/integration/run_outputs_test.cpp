@@ -1,6 +1,7 @@
 // What a run leaves behind: the HDF5 history and VTK series, restart files that reproduce the
 // uninterrupted run bit for bit, a usable history after SIGKILL, and a diagnostic with exit 3
-// when a run goes unstable. Cases: cases/two_mass_exact.toml and cases/probe.toml.
+// when a run goes unstable, and damaged restart and history files refused as bad input. Cases:
+// cases/two_mass_exact.toml and cases/probe.toml.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -56,6 +57,56 @@ TEST(Restart, RefusesAFileFromAnotherScene) {
   EXPECT_NE(r.output.find("restart_000050.h5"), std::string::npos) << r.output;
   r = run_sloshwing(run_command("probe.toml", dir / "missing", "--restart /nonexistent/restart.h5"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+// `path` cut to its first `keep` bytes (a copy interrupted mid-way, a full disk).
+fs::path truncated_copy(const fs::path& path, const fs::path& to, std::uintmax_t keep) {
+  fs::copy_file(path, to, fs::copy_options::overwrite_existing);
+  fs::resize_file(to, keep);
+  return to;
+}
+
+// `path` with everything after its first 200 bytes overwritten (the superblock survives, the
+// object headers behind it do not), as a disk error or a stray write would leave it.
+fs::path overwritten_copy(const fs::path& path, const fs::path& to) {
+  fs::copy_file(path, to, fs::copy_options::overwrite_existing);
+  std::fstream f(to, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(200);
+  const std::string junk(fs::file_size(to) - 200, '\xa5');
+  f.write(junk.data(), std::streamsize(junk.size()));
+  return to;
+}
+
+TEST(Restart, RefusesADamagedFileNamingIt) {
+  const auto dir = scratch_dir();
+  ASSERT_EQ(run_sloshwing(run_command("probe.toml", dir / "probe")).exit_code, 0);
+  const auto good = dir / "probe" / "restart" / "restart_000050.h5";
+  const fs::path bad[] = {truncated_copy(good, dir / "truncated.h5", fs::file_size(good) / 3),
+                          overwritten_copy(good, dir / "overwritten.h5"), write_file(dir / "text.h5", "not HDF5\n")};
+  for (const auto& file : bad) {
+    const auto r = run_sloshwing(run_command("probe.toml", dir / ("from_" + file.stem().string()),
+                                             "--restart " + quote(file.string())));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("restart file '" + file.string() + "'"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  }
+}
+
+TEST(Analyze, RefusesAHistoryThatIsDamagedOrNotSloshwingsNamingIt) {
+  const auto dir = scratch_dir();
+  ASSERT_EQ(run_sloshwing(run_command("probe.toml", dir / "probe")).exit_code, 0);
+  const auto good = dir / "probe" / "history.h5";
+  ASSERT_EQ(run_sloshwing("analyze " + quote(good.string())).exit_code, 0);
+  const fs::path bad[] = {truncated_copy(good, dir / "truncated.h5", fs::file_size(good) / 3),
+                          overwritten_copy(good, dir / "overwritten.h5"),
+                          dir / "probe" / "restart" / "restart_000050.h5",  // HDF5, but no history in it
+                          write_file(dir / "text.h5", "not HDF5\n"), dir / "missing.h5"};
+  for (const auto& file : bad) {
+    const auto r = run_sloshwing("analyze " + quote(file.string()));
+    EXPECT_EQ(r.exit_code, 2) << file << "\n" << r.output;
+    EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  }
 }
 
 TEST(Kill, HistoryAfterSigkillOpensAndHoldsEveryCompletedStep) {

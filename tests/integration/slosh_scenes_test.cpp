@@ -157,6 +157,24 @@ TEST(SloshBox, RestartReproducesTheRunBitForBit) {
   }
 }
 
+// A restart file of another resolution: the same plugins, but not the same particles. Refused as
+// bad input naming the file, rather than continued with the state of another case.
+TEST(SloshBox, RestartOfAnotherParticleCountIsRefusedNamingTheFile) {
+  const std::string run = "run " + quote(source_dir + "/cases/slosh_box.toml") +
+                          " -q --no-progress --set simulation.end_time=0.1 --set simulation.vtk_every=0"
+                          " --set simulation.restart_every=4";
+  const auto coarse = scratch_dir() / "coarse";
+  ASSERT_EQ(run_sloshwing(run + coarse_box + " --out " + quote(coarse.string())).exit_code, 0);
+  const auto restart = coarse / "restart" / "restart_000004.h5";
+  ASSERT_TRUE(fs::exists(restart));
+  const auto r = run_sloshwing(run + " --out " + quote((scratch_dir() / "fine").string()) + " --restart " +
+                               quote(restart.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(restart.string() + ": does not fit the case's fuel plugin 'fuel_sph'"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("particles"), std::string::npos) << r.output;
+}
+
 // A forced-tank case run for one forcing period: its fuel mass (from the plugin's log line) and
 // its fuel loads.
 struct ForcedRun {

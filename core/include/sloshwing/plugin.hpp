@@ -59,7 +59,9 @@ class SLOSHWING_VISIBLE Plugin {
   // writes them as attributes "<role>.<name>" of the group /parameters in the HDF5 history.
   virtual void parameters(ScalarSink&) const {}
 
-  // Committed state for restart files. A case with restart output needs both.
+  // Committed state for restart files. A case with restart output needs both. load_state throws
+  // InputError (or std::invalid_argument) when the state does not fit the case, e.g. another
+  // particle count; the core adds the restart file's name.
   virtual void save_state(StateStore&) const { throw NotProvided("this plugin does not write restart state"); }
   virtual void load_state(const StateStore&) { throw NotProvided("this plugin does not read restart state"); }
 };

@@ -222,8 +222,6 @@ struct OpenHistory {
 };
 
 OpenHistory open_history(const std::filesystem::path& file) {
-  io::silence_hdf5_errors();
-  if (!std::filesystem::is_regular_file(file)) throw InputError(SourceLocation{file.string(), 0}, "", "no such file");
   OpenHistory h{io::open_file(file, false), {}};
   if (!io::link_exists(h.file.get(), "history"))
     throw InputError(SourceLocation{file.string(), 0}, "", "not a sloshwing history file (no /history group)");
@@ -231,14 +229,7 @@ OpenHistory open_history(const std::filesystem::path& file) {
   return h;
 }
 
-}  // namespace
-
-HistorySeries read_history_series(const std::filesystem::path& file, const std::string& quantity) {
-  const OpenHistory h = open_history(file);
-  return {io::read_doubles(h.history.get(), "t"), read_quantity(h.history.get(), quantity, file)};
-}
-
-ResponseSummary analyze_history(const std::filesystem::path& file, const ResponseOptions& options) {
+ResponseSummary analyze_open_history(const std::filesystem::path& file, const ResponseOptions& options) {
   const OpenHistory h = open_history(file);
   ResponseSummary s;
   s.file = file;
@@ -253,6 +244,19 @@ ResponseSummary analyze_history(const std::filesystem::path& file, const Respons
   }
   for (const auto& n : names) s.quantities.push_back(analyze_series(n, t, read_quantity(h.history.get(), n, file), options));
   return s;
+}
+
+}  // namespace
+
+HistorySeries read_history_series(const std::filesystem::path& file, const std::string& quantity) {
+  return io::read_user_file(file, "history file", [&]() -> HistorySeries {
+    const OpenHistory h = open_history(file);
+    return {io::read_doubles(h.history.get(), "t"), read_quantity(h.history.get(), quantity, file)};
+  });
+}
+
+ResponseSummary analyze_history(const std::filesystem::path& file, const ResponseOptions& options) {
+  return io::read_user_file(file, "history file", [&] { return analyze_open_history(file, options); });
 }
 
 }  // namespace sloshwing::analysis

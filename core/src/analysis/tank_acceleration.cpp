@@ -28,8 +28,9 @@ TankAcceleration tank_acceleration(const std::vector<double>& t, const std::vect
   return out;
 }
 
-TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction) {
-  io::silence_hdf5_errors();
+namespace {
+
+TankAccelerationOfRun read_tank_acceleration(const std::filesystem::path& history, double skip_fraction) {
   TankAccelerationOfRun out;
   const io::Handle file = io::open_file(history, false);
   if (!io::link_exists(file.get(), "parameters") || !io::link_exists(file.get(), "history")) return out;
@@ -57,6 +58,12 @@ TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& hist
   out.known = true;
   out.value = tank_acceleration(kept, motion, bx, by, g);
   return out;
+}
+
+}  // namespace
+
+TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction) {
+  return io::read_user_file(history, "history file", [&] { return read_tank_acceleration(history, skip_fraction); });
 }
 
 }  // namespace sloshwing::analysis

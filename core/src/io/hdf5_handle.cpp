@@ -2,6 +2,7 @@
 
 #include <array>
 #include <stdexcept>
+#include <system_error>
 
 namespace sloshwing::io {
 
@@ -71,12 +72,12 @@ Handle open_1d(hid_t loc, const std::string& name, H5T_class_t type_class, const
   Handle dset = open_dataset(loc, name);
   Handle type = checked(H5Dget_type(dset.get()), H5Tclose, "cannot get the type of dataset", object, file);
   if (H5Tget_class(type.get()) != type_class)
-    throw std::runtime_error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " +
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " +
                              type_text);
   Handle space = dataspace_of(dset.get());
   const auto dims = dims_of(space.get(), object, file);
   if (dims.size() != 1)
-    throw std::runtime_error("HDF5: dataset '" + object + "' in file '" + file + "' has rank " +
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' has rank " +
                              std::to_string(dims.size()) + ", expected a 1-D array");
   n = dims[0];
   return dset;
@@ -89,11 +90,11 @@ T read_scalar_as(hid_t loc, const std::string& name, hid_t mem_type, H5T_class_t
   Handle dset = open_dataset(loc, name);
   Handle type = checked(H5Dget_type(dset.get()), H5Tclose, "cannot get the type of dataset", object, file);
   if (H5Tget_class(type.get()) != type_class)
-    throw std::runtime_error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " +
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " +
                              type_text);
   Handle space = dataspace_of(dset.get());
   if (H5Sget_simple_extent_npoints(space.get()) != 1)
-    throw std::runtime_error("HDF5: dataset '" + object + "' in file '" + file +
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file +
                              "' does not hold exactly one value");
   T value{};
   check(H5Dread(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), "cannot read dataset",
@@ -120,7 +121,7 @@ void throw_hdf5_error(const std::string& what, const std::string& object, const 
   const std::string detail = take_hdf5_message();
   std::string message = "HDF5: " + what + " '" + object + "' in file '" + file + "'";
   if (!detail.empty()) message += ": " + detail;
-  throw std::runtime_error(message);
+  throw Hdf5Error(message);
 }
 
 namespace {
@@ -192,6 +193,18 @@ Handle open_file(const std::filesystem::path& path, bool writable) {
   const Handle fapl = unlocked_access(path.string());
   return checked(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get()), H5Fclose,
                  writable ? "cannot open for writing file" : "cannot open file", "/", path.string());
+}
+
+void check_user_file(const std::filesystem::path& path, const std::string& kind) {
+  silence_hdf5_errors();
+  const std::string where = kind + " '" + path.string() + "'";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(where + " does not exist");
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + " is not a regular file");
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    H5Eclear2(H5E_DEFAULT);
+    throw InputError(where + " is not an HDF5 file");
+  }
 }
 
 void flush_file(hid_t file) {
@@ -302,10 +315,10 @@ std::string read_string_attribute(hid_t obj, const std::string& name) {
   Handle attr = checked(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "cannot open " + what, object, file);
   Handle ftype = checked(H5Aget_type(attr.get()), H5Tclose, "cannot get the type of " + what, object, file);
   if (H5Tget_class(ftype.get()) != H5T_STRING)
-    throw std::runtime_error("HDF5: " + what + " '" + object + "' in file '" + file + "' is not a string");
+    throw Hdf5Error("HDF5: " + what + " '" + object + "' in file '" + file + "' is not a string");
   Handle space = checked(H5Aget_space(attr.get()), H5Sclose, "cannot get the dataspace of " + what, object, file);
   if (H5Sget_simple_extent_npoints(space.get()) != 1)
-    throw std::runtime_error("HDF5: " + what + " '" + object + "' in file '" + file +
+    throw Hdf5Error("HDF5: " + what + " '" + object + "' in file '" + file +
                              "' is not a single string");
   const htri_t variable = H5Tis_variable_str(ftype.get());
   if (variable < 0) throw_hdf5_error("cannot get the type of " + what, object, file);
@@ -362,7 +375,7 @@ std::vector<double> read_column(hid_t loc, const std::string& name, hsize_t colu
   Handle space = dataspace_of(dset.get());
   const auto dims = dims_of(space.get(), object, file);
   if (dims.size() != 2 || column >= dims[1])
-    throw std::runtime_error("HDF5: dataset '" + object + "' in file '" + file + "' has no column " +
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' has no column " +
                              std::to_string(column));
   std::vector<double> all(static_cast<std::size_t>(dims[0] * dims[1]));
   if (!all.empty())
@@ -421,7 +434,7 @@ hsize_t row_count(hid_t dataset) {
   Handle space = dataspace_of(dataset);
   const auto dims = dims_of(space.get(), object_name_of(dataset), file_name_of(dataset));
   if (dims.empty())
-    throw std::runtime_error("HDF5: dataset '" + object_name_of(dataset) + "' in file '" +
+    throw Hdf5Error("HDF5: dataset '" + object_name_of(dataset) + "' in file '" +
                              file_name_of(dataset) + "' is a scalar, expected rows");
   return dims[0];
 }
@@ -436,7 +449,7 @@ void resize_rows(hid_t dataset, hsize_t rows) {
   const std::string object = object_name_of(dataset), file = file_name_of(dataset);
   Handle space = dataspace_of(dataset);
   auto dims = dims_of(space.get(), object, file);
-  if (dims.empty()) throw std::runtime_error("HDF5: dataset '" + object + "' in file '" + file + "' is a scalar");
+  if (dims.empty()) throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' is a scalar");
   dims[0] = rows;
   check(H5Dset_extent(dataset, dims.data()), "cannot resize dataset", object, file);
 }
@@ -446,9 +459,9 @@ void write_rows(hid_t dataset, hid_t mem_type, hsize_t first, hsize_t rows, cons
   Handle space = dataspace_of(dataset);
   auto dims = dims_of(space.get(), object, file);
   if (dims.empty() || dims.size() > 2)
-    throw std::runtime_error("HDF5: dataset '" + object + "' in file '" + file + "' is not a 1-D or 2-D array");
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' is not a 1-D or 2-D array");
   if (first > dims[0])
-    throw std::runtime_error("HDF5: cannot write row " + std::to_string(first) + " of dataset '" + object +
+    throw Hdf5Error("HDF5: cannot write row " + std::to_string(first) + " of dataset '" + object +
                              "' in file '" + file + "', which has " + std::to_string(dims[0]) + " rows");
   if (rows == 0) return;
   if (first + rows > dims[0]) {

@@ -2,7 +2,7 @@
 // Thin C++ layer over the HDF5 1.10 C API, shared by the history and restart writers.
 //
 // * Handle owns one hid_t and closes it with the matching H5?close function (RAII, move-only).
-// * Every HDF5 failure becomes a std::runtime_error that names the file and the object, followed
+// * Every HDF5 failure becomes an Hdf5Error (a std::runtime_error) that names the file and the object, followed
 //   by the innermost message of HDF5's error stack, e.g.
 //     HDF5: cannot open dataset '/history/t' in file 'out/history.h5': object 't' doesn't exist
 // * HDF5's own printing of its error stack is switched off (silence_hdf5_errors()) by every
@@ -16,15 +16,24 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sloshwing/errors.hpp"
+
 namespace sloshwing::io {
+
+// An HDF5 call failed, or a file's contents are not of the kind or shape asked for.
+class Hdf5Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // Switches off HDF5's automatic error stack printing (process wide; idempotent).
 void silence_hdf5_errors();
 
-// Throws std::runtime_error("HDF5: <what> '<object>' in file '<file>': <innermost HDF5 message>")
+// Throws Hdf5Error("HDF5: <what> '<object>' in file '<file>': <innermost HDF5 message>")
 // and clears HDF5's error stack. Call it right after the failing HDF5 call.
 [[noreturn]] void throw_hdf5_error(const std::string& what, const std::string& object, const std::string& file);
 
@@ -85,6 +94,22 @@ void check(herr_t status, const std::string& what, const std::string& object, co
 Handle create_file(const std::filesystem::path& path);
 // Opens an existing file read-only or read-write.
 Handle open_file(const std::filesystem::path& path, bool writable);
+// A file the user names (a restart file, a history to analyse or continue) exists, is a regular
+// file and is HDF5; otherwise an InputError "<kind> '<path>' does not exist | is not a regular
+// file | is not an HDF5 file".
+void check_user_file(const std::filesystem::path& path, const std::string& kind);
+// Runs `read` on such a file after check_user_file. An HDF5 failure inside it (a truncated or
+// overwritten file) is the file's fault, not the program's: it becomes an InputError
+// "<kind> '<path>' is damaged or incomplete: <HDF5's message>", so the user sees exit 2.
+template <class Read>
+auto read_user_file(const std::filesystem::path& path, const std::string& kind, Read&& read) -> decltype(read()) {
+  check_user_file(path, kind);
+  try {
+    return read();
+  } catch (const Hdf5Error& e) {
+    throw InputError(kind + " '" + path.string() + "' is damaged or incomplete: " + e.what());
+  }
+}
 // Flushes the whole file to the operating system (H5F_SCOPE_GLOBAL).
 void flush_file(hid_t file);
 

@@ -271,17 +271,16 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
 }
 
 HistoryFile HistoryFile::resume(const std::filesystem::path& path, long keep_rows) {
-  silence_hdf5_errors();
   const std::string where = "history file '" + path.string() + "'";
   if (keep_rows < 0) throw std::invalid_argument(where + ": cannot keep " + std::to_string(keep_rows) + " rows");
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw InputError(where + " does not exist, so the restarted run cannot continue it");
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    H5Eclear2(H5E_DEFAULT);
-    throw InputError(where + " is not an HDF5 file");
-  }
+  return read_user_file(path, "history file", [&] { return resume_open(path, keep_rows); });
+}
 
+HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long keep_rows) {
+  const std::string where = "history file '" + path.string() + "'";
   auto im = std::make_unique<Impl>();
   im->path = path;
   im->file = open_file(path, true);
@@ -293,7 +292,7 @@ HistoryFile HistoryFile::resume(const std::filesystem::path& path, long keep_row
                        std::string(history_format) + "\" on '/')");
   }
   if (!link_exists(file, "history"))
-    throw std::runtime_error(where + " has no group '/history'");
+    throw Hdf5Error(where + " has no group '/history'");
   Handle history = open_group(file, "history");
   const auto wanted = static_cast<hsize_t>(keep_rows);
   if (link_exists(history.get(), "step")) {

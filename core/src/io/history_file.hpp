@@ -97,7 +97,8 @@ class HistoryFile {
   static HistoryFile create(const std::filesystem::path& path, const RunInfo& info);
   // Opens an existing history file to continue a restarted run: keeps the first `keep_rows` rows
   // of every dataset (shrinks them to that) and appends after them. Throws if the file is missing,
-  // is not a sloshwing history file, or has fewer than `keep_rows` rows. When the file already has
+  // is not a sloshwing history file, is damaged (InputError for each), or has fewer than
+  // `keep_rows` rows. When the file already has
   // datasets, they fix the set of load roles and scalar names (even with keep_rows = 0). Profile
   // rows of steps at or past keep_rows (the steps the restarted run writes again) are dropped.
   static HistoryFile resume(const std::filesystem::path& path, long keep_rows);
@@ -119,6 +120,7 @@ class HistoryFile {
 
  private:
   struct Impl;
+  static HistoryFile resume_open(const std::filesystem::path& path, long keep_rows);
   explicit HistoryFile(std::unique_ptr<Impl> impl);
   Impl& impl() const;
   std::unique_ptr<Impl> impl_;

@@ -88,7 +88,7 @@ void write_contents(hid_t file, const RestartData& data, const std::filesystem::
 Loads read_loads(hid_t loc, const std::string& name, const std::filesystem::path& path) {
   const auto v = read_doubles(loc, name);
   if (v.size() != 3)
-    throw std::runtime_error("restart file '" + path.string() + "': dataset '" + name + "' has " +
+    throw Hdf5Error("restart file '" + path.string() + "': dataset '" + name + "' has " +
                              std::to_string(v.size()) + " values, expected 3 (fx fy mz)");
   return {v[0], v[1], v[2]};
 }
@@ -116,16 +116,10 @@ void write_restart(const std::filesystem::path& path, const RestartData& data) {
   }
 }
 
-RestartData read_restart(const std::filesystem::path& path) {
-  silence_hdf5_errors();
+namespace {
+
+RestartData read_restart_contents(const std::filesystem::path& path) {
   const std::string where = "restart file '" + path.string() + "'";
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(where + " does not exist");
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + " is not a regular file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    H5Eclear2(H5E_DEFAULT);
-    throw InputError(where + " is not an HDF5 file, so not a sloshwing restart file");
-  }
   Handle file = open_file(path, false);
   const hid_t f = file.get();
   RestartData data;
@@ -144,7 +138,7 @@ RestartData read_restart(const std::filesystem::path& path) {
   {
     const auto m = read_doubles(f, "motion");
     if (m.size() != Motion::size)
-      throw std::runtime_error(where + ": dataset '/motion' has " + std::to_string(m.size()) +
+      throw Hdf5Error(where + ": dataset '/motion' has " + std::to_string(m.size()) +
                                " values, expected 9");
     std::array<double, Motion::size> a{};
     std::copy(m.begin(), m.end(), a.begin());
@@ -170,6 +164,12 @@ RestartData read_restart(const std::filesystem::path& path) {
     for (const auto& name : child_names(integers.get())) store.put_integers(name, read_int64s(integers.get(), name));
   }
   return data;
+}
+
+}  // namespace
+
+RestartData read_restart(const std::filesystem::path& path) {
+  return read_user_file(path, "restart file", [&] { return read_restart_contents(path); });
 }
 
 void check_restart_plugins(const RestartData& data, const std::map<std::string, std::string>& current,

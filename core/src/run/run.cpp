@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace sloshwing {
 namespace {
@@ -145,6 +146,14 @@ void restore(const io::RestartData& data, Scene& scene, Scheduler& scheduler, co
       p.object->load_state(data.states.at(p.role));
     } catch (const NotProvided& e) {
       throw InputError(SourceLocation{file.string(), 0}, "", p.role + " plugin '" + p.name + "' cannot restart: " + e.what());
+    } catch (const std::out_of_range&) {
+      throw InputError(SourceLocation{file.string(), 0}, "", "has no state for role '" + p.role + "'");
+    } catch (const std::exception& e) {
+      // InputError or std::invalid_argument by the SDK's contract: a state that does not fit the
+      // case (another particle count, another grid), which the plugin cannot know the file of.
+      if (!dynamic_cast<const InputError*>(&e) && !dynamic_cast<const std::invalid_argument*>(&e)) throw;
+      throw InputError(SourceLocation{file.string(), 0}, "",
+                       "does not fit the case's " + p.role + " plugin '" + p.name + "': " + e.what());
     }
   }
   CommittedState state;
