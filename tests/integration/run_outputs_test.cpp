@@ -243,4 +243,20 @@ TEST(Check, ValidatesWithoutRunning) {
   EXPECT_NE(r.output.find("4000 steps"), std::string::npos) << r.output;
 }
 
+// The probe sleeps 20 ms a step, so five trial steps take at least 0.02 s each and the 200-step run
+// at least 4 s (0:04); check writes nothing into the output directory.
+TEST(Check, TrialStepsGiveARoughRunTime) {
+  const auto dir = scratch_dir();
+  const auto r = run_sloshwing("check " + quote(cases + "probe.toml") + " --trial-steps 5 --set simulation.steps=200" +
+                               " --set aerodynamics.sleep_ms=20 --set simulation.output_dir=" +
+                               quote("\"" + (dir / "out").string() + "\""));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("5 trial steps: ([0-9.e+-]+) s each"))) << r.output;
+  EXPECT_GE(std::stod(m[1]), 0.02) << r.output;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("rough run time ([0-9]+):([0-9]+)"))) << r.output;
+  EXPECT_GE(60 * std::stol(m[1]) + std::stol(m[2]), 4) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "history.h5"));
+}
+
 }  // namespace

@@ -5,12 +5,15 @@
 #include "flutter/flutter_command.hpp"
 #include "plugins/plugin_exceptions.hpp"
 #include "plugins/plugin_loader.hpp"
+#include "run/progress.hpp"
 #include "run/run.hpp"
 #include "run/version.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 
 #include <sys/resource.h>
@@ -71,7 +74,25 @@ int list_plugins(const CommonOptions& o) {
   return found.empty() ? bad_input : ok;
 }
 
-int check_case(const std::string& case_path, const CommonOptions& o) {
+// `check --trial-steps N`: N coupled steps after initialisation, timed, and the whole run's wall
+// time extrapolated from them. Only the plugins know their cost, and it depends on the machine,
+// the threads and the coupling iterations, so it is measured rather than modelled.
+void print_trial_steps(Scheduler& scheduler, const TimeGrid& grid, long trial_steps, double initialisation) {
+  const long n = std::min(trial_steps, grid.steps);
+  const auto start = std::chrono::steady_clock::now();
+  long iterations = 0;
+  for (long k = 0; k < n; ++k) iterations += scheduler.step(grid.dt).iterations;
+  const double each = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / double(n);
+  std::printf("  %ld trial steps: %.3g s each, %.2f coupling iterations per step\n", n, each,
+              double(iterations) / double(n));
+  std::printf("  rough run time %s (initialisation %s and %ld steps at that rate; the coupling iterations per step "
+              "change as the motion grows, outputs not counted)\n",
+              format_duration(initialisation + each * double(grid.steps)).c_str(), format_duration(initialisation).c_str(),
+              grid.steps);
+}
+
+int check_case(const std::string& case_path, const CommonOptions& o, long trial_steps) {
+  const auto load_start = std::chrono::steady_clock::now();
   auto scene = load_scene(scene_options(case_path, o));
   try {
     const TimeGrid grid = resolve_time_grid(scene->settings.simulation, *scene->structure());
@@ -95,6 +116,12 @@ int check_case(const std::string& case_path, const CommonOptions& o) {
     struct rusage usage {};
     getrusage(RUSAGE_SELF, &usage);
     std::printf("  peak memory after initialisation %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);
+    const double initialisation = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
+    if (trial_steps > 0)
+      print_trial_steps(scheduler, grid, trial_steps, initialisation);
+    else
+      std::printf("  initialisation %s; --trial-steps N times N coupled steps for a rough run time\n",
+                  format_duration(initialisation).c_str());
     return ok;
   } catch (...) {
     rethrow_from_core();  // while the plugins' libraries are still loaded
@@ -119,8 +146,11 @@ int main(int argc, char** argv) {
   run->add_flag("--no-progress", no_progress, "no progress bar or progress lines");
   add_common(*run, common, true);
 
-  auto* check = app.add_subcommand("check", "validate a case file and load its plugins; run nothing");
+  long trial_steps = 0;
+  auto* check = app.add_subcommand("check", "validate a case file and load its plugins; run nothing (unless --trial-steps)");
   check->add_option("CASE", case_path, "case file (TOML)")->required();
+  check->add_option("--trial-steps", trial_steps, "run and time this many coupled steps, for a rough run time")
+      ->check(CLI::PositiveNumber);
   add_common(*check, common, true);
 
   auto* plugins = app.add_subcommand("plugins", "list the plugins found on the search path");
@@ -161,7 +191,7 @@ int main(int argc, char** argv) {
   setup_console_logging(common.quiet ? Verbosity::quiet : common.verbose ? Verbosity::verbose : Verbosity::normal);
   try {
     if (plugins->parsed()) return list_plugins(common);
-    if (check->parsed()) return check_case(case_path, common);
+    if (check->parsed()) return check_case(case_path, common, trial_steps);
     if (flutter->parsed()) {
       flutter::run_flutter(flutter_options);
       return ok;
