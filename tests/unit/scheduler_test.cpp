@@ -116,7 +116,7 @@ struct Rig {
     for (std::size_t i = 0; i < stiffnesses.size(); ++i) {
       const std::string name = "spring" + std::to_string(i);
       springs.push_back(std::make_shared<Spring>(name, stiffnesses[i], calls, i == 0 ? stable_dt : INFINITY));
-      models.push_back({i == 0 ? "fuel" : "aerodynamics", name, springs.back(), i == 0});
+      models.push_back({i == 0 ? Role::fuel : Role::aerodynamics, name, springs.back()});
     }
     scheduler = std::make_unique<Scheduler>(structure, "spring_mass", models, settings, log);
     scheduler->initialize();

@@ -109,10 +109,10 @@ RunSettings read_run_settings(const CaseFile& c) {
   s.coupling = read_coupling(c.table("coupling"));
   s.reference = read_reference(c.table("reference"), c);
 
-  for (const char* role : {"structure", "aerodynamics", "fuel"}) {
-    const Params* t = c.table(role);
+  for (Role role : {Role::structure, Role::aerodynamics, Role::fuel}) {  // the scene's order
+    const Params* t = c.table(role_name(role));
     if (!t) {
-      if (std::string(role) == "structure")
+      if (role == Role::structure)
         throw InputError(SourceLocation{c.path.string(), 0}, "[structure]",
                          "required table is missing: every scene has a structure (use plugin = \"prescribed\" for forced motion)");
       continue;

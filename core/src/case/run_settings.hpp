@@ -4,6 +4,7 @@
 #include "case/case_file.hpp"
 
 #include <sloshwing/context.hpp>
+#include <sloshwing/plugin.hpp>
 
 #include <filesystem>
 #include <optional>
@@ -60,7 +61,7 @@ struct CouplingSettings {
 };
 
 struct RoleSelection {
-  std::string role;     // "structure", "aerodynamics", "fuel"
+  Role role;
   std::string plugin;   // the plugin's name
   const Params* table;  // the whole role table (the plugin sees it minus "plugin")
 };

@@ -98,16 +98,16 @@ int check_case(const std::string& case_path, const CommonOptions& o, long trial_
     const TimeGrid grid = resolve_time_grid(scene->settings.simulation, *scene->structure());
     // Initialising the plugins is cheap next to a run and is where a step that cannot be stable
     // is found, so `check` refuses the same cases `run` would.
-    Scheduler scheduler(scene->structure(), scene->plugin("structure")->name, scene->load_models(),
+    Scheduler scheduler(scene->structure(), scene->plugin(Role::structure)->name, scene->load_models(),
                         scene->settings.coupling, *scene->logs.front());
     scheduler.initialize();
     scheduler.check_time_step(grid.dt, scene->settings.simulation.step_where, scene->settings.simulation.step_key);
     std::printf("%s: valid\n", case_path.c_str());
     for (const auto& p : scene->plugins)
-      std::printf("  %-13s %s %s (%s)\n", p.role.c_str(), p.name.c_str(), p.info.version.c_str(), p.info.path.c_str());
+      std::printf("  %-13s %s %s (%s)\n", role_name(p.role), p.name.c_str(), p.info.version.c_str(), p.info.path.c_str());
     std::printf("  time step %g s, %ld steps\n", grid.dt, grid.steps);
     for (const auto& p : scene->plugins)
-      if (p.role == "fuel") std::printf("  fuel substeps per step %d\n", scheduler.fuel_substeps(grid.dt));
+      if (p.role == Role::fuel) std::printf("  fuel substeps per step %d\n", scheduler.fuel_substeps(grid.dt));
     // What the scene holds (particles, cells, ...) and what loading and initialising it took: the
     // memory a run starts from; its outputs and histories grow from there.
     std::string sizes;

@@ -63,7 +63,7 @@ Scheduler::Scheduler(std::shared_ptr<Structure> structure, std::string structure
   cost_.models.assign(models_.size(), 0.0);
   cost_.side_by_side = settings_.load_models_side_by_side && models_.size() > 1;
   std::vector<std::string> names;
-  for (const auto& m : models_) names.push_back(m.role + " " + m.name + " quantities");
+  for (const auto& m : models_) names.push_back(std::string(role_name(m.role)) + " " + m.name + " quantities");
   convergence_.name_model_quantities(names);
 }
 
@@ -79,7 +79,7 @@ void Scheduler::initialize() {
     committed_ = CommittedState{};
     for (auto& m : models_) {
       const Loads l = m.model->initialize(m0);
-      if (!l.finite()) throw Unstable(m.role + " plugin '" + m.name + "' gave non-finite initial loads: " + describe(l));
+      if (!l.finite()) throw Unstable(m.who() + " gave non-finite initial loads: " + describe(l));
       committed_.model_loads.push_back(l);
       committed_.model_quantities.push_back(m.model->convergence_quantities());
       total += l;
@@ -114,7 +114,7 @@ int Scheduler::fuel_substeps(double dt) const {
   if (settings_.fuel_substeps) return static_cast<int>(*settings_.fuel_substeps);
   int n = 1;
   for (const auto& m : models_) {
-    if (!m.subcycled) continue;
+    if (!m.subcycled()) continue;
     const double limit = settings_.fuel_dt_safety * m.model->stable_dt();
     if (std::isfinite(limit) && limit > 0) n = std::max(n, static_cast<int>(std::ceil(dt / limit - 1e-12)));
   }
@@ -131,13 +131,13 @@ void Scheduler::check_time_step(double dt, const SourceLocation& where, const st
   if (dt > structure_->stable_dt()) refuse("structure plugin '" + structure_name_ + "'", structure_->stable_dt(), dt);
   const int substeps = fuel_substeps(dt);
   for (const auto& m : models_) {
-    const double used = m.subcycled ? dt / substeps : dt;
+    const double used = m.subcycled() ? dt / substeps : dt;
     if (used > m.model->stable_dt()) {
-      if (m.subcycled)
-        refuse(m.role + " plugin '" + m.name + "' (with " + std::to_string(substeps) +
+      if (m.subcycled())
+        refuse(m.who() + " (with " + std::to_string(substeps) +
                    " substeps; raise [coupling] fuel_substeps or set it to \"auto\")",
                m.model->stable_dt(), used);
-      refuse(m.role + " plugin '" + m.name + "'", m.model->stable_dt(), used);
+      refuse(m.who(), m.model->stable_dt(), used);
     }
   }
 }
@@ -183,16 +183,16 @@ StepReport Scheduler::step(double dt) {
     Loads total;
     std::vector<std::vector<double>> quantity_changes;
     std::vector<Step> steps;
-    for (const auto& m : models_) steps.push_back(Step{t, dt, committed_.motion, guess, m.subcycled ? report.fuel_substeps : 1});
+    for (const auto& m : models_) steps.push_back(Step{t, dt, committed_.motion, guess, m.subcycled() ? report.fuel_substeps : 1});
     advance_load_models(steps, loads);
     for (std::size_t i = 0; i < models_.size(); ++i) {
       auto& m = models_[i];
       if (!loads[i].finite())
-        throw Unstable(m.role + " plugin '" + m.name + "' gave non-finite loads at t = " + std::to_string(t + dt) +
+        throw Unstable(m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
                        " (" + describe(loads[i]) + ")");
       total += loads[i];
       auto q = m.model->convergence_quantities();
-      quantity_changes.push_back(difference(q, previous_quantities[i], m.role + " plugin '" + m.name + "'"));
+      quantity_changes.push_back(difference(q, previous_quantities[i], m.who()));
       previous_quantities[i] = std::move(q);
     }
     const auto structure_start = std::chrono::steady_clock::now();

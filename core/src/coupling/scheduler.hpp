@@ -16,10 +16,13 @@
 namespace sloshwing {
 
 struct CoupledLoadModel {
-  std::string role;  // "aerodynamics" or "fuel"
+  Role role;         // aerodynamics or fuel
   std::string name;  // the plugin's name
   std::shared_ptr<LoadModel> model;
-  bool subcycled = false;  // fuel: substeps from [coupling] or stable_dt
+  // A Fuel takes substeps ([coupling] fuel_substeps or from its stable_dt); other load models one.
+  bool subcycled() const { return role == Role::fuel; }
+  // "fuel plugin 'fuel_sph'", for messages.
+  std::string who() const { return std::string(role_name(role)) + " plugin '" + name + "'"; }
 };
 
 struct StepReport {

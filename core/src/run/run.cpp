@@ -54,7 +54,7 @@ class RunOutputs {
     info.case_text = scene_.case_file.text;
     info.case_path = fs::absolute(scene_.case_file.path).string();
     info.sloshwing_version = sloshwing_version();
-    for (const auto& p : scene_.plugins) info.plugins[p.role] = p.name + " " + p.info.version + " " + p.info.path.string();
+    for (const auto& p : scene_.plugins) info.plugins[role_name(p.role)] = p.name + " " + p.info.version + " " + p.info.path.string();
     info.parameters = parameters;
     try {
       info.reference_period = scene_.structure()->reference_period();
@@ -72,13 +72,13 @@ class RunOutputs {
     row.t = c.t;
     row.motion = c.motion;
     const auto models = scheduler_.models();
-    for (std::size_t i = 0; i < models.size(); ++i) row.loads[models[i].role] = c.model_loads[i];
+    for (std::size_t i = 0; i < models.size(); ++i) row.loads[role_name(models[i].role)] = c.model_loads[i];
     row.loads["total"] = scheduler_.total_loads();
     row.iterations = report.iterations;
     row.residual = report.residual;
     row.converged = report.converged;
     for (const auto& p : scene_.plugins) {
-      ScalarCollector sink(row.scalars[p.role]);
+      ScalarCollector sink(row.scalars[role_name(p.role)]);
       p.object->scalars(sink);
     }
     row.scalars["coupling"]["fuel_substeps"] = report.fuel_substeps;
@@ -92,9 +92,9 @@ class RunOutputs {
     profiles.step = c.step;
     profiles.t = c.t;
     for (const auto& p : scene_.plugins) {
-      vtk_.begin_snapshot(p.role, c.step, c.t);
+      vtk_.begin_snapshot(role_name(p.role), c.step, c.t);
       p.object->fields(vtk_);
-      ProfileCollector sink(profiles.profiles[p.role]);
+      ProfileCollector sink(profiles.profiles[role_name(p.role)]);
       p.object->profiles(sink);
     }
     history_->append_profiles(profiles);
@@ -109,15 +109,15 @@ class RunOutputs {
     data.relaxation = c.relaxation;
     data.loads = scheduler_.total_loads();
     const auto models = scheduler_.models();
-    for (std::size_t i = 0; i < models.size(); ++i) data.role_loads[models[i].role] = c.model_loads[i];
+    for (std::size_t i = 0; i < models.size(); ++i) data.role_loads[role_name(models[i].role)] = c.model_loads[i];
     for (const auto& p : scene_.plugins) {
       try {
-        p.object->save_state(data.states[p.role]);
+        p.object->save_state(data.states[role_name(p.role)]);
       } catch (const NotProvided& e) {
         throw InputError(SourceLocation{scene_.case_file.path.string(), 0}, "[simulation] restart_every",
-                         p.role + " plugin '" + p.name + "' cannot write restart files (" + e.what() + ")");
+                         p.who() + " cannot write restart files (" + e.what() + ")");
       }
-      data.plugins[p.role] = p.name;
+      data.plugins[role_name(p.role)] = p.name;
     }
     data.case_text = scene_.case_file.text;
     fs::create_directories(dir_ / "restart");
@@ -139,21 +139,21 @@ class RunOutputs {
 
 void restore(const io::RestartData& data, Scene& scene, Scheduler& scheduler, const fs::path& file) {
   std::map<std::string, std::string> current;
-  for (const auto& p : scene.plugins) current[p.role] = p.name;
+  for (const auto& p : scene.plugins) current[role_name(p.role)] = p.name;
   io::check_restart_plugins(data, current, file);
   for (const auto& p : scene.plugins) {
     try {
-      p.object->load_state(data.states.at(p.role));
+      p.object->load_state(data.states.at(role_name(p.role)));
     } catch (const NotProvided& e) {
-      throw InputError(SourceLocation{file.string(), 0}, "", p.role + " plugin '" + p.name + "' cannot restart: " + e.what());
+      throw InputError(SourceLocation{file.string(), 0}, "", p.who() + " cannot restart: " + e.what());
     } catch (const std::out_of_range&) {
-      throw InputError(SourceLocation{file.string(), 0}, "", "has no state for role '" + p.role + "'");
+      throw InputError(SourceLocation{file.string(), 0}, "", "has no state for role '" + std::string(role_name(p.role)) + "'");
     } catch (const std::exception& e) {
       // InputError or std::invalid_argument by the SDK's contract: a state that does not fit the
       // case (another particle count, another grid), which the plugin cannot know the file of.
       if (!dynamic_cast<const InputError*>(&e) && !dynamic_cast<const std::invalid_argument*>(&e)) throw;
       throw InputError(SourceLocation{file.string(), 0}, "",
-                       "does not fit the case's " + p.role + " plugin '" + p.name + "': " + e.what());
+                       "does not fit the case's " + p.who() + ": " + e.what());
     }
   }
   CommittedState state;
@@ -161,7 +161,7 @@ void restore(const io::RestartData& data, Scene& scene, Scheduler& scheduler, co
   state.t = data.t;
   state.motion = data.motion;
   state.relaxation = data.relaxation;
-  for (const auto& m : scheduler.models()) state.model_loads.push_back(data.role_loads.at(m.role));
+  for (const auto& m : scheduler.models()) state.model_loads.push_back(data.role_loads.at(role_name(m.role)));
   scheduler.resume(state);
 }
 
@@ -172,7 +172,7 @@ void log_cost(const Scheduler& scheduler) {
   if (!(c.total > 0)) return;
   std::string parts;
   for (std::size_t i = 0; i < c.models.size(); ++i)
-    parts += fmt::format("{} {} {:.1f} %, ", scheduler.models()[i].role, scheduler.models()[i].name, 100 * c.models[i] / c.total);
+    parts += fmt::format("{} {} {:.1f} %, ", role_name(scheduler.models()[i].role), scheduler.models()[i].name, 100 * c.models[i] / c.total);
   const double rest = c.total - c.load_models - c.structure;
   spdlog::info("time in the coupled steps ({}): {}structure {:.1f} %, coupling {:.1f} %{}", format_duration(c.total), parts,
                100 * c.structure / c.total, 100 * rest / c.total,
@@ -190,7 +190,7 @@ std::map<std::string, double> scene_parameters(const Scene& scene) {
     std::map<std::string, double> values;
     ScalarCollector sink(values);
     p.object->parameters(sink);
-    for (const auto& [name, value] : values) out[p.role + "." + name] = value;
+    for (const auto& [name, value] : values) out[std::string(role_name(p.role)) + "." + name] = value;
   }
   const ReferenceScales& r = scene.settings.reference;
   if (std::isfinite(r.semichord) && std::isfinite(r.sound_speed))
@@ -244,7 +244,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   const OutputLock lock(summary.output_dir);
   add_log_file(summary.output_dir / "run.log", options.restart.has_value());
 
-  Scheduler scheduler(scene->structure(), scene->plugin("structure")->name, scene->load_models(),
+  Scheduler scheduler(scene->structure(), scene->plugin(Role::structure)->name, scene->load_models(),
                       scene->settings.coupling, *scene->logs.front());
   RunOutputs outputs(*scene, scheduler, summary.output_dir, sim);
 
@@ -264,7 +264,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   outputs.start_history(resume_rows, parameters);
 
   std::string roles;
-  for (const auto& p : scene->plugins) roles += " " + p.role + "=" + p.name;
+  for (const auto& p : scene->plugins) roles += " " + std::string(role_name(p.role)) + "=" + p.name;
   spdlog::info("case {}:{}; dt = {} s, {} steps, output in {}", scene->case_file.path.string(), roles, grid.dt,
                grid.steps, summary.output_dir.string());
   std::string groups;

@@ -14,13 +14,13 @@ std::shared_ptr<Structure> Scene::structure() const {
 std::vector<CoupledLoadModel> Scene::load_models() const {
   std::vector<CoupledLoadModel> models;
   for (const auto& p : plugins) {
-    if (p.role == "structure") continue;
-    models.push_back({p.role, p.name, std::dynamic_pointer_cast<LoadModel>(p.object), p.role == "fuel"});
+    if (p.role == Role::structure) continue;
+    models.push_back({p.role, p.name, std::dynamic_pointer_cast<LoadModel>(p.object)});
   }
   return models;
 }
 
-const LoadedPlugin* Scene::plugin(const std::string& role) const {
+const LoadedPlugin* Scene::plugin(Role role) const {
   for (const auto& p : plugins)
     if (p.role == role) return &p;
   return nullptr;
@@ -40,7 +40,7 @@ namespace {
 void hand_fuel_to_structure(Scene& scene) {
   std::vector<MassProperties> fuel;
   for (const auto& p : scene.plugins) {
-    if (p.role != "fuel") continue;
+    if (p.role != Role::fuel) continue;
     try {
       fuel.push_back(std::dynamic_pointer_cast<Fuel>(p.object)->mass_at_rest());
     } catch (const NotProvided&) {
@@ -77,23 +77,22 @@ std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
   for (const auto& info : loader.discover()) infos[info.name] = info;
 
   for (const auto& selection : scene->settings.roles) {
-    const Role role = selection.role == "structure" ? Role::structure
-                    : selection.role == "aerodynamics" ? Role::aerodynamics : Role::fuel;
+    const std::string role = role_name(selection.role);
     std::shared_ptr<Plugin> object;
     try {
-      object = loader.create(selection.plugin, role);
+      object = loader.create(selection.plugin, selection.role);
     } catch (const PluginError& e) {
       // Name the case-file line that asked for the plugin.
-      throw InputError(selection.table->where("plugin"), "[" + selection.role + "] plugin", e.what());
+      throw InputError(selection.table->where("plugin"), "[" + role + "] plugin", e.what());
     }
-    scene->logs.push_back(std::make_unique<PluginLog>(selection.role + " " + selection.plugin));
+    scene->logs.push_back(std::make_unique<PluginLog>(role + " " + selection.plugin));
     Context context;
     context.plugin_name = selection.plugin;
     context.reference = scene->settings.reference;
     context.log = scene->logs.back().get();
     context.cache_dir = cache_directory().string();
     context.case_dir = scene->case_file.directory().string();
-    const std::string who = selection.role + " plugin '" + selection.plugin + "' (" + infos[selection.plugin].path.string() + ")";
+    const std::string who = role + " plugin '" + selection.plugin + "' (" + infos[selection.plugin].path.string() + ")";
     try {
       object->configure(*selection.table, context);
     } catch (const InputError& e) {

@@ -24,9 +24,12 @@ struct SceneOptions {
 };
 
 struct LoadedPlugin {
-  std::string role, name;
+  Role role;
+  std::string name;
   PluginInfo info;
   std::shared_ptr<Plugin> object;
+  // "fuel plugin 'fuel_sph'", for messages.
+  std::string who() const { return std::string(role_name(role)) + " plugin '" + name + "'"; }
 };
 
 struct Scene {
@@ -38,7 +41,7 @@ struct Scene {
 
   std::shared_ptr<Structure> structure() const;
   std::vector<CoupledLoadModel> load_models() const;
-  const LoadedPlugin* plugin(const std::string& role) const;
+  const LoadedPlugin* plugin(Role role) const;
 
   ~Scene();  // plugins go before their logs
 };
