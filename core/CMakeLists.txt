@@ -7,8 +7,9 @@ target_link_libraries(sloshwing_sdk INTERFACE Eigen3::Eigen)
 target_compile_features(sloshwing_sdk INTERFACE cxx_std_20)
 set_target_properties(sloshwing_sdk PROPERTIES EXPORT_NAME sdk)
 
-# The core: case files, plugin loading, the coupling scheduler and outputs.
-add_library(sloshwing_core STATIC
+# Two layers. The coupling kernel: case files, plugin loading, the coupling scheduler, outputs and
+# the run. It knows no aeroelastic model; everything physical is in the plugins.
+add_library(sloshwing_kernel STATIC
   src/case/case_file.cpp
   src/case/run_settings.cpp
   src/plugins/plugin_loader.cpp
@@ -25,7 +26,18 @@ add_library(sloshwing_core STATIC
   src/run/scene.cpp
   src/run/run.cpp
   src/run/output_lock.cpp
-  src/run/version.cpp
+  src/run/version.cpp)
+target_include_directories(sloshwing_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(sloshwing_kernel
+  PUBLIC sloshwing::sdk spdlog::spdlog HDF5::HDF5
+  PRIVATE tomlplusplus::tomlplusplus Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
+          VTK::CommonCore VTK::CommonDataModel VTK::IOXML OpenMP::OpenMP_CXX)
+target_compile_definitions(sloshwing_kernel PRIVATE SLOSHWING_VERSION="${PROJECT_VERSION}")
+sloshwing_warnings(sloshwing_kernel)
+
+# The tools on top of it: p-k flutter, response analysis, sweeps and boundary searches, and the
+# commands that drive them and their plots.
+add_library(sloshwing_tools STATIC
   src/flutter/theodorsen.cpp
   src/flutter/typical_section.cpp
   src/flutter/aerodynamic_matrix.cpp
@@ -48,23 +60,22 @@ add_library(sloshwing_core STATIC
   src/sweep/sweep_command.cpp
   src/sweep/mpi_world.cpp
   src/sweep/boundary_search.cpp
-  src/run/viz_scripts.cpp
+  src/viz/viz_scripts.cpp
   src/cli/analysis_commands.cpp)
-target_include_directories(sloshwing_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(sloshwing_core
-  PUBLIC sloshwing::sdk spdlog::spdlog
-  PRIVATE tomlplusplus::tomlplusplus Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
-          HDF5::HDF5 VTK::CommonCore VTK::CommonDataModel VTK::IOXML OpenMP::OpenMP_CXX CLI11::CLI11)
+target_link_libraries(sloshwing_tools PUBLIC sloshwing_kernel PRIVATE Boost::headers Boost::filesystem CLI11::CLI11 OpenMP::OpenMP_CXX)
 # The source tree is where `--plot` finds viz/ when run from a build; installs use share/sloshwing/viz.
-target_compile_definitions(sloshwing_core PRIVATE SLOSHWING_VERSION="${PROJECT_VERSION}"
-                           SLOSHWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(sloshwing_tools PRIVATE SLOSHWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Sweeps share their points out over MPI ranks when MPI is there; without it they run on local
 # worker processes only.
 if(TARGET MPI::MPI_C)
-  target_link_libraries(sloshwing_core PRIVATE MPI::MPI_C)
-  target_compile_definitions(sloshwing_core PRIVATE SLOSHWING_HAVE_MPI)
+  target_link_libraries(sloshwing_tools PRIVATE MPI::MPI_C)
+  target_compile_definitions(sloshwing_tools PRIVATE SLOSHWING_HAVE_MPI)
 endif()
-sloshwing_warnings(sloshwing_core)
+sloshwing_warnings(sloshwing_tools)
+
+# Both layers, for the executable and the tests.
+add_library(sloshwing_core INTERFACE)
+target_link_libraries(sloshwing_core INTERFACE sloshwing_tools sloshwing_kernel)
 
 add_executable(sloshwing src/cli/main.cpp)
 target_link_libraries(sloshwing PRIVATE sloshwing_core CLI11::CLI11)

@@ -8,6 +8,8 @@ beating, the trade of fuel models in the flutter loop and the paper's Fig. 5 (su
     /usr/bin/python3 tests/bench/fuelled_study.py --size full --out output/study_full
     mpirun -n 4 /usr/bin/python3 tests/bench/fuelled_study.py --size full --out /shared/study --tasks-only
     /usr/bin/python3 tests/bench/fuelled_study.py --size full --out /shared/study --report-only
+    # two one-thread shares on one 2-core machine, about twice the throughput of one two-thread run:
+    for r in 0 1; do /usr/bin/python3 tests/bench/fuelled_study.py --rank $r/2 --threads 1 --tasks-only & done; wait
     /usr/bin/python3 tests/bench/fuelled_study.py --size smoke --out /tmp/study       # the pipeline, minutes
 
 Every run is a point of `sloshwing boundary` or `sloshwing sweep` in OUT, which skip the points
@@ -107,8 +109,23 @@ PHASE_SPEEDS = [0.8, 0.95, 1.1]
 
 # ---- running ------------------------------------------------------------------------------------
 
+RANK = None  # (rank, ranks) from --rank, else from Open MPI's environment
+
+
 def mpi_rank():
+    if RANK:
+        return RANK
     return int(os.environ.get("OMPI_COMM_WORLD_RANK", "0")), int(os.environ.get("OMPI_COMM_WORLD_SIZE", "1"))
+
+
+def parse_rank(text):
+    try:
+        rank, ranks = (int(x) for x in text.split("/"))
+    except ValueError:
+        raise argparse.ArgumentTypeError("expected R/N, e.g. 0/2")
+    if not 0 <= rank < ranks:
+        raise argparse.ArgumentTypeError("rank R of R/N must be 0 to N-1")
+    return rank, ranks
 
 
 def case_file(name, out):
@@ -302,16 +319,31 @@ def fmt(v, digits=3):
     return "-" if not math.isfinite(v) else ("%." + str(digits) + "g") % v
 
 
+def bounded_and_growing(out, label, mach):
+    """The highest bounded run (limit cycle or neutral) below the lowest growing run, and that
+    growing run, each as (speed index, growth rate), from the search's runs.csv."""
+    rows = [r for r in run_rows(out, label) if abs(float(r["mach"]) - mach) < 1e-9]
+    growing = sorted((float(r["speed_index"]), float(r["growth_rate"])) for r in rows if r["response"] == "growing")
+    top = growing[0][0] if growing else math.inf
+    bounded = sorted((float(r["speed_index"]), float(r["growth_rate"])) for r in rows
+                     if r["response"] in ("limit-cycle", "neutral") and float(r["speed_index"]) < top)
+    return (bounded[-1] if bounded else None), (growing[0] if growing else None)
+
+
 def boundary_table(out, size):
-    lines = ["| configuration | Mach | onset V_f | end of LCO band | crossing | runs | wall time of the search |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| configuration | Mach | onset V_f | end of LCO band | crossing | highest bounded run: V_f (growth /s) | "
+             "lowest growing run: V_f (growth /s) | runs | wall time of the search |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for label in ["frozen", "internal_40", "internal_67", "external_30", "pendulum_40", "internal_40_dx2"]:
         for r in boundary_rows(out, label):
             mach = float(r["mach"])
             minutes = search_seconds(out, label, mach) / 60
             onset = fmt(r["speed_index"]) if r["found"] == "1" else "not found: " + r["problem"]
-            lines.append("| %s | %g | %s | %s | %s | %s | %s min |" % (
-                label, mach, onset, fmt(r["band_end"]), r["crossing"] or "-", r["evaluations"], fmt(minutes)))
+            bounded, growing = bounded_and_growing(out, label, mach)
+            run = lambda x: "%s (%+.3f)" % (fmt(x[0]), x[1]) if x else "-"
+            lines.append("| %s | %g | %s | %s | %s | %s | %s | %s | %s min |" % (
+                label, mach, onset, fmt(r["band_end"]), r["crossing"] or "-", run(bounded), run(growing),
+                r["evaluations"], fmt(minutes)))
     return lines
 
 
@@ -368,18 +400,47 @@ def plot_boundaries(out, figures):
 
 
 def plot_lco_amplitude(out, figures):
+    """The paper's Fig. 24: the amplitude each bounded run (limit cycle or neutral) holds at the end
+    of its record, against the speed index; growing runs as open markers at the amplitude where
+    their record ends (or where limit_alpha_deg stopped them), which is no limit cycle."""
     fig, ax = plt.subplots(figsize=(6, 4))
     for label, color in (("internal_40", "C0"), ("internal_67", "C1")):
         rows = [r for r in run_rows(out, label) if abs(float(r["mach"]) - PHASE_MACH) < 1e-9]
-        lco = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows if r["response"] == "limit-cycle")
-        if lco:
-            ax.plot(*zip(*lco), "o-", color=color, label=label.replace("_", " ") + " %")
+        name = label.replace("_", " ") + " %"
+        bounded = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows
+                         if r["response"] in ("limit-cycle", "neutral"))
+        growing = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows if r["response"] == "growing")
+        if bounded:
+            ax.plot(*zip(*bounded), "o-", color=color, label=name + ": bounded (LCO or neutral)")
+        if growing:
+            ax.plot(*zip(*growing), "o", mfc="none", color=color, label=name + ": growing (end of record)")
+    ax.set_yscale("log")
     ax.set_xlabel("speed index V_f")
-    ax.set_ylabel("LCO amplitude of alpha [rad]")
+    ax.set_ylabel("amplitude of alpha [rad]")
     ax.grid(alpha=0.3)
-    ax.legend()
-    ax.set_title("LCO amplitude, M %g (the paper's Fig. 24)" % PHASE_MACH)
+    ax.legend(fontsize=7)
+    ax.set_title("amplitude against speed index, M %g (the paper's Fig. 24)" % PHASE_MACH)
     return save(fig, figures, "lco_amplitude.png")
+
+
+def plot_growth(out, figures):
+    """Growth rate of the pitch response against the speed index at M 0.825: where it crosses
+    zero is the onset; how flat it stays above is how soft the crossing is."""
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    styles = {"frozen": ("k", "s"), "internal_40": ("C0", "o"), "internal_67": ("C1", "^"),
+              "external_30": ("C2", "v"), "pendulum_40": ("C3", "x"), "internal_40_dx2": ("C4", "+")}
+    for label, (color, marker) in styles.items():
+        rows = sorted((float(r["speed_index"]), float(r["growth_rate"])) for r in run_rows(out, label)
+                      if abs(float(r["mach"]) - PHASE_MACH) < 1e-9 and r["growth_rate"] not in ("", "nan"))
+        if rows:
+            ax.plot(*zip(*rows), marker=marker, color=color, lw=0.8, label=label.replace("_", " "))
+    ax.axhline(0, color="0.5", lw=0.8)
+    ax.set_xlabel("speed index V_f")
+    ax.set_ylabel("growth rate of alpha's rms [1/s]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title("growth rate against speed index, M %g" % PHASE_MACH)
+    return save(fig, figures, "growth_rates.png")
 
 
 def plot_phase(out, figures):
@@ -505,8 +566,8 @@ def save(fig, figures, name):
 
 def report(exe, out, size, command):
     figures = os.path.join(out, "figures")
-    made = [plot_boundaries(out, figures), plot_lco_amplitude(out, figures), plot_phase(out, figures),
-            plot_beating(out, figures)] + slam_pair(exe, out, figures)
+    made = [plot_boundaries(out, figures), plot_growth(out, figures), plot_lco_amplitude(out, figures),
+            plot_phase(out, figures), plot_beating(out, figures)] + slam_pair(exe, out, figures)
     lines = ["# Fuelled flutter study (%s)" % size, "", "Made by `%s` on %s." % (command, time.strftime("%Y-%m-%d")),
              "", "## Boundaries", ""] + boundary_table(out, size)
     lines += ["", "## Fuel models in the flutter loop (M %g, 40 %%)" % PHASE_MACH, ""] + trade_table(out, size)
@@ -525,10 +586,14 @@ def main():
     ap.add_argument("--size", choices=sorted(SIZES), default="reduced")
     ap.add_argument("--out", default=os.path.join(ROOT, "output", "study"))
     ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per run (default: all)")
+    ap.add_argument("--rank", type=parse_rank, metavar="R/N",
+                    help="take task share R of N without MPI (e.g. two processes 0/2 and 1/2 on one machine)")
     what = ap.add_mutually_exclusive_group()
     what.add_argument("--tasks-only", action="store_true", help="run this rank's tasks, write no report")
     what.add_argument("--report-only", action="store_true", help="write the report from the runs in OUT")
     args = ap.parse_args()
+    global RANK
+    RANK = args.rank
     out = os.path.abspath(args.out)
     if not args.report_only:
         run_tasks(args.sloshwing, out, args.size, args.threads)

@@ -4,7 +4,7 @@
 #include "analysis/response_analysis.hpp"
 #include "analysis/tank_acceleration.hpp"
 #include "io/hdf5_handle.hpp"
-#include "run/viz_scripts.hpp"
+#include "viz/viz_scripts.hpp"
 #include "sweep/boundary_search.hpp"
 #include "sweep/sweep_command.hpp"
 #include "sweep/sweep_grid.hpp"

@@ -1,6 +1,6 @@
 #include "flutter/flutter_plot.hpp"
 
-#include "run/viz_scripts.hpp"
+#include "viz/viz_scripts.hpp"
 #include "sweep/sweep_grid.hpp"
 
 namespace sloshwing::flutter {

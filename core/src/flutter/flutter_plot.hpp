@@ -1,5 +1,5 @@
 #pragma once
-// `sloshwing flutter --plot`: runs viz/plot_flutter.py on the CSV (see run/viz_scripts.hpp for
+// `sloshwing flutter --plot`: runs viz/plot_flutter.py on the CSV (see viz/viz_scripts.hpp for
 // where the script and the Python come from).
 #include "flutter/flutter_point.hpp"
 

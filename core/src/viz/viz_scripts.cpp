@@ -1,4 +1,4 @@
-#include "run/viz_scripts.hpp"
+#include "viz/viz_scripts.hpp"
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <spdlog/spdlog.h>
