@@ -377,20 +377,32 @@ def trade_table(out, size):
     return lines
 
 
-def plot_boundaries(out, figures):
+def plot_boundaries(out, figures, size):
+    """Onset against Mach for each tank, the band of limit cycles above it as a bar, and an arrow
+    at the top of the interval where no run in it grew (the boundary lies higher)."""
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     styles = {"frozen": ("k", "s", "frozen fuel (= unfuelled, fixed totals)"), "internal_40": ("C0", "o", "internal 40 %"),
               "internal_67": ("C1", "^", "internal 67 %"), "external_30": ("C2", "v", "external 30 %")}
-    for label, (color, marker, name) in styles.items():
-        rows = sorted((r for r in boundary_rows(out, label) if r["found"] == "1"), key=lambda r: float(r["mach"]))
-        if not rows:
-            continue
-        m = [float(r["mach"]) for r in rows]
-        onset = [float(r["speed_index"]) for r in rows]
-        end = [float(r["band_end"]) if r["band_end"] else float("nan") for r in rows]
-        ax.plot(m, onset, marker=marker, color=color, label=name + ": onset")
-        if any(math.isfinite(e) and e > o for e, o in zip(end, onset)):
-            ax.fill_between(m, onset, end, color=color, alpha=0.2, label=name + ": LCO band")
+    top = SIZES[size]["speeds"][1]
+    for k, (label, (color, marker, name)) in enumerate(styles.items()):
+        rows = sorted(boundary_rows(out, label), key=lambda r: float(r["mach"]))
+        found = [r for r in rows if r["found"] == "1"]
+        shift = 0.002 * (k - 1.5)  # side by side where the markers would overlap
+        if found:
+            ax.plot([float(r["mach"]) + shift for r in found], [float(r["speed_index"]) for r in found],
+                    marker=marker, color=color, label=name + ": onset")
+        for r in found:
+            end = float(r["band_end"]) if r["band_end"] else top
+            if end > float(r["speed_index"]):
+                ax.plot([float(r["mach"]) + shift] * 2, [float(r["speed_index"]), end], color=color, lw=6,
+                        alpha=0.3, solid_capstyle="butt", label=name + ": limit cycles")
+        for r in rows:
+            if r["found"] != "1" and "no crossing" in r["problem"]:
+                ax.annotate("", xy=(float(r["mach"]) + shift, top + 0.08), xytext=(float(r["mach"]) + shift, top),
+                            arrowprops=dict(arrowstyle="->", color=color))
+                ax.plot(float(r["mach"]) + shift, top, marker=marker, color=color, mfc="none",
+                        label=name + ": decaying up to V_f %g" % top)
+    ax.set_ylim(top=max(ax.get_ylim()[1], top + 0.12))  # room for the arrows
     ax.set_xlabel("Mach number")
     ax.set_ylabel("speed index V_f")
     ax.grid(alpha=0.3)
@@ -566,7 +578,7 @@ def save(fig, figures, name):
 
 def report(exe, out, size, command):
     figures = os.path.join(out, "figures")
-    made = [plot_boundaries(out, figures), plot_growth(out, figures), plot_lco_amplitude(out, figures),
+    made = [plot_boundaries(out, figures, size), plot_growth(out, figures), plot_lco_amplitude(out, figures),
             plot_phase(out, figures), plot_beating(out, figures)] + slam_pair(exe, out, figures)
     lines = ["# Fuelled flutter study (%s)" % size, "", "Made by `%s` on %s." % (command, time.strftime("%Y-%m-%d")),
              "", "## Boundaries", ""] + boundary_table(out, size)
