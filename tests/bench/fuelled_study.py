@@ -377,6 +377,14 @@ def trade_table(out, size):
     return lines
 
 
+def label_axes(ax, xlabel, ylabel, title):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title(title)
+
+
 def plot_boundaries(out, figures, size):
     """Onset against Mach for each tank, the band of limit cycles above it as a bar, and an arrow
     at the top of the interval where no run in it grew (the boundary lies higher)."""
@@ -403,11 +411,7 @@ def plot_boundaries(out, figures, size):
                 ax.plot(float(r["mach"]) + shift, top, marker=marker, color=color, mfc="none",
                         label=name + ": decaying up to V_f %g" % top)
     ax.set_ylim(top=max(ax.get_ylim()[1], top + 0.12))  # room for the arrows
-    ax.set_xlabel("Mach number")
-    ax.set_ylabel("speed index V_f")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    ax.set_title("flutter boundaries by time marching")
+    label_axes(ax, "Mach number", "speed index V_f", "flutter boundaries by time marching")
     return save(fig, figures, "boundaries.png")
 
 
@@ -427,11 +431,8 @@ def plot_lco_amplitude(out, figures):
         if growing:
             ax.plot(*zip(*growing), "o", mfc="none", color=color, label=name + ": growing (end of record)")
     ax.set_yscale("log")
-    ax.set_xlabel("speed index V_f")
-    ax.set_ylabel("amplitude of alpha [rad]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    ax.set_title("amplitude against speed index, M %g (the paper's Fig. 24)" % PHASE_MACH)
+    label_axes(ax, "speed index V_f", "amplitude of alpha [rad]",
+               "amplitude against speed index, M %g (the paper's Fig. 24)" % PHASE_MACH)
     return save(fig, figures, "lco_amplitude.png")
 
 
@@ -447,11 +448,7 @@ def plot_growth(out, figures):
         if rows:
             ax.plot(*zip(*rows), marker=marker, color=color, lw=0.8, label=label.replace("_", " "))
     ax.axhline(0, color="0.5", lw=0.8)
-    ax.set_xlabel("speed index V_f")
-    ax.set_ylabel("growth rate of alpha's rms [1/s]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    ax.set_title("growth rate against speed index, M %g" % PHASE_MACH)
+    label_axes(ax, "speed index V_f", "growth rate of alpha's rms [1/s]", "growth rate against speed index, M %g" % PHASE_MACH)
     return save(fig, figures, "growth_rates.png")
 
 
