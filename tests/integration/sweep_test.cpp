@@ -47,7 +47,14 @@ TEST(Sweep, MpiRanksGiveTheSameSummaryAsLocalProcesses) {
   auto r = run_sloshwing("sweep " + quote(case_file) + " " + grid + " --jobs 2 --out " + quote((dir / "local").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Open MPI refuses root without these and more ranks than cores without --oversubscribe.
-  r = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 SLOSHWING_PLUGIN_PATH=" +
+  std::string ranks_env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
+#if defined(__SANITIZE_ADDRESS__)
+  // Open MPI never frees what MPI_Init allocates, and it unloads its components before
+  // LeakSanitizer reports, so those leaks have no module name to suppress them by. The ranks run
+  // without leak checking; address and undefined-behaviour checks stay on.
+  ranks_env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+#endif
+  r = run_shell(ranks_env + "SLOSHWING_PLUGIN_PATH=" +
                 quote(SLOSHWING_TEST_PLUGIN_DIR) + " mpirun --oversubscribe -n 3 " + quote(SLOSHWING_EXE) + " sweep " +
                 quote(case_file) + " " + grid + " --jobs 1 --out " + quote((dir / "mpi").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
