@@ -249,14 +249,14 @@ ResponseSummary analyze_open_history(const std::filesystem::path& file, const Re
 }  // namespace
 
 HistorySeries read_history_series(const std::filesystem::path& file, const std::string& quantity) {
-  return io::read_user_file(file, "history file", [&]() -> HistorySeries {
+  return io::read_history_file(file, [&]() -> HistorySeries {
     const OpenHistory h = open_history(file);
     return {io::read_doubles(h.history.get(), "t"), read_quantity(h.history.get(), quantity, file)};
   });
 }
 
 ResponseSummary analyze_history(const std::filesystem::path& file, const ResponseOptions& options) {
-  return io::read_user_file(file, "history file", [&] { return analyze_open_history(file, options); });
+  return io::read_history_file(file, [&] { return analyze_open_history(file, options); });
 }
 
 }  // namespace sloshwing::analysis

@@ -63,7 +63,7 @@ TankAccelerationOfRun read_tank_acceleration(const std::filesystem::path& histor
 }  // namespace
 
 TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction) {
-  return io::read_user_file(history, "history file", [&] { return read_tank_acceleration(history, skip_fraction); });
+  return io::read_history_file(history, [&] { return read_tank_acceleration(history, skip_fraction); });
 }
 
 }  // namespace sloshwing::analysis

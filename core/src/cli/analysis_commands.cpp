@@ -182,7 +182,7 @@ void print_tank_acceleration(const std::string& history, double skip) {
 
 // The reference period the history stores (2 pi / omega_alpha for pitch_plunge), NaN if none.
 double reference_period_of(const std::string& history) {
-  return io::read_user_file(history, "history file", [&] {
+  return io::read_history_file(history, [&] {
     const io::Handle f = io::open_file(history, false);
     return io::attribute_exists(f.get(), "reference_period") ? io::read_double_attribute(f.get(), "reference_period")
                                                                : NAN;

@@ -79,6 +79,7 @@ int list_plugins(const CommonOptions& o) {
 // the threads and the coupling iterations, so it is measured rather than modelled.
 void print_trial_steps(Scheduler& scheduler, const TimeGrid& grid, long trial_steps, double initialisation) {
   const long n = std::min(trial_steps, grid.steps);
+  if (n < 1) return;  // a case of no steps has no run time to estimate
   const auto start = std::chrono::steady_clock::now();
   long iterations = 0;
   for (long k = 0; k < n; ++k) iterations += scheduler.step(grid.dt).iterations;

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sloshwing/errors.hpp"
@@ -109,6 +110,11 @@ auto read_user_file(const std::filesystem::path& path, const std::string& kind, 
   } catch (const Hdf5Error& e) {
     throw InputError(kind + " '" + path.string() + "' is damaged or incomplete: " + e.what());
   }
+}
+// read_user_file for a history file: "history file '<path>' ...".
+template <class Read>
+auto read_history_file(const std::filesystem::path& path, Read&& read) -> decltype(read()) {
+  return read_user_file(path, "history file", std::forward<Read>(read));
 }
 // Flushes the whole file to the operating system (H5F_SCOPE_GLOBAL).
 void flush_file(hid_t file);

@@ -276,7 +276,7 @@ HistoryFile HistoryFile::resume(const std::filesystem::path& path, long keep_row
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw InputError(where + " does not exist, so the restarted run cannot continue it");
-  return read_user_file(path, "history file", [&] { return resume_open(path, keep_rows); });
+  return read_history_file(path, [&] { return resume_open(path, keep_rows); });
 }
 
 HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long keep_rows) {
