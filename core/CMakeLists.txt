@@ -38,7 +38,6 @@ sloshwing_warnings(sloshwing_kernel)
 # The tools on top of it: p-k flutter, response analysis, sweeps and boundary searches, and the
 # commands that drive them and their plots.
 add_library(sloshwing_tools STATIC
-  src/flutter/theodorsen.cpp
   src/flutter/typical_section.cpp
   src/flutter/aerodynamic_matrix.cpp
   src/flutter/pk_solver.cpp

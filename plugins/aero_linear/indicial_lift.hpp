@@ -21,6 +21,8 @@
 // (Prandtl-Glauert), and the indicial exponents by beta^2, as in Leishman's compressible form of
 // the Jones function. The non-circulatory terms are left incompressible: their exact compressible
 // form decays within a few chord-lengths of travel and matters little for flutter.
+#include <sloshwing/toolkit/theodorsen.hpp>
+
 #include <array>
 #include <cmath>
 
@@ -31,10 +33,9 @@ struct FlowScales {
   double beta = 1;  // sqrt(1 - M^2); 1 when incompressible
 };
 
-// R.T. Jones (1940) two-exponential fit of Wagner's function.
-struct WagnerApproximation {
-  double A1 = 0.165, b1 = 0.0455, A2 = 0.335, b2 = 0.3;
-};
+// R.T. Jones's (1940) two-exponential fit of Wagner's function, the toolkit's, whose frequency
+// response is the Theodorsen function `sloshwing flutter --theodorsen jones` uses.
+using sloshwing::WagnerApproximation;
 
 // The kinematics the loads depend on, in the section's convention (h down, alpha nose-up).
 struct SectionKinematics {

@@ -176,6 +176,14 @@ class PitchPlunge final : public Structure {
 
   double reference_period() const override { return 2 * std::numbers::pi / omega_alpha_; }
 
+  // As configured: the dry section with f_s by hand, or, with section_properties = "with_fuel",
+  // the section whose fuel carry_fuel has taken out. Before carry_fuel (sloshwing flutter loads no
+  // fuel plugin) a "with_fuel" section is the total system with its fuel frozen, f_s = 1.
+  LinearSection linear_section() const override {
+    return (with_fuel_ && fuel_mass_ > 0) ? dry_.linear(params_.mass_ratio, fuel_mass_factor_)
+                                          : SectionMatrices::of(params_).linear(params_.mass_ratio, fuel_mass_factor_);
+  }
+
   void scalars(ScalarSink& out) const override {
     out.add("h", committed_.q(0));
     out.add("alpha", committed_.q(1));

@@ -1,6 +1,7 @@
 #pragma once
-// The 2-DOF pitch-plunge typical section of Isogai (1979), non-dimensional as in Alonso & Jameson
-// (1994) and Hall et al. (2015), Eqs. 21-22:
+// The 2-DOF pitch-plunge typical section of Isogai (1979) integrated in time; its parameters and
+// matrices are the toolkit's (sloshwing/toolkit/typical_section.hpp), in the form of Hall et al.
+// (2015), Eqs. 21-22:
 //
 //   [1  x_a ] {h}''   + f_s [(w_h/w_a)^2  0   ] {h}   = {F_h}
 //   [x_a r_a^2] {a}''        [0          r_a^2] {a}     {F_a}
@@ -12,15 +13,19 @@
 // about the elastic axis):  F_h = -Fy / (m_d b w_a^2),  F_a = Mz / (m_d b^2 w_a^2).
 // For aerodynamic loads this is exactly f_s (V_f^2/pi) {-C_l, 2 C_m} with C_m on the chord 2b.
 #include <sloshwing/motion.hpp>
-#include <sloshwing/toolkit/section_parameters.hpp>
 #include <sloshwing/toolkit/newmark.hpp>
+#include <sloshwing/toolkit/typical_section.hpp>
 
+#include <array>
 #include <cmath>
 
 namespace sloshwing::pitch_plunge {
 
 
-// The section parameters are the SDK's (shared with the p-k solver).
+// The section's parameters and matrices are the toolkit's (sloshwing/toolkit/typical_section.hpp),
+// shared with the p-k flutter solver through Structure::linear_section.
+using sloshwing::FuelledSection;
+using sloshwing::SectionMatrices;
 using sloshwing::SectionParameters;
 
 // Dimensional scales of the section.
@@ -29,61 +34,6 @@ struct SectionScales {
   double omega_alpha;  // w_a [rad/s]
   double dry_mass;     // m_d [kg/m]
 };
-
-// The non-dimensional matrices of the section: mass normalised by the dry mass m_d, time by
-// omega_alpha. With fuel whose totals are given (the paper's choice), the mass matrix is the dry
-// section's and the springs are those of the total system; see fuelled_matrices below.
-struct SectionMatrices {
-  double x_alpha = 1.8, r_alpha_sq = 3.48;  // the structure's own static imbalance and inertia
-  double k_h = 1, k_alpha = 3.48;           // plunge and pitch stiffnesses
-  double m_h = 1, m_alpha = 3.48;           // the masses the damping ratios refer to
-  double zeta_h = 0, zeta_alpha = 0;
-
-  // The parameters as given: x_alpha, r_alpha^2 of the dry section, f_s by hand.
-  static SectionMatrices of(const SectionParameters& p) {
-    SectionMatrices m;
-    m.x_alpha = p.static_imbalance;
-    m.r_alpha_sq = p.radius_of_gyration_sq;
-    m.k_h = p.fuel_mass_factor * p.frequency_ratio * p.frequency_ratio;
-    m.k_alpha = p.fuel_mass_factor * p.radius_of_gyration_sq;
-    m.m_h = 1;
-    m.m_alpha = p.radius_of_gyration_sq;
-    m.zeta_h = p.damping_ratio_h;
-    m.zeta_alpha = p.damping_ratio_alpha;
-    return m;
-  }
-};
-
-// The dry section of a total (wing plus fuel at rest) whose mu, x_alpha and r_alpha^2 are `total`:
-// m_d = M - m_f, S_d = S - m_f x_f, I_d = I - I_f (the fuel's inertia about the elastic axis), so
-// that frozen fuel gives back exactly the total system, whose springs the section keeps
-// (K_h = M w_h^2, K_alpha = I w_alpha^2). In units of m_d: f_s = M / m_d,
-//   x_d = f_s x_alpha - (f_s - 1) x_f / b,  r_d^2 = f_s r_alpha^2 - I_f / (m_d b^2),
-//   k_h = f_s (w_h/w_a)^2,  k_alpha = f_s r_alpha^2;
-// damping ratios refer to the total's uncoupled modes. `fuel_mass` etc. are the sums over the
-// fuel plugins; `total_mass` is mu pi rho b^2.
-struct FuelledSection {
-  SectionMatrices matrices;
-  double fuel_mass_factor = 1;  // f_s
-  double dry_mass = 0;          // [kg/m]
-};
-inline FuelledSection fuelled_matrices(const SectionParameters& total, double total_mass, double b, double fuel_mass,
-                                       double fuel_moment_x, double fuel_inertia) {
-  FuelledSection f;
-  f.dry_mass = total_mass - fuel_mass;
-  const double fs = total_mass / f.dry_mass, md = f.dry_mass;
-  f.fuel_mass_factor = fs;
-  SectionMatrices& m = f.matrices;
-  m.x_alpha = fs * total.static_imbalance - fuel_moment_x / (md * b);
-  m.r_alpha_sq = fs * total.radius_of_gyration_sq - fuel_inertia / (md * b * b);
-  m.k_h = fs * total.frequency_ratio * total.frequency_ratio;
-  m.k_alpha = fs * total.radius_of_gyration_sq;
-  m.m_h = fs;
-  m.m_alpha = fs * total.radius_of_gyration_sq;
-  m.zeta_h = total.damping_ratio_h;
-  m.zeta_alpha = total.damping_ratio_alpha;
-  return f;
-}
 
 class Section {
  public:
@@ -94,11 +44,14 @@ class Section {
   Section() = default;
   Section(const SectionParameters& p, const SectionScales& s) : Section(SectionMatrices::of(p), s) {}
   Section(const SectionMatrices& p, const SectionScales& s) : scales_(s) {
-    Integrator::Matrix M, C, K;
-    M << 1, p.x_alpha, p.x_alpha, p.r_alpha_sq;
-    K << p.k_h, 0, 0, p.k_alpha;
-    C << 2 * p.zeta_h * std::sqrt(p.k_h * p.m_h), 0, 0, 2 * p.zeta_alpha * std::sqrt(p.k_alpha * p.m_alpha);
-    integrator_ = Integrator(M, C, K);
+    // The matrices as the toolkit states them (mass ratio and f_s do not enter the equations).
+    const LinearSection q = p.linear(0, 1);
+    const auto matrix = [](const std::array<double, 4>& a) {
+      Integrator::Matrix m;
+      m << a[0], a[1], a[2], a[3];
+      return m;
+    };
+    integrator_ = Integrator(matrix(q.mass), matrix(q.damping), matrix(q.stiffness));
   }
 
   Vector forcing(const Loads& l) const {

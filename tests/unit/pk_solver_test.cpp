@@ -5,7 +5,6 @@
 #include "flutter/flutter_point.hpp"
 #include "flutter/pk_solver.hpp"
 #include "flutter/static_divergence.hpp"
-#include "flutter/theodorsen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,11 +16,12 @@
 
 namespace {
 
+using namespace sloshwing;
 using namespace sloshwing::flutter;
 constexpr double pi = std::numbers::pi;
 
-TypicalSection isogai_case_a() { return TypicalSection{60, 1.8, 3.48, 1.0, -2.0}; }
-TypicalSection hodges_pierce() { return TypicalSection{20, 0.1, 0.24, 0.4, -0.2}; }
+TypicalSection isogai_case_a() { return section_of({60, 1.8, 3.48, 1.0}, -2.0); }
+TypicalSection hodges_pierce() { return section_of({20, 0.1, 0.24, 0.4}, -0.2); }
 
 TEST(Theodorsen, QuasiSteadyAndHighFrequencyLimits) {
   EXPECT_EQ(theodorsen_exact(0.0), std::complex<double>(1.0));
@@ -130,7 +130,7 @@ TEST(PkSolver, ZeroSpeedGivesTheWindOffFrequencies) {
 TEST(PkSolver, StructuralDampingAndFuelFactorFollowThePlugin) {
   // Without static imbalance the modes are the uncoupled ones: damping ratios as given, and
   // frequencies sqrt(f_s) sigma and sqrt(f_s) (f_s scales the stiffness).
-  TypicalSection s{20, 0.0, 0.25, 0.5, -0.2, 1.5, 0.02, 0.05};
+  const TypicalSection s = section_of({20, 0.0, 0.25, 0.5, 1.5, 0.02, 0.05}, -0.2);
   const ModeRoots modes = wind_off_modes(s);
   const double omega_h = std::sqrt(1.5) * 0.5, omega_alpha = std::sqrt(1.5);
   EXPECT_NEAR(std::abs(modes[0].p), omega_h, 1e-12);
@@ -146,7 +146,7 @@ TEST(PkSolver, LowSpeedLimitCarriesTheAirsApparentMass) {
   const StructuralMatrices m = structural_matrices(s);
   Eigen::Matrix2d apparent;
   apparent << 1, -s.elastic_axis, -s.elastic_axis, 0.125 + s.elastic_axis * s.elastic_axis;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> loaded(m.stiffness, m.mass + apparent / s.mass_ratio);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> loaded(m.stiffness, m.mass + apparent / s.mass_ratio());
   const PkResult sweep = solve_pk(s, AeroOptions{}, {1e-5});
   for (int i = 0; i < mode_count; ++i) {
     EXPECT_NEAR(sweep.roots[0][i].frequency_ratio(), std::sqrt(loaded.eigenvalues()(i)), 1e-4) << i;
@@ -216,8 +216,7 @@ TEST(FlutterPoint, NoneBelowTheFlutterSpeed) {
 }
 
 TEST(FlutterPoint, StructuralDampingRaisesTheFlutterSpeed) {
-  TypicalSection damped = hodges_pierce();
-  damped.damping_ratio_h = damped.damping_ratio_alpha = 0.02;
+  const TypicalSection damped = section_of({20, 0.1, 0.24, 0.4, 1.0, 0.02, 0.02}, -0.2);
   const auto speeds = speed_range(0, 4, 81);
   const auto bare = find_flutter(hodges_pierce(), AeroOptions{}, solve_pk(hodges_pierce(), AeroOptions{}, speeds));
   const auto with_damping = find_flutter(damped, AeroOptions{}, solve_pk(damped, AeroOptions{}, speeds));

@@ -19,8 +19,8 @@ namespace {
 using namespace sloshwing::flutter;
 using namespace sloshwing::test;
 
-TypicalSection hodges_pierce() { return TypicalSection{20, 0.1, 0.24, 0.4, -0.2}; }
-TypicalSection isogai_case_a() { return TypicalSection{60, 1.8, 3.48, 1.0, -2.0}; }
+TypicalSection hodges_pierce() { return section_of({20, 0.1, 0.24, 0.4}, -0.2); }
+TypicalSection isogai_case_a() { return section_of({60, 1.8, 3.48, 1.0}, -2.0); }
 
 FlutterPoint flutter_of(const TypicalSection& s, const AeroOptions& aero) {
   const auto point = find_flutter(s, aero);
@@ -52,7 +52,7 @@ TEST(PkFlutter, HodgesPierceSection) {
             << ", k = " << f.reduced_frequency << ", mode " << f.mode + 1 << "\n";
   EXPECT_NEAR(f.speed_index, 2.17, 0.02);
   EXPECT_EQ(f.mode, 1);
-  EXPECT_GT(f.frequency_ratio, s.frequency_ratio);  // between the two wind-off frequencies 0.40 and 1.03
+  EXPECT_GT(f.frequency_ratio, wind_off_modes(s)[0].frequency_ratio());  // between the two wind-off frequencies 0.40 and 1.03
   EXPECT_LT(f.frequency_ratio, 1.0);
   EXPECT_LT(harmonic_determinant(s, AeroOptions{}, f), 1e-7);
   EXPECT_GT(harmonic_determinant(s, AeroOptions{}, f, 1.01), 1e-5);
@@ -80,7 +80,7 @@ TEST(PkFlutter, JonesApproximationMovesTheFlutterSpeedByUnderOnePercent) {
   const AeroOptions jones{TheodorsenModel::jones};
   for (const TypicalSection& s : {hodges_pierce(), isogai_case_a()}) {
     const double exact = flutter_of(s, AeroOptions{}).speed_index, approximate = flutter_of(s, jones).speed_index;
-    std::cout << "mu " << s.mass_ratio << ": exact " << exact << ", Jones " << approximate << "\n";
+    std::cout << "mu " << s.mass_ratio() << ": exact " << exact << ", Jones " << approximate << "\n";
     EXPECT_NEAR(approximate / exact, 1.0, 0.01);
     EXPECT_NE(approximate, exact);
   }
@@ -170,6 +170,15 @@ TEST(PkFlutter, CommandReportsTheReferenceCase) {
   r = run_sloshwing("flutter --mass-ratio 20 --xa 0.1 --ra2 0.24 --sigma 0.4");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--a"), std::string::npos) << r.output;
+
+  // The section comes from the structure plugin (Structure::linear_section): one that states no
+  // linear section is refused at its plugin line, naming it.
+  r = run_sloshwing("flutter " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/slosh_box.toml") +
+                    " --set reference.elastic_axis=0 --out " + quote(out.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("[structure] plugin: sloshwing flutter analyses a structure that states its equations as a "
+                          "linear pitch-plunge section"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'hinged_box' does not"), std::string::npos) << r.output;
 
   // The case is also a valid time-domain case.
   r = run_sloshwing("run " + quote(case_file) + " -q --no-progress --set simulation.periods=1 --out " +

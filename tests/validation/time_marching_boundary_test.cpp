@@ -46,7 +46,7 @@ double run_boundary(const std::string& case_name, const std::string& arguments) 
 }
 
 TEST(TimeMarchingBoundary, IsogaiCaseAIncompressibleMatchesPk) {
-  const TypicalSection s{60, 1.8, 3.48, 1.0, -2.0};  // mu, x_alpha, r_alpha^2, w_h/w_a, a
+  const TypicalSection s = section_of({60, 1.8, 3.48, 1.0}, -2.0);  // mu, x_alpha, r_alpha^2, w_h/w_a; a
   const double exact = find_flutter(s, AeroOptions{}).value().flutter_speed_index;
   const double jones = find_flutter(s, AeroOptions{TheodorsenModel::jones}).value().flutter_speed_index;
   const double marched = run_boundary("isogai_linear_flutter.toml", "--vf 2.0,2.8");
@@ -59,7 +59,7 @@ TEST(TimeMarchingBoundary, IsogaiCaseAIncompressibleMatchesPk) {
 TEST(TimeMarchingBoundary, HodgesPierceSectionMatchesPk) {
   // cases/hodges_pierce_pk.toml fixes omega_alpha = 62.83 rad/s and b = 1 m, so the search runs on
   // the free-stream speed U and V = U / (b omega_alpha).
-  const TypicalSection s{20, 0.1, 0.24, 0.4, -0.2};
+  const TypicalSection s = section_of({20, 0.1, 0.24, 0.4}, -0.2);
   const double exact = find_flutter(s, AeroOptions{}).value().speed_index;
   const double jones = find_flutter(s, AeroOptions{TheodorsenModel::jones}).value().speed_index;
   const double marched = run_boundary("hodges_pierce_pk.toml",

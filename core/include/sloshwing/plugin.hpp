@@ -10,6 +10,7 @@
 // hook that a plugin does not provide fails loudly (NotProvided) when the case needs it.
 #include <sloshwing/context.hpp>
 #include <sloshwing/errors.hpp>
+#include <sloshwing/linear_section.hpp>
 #include <sloshwing/mass.hpp>
 #include <sloshwing/motion.hpp>
 #include <sloshwing/output.hpp>
@@ -92,6 +93,13 @@ class SLOSHWING_VISIBLE Structure : public Plugin {
   // The period [s] that "steps_per_period" and "periods" in [simulation] refer to.
   virtual double reference_period() const {
     throw NotProvided("this structure plugin has no reference period; give [simulation] dt and end_time in seconds");
+  }
+  // The structure's own linear equations of motion as a pitch-plunge section (linear_section.hpp),
+  // at the state configure() leaves, for `sloshwing flutter`: it configures the [structure] table of
+  // a case and asks for this once, without initialising anything or loading other plugins. A
+  // structure that is not such a section leaves the default, and the flutter command refuses it.
+  virtual LinearSection linear_section() const {
+    throw NotProvided("this structure plugin does not state its equations as a linear pitch-plunge section");
   }
 };
 

@@ -66,6 +66,8 @@ CouplingSettings read_coupling(const Params* table) {
   return s;
 }
 
+}  // namespace
+
 ReferenceScales read_reference(const Params* table, const CaseFile& c) {
   ReferenceScales r;
   r.source = c.path.string();
@@ -99,8 +101,6 @@ ReferenceScales read_reference(const Params* table, const CaseFile& c) {
   return r;
 }
 
-}  // namespace
-
 RunSettings read_run_settings(const CaseFile& c) {
   RunSettings s;
   const Params* simulation = c.table("simulation");
@@ -109,6 +109,13 @@ RunSettings read_run_settings(const CaseFile& c) {
   s.coupling = read_coupling(c.table("coupling"));
   s.reference = read_reference(c.table("reference"), c);
 
+  s.roles = read_roles(c);
+  s.plugin_path = read_plugin_path(c);
+  return s;
+}
+
+std::vector<RoleSelection> read_roles(const CaseFile& c) {
+  std::vector<RoleSelection> roles;
   for (Role role : {Role::structure, Role::aerodynamics, Role::fuel}) {  // the scene's order
     const Params* t = c.table(role_name(role));
     if (!t) {
@@ -117,8 +124,13 @@ RunSettings read_run_settings(const CaseFile& c) {
                          "required table is missing: every scene has a structure (use plugin = \"prescribed\" for forced motion)");
       continue;
     }
-    s.roles.push_back({role, t->get_string("plugin"), t});
+    roles.push_back({role, t->get_string("plugin"), t});
   }
+  return roles;
+}
+
+std::vector<std::filesystem::path> read_plugin_path(const CaseFile& c) {
+  std::vector<std::filesystem::path> path;
   if (c.root.has("plugin_path")) {
     const auto& entry = c.root.entries().at("plugin_path");
     std::vector<std::string> dirs;
@@ -131,14 +143,14 @@ RunSettings read_run_settings(const CaseFile& c) {
         const std::string part = d.substr(start, end == std::string::npos ? std::string::npos : end - start);
         if (!part.empty()) {
           std::filesystem::path dir(part);
-          s.plugin_path.push_back(dir.is_absolute() ? dir : c.directory() / dir);
+          path.push_back(dir.is_absolute() ? dir : c.directory() / dir);
         }
         if (end == std::string::npos) break;
         start = end + 1;
       }
     }
   }
-  return s;
+  return path;
 }
 
 }  // namespace sloshwing

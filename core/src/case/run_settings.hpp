@@ -77,4 +77,11 @@ struct RunSettings {
 // Reads and validates the core's tables. Throws InputError naming file, line and key.
 RunSettings read_run_settings(const CaseFile& case_file);
 
+// The parts of it, for tools that need no [simulation] (`sloshwing flutter`): the [reference]
+// table (or the defaults when `table` is null), the role tables in the scene's order (a structure
+// is required), and the case's plugin_path made absolute.
+ReferenceScales read_reference(const Params* table, const CaseFile& case_file);
+std::vector<RoleSelection> read_roles(const CaseFile& case_file);
+std::vector<std::filesystem::path> read_plugin_path(const CaseFile& case_file);
+
 }  // namespace sloshwing

@@ -158,8 +158,9 @@ int main(int argc, char** argv) {
   add_common(*plugins, common, false);
 
   flutter::FlutterOptions flutter_options;
-  auto* flutter = app.add_subcommand("flutter", "p-k flutter speed of the pitch_plunge section on Theodorsen's function");
-  flutter->add_option("CASE", flutter_options.case_path, "case file: [structure] (pitch_plunge) and [reference] give the section");
+  auto* flutter = app.add_subcommand("flutter", "p-k flutter speed of a linear pitch-plunge section on Theodorsen's function");
+  flutter->add_option("CASE", flutter_options.case_path,
+                      "case file: its structure plugin (one that states a linear section, such as pitch_plunge) and [reference] give the section");
   flutter->add_option("--mass-ratio", flutter_options.mass_ratio, "mu (overrides the case's)");
   flutter->add_option("--xa", flutter_options.static_imbalance, "x_alpha (overrides the case's)");
   flutter->add_option("--ra2", flutter_options.radius_of_gyration_sq, "r_alpha^2 (overrides the case's)");
@@ -179,6 +180,8 @@ int main(int argc, char** argv) {
   flutter->add_option("--set", flutter_options.overrides, "override a case value: table.key=value in TOML syntax (repeatable)")
       ->expected(1)->take_all();
   flutter->add_flag("-q,--quiet", common.quiet, "log warnings and errors only");
+  flutter->add_option("--plugin-path", flutter_options.plugin_path, "directory searched for plugins before all others (repeatable)")
+      ->expected(1)->take_all();
 
   cli::AnalysisCommands analysis_commands(app, common.quiet, common.verbose);
 

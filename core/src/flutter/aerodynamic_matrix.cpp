@@ -6,6 +6,14 @@
 
 namespace sloshwing::flutter {
 
+std::complex<double> theodorsen(double k, TheodorsenModel model) {
+  return model == TheodorsenModel::jones ? theodorsen_jones(k) : theodorsen_exact(k);
+}
+
+const char* theodorsen_model_name(TheodorsenModel model) {
+  return model == TheodorsenModel::jones ? "jones" : "exact";
+}
+
 const char* compressibility_name(Compressibility c) {
   return c == Compressibility::prandtl_glauert ? "prandtl_glauert" : "none";
 }
@@ -43,7 +51,7 @@ Eigen::Matrix2cd aerodynamic_matrix(double a, double k, const AeroOptions& aero)
 Eigen::Matrix2cd aerodynamic_stiffness(const TypicalSection& section, const AeroOptions& aero,
                                        double speed_index, double k) {
   const double scale =
-      section.fuel_mass_factor * speed_index * speed_index / (section.mass_ratio * std::numbers::pi);
+      section.structure.aero_force_factor * speed_index * speed_index / (section.mass_ratio() * std::numbers::pi);
   return scale * aerodynamic_matrix(section.elastic_axis, k, aero);
 }
 

@@ -9,13 +9,20 @@
 //
 // (' = d/dt, h dimensional here). In reduced time s = U t / b with motion ~ exp(i k s) they become
 // {-L / (rho U^2 b), M / (rho U^2 b^2)} = Q(k) {h/b, alpha}, and the structure of
-// typical_section.hpp sees the generalised force F = f_s V^2 / (mu pi) Q(k) q, V = U / (b w_a).
-#include "flutter/theodorsen.hpp"
+// the section (linear_section.hpp) sees the generalised force F = f_s V^2 / (mu pi) Q(k) q,
+// V = U / (b w_a), f_s its aero_force_factor.
 #include "flutter/typical_section.hpp"
+
+#include <sloshwing/toolkit/theodorsen.hpp>
 
 #include <Eigen/Core>
 
 namespace sloshwing::flutter {
+
+// Theodorsen's function exact, or R. T. Jones's approximation of it (the aero_linear plugin's).
+enum class TheodorsenModel { exact, jones };
+std::complex<double> theodorsen(double k, TheodorsenModel model);
+const char* theodorsen_model_name(TheodorsenModel model);
 
 enum class Compressibility { none, prandtl_glauert };
 

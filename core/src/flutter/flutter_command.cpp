@@ -39,8 +39,12 @@ std::vector<SectionOption> section_options(const FlutterOptions& o) {
 // The case (or an empty pitch_plunge section) with --set and the section options written into its
 // tables, each value remembering the option it came from for error messages.
 CaseFile flutter_case(const FlutterOptions& o) {
+  // Without a case, unit scales: the non-dimensional analysis does not depend on them, but the
+  // pitch_plunge plugin needs a semichord, a density and a frequency to be configured.
   CaseFile c = o.case_path ? read_case_file(*o.case_path)
-                           : parse_case_text("[structure]\nplugin = \"pitch_plunge\"\n", command_line.file);
+                           : parse_case_text("[reference]\nsemichord = 1.0\ndensity = 1.0\n"
+                                             "[structure]\nplugin = \"pitch_plunge\"\nomega_alpha = 1.0\n",
+                                             command_line.file);
   for (const auto& assignment : o.overrides) apply_override(c, assignment);
   for (const SectionOption& s : section_options(o)) {
     if (s.value) {
@@ -82,9 +86,12 @@ fs::path csv_path(const FlutterOptions& o) {
 }
 
 void print_problem(const TypicalSection& s, const AeroOptions& aero, const std::vector<double>& speeds) {
-  std::printf("section: mu %g, x_alpha %g, r_alpha^2 %g, w_h/w_a %g, a %g, f_s %g, damping ratios %g (h) %g (alpha)\n",
-              s.mass_ratio, s.static_imbalance, s.radius_of_gyration_sq, s.frequency_ratio, s.elastic_axis,
-              s.fuel_mass_factor, s.damping_ratio_h, s.damping_ratio_alpha);
+  const LinearSection& q = s.structure;
+  std::printf("section: mu %g, a %g, aerodynamic force factor f_s %g\n", q.mass_ratio, s.elastic_axis,
+              q.aero_force_factor);
+  std::printf("  M = [%g %g; %g %g], C = [%g %g; %g %g], K = [%g %g; %g %g]  (q = (h/b, alpha), tau = w_a t)\n",
+              q.mass[0], q.mass[1], q.mass[2], q.mass[3], q.damping[0], q.damping[1], q.damping[2], q.damping[3],
+              q.stiffness[0], q.stiffness[1], q.stiffness[2], q.stiffness[3]);
   if (aero.compressibility == Compressibility::prandtl_glauert)
     std::printf("aerodynamics: Theodorsen (%s), Prandtl-Glauert at Mach %g\n", theodorsen_model_name(aero.theodorsen),
                 aero.mach);
@@ -111,7 +118,7 @@ void print_flutter(const std::optional<FlutterPoint>& point, const PkResult& swe
 
 void print_divergence(const TypicalSection& section, const AeroOptions& aero) {
   if (const auto v = divergence_speed_index(section, aero))
-    std::printf("static divergence at V = %.6f (V_f = %.6f)\n", *v, *v / std::sqrt(section.mass_ratio));
+    std::printf("static divergence at V = %.6f (V_f = %.6f)\n", *v, *v / std::sqrt(section.mass_ratio()));
   else
     std::printf("no static divergence: the elastic axis is at or ahead of the quarter chord\n");
 }
@@ -119,7 +126,7 @@ void print_divergence(const TypicalSection& section, const AeroOptions& aero) {
 }  // namespace
 
 void run_flutter(const FlutterOptions& o) {
-  const FlutterProblem problem = read_flutter_problem(flutter_case(o));
+  const FlutterProblem problem = read_flutter_problem(flutter_case(o), o.plugin_path);
   const TypicalSection& section = problem.section;
   const AeroOptions aero = aero_options(o, problem.mach);
   const std::vector<double> speeds = sweep_speeds(o, section);
@@ -136,7 +143,7 @@ void run_flutter(const FlutterOptions& o) {
   print_divergence(section, aero);
 
   const fs::path csv = csv_path(o);
-  write_flutter_csv(csv, sweep, section.mass_ratio, o.csv ? "--csv" : "--out");
+  write_flutter_csv(csv, sweep, section.mass_ratio(), o.csv ? "--csv" : "--out");
   std::printf("wrote %s\n", csv.string().c_str());
   if (o.plot)
     if (const auto png = plot_flutter(csv, point)) std::printf("wrote %s\n", png->string().c_str());

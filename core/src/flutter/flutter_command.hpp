@@ -1,8 +1,9 @@
 #pragma once
-// `sloshwing flutter`: the p-k flutter speed of the pitch-plunge section of a case file, or of one
-// given on the command line. Command-line values override the case's and are checked with the
-// same bounds; bad input throws InputError (exit code 2). No flutter in the swept range is a
+// `sloshwing flutter`: the p-k flutter speed of the linear pitch-plunge section that a case's
+// structure plugin states (Structure::linear_section), or of a pitch_plunge section given on the
+// command line. Command-line values override the case's and are checked with the same bounds; bad input throws InputError (exit code 2). No flutter in the swept range is a
 // result, not an error.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@ namespace sloshwing::flutter {
 struct FlutterOptions {
   std::optional<std::string> case_path;
   std::vector<std::string> overrides;  // --set table.key=value, applied to the case first
+  std::vector<std::filesystem::path> plugin_path;  // --plugin-path, searched before all others
   // The section: [structure] mass_ratio, static_imbalance, radius_of_gyration_sq, frequency_ratio
   // and [reference] elastic_axis, mach.
   std::optional<double> mass_ratio, static_imbalance, radius_of_gyration_sq, frequency_ratio, elastic_axis, mach;

@@ -54,7 +54,7 @@ std::optional<FlutterPoint> find_flutter(const TypicalSection& section, const Ae
     if (lowest && v >= lowest->speed_index) continue;
     FlutterPoint point;
     point.speed_index = v;
-    point.flutter_speed_index = v / std::sqrt(section.mass_ratio);
+    point.flutter_speed_index = v / std::sqrt(section.mass_ratio());
     point.frequency_ratio = std::max(root.frequency_ratio(), 0.0);
     point.reduced_frequency = point.frequency_ratio / v;
     point.mode = m;
@@ -64,7 +64,7 @@ std::optional<FlutterPoint> find_flutter(const TypicalSection& section, const Ae
 }
 
 std::vector<double> default_speeds(const TypicalSection& section) {
-  return speed_range(0, 3.0 * std::sqrt(section.mass_ratio), 201);
+  return speed_range(0, 3.0 * std::sqrt(section.mass_ratio()), 201);
 }
 
 std::optional<FlutterPoint> find_flutter(const TypicalSection& section, const AeroOptions& aero) {

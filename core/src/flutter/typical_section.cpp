@@ -1,18 +1,19 @@
 #include "flutter/typical_section.hpp"
 
-#include <cmath>
-
 namespace sloshwing::flutter {
 
-StructuralMatrices structural_matrices(const TypicalSection& s) {
-  StructuralMatrices m;
-  const double sigma_sq = s.frequency_ratio * s.frequency_ratio;
-  m.mass << 1, s.static_imbalance, s.static_imbalance, s.radius_of_gyration_sq;
-  m.stiffness << s.fuel_mass_factor * sigma_sq, 0, 0, s.fuel_mass_factor * s.radius_of_gyration_sq;
-  // Damping ratio of each uncoupled mode: c = 2 zeta sqrt(k m) with its own diagonal mass.
-  m.damping << 2 * s.damping_ratio_h * std::sqrt(m.stiffness(0, 0)), 0, 0,
-      2 * s.damping_ratio_alpha * std::sqrt(m.stiffness(1, 1) * s.radius_of_gyration_sq);
-  return m;
+TypicalSection section_of(const SectionParameters& parameters, double elastic_axis) {
+  return TypicalSection{linear_section_of(parameters), elastic_axis};
+}
+
+StructuralMatrices structural_matrices(const TypicalSection& section) {
+  // Row-major arrays, as linear_section.hpp states them.
+  const auto matrix = [](const std::array<double, 4>& a) {
+    Eigen::Matrix2d m;
+    m << a[0], a[1], a[2], a[3];
+    return m;
+  };
+  return {matrix(section.structure.mass), matrix(section.structure.damping), matrix(section.structure.stiffness)};
 }
 
 }  // namespace sloshwing::flutter

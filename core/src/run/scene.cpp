@@ -58,6 +58,48 @@ void hand_fuel_to_structure(Scene& scene) {
   }
 }
 
+// Loads the plugin a role table names, configures it and rejects the keys it did not ask for.
+void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::string, PluginInfo>& infos,
+                const RoleSelection& selection, const ReferenceScales& reference) {
+  const std::string role = role_name(selection.role);
+  std::shared_ptr<Plugin> object;
+  try {
+    object = loader.create(selection.plugin, selection.role);
+  } catch (const PluginError& e) {
+    // Name the case-file line that asked for the plugin.
+    throw InputError(selection.table->where("plugin"), "[" + role + "] plugin", e.what());
+  }
+  const auto info = infos.find(selection.plugin);
+  const PluginInfo found = info == infos.end() ? PluginInfo{} : info->second;
+  scene.logs.push_back(std::make_unique<PluginLog>(role + " " + selection.plugin));
+  Context context;
+  context.plugin_name = selection.plugin;
+  context.reference = reference;
+  context.log = scene.logs.back().get();
+  context.cache_dir = cache_directory().string();
+  context.case_dir = scene.case_file.directory().string();
+  const std::string who = role + " plugin '" + selection.plugin + "' (" + found.path.string() + ")";
+  try {
+    object->configure(*selection.table, context);
+  } catch (const InputError& e) {
+    throw InputError(e);  // a core-made copy: the plugin's object must not outlive its library
+  } catch (const std::exception& e) {
+    throw PluginError(who + " failed in configure: " + e.what());
+  } catch (...) {
+    throw PluginError(who + " failed in configure (unknown exception)");
+  }
+  selection.table->reject_unused(who);
+  scene.plugins.push_back({selection.role, selection.plugin, found, object});
+}
+
+PluginLoader loader_for(std::vector<std::filesystem::path> first, const std::vector<std::filesystem::path>& from_case,
+                        std::map<std::string, PluginInfo>& infos) {
+  first.insert(first.end(), from_case.begin(), from_case.end());
+  PluginLoader loader(PluginLoader::standard_search_path(first));
+  for (const auto& info : loader.discover()) infos[info.name] = info;
+  return loader;
+}
+
 }  // namespace
 
 std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
@@ -70,42 +112,24 @@ std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
   if (const double gb = scene->settings.simulation.memory_limit_gb; gb > 0 && !std::getenv("SLOSHWING_MEMORY_LIMIT_GB"))
     setenv("SLOSHWING_MEMORY_LIMIT_GB", std::to_string(gb).c_str(), 1);
 
-  std::vector<std::filesystem::path> first = options.plugin_path;
-  first.insert(first.end(), scene->settings.plugin_path.begin(), scene->settings.plugin_path.end());
-  PluginLoader loader(PluginLoader::standard_search_path(first));
   std::map<std::string, PluginInfo> infos;
-  for (const auto& info : loader.discover()) infos[info.name] = info;
-
-  for (const auto& selection : scene->settings.roles) {
-    const std::string role = role_name(selection.role);
-    std::shared_ptr<Plugin> object;
-    try {
-      object = loader.create(selection.plugin, selection.role);
-    } catch (const PluginError& e) {
-      // Name the case-file line that asked for the plugin.
-      throw InputError(selection.table->where("plugin"), "[" + role + "] plugin", e.what());
-    }
-    scene->logs.push_back(std::make_unique<PluginLog>(role + " " + selection.plugin));
-    Context context;
-    context.plugin_name = selection.plugin;
-    context.reference = scene->settings.reference;
-    context.log = scene->logs.back().get();
-    context.cache_dir = cache_directory().string();
-    context.case_dir = scene->case_file.directory().string();
-    const std::string who = role + " plugin '" + selection.plugin + "' (" + infos[selection.plugin].path.string() + ")";
-    try {
-      object->configure(*selection.table, context);
-    } catch (const InputError& e) {
-      throw InputError(e);  // a core-made copy: the plugin's object must not outlive its library
-    } catch (const std::exception& e) {
-      throw PluginError(who + " failed in configure: " + e.what());
-    } catch (...) {
-      throw PluginError(who + " failed in configure (unknown exception)");
-    }
-    selection.table->reject_unused(who);
-    scene->plugins.push_back({selection.role, selection.plugin, infos[selection.plugin], object});
-  }
+  const PluginLoader loader = loader_for(options.plugin_path, scene->settings.plugin_path, infos);
+  for (const auto& selection : scene->settings.roles)
+    add_plugin(*scene, loader, infos, selection, scene->settings.reference);
   hand_fuel_to_structure(*scene);
+  return scene;
+}
+
+std::unique_ptr<Scene> load_structure(CaseFile case_file, const std::vector<std::filesystem::path>& plugin_path) {
+  auto scene = std::make_unique<Scene>();
+  scene->case_file = std::move(case_file);
+  const CaseFile& c = scene->case_file;
+  scene->settings.reference = read_reference(c.table("reference"), c);
+  scene->settings.roles = {read_roles(c).front()};
+  scene->settings.plugin_path = read_plugin_path(c);
+  std::map<std::string, PluginInfo> infos;
+  const PluginLoader loader = loader_for(plugin_path, scene->settings.plugin_path, infos);
+  add_plugin(*scene, loader, infos, scene->settings.roles.front(), scene->settings.reference);
   return scene;
 }
 

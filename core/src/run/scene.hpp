@@ -50,6 +50,11 @@ struct Scene {
 // no one asked for. Throws InputError or PluginError.
 std::unique_ptr<Scene> load_scene(const SceneOptions& options);
 
+// The case's structure alone, configured (nothing initialised, no fuel handed to it), for tools
+// that ask a structure about itself: `sloshwing flutter` (Structure::linear_section). The case
+// needs no [simulation] table. Throws InputError or PluginError.
+std::unique_ptr<Scene> load_structure(CaseFile case_file, const std::vector<std::filesystem::path>& plugin_path);
+
 // Where cached files (grids, tables) go: $SLOSHWING_CACHE_DIR, else $XDG_CACHE_HOME/sloshwing,
 // else ~/.cache/sloshwing.
 std::filesystem::path cache_directory();
