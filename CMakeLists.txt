@@ -36,10 +36,15 @@ include(SloshwingArch)
 include(SloshwingDependencies)
 include(SloshwingPlugin)
 
+# Testing is enabled before the plugins are added: plugins/CMakeLists.txt adds their contract
+# tests (sloshwing_add_plugin_test), and CTest sees no test of a directory added before
+# enable_testing().
+if(SLOSHWING_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(core)
 add_subdirectory(plugins)
 if(SLOSHWING_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(SLOSHWING_BUILD_BENCHMARKS)

@@ -35,8 +35,8 @@ target_link_libraries(sloshwing_kernel
 target_compile_definitions(sloshwing_kernel PRIVATE SLOSHWING_VERSION="${PROJECT_VERSION}")
 sloshwing_warnings(sloshwing_kernel)
 
-# The tools on top of it: p-k flutter, response analysis, sweeps and boundary searches, and the
-# commands that drive them and their plots.
+# The tools on top of it: p-k flutter, response analysis, sweeps and boundary searches, the plugin
+# contract check, and the commands that drive them and their plots.
 add_library(sloshwing_tools STATIC
   src/flutter/typical_section.cpp
   src/flutter/aerodynamic_matrix.cpp
@@ -60,6 +60,7 @@ add_library(sloshwing_tools STATIC
   src/sweep/mpi_world.cpp
   src/sweep/boundary_search.cpp
   src/viz/viz_scripts.cpp
+  src/contract/plugin_contract.cpp
   src/cli/analysis_commands.cpp)
 target_link_libraries(sloshwing_tools PUBLIC sloshwing_kernel PRIVATE Boost::headers Boost::filesystem CLI11::CLI11 OpenMP::OpenMP_CXX)
 # The source tree is where `--plot` finds viz/ when run from a build; installs use share/sloshwing/viz.
@@ -77,15 +78,21 @@ add_library(sloshwing_core INTERFACE)
 target_link_libraries(sloshwing_core INTERFACE sloshwing_tools sloshwing_kernel)
 
 add_executable(sloshwing src/cli/main.cpp)
+# The name find_package(sloshwing) users see (the installed executable, exported below), here too, so
+# that sloshwing_add_plugin_test (SloshwingPlugin.cmake) names the executable one way in and out of tree.
+add_executable(sloshwing::sloshwing ALIAS sloshwing)
 target_link_libraries(sloshwing PRIVATE sloshwing_core CLI11::CLI11)
 # Plugins see the core's exported SDK type information (exceptions, dynamic_cast across the boundary).
 set_target_properties(sloshwing PROPERTIES ENABLE_EXPORTS ON
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 sloshwing_warnings(sloshwing)
 
-# Install: the executable, the SDK headers and a CMake package for out-of-tree plugins.
+# Install: the executable, the SDK headers and a CMake package for out-of-tree plugins. The
+# executable is in the package as the imported target sloshwing::sloshwing, which an out-of-tree
+# plugin's contract test runs (sloshwing_add_plugin_test). It links nothing publicly, so importing
+# it pulls in none of the core's dependencies.
 set(SLOSHWING_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/sloshwing/plugins CACHE INTERNAL "")
-install(TARGETS sloshwing RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS sloshwing EXPORT sloshwingTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS sloshwing_sdk EXPORT sloshwingTargets)
 install(DIRECTORY include/sloshwing DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/viz/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sloshwing/viz

@@ -3,8 +3,9 @@
 // dynamics): one spring-mass oscillator per lateral slosh mode, equivalent for small motions to a
 // pendulum of length g / omega_n^2, plus the liquid that moves with the tank.
 //
-// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/toolkit/fuel_tank.hpp),
-// modes (default 3), damping_ratio (default 0.01), initial_displacement (mode 1, [m], default 0).
+// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/toolkit/fuel_tank.hpp);
+// in [fuel.fuel_pendulum]: modes (default 3), damping_ratio (default 0.01), initial_displacement
+// (mode 1, [m], default 0).
 // A tank that is not a rectangle is modelled by its equivalent rectangle (same liquid area, the
 // free surface's width and height), which the log states; a full tank or a dam-break column has
 // no linear slosh modes and is refused.
@@ -40,6 +41,7 @@ class PendulumFuel final : public Fuel {
       throw p.error(p.has("fill") ? "fill" : "fill_volume",
                     "a full tank has no free surface to slosh; fuel_frozen is exact for it");
     const RectangularTank tank = fuel_tank_.equivalent_rectangle();
+    const Params& model = p.model_table("fuel_pendulum");  // [fuel.fuel_pendulum]: this model's own settings
     if (fuel_tank_.kind != "rectangle") {
       std::ostringstream s;
       s << "the " << fuel_tank_.kind << " tank is modelled by its equivalent rectangle: " << tank.width << " m wide (the "
@@ -49,11 +51,11 @@ class PendulumFuel final : public Fuel {
     const double density = fuel_tank_.density;
     // Mode masses fall like (2n - 1)^-3: mode 50 carries 1e-6 of mode 1's mass, on a wave 1 % of
     // the tank wide. More modes add nothing but cost.
-    const int modes = static_cast<int>(p.get_integer_or("modes", 3, 1, 50));
+    const int modes = static_cast<int>(model.get_integer_or("modes", 3, 1, 50));
     // Viscous damping of sloshing in a smooth-walled tank is of order 1e-3 (boundary-layer theory,
     // Abramson, NASA SP-106, ch. 4); ribs and baffles of wing tanks raise it by about an order of
     // magnitude. 0.01 lies between and lets start-up transients die out; set it for a given tank.
-    const double damping = p.get_number("damping_ratio", 0.01, Bounds::closed(0, 1));
+    const double damping = model.get_number("damping_ratio", 0.01, Bounds::closed(0, 1));
     const double gravity = ctx.reference.gravity;
     if (!(gravity > 0))
       throw InputError(SourceLocation{ctx.reference.source, 0}, "[reference] gravity",
@@ -63,14 +65,14 @@ class PendulumFuel final : public Fuel {
 
     // The linear model holds while the surface stays off the floor and the lid: mode 1 displaced
     // by u raises the wall by 4 tanh(pi h / L) u / pi.
-    initial_displacement_ = p.get_number("initial_displacement", 0.0, Bounds::any());
+    initial_displacement_ = model.get_number("initial_displacement", 0.0, Bounds::any());
     const double wall_rise = 4 * std::tanh(std::numbers::pi * tank.depth / tank.width) / std::numbers::pi *
                              std::abs(initial_displacement_);
     if (wall_rise >= std::min(tank.depth, tank.height - tank.depth)) {
       std::ostringstream s;
       s << "value " << initial_displacement_ << " m moves the free surface by " << wall_rise
         << " m at the walls, which reaches the tank's floor or lid; the linear model needs less";
-      throw p.error("initial_displacement", s.str());
+      throw model.error("initial_displacement", s.str());
     }
     log_model();
   }

@@ -6,7 +6,8 @@
 //   initial_wave_amplitude  [m] first-mode tilt of a level fill: a cos(pi (x - x_min) / width)
 //   initial_surface = "level" | "tank"   a level fill's surface at t = 0: level under gravity at
 //                              the initial pose (same volume), or parallel to the tank's floor
-//   dx [m] | particles_across   lattice spacing, or particles across the tank's width
+// and in [fuel.fuel_sph], the settings of this model only:
+//   dx [m] | particles_across = 40   lattice spacing, or particles across the tank's width
 //   h_factor = 2               h / dx
 //   viscosity = 1e-6           kinematic nu [m^2/s] in Morris's term
 //   sound_speed | max_speed    c0 directly, or the largest fluid speed expected besides free fall
@@ -40,107 +41,110 @@ std::string str(double v) {
 SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   SphConfiguration cfg;
   const FuelTank fuel = read_fuel_tank(p, ctx);
+  // Everything else is this model's own, in [fuel.fuel_sph] (Params::model_table).
+  const Params& m = p.model_table("fuel_sph");
   cfg.tank = fuel.geometry;
   cfg.fill_fraction = fuel.fill;
   const Box box = cfg.tank.bounding_box();
   const double width = box.x_max - box.x_min, height = box.y_max - box.y_min;
   const double g = ctx.reference.gravity;
 
-  // Resolution.
-  if (p.has("dx") == p.has("particles_across"))
-    throw p.error("dx", "give exactly one of dx [m] and particles_across (particles across the tank's width)");
-  const std::string dx_key = p.has("dx") ? "dx" : "particles_across";
-  const double dx = p.has("dx") ? p.get_number("dx", Bounds::positive())
-                                : width / static_cast<double>(p.get_integer("particles_across", 3, 100000));
+  // Resolution: dx, or particles across the tank's width (default 40, so that a case written for
+  // another fuel model runs as it is).
+  if (m.has("dx") && m.has("particles_across"))
+    throw m.error("dx", "give one of dx [m] and particles_across (particles across the tank's width), not both");
+  const std::string dx_key = m.has("dx") ? "dx" : "particles_across";
+  const double dx = m.has("dx") ? m.get_number("dx", Bounds::positive())
+                                : width / static_cast<double>(m.get_integer_or("particles_across", 40, 3, 100000));
   // h = 2 dx (the paper gives no value): a fuel at rest on the initial square lattice stays on it.
   // With 1.3, 1.5 or 1.7 dx the compressed lattice is unstable and rearranges after about a
   // second, the particles reaching 2-8 cm/s in a 0.3 m deep tank, against about 5 mm/s of
   // residual acoustic motion with 2 dx. It also makes the kernel-gradient sum on the lattice
   // exact to 0.1 % (1.3 dx: 2.6 %). The cost is about 50 neighbours and 4 wall layers instead of
   // 28 and 3, partly repaid by the longer stable time step.
-  cfg.h_factor = p.get_number("h_factor", 2.0, Bounds::closed(1.0, 3.0));
+  cfg.h_factor = m.get_number("h_factor", 2.0, Bounds::closed(1.0, 3.0));
   // The lattice is counted before it is made: a spacing far too fine would otherwise take all the
   // machine's memory before anything could say so (about 400 bytes per particle).
   const double lattice_nodes = (width / dx + 12) * (height / dx + 12);
   const double bytes = 400.0 * lattice_nodes, limit = toolkit::memory_limit_bytes();
   if (lattice_nodes > 5e7 || bytes > limit)
-    throw p.error(dx_key, "dx = " + str(dx) + " m would lay about " + str(lattice_nodes) + " lattice nodes in a tank of " +
+    throw m.error(dx_key, "dx = " + str(dx) + " m would lay about " + str(lattice_nodes) + " lattice nodes in a tank of " +
                               str(width) + " x " + str(height) + " m, about " + toolkit::gigabytes(bytes) +
                               " (the limit is 5e7 nodes and " + toolkit::gigabytes(limit) +
                               ", the memory limit: --memory-limit raises it)");
   if (width < 3 * dx || height < 3 * dx)
-    throw p.error(dx_key, "dx = " + str(dx) + " m is too coarse for a tank of " + str(width) + " x " + str(height) + " m");
+    throw m.error(dx_key, "dx = " + str(dx) + " m is too coarse for a tank of " + str(width) + " x " + str(height) + " m");
 
   // Fluid at t = 0.
   const double depth = fuel.column ? fuel.column_height : fuel.level - box.y_min;
   if (fuel.column) {
-    if (fuel.column_width < 3 * dx) throw p.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the column");
+    if (fuel.column_width < 3 * dx) throw m.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the column");
     cfg.fill.kind = FillSpec::Kind::column;
     cfg.fill.column_width = fuel.column_width;
     cfg.fill.column_height = fuel.column_height;
-    if (p.has("initial_wave_amplitude"))
-      throw p.error("initial_wave_amplitude", "applies to a level fill (fill or fill_volume), not to a column");
+    if (m.has("initial_wave_amplitude"))
+      throw m.error("initial_wave_amplitude", "applies to a level fill (fill or fill_volume), not to a column");
   } else {
     cfg.fill.level = fuel.level;
-    const double a = p.get_number("initial_wave_amplitude", 0.0, Bounds::any());
+    const double a = m.get_number("initial_wave_amplitude", 0.0, Bounds::any());
     if (std::abs(a) > 0 && !(std::abs(a) < depth - dx && std::abs(a) < box.y_max - cfg.fill.level))
-      throw p.error("initial_wave_amplitude", "the tilted surface must stay inside the tank and above its floor");
+      throw m.error("initial_wave_amplitude", "the tilted surface must stay inside the tank and above its floor");
     cfg.fill.wave_amplitude = a;
     // Level at the initial pose by default: fuel held at rest in a tilted tank has settled.
-    const std::string surface = p.get_choice_or("initial_surface", {"level", "tank"}, "level");
+    const std::string surface = m.get_choice_or("initial_surface", {"level", "tank"}, "level");
     cfg.fill.level_at_initial_pose = surface == "level";
-    if (a != 0 && p.has("initial_surface"))
-      throw p.error("initial_surface", "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
+    if (a != 0 && m.has("initial_surface"))
+      throw m.error("initial_surface", "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
   }
   if (depth < 3 * dx)
-    throw p.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the fill depth of " + str(depth) + " m");
+    throw m.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the fill depth of " + str(depth) + " m");
 
   // Sound speed: ten times the largest expected speed (Monaghan 1994), which by default is that of
   // free fall over the tank's height, sqrt(2 g H), plus any speed the motion adds (max_speed).
-  const double max_speed = p.get_number("max_speed", 0.0, Bounds::non_negative());
+  const double max_speed = m.get_number("max_speed", 0.0, Bounds::non_negative());
   const double expected = std::sqrt(2 * g * height) + max_speed;
   double c0 = 10 * expected;
-  if (p.has("sound_speed")) {
-    c0 = p.get_number("sound_speed", Bounds::positive());
+  if (m.has("sound_speed")) {
+    c0 = m.get_number("sound_speed", Bounds::positive());
     if (c0 < 10 * expected)
       cfg.warnings.push_back("sound_speed = " + str(c0) + " m/s is below ten times the expected largest speed (" +
                              str(expected) + " m/s): density errors will exceed 1 %");
   }
-  if (!(c0 > 0)) throw p.error("sound_speed", "without gravity, give sound_speed or max_speed");
+  if (!(c0 > 0)) throw m.error("sound_speed", "without gravity, give sound_speed or max_speed");
 
   // The paper's physical fuel properties; at coarse resolution the physical viscosity of fuel is
   // far below the numerical dissipation, and a larger (artificial) value may be given.
   const double rho0 = fuel.density;
-  const double nu = p.get_number("viscosity", 1e-6, Bounds::non_negative());
+  const double nu = m.get_number("viscosity", 1e-6, Bounds::non_negative());
   cfg.settings = make_settings(dx, cfg.h_factor, rho0, c0, nu, g);
-  cfg.settings.physics.delta = p.get_number("delta_sph", 0.0, Bounds::closed(0, 1));
+  cfg.settings.physics.delta = m.get_number("delta_sph", 0.0, Bounds::closed(0, 1));
   // Dynamic by default: it conserves energy exactly; wall_pressure.hpp says what it costs in
   // accuracy and what the extrapolated walls cost in energy.
-  cfg.settings.physics.walls = p.get_choice_or("walls", {"dynamic", "extrapolated"}, "dynamic") == "dynamic"
+  cfg.settings.physics.walls = m.get_choice_or("walls", {"dynamic", "extrapolated"}, "dynamic") == "dynamic"
                                    ? WallModel::dynamic : WallModel::extrapolated;
 
-  cfg.settings.scheme = p.get_choice_or("integrator", {"newmark", "symplectic"}, "newmark") == "newmark"
+  cfg.settings.scheme = m.get_choice_or("integrator", {"newmark", "symplectic"}, "newmark") == "newmark"
                             ? Scheme::newmark : Scheme::symplectic;
   // The paper states no tolerance. 1e-8 (of dx, and of rho0, per fixed-point pass) takes 3-4
   // passes per substep at the time step used here; in a tank 1 m wide and 0.3 m deep at rest,
   // 1e-6 (2 passes) let the total energy rise by 3e-5 J/m in a second, 1e-8 kept it falling.
-  cfg.settings.newmark_tolerance = p.get_number("newmark_tolerance", 1e-8, Bounds{0, 1e-2, true, false});
-  cfg.settings.newmark_max_iterations = static_cast<int>(p.get_integer_or("newmark_max_iterations", 20, 1, 1000));
+  cfg.settings.newmark_tolerance = m.get_number("newmark_tolerance", 1e-8, Bounds{0, 1e-2, true, false});
+  cfg.settings.newmark_max_iterations = static_cast<int>(m.get_integer_or("newmark_max_iterations", 20, 1, 1000));
 
-  cfg.settings.density_min_ratio = p.get_number("density_min_ratio", 0.5, Bounds::open(0, 1));
-  cfg.settings.density_max_ratio = p.get_number("density_max_ratio", 2.0, Bounds{1, 100, true, false});
-  cfg.settings.sloshing_speed = p.get_number("sloshing_speed", 1e-3 * c0, Bounds::positive());
+  cfg.settings.density_min_ratio = m.get_number("density_min_ratio", 0.5, Bounds::open(0, 1));
+  cfg.settings.density_max_ratio = m.get_number("density_max_ratio", 2.0, Bounds{1, 100, true, false});
+  cfg.settings.sloshing_speed = m.get_number("sloshing_speed", 1e-3 * c0, Bounds::positive());
 
   // Gauges in the tank's frame.
-  if (p.has("pressure_probes")) {
-    for (const auto& row : p.get_rows("pressure_probes", 2)) {
+  if (m.has("pressure_probes")) {
+    for (const auto& row : m.get_rows("pressure_probes", 2)) {
       const Point q{row[0], row[1]};
-      if (!cfg.tank.contains(q)) throw p.error("pressure_probes", "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
+      if (!cfg.tank.contains(q)) throw m.error("pressure_probes", "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
       cfg.pressure_probes.push_back(q);
     }
   }
-  if (p.has("level_probes")) {
-    for (double x : p.get_vector("level_probes", Bounds::closed(box.x_min, box.x_max))) cfg.level_probes.push_back(x);
+  if (m.has("level_probes")) {
+    for (double x : m.get_vector("level_probes", Bounds::closed(box.x_min, box.x_max))) cfg.level_probes.push_back(x);
   }
   return cfg;
 }

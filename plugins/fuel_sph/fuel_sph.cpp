@@ -42,7 +42,7 @@ class FuelSph final : public Fuel {
     SphConfiguration cfg = read_configuration(p, ctx);
     // A Newmark substep that ends at newmark_max_iterations passes its loads on ("warn", counted in
     // the scalar unconverged_substeps), or stops the run ("error", exit 3).
-    stop_on_unconverged_ = p.get_choice_or("on_unconverged", {"warn", "error"}, "warn") == "error";
+    stop_on_unconverged_ = p.model_table("fuel_sph").get_choice_or("on_unconverged", {"warn", "error"}, "warn") == "error";
     fill_ = cfg.fill_fraction;
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
     pressure_probes_ = cfg.pressure_probes;
@@ -94,7 +94,7 @@ class FuelSph final : public Fuel {
     const int missed = solver_->committed_summary().unconverged_substeps;
     if (missed > 0 && stop_on_unconverged_)
       throw Unstable("fuel plugin 'fuel_sph': " + std::to_string(missed) + " Newmark substeps of the step reached "
-                     "newmark_max_iterations without meeting newmark_tolerance ([fuel] on_unconverged = \"error\")");
+                     "newmark_max_iterations without meeting newmark_tolerance ([fuel.fuel_sph] on_unconverged = \"error\")");
     if (missed > 0 && !warned_) {
       log_->warn(std::to_string(missed) + " Newmark substeps reached newmark_max_iterations without meeting "
                  "newmark_tolerance (reported once; the scalar unconverged_substeps counts them each step, "

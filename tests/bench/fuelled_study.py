@@ -74,17 +74,17 @@ CONFIGURATIONS = {
 
 SIZES = {
     "smoke": {
-        "sets": ["fuel.dx=0.12", "simulation.periods=3", "aerodynamics.cells_around=80",
+        "sets": ["fuel.fuel_sph.dx=0.12", "simulation.periods=3", "aerodynamics.cells_around=80",
                  "aerodynamics.inner_iterations=30"],
-        "external_sets": ["fuel.dx=0.12"],
+        "external_sets": ["fuel.fuel_sph.dx=0.12"],
         "boundaries": {"frozen": [0.825], "internal_40": [0.825]},
         "speeds": (0.5, 1.4), "scan": 3, "tolerance": 0.2, "max_runs": 4,
         "trade": {"sph_second_dx": 0.15, "models": []},
         "substeps": {"counts": [16, 32], "product": 2880, "periods": 1},
     },
     "reduced": {
-        "sets": ["fuel.dx=0.08", "simulation.periods=14"],
-        "external_sets": ["fuel.dx=0.064"],
+        "sets": ["fuel.fuel_sph.dx=0.08", "simulation.periods=14"],
+        "external_sets": ["fuel.fuel_sph.dx=0.064"],
         "boundaries": {"frozen": [0.75, 0.825, 0.9], "internal_40": [0.75, 0.825, 0.9],
                        "internal_67": [0.825], "external_30": [0.825]},
         "speeds": (0.5, 1.4), "scan": 7, "tolerance": 0.1, "max_runs": 8,
@@ -221,7 +221,7 @@ def tasks(exe, out, size):
         if model == "frozen" and PHASE_MACH in s["boundaries"].get("frozen", []):
             continue
         t.append(boundary_task(exe, out, size, model if model != "frozen" else "frozen", PHASE_MACH))
-    t.append(boundary_task(exe, out, size, "internal_40", PHASE_MACH, ["fuel.dx=%g" % s["trade"]["sph_second_dx"]],
+    t.append(boundary_task(exe, out, size, "internal_40", PHASE_MACH, ["fuel.fuel_sph.dx=%g" % s["trade"]["sph_second_dx"]],
                            label="internal_40_dx2"))
     t += substep_task(exe, out, size)
     return t
@@ -351,7 +351,7 @@ def trade_table(out, size):
     """The fuel models in the flutter loop at M 0.825, 40 %: each one's boundaries and largest LCO
     amplitude against the finer of the two SPH resolutions', with the wall time of its search."""
     second = SIZES[size]["trade"]["sph_second_dx"]
-    study = float(next((x for x in SIZES[size]["sets"] if x.startswith("fuel.dx=")), "fuel.dx=0.04").split("=")[1])
+    study = float(next((x for x in SIZES[size]["sets"] if x.startswith("fuel.fuel_sph.dx=")), "fuel.fuel_sph.dx=0.04").split("=")[1])
     labels = [("internal_40", "SPH, dx %g m" % study), ("internal_40_dx2", "SPH, dx %g m" % second),
               ("pendulum_40", "pendulum"), ("frozen", "frozen")]
     finer = "internal_40" if study < second else "internal_40_dx2"

@@ -96,7 +96,7 @@ def main():
             for walls in [w for w in args.walls.split(",") if w]:
                 out = os.path.join(args.out, f"{tank}_{walls}_{factor:g}")
                 _, wall = run_case(args.sloshwing, case, out,
-                                   [f"fuel.dx={scene_dx * factor:g}", f'fuel.walls="{walls}"'] + sets, "slosh_frequency")
+                                   [f"fuel.fuel_sph.dx={scene_dx * factor:g}", f'fuel.fuel_sph.walls="{walls}"'] + sets, "slosh_frequency")
                 with h5py.File(os.path.join(out, "history.h5"), "r") as f:
                     t = f["history/t"][:]
                     sway = f["history/scalars/fuel/centre_of_mass_x"][:]

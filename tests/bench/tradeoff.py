@@ -73,7 +73,7 @@ SCENES = {
             ("SPH 9.4 mm, 16 substeps", "slosh_box.toml", ["simulation.steps_per_period=400", "coupling.fuel_substeps=16"], "fuel_sph"),
             ("SPH 9.4 mm, 32 substeps", "slosh_box.toml", ["simulation.steps_per_period=200", "coupling.fuel_substeps=32"], "fuel_sph"),
             ("SPH 9.4 mm, 64 substeps", "slosh_box.toml", ["simulation.steps_per_period=100", "coupling.fuel_substeps=64"], "fuel_sph"),
-            ("SPH 4.7 mm, auto substeps", "slosh_box.toml", ["fuel.dx=0.0046875"], "fuel_sph"),
+            ("SPH 4.7 mm, auto substeps", "slosh_box.toml", ["fuel.fuel_sph.dx=0.0046875"], "fuel_sph"),
         ],
         # The first swing and a half: long enough for the fuel models to part.
         "common": ["simulation.vtk_every=0", "simulation.end_time=1.0"],

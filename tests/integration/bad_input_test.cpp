@@ -74,11 +74,11 @@ std::vector<BadCase> bad_cases() {
       // Particle counts are known before they are allocated: a spacing far too fine, or a tank a
       // million metres wide, is refused at once, naming the key.
       {"sph_spacing_far_too_fine",
-       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\ndx = 1e-7\n[fuel.tank]\nwidth = 1.0\nheight = 1.0\n",
-       "bad.toml:12: [fuel] dx"},
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1.0\nheight = 1.0\n[fuel.fuel_sph]\ndx = 1e-7\n",
+       "bad.toml:16: [fuel.fuel_sph] dx"},
       {"sph_tank_a_million_metres_wide",
-       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\ndx = 0.01\n[fuel.tank]\nwidth = 1e6\nheight = 1.0\n",
-       "bad.toml:12: [fuel] dx"},
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1e6\nheight = 1.0\n[fuel.fuel_sph]\ndx = 0.01\n",
+       "bad.toml:16: [fuel.fuel_sph] dx"},
   };
 }
 
@@ -124,7 +124,7 @@ TEST(BadInput, PlannedMemoryBeyondTheLimitIsRefusedNamingTheKey) {
   const auto fuel = run_sloshwing("check " + quote(cases + "slosh_box.toml") + " --memory-limit 1e-4");
   EXPECT_EQ(fuel.exit_code, 2) << fuel.output;
   EXPECT_NE(fuel.output.find("slosh_box.toml"), std::string::npos) << fuel.output;
-  EXPECT_NE(fuel.output.find("[fuel] dx"), std::string::npos) << fuel.output;
+  EXPECT_NE(fuel.output.find("[fuel.fuel_sph] dx"), std::string::npos) << fuel.output;
   EXPECT_NE(fuel.output.find("memory limit"), std::string::npos) << fuel.output;
   EXPECT_EQ(run_sloshwing("check " + quote(cases + "slosh_box.toml") + " --memory-limit 1").exit_code, 0);
   const auto flow = run_sloshwing("check " + quote(cases + "isogai_flutter.toml") +

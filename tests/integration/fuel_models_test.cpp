@@ -162,7 +162,7 @@ TEST(PendulumFuel, FreeSloshingOscillatesAtTheFirstModeFrequency) {
 
 TEST(PendulumFuel, DampedFreeSloshingDecaysAtTheGivenDampingRatio) {
   const double zeta = 0.02;
-  const auto h5 = run_case("pendulum_free_decay.toml", "damped", "--set fuel.damping_ratio=" + number(zeta));
+  const auto h5 = run_case("pendulum_free_decay.toml", "damped", "--set fuel.fuel_pendulum.damping_ratio=" + number(zeta));
   const auto fx = column(read_h5_doubles(h5, "/history/loads/fuel"), 0);
   // Successive maxima, each refined by the vertex of the parabola through three samples.
   std::vector<double> peaks;
@@ -256,7 +256,7 @@ TEST(PendulumFuel, TiltedTankHoldsItsLiquidWithALevelSurface) {
   const double frozen = liquid_mass * g * (c * 0.3 + s * (-0.175));
 
   for (const char* modes : {"3", "1"}) {  // exact for a slowly tilted tank whatever the mode count
-    const auto h5 = run_case("pendulum_tilt.toml", std::string("modes") + modes, std::string("--set fuel.modes=") + modes);
+    const auto h5 = run_case("pendulum_tilt.toml", std::string("modes") + modes, std::string("--set fuel.fuel_pendulum.modes=") + modes);
     const auto loads = read_h5_doubles(h5, "/history/loads/fuel");
     ASSERT_EQ(loads.size(), 3u * 201);
     for (std::size_t i = 0; i < loads.size(); i += 3) {
@@ -303,8 +303,8 @@ TEST(FuelPlugins, RefuseTanksThatCannotHoldTheirFuel) {
       {pendulum, "fuel.tank.centre=[0.0]", "[fuel.tank] centre"},
       {pendulum, "fuel.fill_volume=0.05", "give exactly one of fill"},
       {pendulum, "reference.gravity=0.0", "[reference] gravity"},
-      {pendulum, "fuel.initial_displacement=0.2", "[fuel] initial_displacement"},
-      {pendulum, "fuel.modes=0", "[fuel] modes"},
+      {pendulum, "fuel.fuel_pendulum.initial_displacement=0.2", "[fuel.fuel_pendulum] initial_displacement"},
+      {pendulum, "fuel.fuel_pendulum.modes=0", "[fuel.fuel_pendulum] modes"},
   };
   for (const auto& bad : refused) {
     const auto r = run_sloshwing("check " + quote(bad.case_file) + " --set " + quote(bad.setting));
@@ -323,12 +323,47 @@ TEST(FuelPlugins, RefuseTanksThatCannotHoldTheirFuel) {
   EXPECT_EQ(run_sloshwing("check " + quote(frozen) + " --set fuel.fill=1.0").exit_code, 0);
 }
 
+// One tank reader for every fuel model: each shipped case with fuel is checked with its plugin
+// line swapped for each fuel plugin and nothing else changed. Each model's own settings sit in
+// [fuel.<plugin>], which the others set aside. The one thing a model may refuse is a scene it
+// cannot represent (fuel_pendulum: a dam-break column), and then it names the key.
+TEST(FuelPlugins, EveryFuelCaseRunsUnderEveryFuelPluginByItsPluginLine) {
+  const fs::path shipped = fs::path(SLOSHWING_SOURCE_DIR) / "cases";
+  int fuel_cases = 0;
+  for (const auto& entry : fs::directory_iterator(shipped)) {
+    const std::string text = read_text(entry.path());
+    if (entry.path().extension() != ".toml" || text.find("\n[fuel]\n") == std::string::npos) continue;
+    ++fuel_cases;
+    const bool column = text.find("\ncolumn = ") != std::string::npos;
+    for (const char* plugin : {"fuel_sph", "fuel_pendulum", "fuel_frozen"}) {
+      const auto r = run_sloshwing("check " + quote(entry.path().string()) + " -q --set 'fuel.plugin=\"" +
+                                   std::string(plugin) + "\"'");
+      if (column && std::string(plugin) == "fuel_pendulum") {
+        EXPECT_EQ(r.exit_code, 2) << entry.path() << "\n" << r.output;
+        EXPECT_NE(r.output.find("[fuel] column: a dam-break column"), std::string::npos) << r.output;
+      } else {
+        EXPECT_EQ(r.exit_code, 0) << entry.path() << " with " << plugin << "\n" << r.output;
+      }
+    }
+  }
+  EXPECT_GE(fuel_cases, 9);  // every shipped case with fuel was found
+  // A model's own sub-table is still checked when that model reads it, and the sub-table of a
+  // plugin that does not exist is an unknown key.
+  const std::string sway = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/pendulum_sway.toml");
+  auto r = run_sloshwing("check " + sway + " -q --set fuel.fuel_pendulum.modes=0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("[fuel.fuel_pendulum] modes"), std::string::npos) << r.output;
+  r = run_sloshwing("check " + sway + " -q --set fuel.fuel_sphh.dx=0.01");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("[fuel] fuel_sphh: unknown key"), std::string::npos) << r.output;
+}
+
 TEST(SphFuel, UnconvergedNewmarkSubstepsAreCountedOrStopTheRun) {
   // One fixed-point pass cannot meet a tolerance of 1e-14: every Newmark substep stops at the cap.
   const std::string box = std::string(SLOSHWING_SOURCE_DIR) + "/cases/slosh_box.toml";
   const std::string capped = " -q --no-progress --set simulation.vtk_every=0 --set simulation.end_time=0.0367"
-                             " --set 'fuel.integrator=\"newmark\"'"
-                             " --set fuel.newmark_max_iterations=1 --set fuel.newmark_tolerance=1e-14";
+                             " --set 'fuel.fuel_sph.integrator=\"newmark\"'"
+                             " --set fuel.fuel_sph.newmark_max_iterations=1 --set fuel.fuel_sph.newmark_tolerance=1e-14";
   const auto out = scratch_dir();
   const auto warned = run_sloshwing("run " + quote(box) + " --out " + quote((out / "warn").string()) + capped);
   ASSERT_EQ(warned.exit_code, 0) << warned.output;
@@ -336,7 +371,7 @@ TEST(SphFuel, UnconvergedNewmarkSubstepsAreCountedOrStopTheRun) {
   ASSERT_GE(counts.size(), 4u);  // t = 0 and the steps to 36.7 ms
   for (std::size_t i = 1; i < counts.size(); ++i) EXPECT_GT(counts[i], 0.0) << "step " << i;
   const auto stopped = run_sloshwing("run " + quote(box) + " --out " + quote((out / "error").string()) + capped +
-                                     " --set 'fuel.on_unconverged=\"error\"'");
+                                     " --set 'fuel.fuel_sph.on_unconverged=\"error\"'");
   EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
   EXPECT_NE(stopped.output.find("on_unconverged"), std::string::npos) << stopped.output;
 }

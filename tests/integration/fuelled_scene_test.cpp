@@ -116,7 +116,7 @@ TEST_P(FuelledSectionAtRest, StaysAtRestUnderItsFuelsWeight) {
 INSTANTIATE_TEST_SUITE_P(
     EveryFuelPlugin, FuelledSectionAtRest,
     ::testing::Values(AtRestCase{"fuel_frozen", "", 1e-9}, AtRestCase{"fuel_pendulum", "", 1e-9},
-                      AtRestCase{"fuel_sph", "--set fuel.dx=0.01 --set fuel.integrator='\"symplectic\"' --set fuel.delta_sph=0.1",
+                      AtRestCase{"fuel_sph", "--set fuel.fuel_sph.dx=0.01 --set fuel.fuel_sph.integrator='\"symplectic\"' --set fuel.fuel_sph.delta_sph=0.1",
                                  2e-3}),
     [](const auto& info) { return std::string(info.param.plugin); });
 
@@ -225,8 +225,8 @@ TEST(FuelledSection, SphFuelAtRestKeepsTheUnfuelledWindOffFrequency) {
   const std::string release = "--set structure.initial_alpha_rate=1e-3 --set simulation.periods=6 ";
   const auto frozen = run(cases + "fuelled_section_at_rest.toml", "frozen", release);
   const auto sph = run(cases + "fuelled_section_at_rest.toml", "sph",
-                       release + "--set fuel.plugin='\"fuel_sph\"' --set fuel.dx=0.01 --set fuel.integrator='\"symplectic\"' "
-                                 "--set fuel.delta_sph=0.1");
+                       release + "--set fuel.plugin='\"fuel_sph\"' --set fuel.fuel_sph.dx=0.01 --set fuel.fuel_sph.integrator='\"symplectic\"' "
+                                 "--set fuel.fuel_sph.delta_sph=0.1");
   const double omega_alpha = 20, w1 = 0.7134 * omega_alpha;
   auto period = [&](const fs::path& h) {
     return fitted_period(read_h5_doubles(h, "/history/t"), read_h5_doubles(h, "/history/scalars/structure/alpha"), w1);

@@ -47,6 +47,36 @@ TEST(Restart, ReproducesTheUninterruptedRunBitForBit) {
   }
 }
 
+// A restart into a directory without the history of the steps before writes a partial history:
+// its rows start after the restart step, its /history attribute first_step says so, `analyze`
+// notes it, and a later restart into that directory keeps the rows by their steps.
+TEST(Restart, IntoAnEmptyDirectoryWritesAPartialHistoryThatSaysSo) {
+  const auto dir = scratch_dir();
+  const std::string sets = "--set simulation.restart_every=50";
+  auto r = run_sloshwing(run_command("two_mass_exact.toml", dir / "full", sets));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto restart_file = dir / "full" / "restart" / "restart_000100.h5";
+  r = run_sloshwing(run_command("two_mass_exact.toml", dir / "partial", sets + " --restart " + quote(restart_file.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("partial"), std::string::npos) << r.output;
+  const auto partial = dir / "partial" / "history.h5";
+  EXPECT_EQ(read_h5_double_attribute(partial, "/history", "first_step"), 101.0);
+  const auto full_steps = read_h5_doubles(dir / "full" / "history.h5", "/history/step");
+  const auto steps = read_h5_doubles(partial, "/history/step");
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps.front(), 101.0);
+  EXPECT_EQ(steps.back(), full_steps.back());
+  EXPECT_TRUE(std::isnan(read_h5_double_attribute(dir / "full" / "history.h5", "/history", "first_step")));
+  r = run_sloshwing("analyze " + quote(partial.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("note: the history is partial: it starts at step 101"), std::string::npos) << r.output;
+  // Restarting again from step 150 keeps the rows of steps 101..150 and writes the rest again.
+  r = run_sloshwing(run_command("two_mass_exact.toml", dir / "partial",
+                                sets + " --restart " + quote((dir / "partial" / "restart" / "restart_000150.h5").string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_h5_doubles(partial, "/history/step"), steps);
+}
+
 TEST(Restart, RefusesAFileFromAnotherScene) {
   const auto dir = scratch_dir();
   auto r = run_sloshwing(run_command("probe.toml", dir / "probe"));

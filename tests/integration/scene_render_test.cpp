@@ -59,14 +59,15 @@ inner_residual_drop = 3
 plugin = "fuel_sph"
 fill = 0.4
 fuel_density = 1020.0
-particles_across = 32
-integrator = "symplectic"
-delta_sph = 0.1
 [fuel.tank]
 kind = "rectangle"
 width = 0.5
 height = 0.12
 centre = [1.9, 0.0]
+[fuel.fuel_sph]
+particles_across = 32
+integrator = "symplectic"
+delta_sph = 0.1
 )";
 
 std::string tool_missing(const std::string& tool) {

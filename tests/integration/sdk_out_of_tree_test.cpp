@@ -1,5 +1,6 @@
 // The SDK as a user meets it: install sloshwing, build the example plugin in tests/sdk_example
-// out of tree with find_package(sloshwing), and run the installed sloshwing with it.
+// out of tree with find_package(sloshwing), run the installed sloshwing with it, and run its
+// contract test (sloshwing_add_plugin_test) with ctest.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -41,6 +42,14 @@ TEST(SdkOutOfTree, BuildAndRunTheExamplePlugin) {
   ASSERT_EQ(energy.size(), 1001u);
   EXPECT_LT(energy.back(), 0.9 * energy.front());
   EXPECT_GT(energy.back(), 0.1 * energy.front());
+
+  // The example's contract test (sloshwing_add_plugin_test): the installed executable, imported as
+  // sloshwing::sloshwing from the package, runs `sloshwing contract` on the plugin just built.
+  r = run_shell("env -u SLOSHWING_PLUGIN_PATH ctest --test-dir " + quote((dir / "build").string()) +
+                " --output-on-failure");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("contract_pitch_damper"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("100% tests passed"), std::string::npos) << r.output;
 }
 
 }  // namespace

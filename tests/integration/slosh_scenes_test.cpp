@@ -25,7 +25,7 @@ constexpr double g = 9.80665, pi = std::numbers::pi;
 
 // 3 x 32 water particles instead of the case's 4 x 43: the coarsest lattice fuel_sph accepts for
 // the 0.0375 m depth, at under half the cost.
-const std::string coarse_box = " --set fuel.dx=0.0124";
+const std::string coarse_box = " --set fuel.fuel_sph.dx=0.0124";
 
 // Column c of an N x 3 load history.
 std::vector<double> column(const std::vector<double>& rows, int c) {

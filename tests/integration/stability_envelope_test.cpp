@@ -24,7 +24,7 @@ struct Extreme {
   friend void PrintTo(const Extreme& e, std::ostream* os) { *os << e.name; }
 };
 
-const std::string sph_short = " --set simulation.end_time=0.1 --set simulation.vtk_every=0 --set fuel.dx=0.04";
+const std::string sph_short = " --set simulation.end_time=0.1 --set simulation.vtk_every=0 --set fuel.fuel_sph.dx=0.04";
 const std::string section_short = " --set simulation.periods=10 --set simulation.vtk_every=0";
 
 std::vector<Extreme> extremes() {
@@ -46,7 +46,7 @@ std::vector<Extreme> extremes() {
       // SPH fuel.
       {"sph_step_beyond_limit", "hydrostatic.toml", sph_short + " --set coupling.fuel_substeps=1 --set simulation.dt=0.01",
        Outcome::refused, "[simulation] dt: fuel plugin 'fuel_sph' (with 1 substeps"},
-      {"sph_nearly_empty", "hydrostatic.toml", sph_short + " --set fuel.fill=0.02", Outcome::refused, "[fuel]"},
+      {"sph_nearly_empty", "hydrostatic.toml", sph_short + " --set fuel.fill=0.02", Outcome::refused, "[fuel.fuel_sph] dx"},
       {"sph_nearly_full", "hydrostatic.toml", sph_short + " --set fuel.fill=0.97", Outcome::bounded, ""},
       // Equivalent-mechanical fuel.
       {"pendulum_nearly_empty", "pendulum_sway.toml", " --set fuel.fill=0.01 --set simulation.vtk_every=0", Outcome::bounded, ""},

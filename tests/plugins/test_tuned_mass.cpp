@@ -19,6 +19,9 @@ class TunedMass final : public Fuel {
     integrator_ = Integrator(Integrator::Matrix(m), Integrator::Matrix(0.0), Integrator::Matrix(k_));
     initial_offset_ = p.get_number("initial_offset", 0.0, Bounds::any());
     stable_dt_ = p.get_number("stable_dt", std::numeric_limits<double>::infinity(), Bounds::positive());
+    // A plugin that breaks the contract on purpose, for the test of `sloshwing contract`: each
+    // trial starts from the last trial instead of the committed state.
+    leaky_trial_ = p.get_bool_or("leaky_trial", false);
   }
   Loads initialize(const Motion& m0) override {
     committed_.q(0) = m0.y + initial_offset_;
@@ -28,7 +31,7 @@ class TunedMass final : public Fuel {
     return load(committed_, m0);
   }
   Loads advance(const Step& step) override {
-    trial_ = committed_;
+    if (!leaky_trial_) trial_ = committed_;
     for (int k = 1; k <= step.substeps; ++k) {
       const Motion body = step.motion_after_substep(k);
       trial_ = integrator_.step(trial_, step.substep_dt(), Integrator::Vector(k_ * body.y));
@@ -55,6 +58,7 @@ class TunedMass final : public Fuel {
   Integrator integrator_;
   Integrator::State committed_, trial_;
   double k_ = 1, initial_offset_ = 0, stable_dt_ = 0;
+  bool leaky_trial_ = false;
 };
 }  // namespace
 

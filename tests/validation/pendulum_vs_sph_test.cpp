@@ -46,8 +46,8 @@ double run_force(const std::string& plugin_sets, const std::string& forcing, dou
 }
 
 TEST(PendulumVersusSph, ForcedSwayForceAgreesInTheLinearRegimeSlow) {
-  const std::string sph = "--set fuel.plugin='\"fuel_sph\"' --set fuel.particles_across=30";
-  const std::string pendulum = "--set fuel.modes=5";
+  const std::string sph = "--set fuel.plugin='\"fuel_sph\"' --set fuel.fuel_sph.particles_across=30";
+  const std::string pendulum = "--set fuel.fuel_pendulum.modes=5";
   const double w_small = 2 * M_PI * 0.6;
   const double pendulum_small = run_force(pendulum, "", w_small, "pendulum_small");
   const double sph_small = run_force(sph, "", w_small, "sph_small");

@@ -68,7 +68,7 @@ double slope(const std::vector<double>& t, const std::vector<double>& z, double 
 // The case at spacing dx, until just after the data's last point (T = 3.33, t = 0.238 s).
 Front run_front(double dx) {
   const auto h5 = run_case(case_file, "dx_" + std::to_string(dx),
-                           "--set simulation.end_time=0.26 --set fuel.dx=" + std::to_string(dx));
+                           "--set simulation.end_time=0.26 --set fuel.fuel_sph.dx=" + std::to_string(dx));
   const auto t = read_h5_doubles(h5, "/history/t");
   const auto x = read_h5_doubles(h5, "/history/scalars/fuel/fluid_x_max");
   Front f;

@@ -105,7 +105,7 @@ TEST(SphHydrostatic, PressureErrorShrinksWithResolutionSlow) {
   // 0.58 %, 0.48 %; the case's 15 particles give 0.51 %).
   std::vector<double> rms;
   for (double dx : {0.06, 0.03, 0.015}) {
-    const RestRun run = run_case("--set simulation.end_time=2 --set fuel.dx=" + std::to_string(dx), "dx_" + std::to_string(dx));
+    const RestRun run = run_case("--set simulation.end_time=2 --set fuel.fuel_sph.dx=" + std::to_string(dx), "dx_" + std::to_string(dx));
     double sum = 0;
     for (double e : pressure_errors(run)) sum += e * e;
     rms.push_back(std::sqrt(sum / double(probe_depths.size())));

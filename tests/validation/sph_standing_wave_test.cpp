@@ -78,7 +78,7 @@ TEST(SphStandingWave, FreeSloshNeverGainsEnergy) {
   // largest rise in a 5 ms step is 2.4e-7 J/m at dx = 0.04. Round-off in the 35 J/m sums is near
   // 1e-13. Allowed: 1e-5 of the slosh's energy rho0 g a^2 L / 4 = 0.78 J/m per step and overall,
   // thirty times that error, while the extrapolated walls gain up to 2e-2 J/m in a step.
-  const SloshRun run = run_case("--set fuel.walls='\"dynamic\"'", "dynamic");
+  const SloshRun run = run_case("--set fuel.fuel_sph.walls='\"dynamic\"'", "dynamic");
   const double slosh_energy = rho0 * g * amplitude * amplitude * width / 4;
   const double allowed = 1e-5 * slosh_energy;
   double largest_rise = -INFINITY, highest = -INFINITY;
@@ -102,7 +102,7 @@ TEST(SphStandingWave, PeriodErrorShrinksWithResolutionSlow) {
   // faster (measured: at most 92 %, 15 % and 2.5 % of the slosh's energy).
   std::vector<double> errors, wander;
   for (double dx : {0.04, 0.02, 0.01}) {
-    const SloshRun run = run_case("--set fuel.dx=" + std::to_string(dx), "dx_" + std::to_string(dx));
+    const SloshRun run = run_case("--set fuel.fuel_sph.dx=" + std::to_string(dx), "dx_" + std::to_string(dx));
     double worst = 0;
     for (double e : run.total_energy) worst = std::max(worst, std::abs(e));
     errors.push_back(period_error(run.t, run.centre_x));

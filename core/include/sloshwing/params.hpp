@@ -134,6 +134,24 @@ class Params {
     return **v;
   }
 
+  // The sub-table of settings that only the plugin `plugin` reads ("[fuel.fuel_sph]"), empty when
+  // the case gives none. A role table keeps the keys every plugin of its role shares (a fuel
+  // plugin's tank and fill) and one such sub-table per model; the core sets aside the sub-tables
+  // named after the role's other plugins, so that a case swaps one model for another by its
+  // `plugin` line alone.
+  // The core adds an empty one before configure when the case has none (a table made here, in the
+  // plugin's code, could not outlive the plugin's library); tables that no core made answer with
+  // one of no keys.
+  const Params& model_table(const std::string& plugin) const {
+    static const Params none;
+    return has(plugin) ? get_table(plugin) : none;
+  }
+  // A sub-table the reader neither reads nor rejects: another model's settings (see model_table).
+  void set_aside(const std::string& key) const {
+    asked_.insert(key);
+    set_aside_.insert(key);
+  }
+
   // ---- optional values: the fallback when the key is absent, checked like a given value ------
   double get_number(const std::string& key, double fallback, Bounds bounds) const {
     return has(key) ? get_number(key, bounds) : fallback;
@@ -181,6 +199,7 @@ class Params {
                              (known.empty() ? std::string("; it takes no keys here")
                                             : "; known keys: " + detail::join(known)));
       }
+      if (set_aside_.count(key)) continue;
       if (const auto* sub = std::get_if<std::shared_ptr<Params>>(&entry.value)) (*sub)->reject_unused(who);
     }
   }
@@ -235,6 +254,7 @@ class Params {
   SourceLocation where_;
   std::map<std::string, Entry> entries_;
   mutable std::set<std::string> asked_;
+  mutable std::set<std::string> set_aside_;
 };
 
 }  // namespace sloshwing

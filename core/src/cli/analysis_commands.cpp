@@ -189,6 +189,18 @@ double reference_period_of(const std::string& history) {
   });
 }
 
+// The step of the history's first row: 0, or later for a partial history (a run restarted into a
+// directory without the history of the steps before; attribute first_step of /history).
+long first_step_of(const std::string& history) {
+  return io::read_history_file(history, [&] {
+    const io::Handle f = io::open_file(history, false);
+    if (!io::link_exists(f.get(), "history")) return 0L;
+    const io::Handle h = io::open_group(f.get(), "history");
+    if (!io::attribute_exists(h.get(), "first_step")) return 0L;
+    return static_cast<long>(io::read_double_attribute(h.get(), "first_step"));
+  });
+}
+
 void print_lyapunov(const AnalysisCommands::Options& o, const analysis::QuantityResponse& q) {
   // On the response after the transient, with the history's own (uniform) step.
   analysis::LyapunovOptions l;
@@ -223,6 +235,10 @@ int analyze(const AnalysisCommands::Options& o) {
   const auto summary = analysis::analyze_history(o.history, r);
   std::printf("%s: %ld steps to t = %.6g s, window from %.0f%% of the record\n", o.history.c_str(), summary.steps,
               summary.t_end, 100 * o.skip);
+  if (const long first = first_step_of(o.history); first > 0)
+    std::printf("note: the history is partial: it starts at step %ld, after the restart step of a run restarted into a "
+                "directory without the earlier history, so it holds neither the initial state nor the steps before\n",
+                first);
   std::printf("%-22s %-13s %-9s %14s %14s %16s %12s %12s\n", "quantity", "response", "shape", "growth [1/s]",
               "damping ratio", "frequency [r/s]", "amplitude", "peak");
   for (const auto& q : summary.quantities) {

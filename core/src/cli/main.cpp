@@ -1,6 +1,11 @@
-// sloshwing's command line: run, check, plugins, flutter, analyze, sweep and boundary. Exit codes: 0 success, 2 bad input,
-// 3 the run went unstable, 1 internal error.
+// sloshwing's command line: run, check, contract, plugins, flutter, analyze, sweep and boundary. Exit codes:
+//   0  success
+//   1  internal error
+//   2  bad input (case file, command line, plugin)
+//   3  the run went unstable
+//   4  `contract`: a plugin failed a check of the plugin contract
 #include "cli/analysis_commands.hpp"
+#include "contract/plugin_contract.hpp"
 #include "coupling/scheduler.hpp"
 #include "flutter/flutter_command.hpp"
 #include "plugins/plugin_exceptions.hpp"
@@ -23,7 +28,7 @@ namespace {
 
 using namespace sloshwing;
 
-enum Exit { ok = 0, internal = 1, bad_input = 2, unstable = 3 };
+enum Exit { ok = 0, internal = 1, bad_input = 2, unstable = 3, contract_failed = 4 };
 
 struct CommonOptions {
   bool verbose = false, quiet = false;
@@ -129,6 +134,18 @@ int check_case(const std::string& case_path, const CommonOptions& o, long trial_
   }
 }
 
+// `contract`: the case's scene run several times to check every plugin against the contract of
+// sloshwing/plugin.hpp (contract/plugin_contract.hpp); a failed check is exit 4, so that a test can
+// tell it from a case that cannot be loaded (2) or a run that goes unstable (3).
+int check_contract(const std::string& case_path, const CommonOptions& o, long steps) {
+  contract::ContractOptions options;
+  options.scene = scene_options(case_path, o);
+  options.steps = steps;
+  const contract::ContractReport report = contract::check_plugin_contract(options);
+  contract::print_report(report);
+  return report.passed() ? ok : contract_failed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -153,6 +170,15 @@ int main(int argc, char** argv) {
   check->add_option("--trial-steps", trial_steps, "run and time this many coupled steps, for a rough run time")
       ->check(CLI::PositiveNumber);
   add_common(*check, common, true);
+
+  long contract_steps = 6;
+  auto* contract_command = app.add_subcommand(
+      "contract", "check every plugin of a case against the plugin contract: repeated trials, restart, 1 and 2 threads "
+                  "(exit 4 when a check fails)");
+  contract_command->add_option("CASE", case_path, "case file (TOML) whose scene uses the plugins to check")->required();
+  contract_command->add_option("--steps", contract_steps, "coupled steps of each run (default 6)")
+      ->check(CLI::Range(2L, 1000000L));
+  add_common(*contract_command, common, true);
 
   auto* plugins = app.add_subcommand("plugins", "list the plugins found on the search path");
   add_common(*plugins, common, false);
@@ -196,6 +222,7 @@ int main(int argc, char** argv) {
   try {
     if (plugins->parsed()) return list_plugins(common);
     if (check->parsed()) return check_case(case_path, common, trial_steps);
+    if (contract_command->parsed()) return check_contract(case_path, common, contract_steps);
     if (flutter->parsed()) {
       flutter::run_flutter(flutter_options);
       return ok;

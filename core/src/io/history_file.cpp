@@ -265,7 +265,10 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
     Handle plugins = create_group(file, "plugins");
     for (const auto& [role, text] : info.plugins) write_string_attribute(plugins.get(), role, text);
   }
-  create_group(file, "history");
+  {
+    Handle history = create_group(file, "history");
+    if (info.first_step > 0) write_double_attribute(history.get(), "first_step", double(info.first_step));
+  }
   flush_file(file);
   return HistoryFile(std::move(im));
 }
@@ -294,7 +297,14 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
   if (!link_exists(file, "history"))
     throw Hdf5Error(where + " has no group '/history'");
   Handle history = open_group(file, "history");
-  const auto wanted = static_cast<hsize_t>(keep_rows);
+  // A partial history (a restart into a directory without one) holds the steps from first_step on.
+  const long first_step = attribute_exists(history.get(), "first_step")
+                              ? static_cast<long>(read_double_attribute(history.get(), "first_step"))
+                              : 0;
+  if (keep_rows < first_step)
+    throw InputError(where + " starts at step " + std::to_string(first_step) + ", after the step " +
+                     std::to_string(keep_rows - 1) + " the restart continues from");
+  const auto wanted = static_cast<hsize_t>(keep_rows - first_step);
   if (link_exists(history.get(), "step")) {
     im->open_columns(history.get());
     const auto ids = im->all_datasets();
@@ -302,16 +312,16 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
     for (hid_t id : ids) available = std::min(available, row_count(id));
     if (available < wanted)
       throw InputError(where + " has " + std::to_string(available) + " complete rows, fewer than the " +
-                       std::to_string(keep_rows) + " rows the restart needs to keep");
+                       std::to_string(wanted) + " rows the restart needs to keep");
     for (hid_t id : ids)
       if (row_count(id) != wanted) resize_rows(id, wanted);
   } else if (wanted > 0) {
-    throw InputError(where + " has 0 rows, fewer than the " + std::to_string(keep_rows) +
+    throw InputError(where + " has 0 rows, fewer than the " + std::to_string(wanted) +
                      " rows the restart needs to keep");
   }
   history.reset();
-  if (link_exists(file, "profiles")) im->open_profiles(keep_rows);  // row k is step k
-  im->rows = keep_rows;
+  if (link_exists(file, "profiles")) im->open_profiles(keep_rows);  // by their steps
+  im->rows = static_cast<long>(wanted);
   flush_file(file);
   return HistoryFile(std::move(im));
 }

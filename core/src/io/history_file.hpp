@@ -17,6 +17,9 @@
 //                                     scene, "<role>.<name>" (structure.speed_index, fuel.fill,
 //                                     reference.gravity_number, reference.gravity,
 //                                     fuel.rest_centre_x/_y, ...)
+//   /history                        group; attribute first_step (float64) only when the history is
+//                                     partial: the step of its first row, for a restarted run that had
+//                                     no history of the steps before (row 0 is then not the initial state)
 //   /history/step                   int64   (N)        coupled step number
 //   /history/t                      float64 (N)        time [s]
 //   /history/motion                 float64 (N x 9)    attribute columns = "x y theta vx vy omega ax ay alpha"
@@ -71,6 +74,7 @@ struct RunInfo {
   std::string sloshwing_version;
   double reference_period = 0;                 // [s]; NaN when the structure has none
   std::map<std::string, double> parameters;    // "<role>.<name>" -> value
+  long first_step = 0;                         // the first row's step; > 0 marks a partial history
 };
 
 struct HistoryRow {
@@ -95,10 +99,11 @@ class HistoryFile {
   // Creates the file at `path` (overwriting it), writes RunInfo as attributes on "/" (case_text,
   // case_path, sloshwing_version, plus format) and on the "/plugins" group (one per role).
   static HistoryFile create(const std::filesystem::path& path, const RunInfo& info);
-  // Opens an existing history file to continue a restarted run: keeps the first `keep_rows` rows
+  // Opens an existing history file to continue a restarted run: keeps the rows of the steps before
+  // `keep_rows` (the first keep_rows rows, fewer for a partial history that starts at first_step)
   // of every dataset (shrinks them to that) and appends after them. Throws if the file is missing,
-  // is not a sloshwing history file, is damaged (InputError for each), or has fewer than
-  // `keep_rows` rows. When the file already has
+  // is not a sloshwing history file, is damaged (InputError for each), or has fewer rows than
+  // that. When the file already has
   // datasets, they fix the set of load roles and scalar names (even with keep_rows = 0). Profile
   // rows of steps at or past keep_rows (the steps the restarted run writes again) are dropped.
   static HistoryFile resume(const std::filesystem::path& path, long keep_rows);

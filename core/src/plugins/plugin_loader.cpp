@@ -167,10 +167,12 @@ std::shared_ptr<Plugin> PluginLoader::create(const std::string& name, Role role)
                       (available.empty() ? "none" : detail::join(available)));
   }
   Opened o = open(file, name);
-  if (!o.info.problem.empty()) throw PluginError("plugin '" + name + "' (" + file.string() + ") " + o.info.problem);
+  // "plugin 'foo' (/dir/libsloshwing_foo.so)": every failure from here on names the file, so that
+  // a user with two builds on the search path knows which one failed.
+  const std::string who = "plugin '" + name + "' (" + file.string() + ")";
+  if (!o.info.problem.empty()) throw PluginError(who + " " + o.info.problem);
   if (o.info.role != role)
-    throw PluginError("plugin '" + name + "' is a " + role_name(o.info.role) + " plugin, but the case uses it as " +
-                      role_name(role));
+    throw PluginError(who + " is a " + role_name(o.info.role) + " plugin, but the case uses it as " + role_name(role));
 
   auto create_fn = o.library->get<CreateFn>("sloshwing_plugin_create");
   auto destroy_fn = o.library->get<DestroyFn>("sloshwing_plugin_destroy");
@@ -178,18 +180,18 @@ std::shared_ptr<Plugin> PluginLoader::create(const std::string& name, Role role)
   try {
     raw = create_fn();
   } catch (const std::exception& e) {
-    throw PluginError("plugin '" + name + "' failed to start: " + e.what());
+    throw PluginError(who + " failed to start: " + e.what());
   } catch (...) {
-    throw PluginError("plugin '" + name + "' failed to start (unknown exception)");
+    throw PluginError(who + " failed to start (unknown exception)");
   }
-  if (!raw) throw PluginError("plugin '" + name + "' made no object");
+  if (!raw) throw PluginError(who + " made no object");
   // The deleter owns the library: the object's code stays mapped until the object is destroyed.
   std::shared_ptr<Library> library = o.library;
   std::shared_ptr<Plugin> object(raw, [library, destroy_fn](Plugin* p) { destroy_fn(p); });
   const bool role_ok = (role == Role::structure && dynamic_cast<Structure*>(raw)) ||
                        (role == Role::aerodynamics && dynamic_cast<Aerodynamics*>(raw)) ||
                        (role == Role::fuel && dynamic_cast<Fuel*>(raw));
-  if (!role_ok) throw PluginError("plugin '" + name + "' made an object that is not a " + std::string(role_name(role)));
+  if (!role_ok) throw PluginError(who + " made an object that is not a " + std::string(role_name(role)));
   return object;
 }
 

@@ -47,15 +47,17 @@ class RunOutputs {
       return;
     }
     if (resume_rows)
-      spdlog::warn("{} has no history.h5 to continue: the new history starts at the restart step {} (give --out the "
-                   "directory of the run the restart file comes from to continue its history)",
-                   dir_.string(), *resume_rows - 1);
+      spdlog::warn("{} has no history.h5 to continue: the new history.h5 is partial, its first row is step {}, after "
+                   "the restart step {} (not the initial state; its /history attribute first_step = {} says so). Give "
+                   "--out the directory of the run the restart file comes from to continue its whole history",
+                   dir_.string(), *resume_rows, *resume_rows - 1, *resume_rows);
     io::RunInfo info;
     info.case_text = scene_.case_file.text;
     info.case_path = fs::absolute(scene_.case_file.path).string();
     info.sloshwing_version = sloshwing_version();
     for (const auto& p : scene_.plugins) info.plugins[role_name(p.role)] = p.name + " " + p.info.version + " " + p.info.path.string();
     info.parameters = parameters;
+    if (resume_rows) info.first_step = *resume_rows;
     try {
       info.reference_period = scene_.structure()->reference_period();
     } catch (const NotProvided&) {

@@ -54,7 +54,8 @@ void hand_fuel_to_structure(Scene& scene) {
   } catch (const InputError& e) {
     throw InputError(e);  // a core-made copy, as in configure
   } catch (const std::exception& e) {
-    throw PluginError("structure plugin '" + s.name + "' failed in carry_fuel: " + e.what());
+    throw PluginError("structure plugin '" + s.name + "' (" + s.info.path.string() +
+                      ") failed in carry_fuel: " + e.what());
   }
 }
 
@@ -79,6 +80,9 @@ void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::st
   context.cache_dir = cache_directory().string();
   context.case_dir = scene.case_file.directory().string();
   const std::string who = role + " plugin '" + selection.plugin + "' (" + found.path.string() + ")";
+  // The plugin's own sub-table (Params::model_table), made here when the case has none.
+  if (!selection.table->has(selection.plugin))
+    scene.case_file.root.table_for_update(role, selection.table->where()).table_for_update(selection.plugin, selection.table->where());
   try {
     object->configure(*selection.table, context);
   } catch (const InputError& e) {
@@ -88,6 +92,12 @@ void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::st
   } catch (...) {
     throw PluginError(who + " failed in configure (unknown exception)");
   }
+  // The sub-tables of the role's other plugins hold their settings for a swap of the plugin line.
+  for (const auto& [key, entry] : selection.table->entries())
+    if (const auto other = infos.find(key); other != infos.end() && key != selection.plugin &&
+                                              other->second.role == selection.role &&
+                                              std::holds_alternative<std::shared_ptr<Params>>(entry.value))
+      selection.table->set_aside(key);
   selection.table->reject_unused(who);
   scene.plugins.push_back({selection.role, selection.plugin, found, object});
 }

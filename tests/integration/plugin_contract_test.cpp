@@ -1,0 +1,31 @@
+// `sloshwing contract`, the check every plugin here runs through sloshwing_add_plugin_test: it
+// passes a plugin that keeps the contract of plugin.hpp and fails, with exit code 4 and the
+// check named, one that does not (test_tuned_mass with leaky_trial: each trial starts from the
+// last trial instead of the committed state). Case: tests/integration/cases/two_mass_exact.toml.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace sloshwing::test;
+
+const std::string two_mass = quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/integration/cases/two_mass_exact.toml");
+
+TEST(PluginContract, PassesAPluginThatKeepsItAndFailsOneThatLeaksItsTrials) {
+  auto r = run_sloshwing("contract " + two_mass);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("test_tuned_mass      repeated trial:  pass"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("contract: pass"), std::string::npos) << r.output;
+
+  r = run_sloshwing("contract " + two_mass + " --set fuel.leaky_trial=true");
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("test_tuned_mass      repeated trial:  FAIL"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("advance twice from the same committed state with the same input differs"), std::string::npos)
+      << r.output;
+
+  r = run_sloshwing("contract " + two_mass + " --steps 1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+}  // namespace
