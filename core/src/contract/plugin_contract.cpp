@@ -236,15 +236,7 @@ struct Reference {
 io::RestartData save_states(const Run& run, Verdicts& verdicts) {
   const Scene& scene = *run.scene;
   const Scheduler& scheduler = *run.scheduler;
-  const CommittedState& c = scheduler.committed();
-  io::RestartData data;
-  data.step = c.step;
-  data.t = c.t;
-  data.motion = c.motion;
-  data.relaxation = c.relaxation;
-  data.loads = scheduler.total_loads();
-  const auto& models = scheduler.models();
-  for (std::size_t i = 0; i < models.size(); ++i) data.role_loads[role_name(models[i].role)] = c.model_loads[i];
+  io::RestartData data = committed_restart_data(scheduler);
   data.case_text = scene.case_file.text;
   for (std::size_t i = 0; i < scene.plugins.size(); ++i) {
     const LoadedPlugin& p = scene.plugins[i];

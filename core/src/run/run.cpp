@@ -103,15 +103,7 @@ class RunOutputs {
   }
 
   void write_restart() {
-    const CommittedState& c = scheduler_.committed();
-    io::RestartData data;
-    data.step = c.step;
-    data.t = c.t;
-    data.motion = c.motion;
-    data.relaxation = c.relaxation;
-    data.loads = scheduler_.total_loads();
-    const auto models = scheduler_.models();
-    for (std::size_t i = 0; i < models.size(); ++i) data.role_loads[role_name(models[i].role)] = c.model_loads[i];
+    io::RestartData data = committed_restart_data(scheduler_);
     for (const auto& p : scene_.plugins) {
       try {
         p.object->save_state(data.states[role_name(p.role)]);
@@ -124,7 +116,7 @@ class RunOutputs {
     data.case_text = scene_.case_file.text;
     fs::create_directories(dir_ / "restart");
     char name[64];
-    std::snprintf(name, sizeof name, "restart_%06ld.h5", c.step);
+    std::snprintf(name, sizeof name, "restart_%06ld.h5", data.step);
     io::write_restart(dir_ / "restart" / name, data);
   }
 
@@ -324,6 +316,19 @@ RunSummary run_case(const RunOptions& options) {
   } catch (...) {
     rethrow_from_core();  // while the plugins' libraries are still loaded
   }
+}
+
+io::RestartData committed_restart_data(const Scheduler& scheduler) {
+  const CommittedState& c = scheduler.committed();
+  io::RestartData data;
+  data.step = c.step;
+  data.t = c.t;
+  data.motion = c.motion;
+  data.relaxation = c.relaxation;
+  data.loads = scheduler.total_loads();
+  const auto models = scheduler.models();
+  for (std::size_t i = 0; i < models.size(); ++i) data.role_loads[role_name(models[i].role)] = c.model_loads[i];
+  return data;
 }
 
 }  // namespace sloshwing

@@ -2,6 +2,7 @@
 // `sloshwing run`: a scene stepped from start (or a restart file) to its end, writing the HDF5
 // history every step, VTK snapshots and restart files on their cadence. A run that goes unstable
 // stops with the diagnostic (Unstable) after flushing what it has written.
+#include "io/restart_file.hpp"
 #include "run/scene.hpp"
 
 #include <filesystem>
@@ -42,5 +43,9 @@ RunSummary run_case(const RunOptions& options);
 // cells, ...), g b / c^2 and gravity, and where the fuel sits at rest. A run logs them and stores
 // them in history.h5's /parameters; `check` prints them.
 std::map<std::string, double> scene_parameters(const Scene& scene);
+
+// The scheduler's committed state as a restart file holds it (step, time, motion, loads by role,
+// relaxation), without the plugins' states.
+io::RestartData committed_restart_data(const Scheduler& scheduler);
 
 }  // namespace sloshwing
