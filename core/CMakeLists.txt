@@ -61,7 +61,8 @@ add_library(sloshwing_tools STATIC
   src/sweep/boundary_search.cpp
   src/viz/viz_scripts.cpp
   src/contract/plugin_contract.cpp
-  src/cli/analysis_commands.cpp)
+  src/cli/analysis_commands.cpp
+  src/cli/plugin_keys_command.cpp)
 target_link_libraries(sloshwing_tools PUBLIC sloshwing_kernel PRIVATE Boost::headers Boost::filesystem CLI11::CLI11 OpenMP::OpenMP_CXX)
 # The source tree is where `--plot` finds viz/ when run from a build; installs use share/sloshwing/viz.
 target_compile_definitions(sloshwing_tools PRIVATE SLOSHWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,36 +4,12 @@
 // steps, implicit residual smoothing), slip wall and characteristic far field. The flow comes from
 // [reference]: semichord, density, speed (or mach) and sound_speed, elastic_axis.
 //
-// Keys (all optional):
-//   cells_around = 160, cells_normal = 48        grid size (cells around the aerofoil, outward)
-//   far_field_radius_chords = 25                 distance of the far field
-//   wall_spacing_chords = 0.002                  first cell height
-//   max_stretching = 1.25                        refuse grids that would need more growth than this
-//   mode = "unsteady" | "steady"                 steady: each step is the steady flow at its pose
-//   initial = "free_stream" | "steady"           flow at t = 0 (unsteady mode)
-//   cfl = 6                                      pseudo-time CFL number
-//   smoothing = cfl / 3                          implicit residual smoothing strength (<= 1: off)
-//   kappa2 = 0.5, kappa4 = 1/64                  JST dissipation coefficients
-//   inner_iterations = 100, inner_residual_drop = 3     per real step (orders of magnitude below
-//                                                the residual of the committed flow U^n)
-//   on_unconverged = "warn" | "error"            a step whose inner iterations stop at their cap:
-//                                                warn (the scalar inner_converged is 0) or stop (exit 3)
-//   inner_start = "extrapolated" | "previous"    where the inner iterations start: U^n + w (U^n - U^{n-1})
-//                                                (fewer iterations to the same target) or U^n
-//   retrial_start = "last_trial" | "committed"   where the next coupling iteration of the same step
-//                                                starts: the flow the last one reached, or as the first
-//   steady_iterations = 6000, steady_residual_drop = 6  steady solutions
-//   multigrid_levels = 3                         grids of the FAS multigrid for steady solutions
-//                                                (1: single grid); by default the most up to 3 that
-//                                                the cell counts allow (they halve levels - 1 times)
-//   inner_multigrid_levels = 1                   the same for the dual-time inner iterations
-//   multigrid_cycle = "V" | "W"                  coarse-grid visits per cycle: 1 or 2
-//   multigrid_coarse_eps2 = 0.5                  coarse grids' second-difference dissipation
-//                                                (negative: the fine grid's JST)
+// Keys (all optional): aero_euler_keys.hpp, or `sloshwing plugins --keys aero_euler`.
 // `initial` is ignored in steady mode, which always starts from the steady flow. A step is taken
 // whole (the aerodynamics is not subcycled), with the grid at the pose of its end.
 #include <sloshwing/toolkit/aerofoil.hpp>
 #include <sloshwing/toolkit/memory_limit.hpp>
+#include "aero_euler_keys.hpp"
 #include "entropy_error.hpp"
 #include "flow_output.hpp"
 #include "grid_transfer.hpp"
@@ -51,30 +27,33 @@
 namespace sloshwing::aero_euler {
 namespace {
 
-ConvergenceControl read_convergence(const Params& p, const char* iterations_key, int iterations, const char* drop_key,
-                                    double drop) {
+ConvergenceControl read_convergence(const Params& p, const IntegerKey& iterations, const NumberKey& drop) {
   ConvergenceControl c;
-  c.max_iterations = static_cast<int>(p.get_integer_or(iterations_key, iterations, 1, 10'000'000));
-  c.drop_orders = p.get_number(drop_key, drop, Bounds::open(0, 15));
+  c.max_iterations = static_cast<int>(iterations.read(p));
+  c.drop_orders = drop.read(p);
   return c;
 }
 
 // A number of multigrid grids: as given (checked against the grid), or by default the most up to
-// `preferred` that the grid allows.
-int read_grid_levels(const Params& p, const char* key, const GridParameters& g, int preferred) {
-  if (!p.has(key)) {
+// the key's fallback that the grid allows.
+int read_grid_levels(const Params& p, const IntegerKey& key, const GridParameters& g) {
+  const int preferred = static_cast<int>(key.fallback.value());
+  if (!key.given(p)) {
     int levels = preferred;
     while (levels > 1 && !halves_to(g.cells_around, g.cells_normal, levels)) --levels;
     return levels;
   }
-  const int levels = static_cast<int>(p.get_integer_or(key, preferred, 1, 6));
+  const int levels = static_cast<int>(key.read(p));
   if (!halves_to(g.cells_around, g.cells_normal, levels))
-    throw p.error(key, halving_rule(g.cells_around, g.cells_normal, levels));
+    throw key.error(p, halving_rule(g.cells_around, g.cells_normal, levels));
   return levels;
 }
 
 class AeroEuler final : public Aerodynamics {
  public:
+  // Every key of [aerodynamics], for `sloshwing plugins --keys` and the core's check after configure.
+  static sloshwing::KeyList keys() { return keys::all_keys(); }
+
   void configure(const Params& p, const Context& ctx) override {
     const std::string who = "aerodynamics plugin 'aero_euler'";
     log_ = ctx.log;
@@ -89,50 +68,48 @@ class AeroEuler final : public Aerodynamics {
     f.mach = speed / f.sound_speed;
 
     GridParameters g;
-    g.cells_around = static_cast<int>(p.get_integer_or("cells_around", g.cells_around, 16, 100000));
-    g.cells_normal = static_cast<int>(p.get_integer_or("cells_normal", g.cells_normal, 4, 100000));
-    if (g.cells_around % 2 != 0) throw p.error("cells_around", "must be even (the leading edge is a grid node)");
+    g.cells_around = static_cast<int>(keys::cells_around.read(p));
+    g.cells_normal = static_cast<int>(keys::cells_normal.read(p));
+    if (g.cells_around % 2 != 0) throw keys::cells_around.error(p, "must be even (the leading edge is a grid node)");
     // About 1 KiB a cell with the coarser multigrid levels and the dual-time history (measured:
     // 0.82 KiB between 128 x 40 and 512 x 160), counted before anything is allocated.
     const double cells = double(g.cells_around) * double(g.cells_normal);
     if (const double bytes = 1024.0 * cells, limit = toolkit::memory_limit_bytes(); bytes > limit)
-      throw p.error("cells_normal", std::to_string(g.cells_around) + " x " + std::to_string(g.cells_normal) +
-                                        " cells would take about " + toolkit::gigabytes(bytes) + ", more than the memory "
-                                        "limit of " + toolkit::gigabytes(limit) + " (--memory-limit raises it)");
+      throw keys::cells_normal.error(p, std::to_string(g.cells_around) + " x " + std::to_string(g.cells_normal) +
+                                            " cells would take about " + toolkit::gigabytes(bytes) +
+                                            ", more than the memory limit of " + toolkit::gigabytes(limit) +
+                                            " (--memory-limit raises it)");
     cells_ = cells;
-    g.far_field_radius = p.get_number("far_field_radius_chords", g.far_field_radius, Bounds::closed(5, 200));
-    g.wall_spacing = p.get_number("wall_spacing_chords", g.wall_spacing, Bounds::open(0, 0.05));
-    g.max_stretching = p.get_number("max_stretching", g.max_stretching, Bounds::open(1, 2));
+    g.far_field_radius = keys::far_field_radius_chords.read(p);
+    g.wall_spacing = keys::wall_spacing_chords.read(p);
+    g.max_stretching = keys::max_stretching.read(p);
 
     FlowSettings s;
-    s.steady_mode = p.get_choice_or("mode", {"unsteady", "steady"}, "unsteady") == "steady";
-    s.steady_start = p.get_choice_or("initial", {"free_stream", "steady"}, "free_stream") == "steady";
-    s.pseudo_time.cfl = p.get_number("cfl", s.pseudo_time.cfl, Bounds::open(0, 20));
+    s.steady_mode = keys::mode.read(p) == "steady";
+    s.steady_start = keys::initial.read(p) == "steady";
+    s.pseudo_time.cfl = keys::cfl.read(p);
     // The residual smoothing's strength is the CFL number over the largest the five-stage scheme
     // takes unsmoothed (about 3); it sets the local coefficients (residual_smoothing.hpp).
-    s.pseudo_time.smoothing.cfl_ratio =
-        p.get_number("smoothing", s.pseudo_time.cfl / 3.0, Bounds::closed(0, 10));
-    s.dissipation.kappa2 = p.get_number("kappa2", s.dissipation.kappa2, Bounds::closed(0, 2));
-    s.dissipation.kappa4 = p.get_number("kappa4", s.dissipation.kappa4, Bounds::closed(0, 0.1));
-    s.inner = read_convergence(p, "inner_iterations", 100, "inner_residual_drop", 3);
+    s.pseudo_time.smoothing.cfl_ratio = keys::smoothing.read(p, s.pseudo_time.cfl / 3.0);
+    s.dissipation.kappa2 = keys::kappa2.read(p);
+    s.dissipation.kappa4 = keys::kappa4.read(p);
+    s.inner = read_convergence(p, keys::inner_iterations, keys::inner_residual_drop);
     // A step whose inner iterations stop at their cap passes its loads on ("warn", counted in the
     // scalar inner_converged) or stops the run ("error", exit 3).
-    stop_on_unconverged_ = p.get_choice_or("on_unconverged", {"warn", "error"}, "warn") == "error";
-    s.extrapolated_start = p.get_choice_or("inner_start", {"extrapolated", "previous"}, "extrapolated") == "extrapolated";
-    s.warm_retrials = p.get_choice_or("retrial_start", {"last_trial", "committed"}, "last_trial") == "last_trial";
-    s.steady = read_convergence(p, "steady_iterations", 6000, "steady_residual_drop", 6);
-    s.multigrid.levels = read_grid_levels(p, "multigrid_levels", g, 3);
-    s.inner_grids = read_grid_levels(p, "inner_multigrid_levels", g, 1);
-    s.multigrid.gamma = p.get_choice_or("multigrid_cycle", {"V", "W"}, "V") == "W" ? 2 : 1;
-    s.multigrid.coarse_eps2 = p.get_number("multigrid_coarse_eps2", s.multigrid.coarse_eps2, Bounds::closed(-1, 1));
+    stop_on_unconverged_ = keys::on_unconverged.read(p) == "error";
+    s.extrapolated_start = keys::inner_start.read(p) == "extrapolated";
+    s.warm_retrials = keys::retrial_start.read(p) == "last_trial";
+    s.steady = read_convergence(p, keys::steady_iterations, keys::steady_residual_drop);
+    s.multigrid.levels = read_grid_levels(p, keys::multigrid_levels, g);
+    s.inner_grids = read_grid_levels(p, keys::inner_multigrid_levels, g);
+    s.multigrid.gamma = keys::multigrid_cycle.read(p) == "W" ? 2 : 1;
+    s.multigrid.coarse_eps2 = keys::multigrid_coarse_eps2.read(p);
 
     GridSource source;
     try {
       source = load_or_generate_grid(g, SymmetricAerofoil::naca64a010(), ctx.cache_dir);
-    } catch (const std::invalid_argument& e) {
-      const std::string message = e.what();
-      const std::string key = message.substr(0, message.find(':'));
-      throw p.error(p.has(key) ? key : "cells_normal", message.substr(message.find(':') + 2));
+    } catch (const GridKeyError& e) {
+      throw p.error(e.key, e.what());  // the key the grid blames, a keys:: constant's name
     }
     const GridQuality q = grid_quality(source.grid, g);
     std::ostringstream m;
@@ -144,7 +121,7 @@ class AeroEuler final : public Aerodynamics {
       << " grids for steady solutions, " << s.inner_grids << " for inner iterations";
     log_->info(m.str());
     if (!source.problem.empty()) log_->warn("the grid could not be cached: " + source.problem);
-    if (!(q.min_cell_area > 0)) throw p.error("cells_around", "the grid has a cell of non-positive area");
+    if (!(q.min_cell_area > 0)) throw keys::cells_around.error(p, "the grid has a cell of non-positive area");
     flow_ = std::make_unique<SectionFlow>(source.grid, f, s);
   }
 

@@ -1,7 +1,10 @@
 #include "o_grid.hpp"
 
+#include "aero_euler_keys.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -65,22 +68,28 @@ double geometric_ratio(double first, double length, int cells) {
 }
 
 StructuredGrid generate_o_grid(const GridParameters& p, const SymmetricAerofoil& aerofoil) {
-  if (p.cells_around < 16 || p.cells_around % 2 != 0)
-    throw std::invalid_argument("cells_around: must be an even number of at least 16");
-  if (p.cells_normal < 4) throw std::invalid_argument("cells_normal: must be at least 4");
-  if (!(p.far_field_radius >= 2)) throw std::invalid_argument("far_field_radius_chords: must be at least 2 chords");
-  if (!(p.wall_spacing > 0) || !(p.wall_spacing < 0.1))
-    throw std::invalid_argument("wall_spacing_chords: must be in (0, 0.1) chords");
+  // The keys' own bounds (aero_euler_keys.hpp), which configure has applied already: here they are
+  // the preconditions of a grid built directly (tests, benchmarks), with one definition. What only
+  // the grid can tell is whether the layers fit.
+  const auto outside = [](const IntegerKey& k, std::int64_t v) { return v < k.lo || v > k.hi; };
+  if (outside(keys::cells_around, p.cells_around) || p.cells_around % 2 != 0)
+    throw GridKeyError(keys::cells_around.name, "must be an even number in " + keys::cells_around.info().range);
+  if (outside(keys::cells_normal, p.cells_normal))
+    throw GridKeyError(keys::cells_normal.name, "outside " + keys::cells_normal.info().range);
+  if (!keys::far_field_radius_chords.bounds.contains(p.far_field_radius))
+    throw GridKeyError(keys::far_field_radius_chords.name, "outside " + keys::far_field_radius_chords.bounds.str());
+  if (!keys::wall_spacing_chords.bounds.contains(p.wall_spacing))
+    throw GridKeyError(keys::wall_spacing_chords.name, "outside " + keys::wall_spacing_chords.bounds.str());
   const int ni = p.cells_around, nj = p.cells_normal;
   // The layers march a total distance of R from the wall, which for a body one chord long puts the
   // far field about R from mid-chord.
   const double q = geometric_ratio(p.wall_spacing, p.far_field_radius, nj);
   if (q > p.max_stretching)
-    throw std::invalid_argument("cells_normal: " + std::to_string(nj) + " cells from a wall spacing of " +
-                                std::to_string(p.wall_spacing) + " chords to a far field at " +
-                                std::to_string(p.far_field_radius) + " chords need a stretching of " +
-                                std::to_string(q) + ", more than max_stretching = " +
-                                std::to_string(p.max_stretching) + "; add cells or raise the wall spacing");
+    throw GridKeyError(keys::cells_normal.name,
+                       std::to_string(nj) + " cells from a wall spacing of " + std::to_string(p.wall_spacing) +
+                           " chords to a far field at " + std::to_string(p.far_field_radius) +
+                           " chords need a stretching of " + std::to_string(q) + ", more than max_stretching = " +
+                           std::to_string(p.max_stretching) + "; add cells or raise the wall spacing");
   std::vector<Vec> layer(ni);
   for (int i = 0; i < ni; ++i) layer[i] = wall_node(aerofoil, i, ni);
 

@@ -7,7 +7,9 @@
 #include <sloshwing/toolkit/aerofoil.hpp>
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sloshwing::aero_euler {
@@ -42,10 +44,18 @@ struct StructuredGrid {
 // The geometric ratio q with which nj cells starting at height `first` add up to `length`.
 double geometric_ratio(double first, double length, int cells);
 
+// Parameters the grid cannot be made from; `key` names the plugin's key to blame (aero_euler_keys.hpp)
+// and what() says why, without the key.
+struct GridKeyError : std::invalid_argument {
+  GridKeyError(std::string blamed, const std::string& why) : std::invalid_argument(why), key(std::move(blamed)) {}
+  std::string key;
+};
+
 // Builds the grid: wall nodes by cosine spacing in x (clustered at both edges), then layer after
 // layer marched outward along the normals of the previous layer, with geometric heights from
-// `wall_spacing` so that the layers reach `far_field_radius`. Throws std::invalid_argument, the
-// message starting with the offending key, for impossible parameters.
+// `wall_spacing` so that the layers reach `far_field_radius`. The parameters must lie within the
+// bounds of their keys (aero_euler_keys.hpp), which the plugin's configure checks; throws
+// GridKeyError when the layers would need more stretching than max_stretching.
 StructuredGrid generate_o_grid(const GridParameters& p, const SymmetricAerofoil& aerofoil);
 
 // Quality figures of a grid, for the log and the tests.

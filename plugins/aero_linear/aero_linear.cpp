@@ -4,11 +4,9 @@
 // other by changing `plugin`; it is the cheap end of the speed-accuracy trade and the time-domain
 // counterpart of `sloshwing flutter`.
 //
-// Keys (all optional):
-//   compressibility = "none" | "prandtl_glauert"   (the latter needs [reference] sound_speed)
-//   initial_wake    = "steady" | "at_rest"  steady: the flow has settled around the initial state;
-//                                           at_rest: the wake starts at t = 0 (impulsive start)
-// The flow comes from [reference]: semichord, density, speed (or mach), elastic_axis.
+// Keys (compressibility, initial_wake; both optional) in aero_linear_keys.hpp. The flow comes from
+// [reference]: semichord, density, speed (or mach), elastic_axis.
+#include "aero_linear_keys.hpp"
 #include "indicial_lift.hpp"
 
 #include <sloshwing/sloshwing.hpp>
@@ -33,6 +31,8 @@ SectionKinematics kinematics(const Motion& m) {
 
 class AeroLinear final : public Aerodynamics {
  public:
+  static KeyList keys() { return {keys::compressibility.info(), keys::initial_wake.info()}; }
+
   void configure(const Params& p, const Context& ctx) override {
     const std::string who = "aerodynamics plugin 'aero_linear'";
     const ReferenceScales& r = ctx.reference;
@@ -42,15 +42,15 @@ class AeroLinear final : public Aerodynamics {
     f.speed = r.require(r.speed, "speed", who);
     if (!(f.speed > 0)) throw InputError(who + " needs a free-stream [reference] speed > 0");
     f.elastic_axis = r.require(r.elastic_axis, "elastic_axis", who);
-    const bool compressible = p.get_choice_or("compressibility", {"none", "prandtl_glauert"}, "none") != "none";
+    const bool compressible = keys::compressibility.read(p) != "none";
     if (compressible) {
       mach_ = f.speed / r.require(r.sound_speed, "sound_speed", who + " with compressibility");
       if (!(mach_ < 0.95))
-        throw p.error("compressibility", "Prandtl-Glauert needs a subsonic Mach number well below 1, the case has M = " +
-                                             std::to_string(mach_));
+        throw keys::compressibility.error(
+            p, "Prandtl-Glauert needs a subsonic Mach number well below 1, the case has M = " + std::to_string(mach_));
       f.beta = std::sqrt(1 - mach_ * mach_);
     }
-    steady_start_ = p.get_choice_or("initial_wake", {"steady", "at_rest"}, "steady") == "steady";
+    steady_start_ = keys::initial_wake.read(p) == "steady";
     model_ = IndicialLift(f, WagnerApproximation{});
     ctx.log->info("U = " + std::to_string(f.speed) + " m/s, M = " + std::to_string(mach_) +
                   (compressible ? " (Prandtl-Glauert)" : " (incompressible)"));

@@ -20,6 +20,9 @@ namespace {
 
 class FrozenFuel final : public Fuel {
  public:
+  // The tank, its fill and density only (toolkit/fuel_tank.hpp): a rigid liquid has no settings.
+  static KeyList keys() { return tank_keys::all(); }
+
   void configure(const Params& p, const Context& ctx) override {
     tank_ = read_fuel_tank(p, ctx);
     fuel_ = tank_.liquid_mass();

@@ -21,6 +21,7 @@
 //   pressure_probes = [[x, y], ...]   body-frame points: history scalars pressure_probe_1, ...
 //   level_probes = [x, ...]           body-frame abscissae: history scalars level_probe_1, ...
 #include "configuration.hpp"
+#include "fuel_sph_keys.hpp"
 
 #include <sloshwing/toolkit/memory_limit.hpp>
 
@@ -42,7 +43,7 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   SphConfiguration cfg;
   const FuelTank fuel = read_fuel_tank(p, ctx);
   // Everything else is this model's own, in [fuel.fuel_sph] (Params::model_table).
-  const Params& m = p.model_table("fuel_sph");
+  const Params& m = p.model_table(key::model);
   cfg.tank = fuel.geometry;
   cfg.fill_fraction = fuel.fill;
   const Box box = cfg.tank.bounding_box();
@@ -51,18 +52,17 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
 
   // Resolution: dx, or particles across the tank's width (default 40, so that a case written for
   // another fuel model runs as it is).
-  if (m.has("dx") && m.has("particles_across"))
-    throw m.error("dx", "give one of dx [m] and particles_across (particles across the tank's width), not both");
-  const std::string dx_key = m.has("dx") ? "dx" : "particles_across";
-  const double dx = m.has("dx") ? m.get_number("dx", Bounds::positive())
-                                : width / static_cast<double>(m.get_integer_or("particles_across", 40, 3, 100000));
+  if (key::dx.given(m) && key::particles_across.given(m))
+    throw key::dx.error(m, "give one of dx [m] and particles_across (particles across the tank's width), not both");
+  const std::string dx_key = key::dx.given(m) ? key::dx.name : key::particles_across.name;
+  const double dx = key::dx.given(m) ? key::dx.read(m) : width / static_cast<double>(key::particles_across.read(m));
   // h = 2 dx (the paper gives no value): a fuel at rest on the initial square lattice stays on it.
   // With 1.3, 1.5 or 1.7 dx the compressed lattice is unstable and rearranges after about a
   // second, the particles reaching 2-8 cm/s in a 0.3 m deep tank, against about 5 mm/s of
   // residual acoustic motion with 2 dx. It also makes the kernel-gradient sum on the lattice
   // exact to 0.1 % (1.3 dx: 2.6 %). The cost is about 50 neighbours and 4 wall layers instead of
   // 28 and 3, partly repaid by the longer stable time step.
-  cfg.h_factor = m.get_number("h_factor", 2.0, Bounds::closed(1.0, 3.0));
+  cfg.h_factor = key::h_factor.read(m);
   // The lattice is counted before it is made: a spacing far too fine would otherwise take all the
   // machine's memory before anything could say so (about 400 bytes per particle).
   const double lattice_nodes = (width / dx + 12) * (height / dx + 12);
@@ -82,69 +82,70 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
     cfg.fill.kind = FillSpec::Kind::column;
     cfg.fill.column_width = fuel.column_width;
     cfg.fill.column_height = fuel.column_height;
-    if (m.has("initial_wave_amplitude"))
-      throw m.error("initial_wave_amplitude", "applies to a level fill (fill or fill_volume), not to a column");
+    if (key::initial_wave_amplitude.given(m))
+      throw key::initial_wave_amplitude.error(m, "applies to a level fill (fill or fill_volume), not to a column");
   } else {
     cfg.fill.level = fuel.level;
-    const double a = m.get_number("initial_wave_amplitude", 0.0, Bounds::any());
+    const double a = key::initial_wave_amplitude.read(m);
     if (std::abs(a) > 0 && !(std::abs(a) < depth - dx && std::abs(a) < box.y_max - cfg.fill.level))
-      throw m.error("initial_wave_amplitude", "the tilted surface must stay inside the tank and above its floor");
+      throw key::initial_wave_amplitude.error(m, "the tilted surface must stay inside the tank and above its floor");
     cfg.fill.wave_amplitude = a;
     // Level at the initial pose by default: fuel held at rest in a tilted tank has settled.
-    const std::string surface = m.get_choice_or("initial_surface", {"level", "tank"}, "level");
+    const std::string surface = key::initial_surface.read(m);
     cfg.fill.level_at_initial_pose = surface == "level";
-    if (a != 0 && m.has("initial_surface"))
-      throw m.error("initial_surface", "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
+    if (a != 0 && key::initial_surface.given(m))
+      throw key::initial_surface.error(m, "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
   }
   if (depth < 3 * dx)
     throw m.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the fill depth of " + str(depth) + " m");
 
   // Sound speed: ten times the largest expected speed (Monaghan 1994), which by default is that of
   // free fall over the tank's height, sqrt(2 g H), plus any speed the motion adds (max_speed).
-  const double max_speed = m.get_number("max_speed", 0.0, Bounds::non_negative());
+  const double max_speed = key::max_speed.read(m);
   const double expected = std::sqrt(2 * g * height) + max_speed;
   double c0 = 10 * expected;
-  if (m.has("sound_speed")) {
-    c0 = m.get_number("sound_speed", Bounds::positive());
+  if (key::sound_speed.given(m)) {
+    c0 = key::sound_speed.read(m);
     if (c0 < 10 * expected)
       cfg.warnings.push_back("sound_speed = " + str(c0) + " m/s is below ten times the expected largest speed (" +
                              str(expected) + " m/s): density errors will exceed 1 %");
   }
-  if (!(c0 > 0)) throw m.error("sound_speed", "without gravity, give sound_speed or max_speed");
+  if (!(c0 > 0)) throw key::sound_speed.error(m, "without gravity, give sound_speed or max_speed");
 
   // The paper's physical fuel properties; at coarse resolution the physical viscosity of fuel is
   // far below the numerical dissipation, and a larger (artificial) value may be given.
   const double rho0 = fuel.density;
-  const double nu = m.get_number("viscosity", 1e-6, Bounds::non_negative());
+  const double nu = key::viscosity.read(m);
   cfg.settings = make_settings(dx, cfg.h_factor, rho0, c0, nu, g);
-  cfg.settings.physics.delta = m.get_number("delta_sph", 0.0, Bounds::closed(0, 1));
+  cfg.settings.physics.delta = key::delta_sph.read(m);
   // Dynamic by default: it conserves energy exactly; wall_pressure.hpp says what it costs in
   // accuracy and what the extrapolated walls cost in energy.
-  cfg.settings.physics.walls = m.get_choice_or("walls", {"dynamic", "extrapolated"}, "dynamic") == "dynamic"
+  cfg.settings.physics.walls = key::walls.read(m) == "dynamic"
                                    ? WallModel::dynamic : WallModel::extrapolated;
 
-  cfg.settings.scheme = m.get_choice_or("integrator", {"newmark", "symplectic"}, "newmark") == "newmark"
+  cfg.settings.scheme = key::integrator.read(m) == "newmark"
                             ? Scheme::newmark : Scheme::symplectic;
   // The paper states no tolerance. 1e-8 (of dx, and of rho0, per fixed-point pass) takes 3-4
   // passes per substep at the time step used here; in a tank 1 m wide and 0.3 m deep at rest,
   // 1e-6 (2 passes) let the total energy rise by 3e-5 J/m in a second, 1e-8 kept it falling.
-  cfg.settings.newmark_tolerance = m.get_number("newmark_tolerance", 1e-8, Bounds{0, 1e-2, true, false});
-  cfg.settings.newmark_max_iterations = static_cast<int>(m.get_integer_or("newmark_max_iterations", 20, 1, 1000));
+  cfg.settings.newmark_tolerance = key::newmark_tolerance.read(m);
+  cfg.settings.newmark_max_iterations = static_cast<int>(key::newmark_max_iterations.read(m));
 
-  cfg.settings.density_min_ratio = m.get_number("density_min_ratio", 0.5, Bounds::open(0, 1));
-  cfg.settings.density_max_ratio = m.get_number("density_max_ratio", 2.0, Bounds{1, 100, true, false});
-  cfg.settings.sloshing_speed = m.get_number("sloshing_speed", 1e-3 * c0, Bounds::positive());
+  cfg.settings.density_min_ratio = key::density_min_ratio.read(m);
+  cfg.settings.density_max_ratio = key::density_max_ratio.read(m);
+  cfg.settings.sloshing_speed = key::sloshing_speed.read(m, 1e-3 * c0);
 
   // Gauges in the tank's frame.
-  if (m.has("pressure_probes")) {
-    for (const auto& row : m.get_rows("pressure_probes", 2)) {
+  if (key::pressure_probes.given(m)) {
+    for (const auto& row : key::pressure_probes.read(m)) {
       const Point q{row[0], row[1]};
-      if (!cfg.tank.contains(q)) throw m.error("pressure_probes", "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
+      if (!cfg.tank.contains(q)) throw key::pressure_probes.error(m, "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
       cfg.pressure_probes.push_back(q);
     }
   }
-  if (m.has("level_probes")) {
-    for (double x : m.get_vector("level_probes", Bounds::closed(box.x_min, box.x_max))) cfg.level_probes.push_back(x);
+  if (key::level_probes.given(m)) {
+    // Bounded by the tank, known only here.
+    for (double x : m.get_vector(key::level_probes.name, Bounds::closed(box.x_min, box.x_max))) cfg.level_probes.push_back(x);
   }
   return cfg;
 }

@@ -11,6 +11,7 @@
 // The loads are the sum of the pair forces on the wall particles, which is what makes the
 // fluid-body energy balance of the paper (section 4) hold.
 #include "configuration.hpp"
+#include "fuel_sph_keys.hpp"
 #include "probes.hpp"
 #include "snapshots.hpp"
 #include "sph_solver.hpp"
@@ -37,12 +38,14 @@ auto restart_arrays(P& s) {
 
 class FuelSph final : public Fuel {
  public:
+  static KeyList keys() { return key::all(); }
+
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;
     SphConfiguration cfg = read_configuration(p, ctx);
     // A Newmark substep that ends at newmark_max_iterations passes its loads on ("warn", counted in
     // the scalar unconverged_substeps), or stops the run ("error", exit 3).
-    stop_on_unconverged_ = p.model_table("fuel_sph").get_choice_or("on_unconverged", {"warn", "error"}, "warn") == "error";
+    stop_on_unconverged_ = key::on_unconverged.read(p.model_table(key::model)) == "error";
     fill_ = cfg.fill_fraction;
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
     pressure_probes_ = cfg.pressure_probes;

@@ -1,15 +1,9 @@
 // Structure plugin "hinged_box": a rigid box swinging about a fixed hinge, the rig of Hall et al.
 // (2015), section 5.3.2. The equations and their time integration are in hinged_box_model.hpp.
 //
-// Keys (SI per unit span; body coordinates from the hinge, which is the reference point):
-//   dry_mass                        m [kg/m] of the empty box
-//   cg = [x, y]                     its centre of mass [m] (below the hinge: y < 0)
-//   inertia | inertia_about_hinge   about the CG, or about the hinge [kg m^2/m]
-//   bearing_damping = 0             viscous bearing moment per rate [N m s/rad per m]
-//   bearing_friction = 0            Coulomb friction moment of the bearing [N m/m]
-//   initial_angle_deg = 0           release angle, nose-up (clockwise) positive
-//   initial_rate = 0                [rad/s]
-// Gravity is [reference] gravity. The hinge does not move: x = y = 0.
+// Its keys (SI per unit span; body coordinates from the hinge, which is the reference point) are
+// in hinged_box_keys.hpp. Gravity is [reference] gravity. The hinge does not move: x = y = 0.
+#include "hinged_box_keys.hpp"
 #include "hinged_box_model.hpp"
 
 #include <sloshwing/sloshwing.hpp>
@@ -17,6 +11,8 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace sloshwing::hinged_box {
 namespace {
@@ -25,31 +21,34 @@ constexpr double degree = std::numbers::pi / 180.0;
 
 class HingedBoxPlugin final : public Structure {
  public:
+  static sloshwing::KeyList keys() { return hinged_box_keys::all(); }
+
   void configure(const Params& p, const Context& ctx) override {
+    namespace key = hinged_box_keys;
     BoxParameters b;
-    b.dry_mass = p.get_number("dry_mass", Bounds::positive());
-    const auto cg = p.get_vector("cg");
-    if (cg.size() != 2) throw p.error("cg", "expected [x, y] in metres from the hinge (body coordinates)");
+    b.dry_mass = key::dry_mass.read(p);
+    const std::vector<double> cg = key::cg.read(p);
+    if (cg.size() != 2) throw key::cg.error(p, "expected [x, y] in metres from the hinge (body coordinates)");
     b.cg_x = cg[0];
     b.cg_y = cg[1];
     const double cg_sq = b.cg_x * b.cg_x + b.cg_y * b.cg_y;
-    if (p.has("inertia") == p.has("inertia_about_hinge"))
-      throw p.error("inertia", "give exactly one of inertia (about the CG) and inertia_about_hinge [kg m^2/m]");
-    if (p.has("inertia")) {
-      b.inertia_about_hinge = p.get_number("inertia", Bounds::non_negative()) + b.dry_mass * cg_sq;
+    if (key::inertia.given(p) == key::inertia_about_hinge.given(p))
+      throw key::inertia.error(p, "give exactly one of inertia (about the CG) and inertia_about_hinge [kg m^2/m]");
+    if (key::inertia.given(p)) {
+      b.inertia_about_hinge = key::inertia.read(p) + b.dry_mass * cg_sq;
     } else {
-      b.inertia_about_hinge = p.get_number("inertia_about_hinge", Bounds::positive());
+      b.inertia_about_hinge = key::inertia_about_hinge.read(p);
       if (b.inertia_about_hinge < b.dry_mass * cg_sq)
-        throw p.error("inertia_about_hinge", "is below dry_mass |cg|^2 = " + std::to_string(b.dry_mass * cg_sq) +
-                                                 " kg m^2/m: the inertia about the CG would be negative");
+        throw key::inertia_about_hinge.error(p, "is below dry_mass |cg|^2 = " + std::to_string(b.dry_mass * cg_sq) +
+                                                    " kg m^2/m: the inertia about the CG would be negative");
     }
-    if (!(b.inertia_about_hinge > 0)) throw p.error("inertia", "the box has no inertia about the hinge");
+    if (!(b.inertia_about_hinge > 0)) throw key::inertia.error(p, "the box has no inertia about the hinge");
     b.gravity = ctx.reference.gravity;
-    b.viscous_damping = p.get_number("bearing_damping", 0.0, Bounds::non_negative());
-    b.friction_moment = p.get_number("bearing_friction", 0.0, Bounds::non_negative());
+    b.viscous_damping = key::bearing_damping.read(p);
+    b.friction_moment = key::bearing_friction.read(p);
     box_ = HingedBox(b);
-    initial_angle_ = p.get_number("initial_angle_deg", 0.0, Bounds::closed(-180, 180)) * degree;
-    initial_rate_ = p.get_number("initial_rate", 0.0, Bounds::any());
+    initial_angle_ = key::initial_angle_deg.read(p) * degree;
+    initial_rate_ = key::initial_rate.read(p);
 
     std::ostringstream m;
     m << "inertia about the hinge " << b.inertia_about_hinge << " kg m^2/m, CG " << box_.cg_distance()

@@ -1,20 +1,22 @@
 // Structure plugin "pitch_plunge": the Isogai typical section (see pitch_plunge_model.hpp for the
-// equations and conventions), integrated with Newmark-beta (gamma = 1/2, beta = 1/4).
+// equations and conventions), integrated with Newmark-beta (gamma = 1/2, beta = 1/4). Its keys
+// are in pitch_plunge_keys.hpp.
+#include "pitch_plunge_keys.hpp"
 #include "pitch_plunge_model.hpp"
 
 #include <sloshwing/sloshwing.hpp>
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
 
 namespace sloshwing::pitch_plunge {
 namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
-// Torsional frequencies a section can have, from a slow model to a stiff rotor blade [rad/s].
-const Bounds omega_alpha_range = Bounds::closed(1e-3, 1e5);
 
 std::string str(double v) {
   std::ostringstream s;
@@ -24,7 +26,10 @@ std::string str(double v) {
 
 class PitchPlunge final : public Structure {
  public:
+  static sloshwing::KeyList keys() { return pitch_plunge_keys::all(); }
+
   void configure(const Params& p, const Context& ctx) override {
+    namespace key = pitch_plunge_keys;
     params_ = read_section_parameters(p);
     log_ = ctx.log;
 
@@ -35,30 +40,32 @@ class PitchPlunge final : public Structure {
     // "dry": x_alpha and r_alpha^2 are the structure's own and f_s is given by hand; "with_fuel":
     // mu, x_alpha and r_alpha^2 are those of structure plus fuel at rest, the paper's choice
     // (section 5.3.1), and the dry section and f_s follow from the fuel the fuel plugins report.
-    with_fuel_ = p.get_choice_or("section_properties", {"dry", "with_fuel"}, "dry") == "with_fuel";
-    if (with_fuel_ && p.has("fuel_mass_factor"))
-      throw p.error("fuel_mass_factor", "is derived from the fuel's mass with section_properties = \"with_fuel\"; leave it out");
+    with_fuel_ = key::section_properties.read(p) == "with_fuel";
+    if (with_fuel_ && section_keys::fuel_mass_factor.given(p))
+      throw section_keys::fuel_mass_factor.error(
+          p, "is derived from the fuel's mass with section_properties = \"with_fuel\"; leave it out");
     // "loaded": the springs are measured from the equilibrium under the fuel's weight at rest, so
     // a fuelled section at rest stays at rest; "unloaded": the springs are relaxed at the reference
     // pose and the fuel's weight deflects the section.
-    loaded_ = p.get_choice_or("equilibrium", {"loaded", "unloaded"}, "loaded") == "loaded";
+    loaded_ = key::equilibrium.read(p) == "loaded";
 
-    const bool has_speed_index = p.has("speed_index"), has_omega = p.has("omega_alpha");
+    const Bounds& omega_alpha_range = key::omega_alpha.bounds;
+    const bool has_speed_index = key::speed_index.given(p), has_omega = key::omega_alpha.given(p);
     if (has_speed_index == has_omega)
-      throw p.error("speed_index", "give exactly one of speed_index (V_f, with [reference] speed) and omega_alpha [rad/s]");
+      throw key::speed_index.error(p, "give exactly one of speed_index (V_f, with [reference] speed) and omega_alpha [rad/s]");
     if (has_speed_index) {
-      speed_index_ = p.get_number("speed_index", Bounds::closed(1e-3, 1e3));
+      speed_index_ = key::speed_index.read(p);
       const double U = ctx.reference.require(ctx.reference.speed, "speed", who + " with speed_index");
-      if (!(U > 0)) throw p.error("speed_index", "needs a free-stream [reference] speed > 0");
+      if (!(U > 0)) throw key::speed_index.error(p, "needs a free-stream [reference] speed > 0");
       omega_alpha_ = U / (b_ * speed_index_ * std::sqrt(params_.mass_ratio));
       // The same range as a given omega_alpha: a derived one outside it (a speed of 1e-300 m/s)
       // would make every time scale of the run degenerate.
       if (!(omega_alpha_ >= omega_alpha_range.lo && omega_alpha_ <= omega_alpha_range.hi))
-        throw p.error("speed_index", "with [reference] speed = " + str(U) + " m/s and semichord " + str(b_) +
-                                         " m gives omega_alpha = " + str(omega_alpha_) + " rad/s, outside [" +
-                                         str(omega_alpha_range.lo) + ", " + str(omega_alpha_range.hi) + "]");
+        throw key::speed_index.error(p, "with [reference] speed = " + str(U) + " m/s and semichord " + str(b_) +
+                                            " m gives omega_alpha = " + str(omega_alpha_) + " rad/s, outside [" +
+                                            str(omega_alpha_range.lo) + ", " + str(omega_alpha_range.hi) + "]");
     } else {
-      omega_alpha_ = p.get_number("omega_alpha", omega_alpha_range);
+      omega_alpha_ = key::omega_alpha.read(p);
       const double U = std::isnan(ctx.reference.speed) ? 0.0 : ctx.reference.speed;
       speed_index_ = U / (b_ * omega_alpha_ * std::sqrt(params_.mass_ratio));
     }
@@ -66,15 +73,13 @@ class PitchPlunge final : public Structure {
     if (!with_fuel_) section_ = Section(params_, SectionScales{b_, omega_alpha_, total_mass_ / params_.fuel_mass_factor});
     fuel_mass_factor_ = params_.fuel_mass_factor;
 
-    initial_.q = Section::Vector(p.get_number("initial_h", 0.0, Bounds::any()),
-                                 p.get_number("initial_alpha_deg", 0.0, Bounds::closed(-90, 90)) * degree);
-    initial_.v = Section::Vector(p.get_number("initial_h_rate", 0.0, Bounds::any()),
-                                 p.get_number("initial_alpha_rate", 0.0, Bounds::any()));
-    limit_alpha_ = p.get_number("limit_alpha_deg", 90.0, Bounds::positive()) * degree;
-    limit_h_ = p.get_number("limit_h", 100.0, Bounds::positive());
+    initial_.q = Section::Vector(key::initial_h.read(p), key::initial_alpha_deg.read(p) * degree);
+    initial_.v = Section::Vector(key::initial_h_rate.read(p), key::initial_alpha_rate.read(p));
+    limit_alpha_ = key::limit_alpha_deg.read(p) * degree;
+    limit_h_ = key::limit_h.read(p);
     elastic_axis_ = std::isnan(ctx.reference.elastic_axis) ? 0.0 : ctx.reference.elastic_axis;
-    if (p.has("fuel_density")) fuel_density_ = p.get_number("fuel_density", Bounds::positive());
-    section_where_ = p.where("section_properties");
+    if (const std::optional<double> density = key::fuel_density.read_optional(p)) fuel_density_ = *density;
+    section_where_ = p.where(key::section_properties.name);
     ctx.log->info("omega_alpha = " + str(omega_alpha_) + " rad/s, V_f = " + str(speed_index_) +
                   (with_fuel_ ? std::string(", mu, x_alpha, r_alpha^2 of structure plus fuel at rest")
                               : ", dry mass = " + str(section_.scales().dry_mass) + " kg/m"));
@@ -88,7 +93,7 @@ class PitchPlunge final : public Structure {
       const bool needed = with_fuel_ || (loaded_ && gravity_ != 0);
       if (!f.known()) {
         if (needed)
-          throw InputError(section_where_, "[structure] section_properties",
+          throw InputError(section_where_, std::string("[structure] ") + pitch_plunge_keys::section_properties.name,
                            "a fuel plugin of this case does not report its mass at rest (Fuel::mass_at_rest), which " +
                                std::string(with_fuel_ ? "section_properties = \"with_fuel\"" : "equilibrium = \"loaded\"") +
                                " needs");
@@ -108,7 +113,7 @@ class PitchPlunge final : public Structure {
       std::ostringstream s;
       s << "the fuel's mass " << mass << " kg/m is not less than the total mass mu pi rho b^2 = " << total_mass_
         << " kg/m that section_properties = \"with_fuel\" makes mass_ratio";
-      throw InputError(section_where_, "[structure] mass_ratio", s.str());
+      throw InputError(section_where_, std::string("[structure] ") + section_keys::mass_ratio.name, s.str());
     }
     const FuelledSection f = fuelled_matrices(params_, total_mass_, b_, mass, moment_x, inertia);
     if (!(f.matrices.r_alpha_sq > f.matrices.x_alpha * f.matrices.x_alpha)) {
@@ -116,7 +121,7 @@ class PitchPlunge final : public Structure {
       s << "the dry section left after taking out the fuel (" << mass << " kg/m at x = " << moment_x / mass
         << " m) has r_alpha^2 = " << f.matrices.r_alpha_sq << " <= x_alpha^2 = " << f.matrices.x_alpha * f.matrices.x_alpha
         << ": no positive-definite mass matrix; less fuel, or a tank nearer the elastic axis";
-      throw InputError(section_where_, "[structure] radius_of_gyration_sq", s.str());
+      throw InputError(section_where_, std::string("[structure] ") + section_keys::radius_of_gyration_sq.name, s.str());
     }
     section_ = Section(f.matrices, SectionScales{b_, omega_alpha_, f.dry_mass});
     fuel_mass_factor_ = f.fuel_mass_factor;
@@ -165,8 +170,9 @@ class PitchPlunge final : public Structure {
     if (!(std::abs(trial_.q(1)) <= limit_alpha_) || !(std::abs(trial_.q(0)) <= limit_h_)) {
       std::ostringstream s;
       s << "the section left the range of the linear model at t = " << t + dt << " s: alpha = "
-        << trial_.q(1) / degree << " deg, h = " << trial_.q(0) << " semichords (limits limit_alpha_deg = "
-        << limit_alpha_ / degree << ", limit_h = " << limit_h_ << ")";
+        << trial_.q(1) / degree << " deg, h = " << trial_.q(0) << " semichords (limits "
+        << pitch_plunge_keys::limit_alpha_deg.name << " = " << limit_alpha_ / degree << ", "
+        << pitch_plunge_keys::limit_h.name << " = " << limit_h_ << ")";
       throw Unstable(s.str());
     }
     return section_.to_motion(trial_);

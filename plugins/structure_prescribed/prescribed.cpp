@@ -4,11 +4,17 @@
 //   kind = "harmonic"  pitch theta(t) = mean + amplitude sin(w t), plunge and sway of the pivot
 //                      y_p(t) = A_y sin(w t + phase_y), x_p(t) = A_x sin(w t + phase_x)
 // The pivot is a point fixed in the body (body coordinates [m] from the reference point); the
-// reference point's motion follows from it: T = p + s(t) - R(theta) p.
+// reference point's motion follows from it: T = p + s(t) - R(theta) p. Its keys are in
+// prescribed_keys.hpp.
+#include "prescribed_keys.hpp"
+
 #include <sloshwing/sloshwing.hpp>
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace sloshwing::prescribed {
 namespace {
@@ -17,32 +23,35 @@ constexpr double degree = std::numbers::pi / 180.0;
 
 class Prescribed final : public Structure {
  public:
+  static sloshwing::KeyList keys() { return prescribed_keys::all(); }
+
   void configure(const Params& p, const Context& ctx) override {
-    harmonic_ = p.get_choice("kind", {"fixed", "harmonic"}) == "harmonic";
+    namespace key = prescribed_keys;
+    harmonic_ = key::kind.read(p) == "harmonic";
     if (!harmonic_) return;
-    const bool has_f = p.has("frequency"), has_k = p.has("reduced_frequency");
-    if (has_f == has_k) throw p.error("frequency", "give exactly one of frequency [Hz] and reduced_frequency (k = w b / U)");
+    const bool has_f = key::frequency.given(p), has_k = key::reduced_frequency.given(p);
+    if (has_f == has_k)
+      throw key::frequency.error(p, "give exactly one of frequency [Hz] and reduced_frequency (k = w b / U)");
     if (has_f) {
-      omega_ = 2 * std::numbers::pi * p.get_number("frequency", Bounds::positive());
+      omega_ = 2 * std::numbers::pi * key::frequency.read(p);
     } else {
       const std::string who = "structure plugin 'prescribed' with reduced_frequency";
-      const double k = p.get_number("reduced_frequency", Bounds::positive());
+      const double k = key::reduced_frequency.read(p);
       const double U = ctx.reference.require(ctx.reference.speed, "speed", who);
       const double b = ctx.reference.require(ctx.reference.semichord, "semichord", who);
-      if (!(U > 0)) throw p.error("reduced_frequency", "needs a free-stream [reference] speed > 0");
+      if (!(U > 0)) throw key::reduced_frequency.error(p, "needs a free-stream [reference] speed > 0");
       omega_ = k * U / b;
     }
-    pitch_mean_ = p.get_number("pitch_mean_deg", 0.0, Bounds::closed(-90, 90)) * degree;
-    pitch_amplitude_ = p.get_number("pitch_amplitude_deg", 0.0, Bounds::closed(0, 90)) * degree;
-    plunge_amplitude_ = p.get_number("plunge_amplitude", 0.0, Bounds::non_negative());
-    sway_amplitude_ = p.get_number("sway_amplitude", 0.0, Bounds::non_negative());
-    plunge_phase_ = p.get_number("plunge_phase_deg", 0.0, Bounds::any()) * degree;
-    sway_phase_ = p.get_number("sway_phase_deg", 0.0, Bounds::any()) * degree;
-    if (p.has("pivot")) {
-      const auto pivot = p.get_vector("pivot");
-      if (pivot.size() != 2) throw p.error("pivot", "expected [x, y] in metres");
-      px_ = pivot[0];
-      py_ = pivot[1];
+    pitch_mean_ = key::pitch_mean_deg.read(p) * degree;
+    pitch_amplitude_ = key::pitch_amplitude_deg.read(p) * degree;
+    plunge_amplitude_ = key::plunge_amplitude.read(p);
+    sway_amplitude_ = key::sway_amplitude.read(p);
+    plunge_phase_ = key::plunge_phase_deg.read(p) * degree;
+    sway_phase_ = key::sway_phase_deg.read(p) * degree;
+    if (const std::optional<std::vector<double>> pivot = key::pivot.read_optional(p)) {
+      if (pivot->size() != 2) throw key::pivot.error(p, "expected [x, y] in metres");
+      px_ = (*pivot)[0];
+      py_ = (*pivot)[1];
     }
   }
 

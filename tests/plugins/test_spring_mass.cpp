@@ -11,15 +11,25 @@ namespace {
 using namespace sloshwing;
 using Integrator = NewmarkLinear<1>;
 
+const NumberKey mass_key{.name = "mass", .unit = "kg", .doc = "the mass", .bounds = Bounds::positive()};
+const NumberKey stiffness_key{.name = "stiffness", .unit = "N/m", .doc = "the spring", .bounds = Bounds::positive()};
+const NumberKey initial_y_key{.name = "initial_y", .unit = "m", .doc = "displacement at t = 0", .fallback = 0.0};
+const NumberKey initial_vy_key{.name = "initial_vy", .unit = "m/s", .doc = "speed at t = 0", .fallback = 0.0};
+
 class SpringMass final : public Structure {
  public:
+  static KeyList keys() { return {mass_key.info(), stiffness_key.info(), initial_y_key.info(), initial_vy_key.info()}; }
+
   void configure(const Params& p, const Context&) override {
-    const double m = p.get_number("mass", Bounds::positive());
-    const double k = p.get_number("stiffness", Bounds::positive());
+    const double m = mass_key.read(p);
+    const double k = stiffness_key.read(p);
     integrator_ = Integrator(Integrator::Matrix(m), Integrator::Matrix(0.0), Integrator::Matrix(k));
     period_ = 2 * std::numbers::pi * std::sqrt(m / k);
-    initial_.q(0) = p.get_number("initial_y", 0.0, Bounds::any());
-    initial_.v(0) = p.get_number("initial_vy", 0.0, Bounds::any());
+    initial_.q(0) = initial_y_key.read(p);
+    initial_.v(0) = initial_vy_key.read(p);
+    // A key it reads but does not declare, for the test of the core's check of declared keys: read
+    // only when the case gives it (entries() does not count as reading).
+    if (p.entries().count("undeclared_key")) (void)p.has("undeclared_key");
   }
   Motion initial_motion() const override { return motion(initial_); }
   Motion initialize(const Loads& l) override {

@@ -1,34 +1,32 @@
-// Aerodynamics plugin "pitch_damper": a linear viscous damper on the section, the smallest useful
-// load model. Loads at the end of the step: fy = -c_h vy, mz = -c_alpha omega.
+// pitch_damper.cpp: a linear viscous damper, fy = -c_h vy, mz = -c_alpha omega.
 #include <sloshwing/sloshwing.hpp>
 
 namespace {
+// The plugin's keys in [aerodynamics], declared once: configure reads each through its constant
+// and keys() lists them (`sloshwing plugins --keys pitch_damper`).
+const sloshwing::NumberKey pitch_damping_key{.name = "pitch_damping", .unit = "N m s/rad",
+                                             .doc = "pitch damping c_alpha: mz = -c_alpha omega",
+                                             .bounds = sloshwing::Bounds::non_negative()};
+const sloshwing::NumberKey plunge_damping_key{.name = "plunge_damping", .unit = "N s/m",
+                                              .doc = "plunge damping c_h: fy = -c_h vy",
+                                              .bounds = sloshwing::Bounds::non_negative(), .fallback = 0.0};
 
 class PitchDamper final : public sloshwing::Aerodynamics {
  public:
-  // Read this plugin's keys from its [aerodynamics] table. A bad value throws an error that names
-  // the case file, the line and the key; keys that are never read are reported as unknown.
+  static sloshwing::KeyList keys() { return {pitch_damping_key.info(), plunge_damping_key.info()}; }
+
   void configure(const sloshwing::Params& p, const sloshwing::Context&) override {
-    pitch_damping_ = p.get_number("pitch_damping", sloshwing::Bounds::non_negative());       // N m s/rad
-    plunge_damping_ = p.get_number("plunge_damping", 0.0, sloshwing::Bounds::non_negative());  // N s/m
+    pitch_damping_ = pitch_damping_key.read(p);    // required: no fallback
+    plunge_damping_ = plunge_damping_key.read(p);  // 0 when absent
   }
-
   sloshwing::Loads initialize(const sloshwing::Motion& m0) override { return loads_for(m0); }
-
-  // A trial from the committed state: called once per coupling iteration with the current guess of
-  // the motion at the end of the step. It must not change the committed state.
+  // A trial from the committed state, once per coupling iteration: it must not change that state.
   sloshwing::Loads advance(const sloshwing::Step& step) override {
     trial_work_ = -pitch_damping_ * step.end.omega * step.end.omega * step.dt;
     return loads_for(step.end);
   }
-
-  // The coupling converged: the last trial becomes the committed state.
-  void commit() override { dissipated_ -= trial_work_; }
-
-  // One value per step in the HDF5 history, under /history/scalars/aerodynamics/.
+  void commit() override { dissipated_ -= trial_work_; }  // the coupling converged: keep the last trial
   void scalars(sloshwing::ScalarSink& out) const override { out.add("dissipated", dissipated_); }
-
-  // Restart support: what commit() accumulates.
   void save_state(sloshwing::StateStore& s) const override { s.put("dissipated", {dissipated_}); }
   void load_state(const sloshwing::StateStore& s) override { dissipated_ = s.get("dissipated", 1)[0]; }
 
@@ -39,10 +37,8 @@ class PitchDamper final : public sloshwing::Aerodynamics {
     l.mz = -pitch_damping_ * m.omega;
     return l;
   }
-  double pitch_damping_ = 0, plunge_damping_ = 0;
-  double trial_work_ = 0, dissipated_ = 0;
+  double pitch_damping_ = 0, plunge_damping_ = 0, trial_work_ = 0, dissipated_ = 0;
 };
-
 }  // namespace
 
 SLOSHWING_PLUGIN(PitchDamper, "pitch_damper", "1.0")

@@ -1,7 +1,9 @@
 #pragma once
 // The one macro a plugin needs: SLOSHWING_PLUGIN(Class, "name", "version").
-// It exports three C functions: a handshake the loader checks before it makes any C++ object of
-// the plugin (SDK version, layout of the exchanged structs, compiler), a factory and a destroyer.
+// It exports four C functions: a handshake the loader checks before it makes any C++ object of
+// the plugin (SDK version, layout of the exchanged structs, compiler), a factory, a destroyer, and
+// the plugin's key list (Class::keys(), keys.hpp) when the class declares one.
+#include <sloshwing/keys.hpp>
 #include <sloshwing/plugin.hpp>
 #include <sloshwing/version.hpp>
 
@@ -52,6 +54,17 @@ inline sloshwing_handshake make_handshake(Role role, const char* name, const cha
           sizeof(Motion), alignof(Motion), sizeof(Loads), alignof(Loads),
           sizeof(Step), sizeof(Params), static_cast<int>(role), name, version, SLOSHWING_COMPILER_ID};
 }
+
+// The class's static keys(), if it has one.
+template <class T>
+bool plugin_keys(KeyList* out) {
+  if constexpr (requires { T::keys(); }) {
+    *out = T::keys();
+    return true;
+  } else {
+    return false;
+  }
+}
 }  // namespace sloshwing
 
 #define SLOSHWING_PLUGIN(Class, Name, Version)                                                      \
@@ -61,4 +74,7 @@ inline sloshwing_handshake make_handshake(Role role, const char* name, const cha
     return &h;                                                                                      \
   }                                                                                                 \
   extern "C" SLOSHWING_VISIBLE sloshwing::Plugin* sloshwing_plugin_create() { return new Class(); } \
-  extern "C" SLOSHWING_VISIBLE void sloshwing_plugin_destroy(sloshwing::Plugin* p) { delete p; }
+  extern "C" SLOSHWING_VISIBLE void sloshwing_plugin_destroy(sloshwing::Plugin* p) { delete p; }       \
+  extern "C" SLOSHWING_VISIBLE bool sloshwing_plugin_keys(sloshwing::KeyList* out) {                \
+    return sloshwing::plugin_keys<Class>(out);                                                      \
+  }

@@ -204,6 +204,21 @@ class Params {
     }
   }
 
+  // Every key asked for, sub-tables' keys dotted ("tank.width"), except in set-aside sub-tables:
+  // what the core compares with the keys a plugin declares (keys.hpp).
+  std::vector<std::string> asked_keys() const {
+    std::vector<std::string> out;
+    for (const auto& key : asked_) {
+      if (set_aside_.count(key)) continue;
+      out.push_back(key);
+      const auto it = entries_.find(key);
+      if (it == entries_.end()) continue;
+      if (const auto* sub = std::get_if<std::shared_ptr<Params>>(&it->second.value))
+        for (const auto& k : (*sub)->asked_keys()) out.push_back(key + "." + k);
+    }
+    return out;
+  }
+
   static std::string type_name(const Value& v) {
     switch (v.index()) {
       case 0: return "a boolean";

@@ -5,6 +5,7 @@
 #include <sloshwing/context.hpp>
 #include <sloshwing/errors.hpp>
 #include <sloshwing/export.hpp>
+#include <sloshwing/keys.hpp>
 #include <sloshwing/linear_section.hpp>
 #include <sloshwing/motion.hpp>
 #include <sloshwing/mass.hpp>

@@ -5,6 +5,7 @@
 //   3  the run went unstable
 //   4  `contract`: a plugin failed a check of the plugin contract
 #include "cli/analysis_commands.hpp"
+#include "cli/plugin_keys_command.hpp"
 #include "contract/plugin_contract.hpp"
 #include "coupling/scheduler.hpp"
 #include "flutter/flutter_command.hpp"
@@ -77,6 +78,12 @@ int list_plugins(const CommonOptions& o) {
   std::printf("\nsearch path:\n");
   for (const auto& d : loader.search_path()) std::printf("  %s\n", d.c_str());
   return found.empty() ? bad_input : ok;
+}
+
+int list_keys(const CommonOptions& o, const std::string& name, bool markdown) {
+  std::vector<std::filesystem::path> first;
+  for (const auto& p : o.plugin_path) first.push_back(std::filesystem::absolute(p));
+  return cli::print_plugin_keys(PluginLoader(PluginLoader::standard_search_path(first)), name, markdown);
 }
 
 // `check --trial-steps N`: N coupled steps after initialisation, timed, and the whole run's wall
@@ -180,8 +187,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2L, 1000000L));
   add_common(*contract_command, common, true);
 
-  auto* plugins = app.add_subcommand("plugins", "list the plugins found on the search path");
+  auto* plugins = app.add_subcommand("plugins", "list the plugins found on the search path, or one plugin's keys");
   add_common(*plugins, common, false);
+  std::string keys_of;
+  bool keys_markdown = false;
+  plugins->add_option("--keys", keys_of, "print the keys plugin NAME declares: name, type, default, range, unit, meaning")
+      ->type_name("NAME");
+  plugins->add_flag("--markdown", keys_markdown, "with --keys: as the Markdown table of the README");
 
   flutter::FlutterOptions flutter_options;
   auto* flutter = app.add_subcommand("flutter", "p-k flutter speed of a linear pitch-plunge section on Theodorsen's function");
@@ -220,7 +232,7 @@ int main(int argc, char** argv) {
 
   setup_console_logging(common.quiet ? Verbosity::quiet : common.verbose ? Verbosity::verbose : Verbosity::normal);
   try {
-    if (plugins->parsed()) return list_plugins(common);
+    if (plugins->parsed()) return keys_of.empty() ? list_plugins(common) : list_keys(common, keys_of, keys_markdown);
     if (check->parsed()) return check_case(case_path, common, trial_steps);
     if (contract_command->parsed()) return check_contract(case_path, common, contract_steps);
     if (flutter->parsed()) {

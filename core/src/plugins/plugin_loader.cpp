@@ -195,4 +195,16 @@ std::shared_ptr<Plugin> PluginLoader::create(const std::string& name, Role role)
   return object;
 }
 
+std::optional<KeyList> PluginLoader::keys(const PluginInfo& plugin) {
+  const std::string who = "plugin '" + plugin.name + "' (" + plugin.path.string() + ")";
+  if (!plugin.problem.empty()) throw PluginError(who + " " + plugin.problem);
+  Opened o = open(plugin.path, plugin.name);
+  if (!o.info.problem.empty()) throw PluginError(who + " " + o.info.problem);
+  if (!o.library->has("sloshwing_plugin_keys")) return std::nullopt;  // built before keys were declared
+  using KeysFn = bool(KeyList*);
+  KeyList list;
+  if (!o.library->get<KeysFn>("sloshwing_plugin_keys")(&list)) return std::nullopt;
+  return list;
+}
+
 }  // namespace sloshwing

@@ -5,7 +5,10 @@
 // until the object is gone.
 #include <sloshwing/plugin.hpp>
 
+#include <sloshwing/keys.hpp>
+
 #include <filesystem>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +39,10 @@ class PluginLoader {
   // Makes plugin `name`, which must have role `role`. Throws PluginError with what was searched
   // and what was found.
   std::shared_ptr<Plugin> create(const std::string& name, Role role) const;
+
+  // The keys a plugin that discover() found declares (its class's static keys(),
+  // sloshwing/keys.hpp); empty when it declares none. Throws PluginError when it cannot be used.
+  static std::optional<KeyList> keys(const PluginInfo& plugin);
 
  private:
   std::vector<std::filesystem::path> search_path_;

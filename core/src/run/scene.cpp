@@ -1,6 +1,8 @@
 #include "run/scene.hpp"
 
 #include <cmath>
+#include <optional>
+#include <set>
 #include <cstdlib>
 
 namespace sloshwing {
@@ -59,6 +61,23 @@ void hand_fuel_to_structure(Scene& scene) {
   }
 }
 
+// A plugin that declares its keys (keys.hpp) must have read no other: its list is what
+// `sloshwing plugins --keys` and the README's tables show, so a key missing from it is a defect of
+// the plugin, reported as a plugin error naming it, rather than left to drift.
+void check_keys_declared(const PluginInfo& plugin, const RoleSelection& selection, const std::string& who) {
+  const std::optional<KeyList> declared = PluginLoader::keys(plugin);
+  if (!declared) return;
+  std::set<std::string> names;
+  for (const KeyInfo& k : *declared) {
+    names.insert(k.name);
+    for (auto dot = k.name.find('.'); dot != std::string::npos; dot = k.name.find('.', dot + 1))
+      names.insert(k.name.substr(0, dot));  // the sub-tables it lies in
+  }
+  for (const std::string& key : selection.table->asked_keys())
+    if (key != "plugin" && key != selection.plugin && !names.count(key))
+      throw PluginError(who + " read the key '" + key + "', which its key list (keys()) does not declare");
+}
+
 // Loads the plugin a role table names, configures it and rejects the keys it did not ask for.
 void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::string, PluginInfo>& infos,
                 const RoleSelection& selection, const ReferenceScales& reference) {
@@ -99,6 +118,7 @@ void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::st
                                               std::holds_alternative<std::shared_ptr<Params>>(entry.value))
       selection.table->set_aside(key);
   selection.table->reject_unused(who);
+  check_keys_declared(found, selection, who);
   scene.plugins.push_back({selection.role, selection.plugin, found, object});
 }
 

@@ -18,6 +18,7 @@
 // in _chord are in chords from the leading edge and need [reference] semichord and elastic_axis.
 // Everything is per unit span.
 #include <sloshwing/context.hpp>
+#include <sloshwing/keys.hpp>
 #include <sloshwing/mass.hpp>
 #include <sloshwing/motion.hpp>
 #include <sloshwing/output.hpp>
@@ -34,6 +35,56 @@
 #include <vector>
 
 namespace sloshwing {
+
+// The keys every fuel plugin reads the same way, declared once (keys.hpp): [fuel] and [fuel.tank].
+namespace tank_keys {
+inline const TableKey tank{.name = "tank", .doc = "the tank: kind and its shape's keys"};
+inline const ChoiceKey kind{.name = "kind", .doc = "the tank's shape",
+                            .choices = {"rectangle", "polygon", "aerofoil", "pod"}, .fallback = "rectangle"};
+inline const NumberKey width{.name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::positive()};
+inline const NumberKey height{.name = "height", .unit = "m", .doc = "rectangle: inside height", .bounds = Bounds::positive()};
+inline const VectorKey centre{.name = "centre", .unit = "m", .doc = "rectangle: centre in body coordinates", .size = 2,
+                              .default_text = "[0, 0]"};
+inline const RowsKey points{.name = "points", .unit = "m", .doc = "polygon: outline [[x, y], ...], counter-clockwise",
+                            .columns = 2};
+inline const NumberKey from_chord{.name = "from_chord", .doc = "aerofoil: front wall, x/c from the leading edge",
+                                  .bounds = Bounds{0, 1, true, true}};
+inline const NumberKey to_chord{.name = "to_chord", .doc = "aerofoil: rear wall, x/c", .bounds = Bounds{0, 1, true, true}};
+inline const NumberKey skin_chord{.name = "skin_chord", .unit = "chords", .doc = "aerofoil: skin thickness",
+                                  .bounds = Bounds{0, 0.05, false, true}, .fallback = 0.0};
+inline const IntegerKey stations{.name = "stations", .doc = "aerofoil, pod: points along each curved wall", .lo = 2,
+                                 .hi = 400, .fallback = 24};
+inline const VectorKey centre_chord{.name = "centre_chord", .unit = "chords",
+                                    .doc = "pod: centre [x/c, y/c] from the leading edge", .size = 2};
+inline const NumberKey length_chord{.name = "length_chord", .unit = "chords", .doc = "pod: length",
+                                    .bounds = Bounds::positive()};
+inline const NumberKey height_chord{.name = "height_chord", .unit = "chords", .doc = "pod: height",
+                                    .bounds = Bounds::positive()};
+inline const ChoiceKey placement{.name = "placement",
+                                 .doc = "rectangle, polygon: checked to lie inside or wholly outside the aerofoil",
+                                 .choices = {"free", "internal", "external"}, .fallback = "free"};
+inline const RowsKey baffles{.name = "baffles", .unit = "m", .doc = "thin walls [[x1, y1, x2, y2], ...] inside the tank",
+                             .columns = 4, .default_text = "none"};
+inline const NumberKey fuel_density{.name = "fuel_density", .unit = "kg/m^3", .doc = "the fuel's density",
+                                    .bounds = Bounds{0, 1e5, true, false}, .fallback = 800.0};
+inline const NumberKey density_ratio{.name = "density_ratio", .doc = "the fuel's density over [reference] density",
+                                     .bounds = Bounds{0, 1e6, true, false}, .default_text = "or fuel_density"};
+inline const NumberKey fill{.name = "fill", .doc = "liquid depth / tank height", .bounds = Bounds{0, 1, true, false},
+                            .default_text = "one of fill, fill_volume, column"};
+inline const NumberKey fill_volume{.name = "fill_volume", .unit = "m^2", .doc = "liquid area per metre of span",
+                                   .bounds = Bounds::positive(), .default_text = "or fill"};
+inline const VectorKey column{.name = "column", .unit = "m", .doc = "a dam-break column [width, height] at the left wall",
+                              .bounds = Bounds::positive(), .size = 2, .default_text = "or fill"};
+
+// Every key above, as a fuel plugin's keys() lists them.
+inline KeyList all() {
+  KeyList keys{fill.info(), fill_volume.info(), column.info(), fuel_density.info(), density_ratio.info(), tank.info()};
+  return append(keys, in_table("tank", {kind.info(), width.info(), height.info(), centre.info(), points.info(),
+                                        from_chord.info(), to_chord.info(), skin_chord.info(), centre_chord.info(),
+                                        length_chord.info(), height_chord.info(), stations.info(), placement.info(),
+                                        baffles.info()}));
+}
+}  // namespace tank_keys
 
 // A rectangle aligned with the body axes and the depth of liquid in it: the tank of the models
 // that need one (the equivalent mechanical model), exact for a rectangular tank and the
@@ -121,16 +172,16 @@ inline ChordFrame chord_frame(const Context& ctx, const std::string& why) {
 }
 
 inline TankGeometry inside_aerofoil(const Params& t, const ChordFrame& f, const SymmetricAerofoil& a) {
-  const double x0 = t.get_number("from_chord", Bounds{0, 1, true, true});
-  const double x1 = t.get_number("to_chord", Bounds{0, 1, true, true});
-  if (!(x1 > x0)) throw t.error("to_chord", "must lie aft of from_chord = " + str(x0));
-  const double skin = t.get_number("skin_chord", 0.0, Bounds{0, 0.05, false, true});
-  const int n = static_cast<int>(t.get_integer_or("stations", 24, 2, 400));
+  const double x0 = tank_keys::from_chord.read(t);
+  const double x1 = tank_keys::to_chord.read(t);
+  if (!(x1 > x0)) throw tank_keys::to_chord.error(t, "must lie aft of from_chord = " + str(x0));
+  const double skin = tank_keys::skin_chord.read(t);
+  const int n = static_cast<int>(tank_keys::stations.read(t));
   std::vector<double> xs(n + 1);
   for (int k = 0; k <= n; ++k) {
     xs[k] = x0 + (x1 - x0) * k / n;
     if (!(a.half_thickness(xs[k]) > skin))
-      throw t.error("skin_chord", "the aerofoil is only " + str(2 * a.half_thickness(xs[k])) + " chords thick at x/c = " +
+      throw tank_keys::skin_chord.error(t, "the aerofoil is only " + str(2 * a.half_thickness(xs[k])) + " chords thick at x/c = " +
                                       str(xs[k]) + ", no more than twice the skin " + str(skin));
   }
   TankGeometry g;  // counter-clockwise: the lower skin forward to aft, the upper skin aft to forward
@@ -141,12 +192,13 @@ inline TankGeometry inside_aerofoil(const Params& t, const ChordFrame& f, const 
 
 // A stadium: a rectangle with half-round ends, the 2-D section of a pod along the chord.
 inline TankGeometry pod(const Params& t, const ChordFrame& f) {
-  const auto c = t.get_vector("centre_chord");
-  if (c.size() != 2) throw t.error("centre_chord", "expected [x/c, y/c]: the pod's centre in chords from the leading edge");
-  const double length = t.get_number("length_chord", Bounds::positive());
-  const double height = t.get_number("height_chord", Bounds::positive());
-  if (!(length >= height)) throw t.error("length_chord", "must be at least height_chord (" + str(height) + ")");
-  const int n = static_cast<int>(t.get_integer_or("stations", 24, 2, 400));
+  const auto c = t.get_vector(tank_keys::centre_chord.name);
+  if (c.size() != 2)
+    throw tank_keys::centre_chord.error(t, "expected [x/c, y/c]: the pod's centre in chords from the leading edge");
+  const double length = tank_keys::length_chord.read(t);
+  const double height = tank_keys::height_chord.read(t);
+  if (!(length >= height)) throw tank_keys::length_chord.error(t, "must be at least height_chord (" + str(height) + ")");
+  const int n = static_cast<int>(tank_keys::stations.read(t));
   const double r = 0.5 * height, half = 0.5 * length - r;
   TankGeometry g;
   for (int end = 0; end < 2; ++end) {  // aft cap from the bottom up, then the front cap from the top down
@@ -197,30 +249,31 @@ inline void check_placement(const Params& t, const std::string& key, const TankG
 inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
   using namespace tank_detail;
   FuelTank tank;
-  const Params& t = p.get_table("tank");
-  tank.kind = t.get_choice_or("kind", {"rectangle", "polygon", "aerofoil", "pod"}, "rectangle");
+  namespace k = tank_keys;
+  const Params& t = k::tank.read(p);
+  tank.kind = k::kind.read(t);
   const SymmetricAerofoil aerofoil = SymmetricAerofoil::naca64a010();
   std::string where_key = "kind";
   if (tank.kind == "rectangle") {
-    const double width = t.get_number("width", Bounds::positive());
-    const double height = t.get_number("height", Bounds::positive());
+    const double width = k::width.read(t);
+    const double height = k::height.read(t);
     Point centre;
-    if (t.has("centre")) {
-      const auto c = t.get_vector("centre");
-      if (c.size() != 2) throw t.error("centre", "expected [x, y]: the tank's centre in body coordinates [m]");
+    if (k::centre.given(t)) {
+      const auto c = t.get_vector(k::centre.name);
+      if (c.size() != 2) throw k::centre.error(t, "expected [x, y]: the tank's centre in body coordinates [m]");
       centre = {c[0], c[1]};
       where_key = "centre";
     }
     tank.geometry = TankGeometry::rectangle(width, height, centre);
   } else if (tank.kind == "polygon") {
-    for (const auto& row : t.get_rows("points", 2)) tank.geometry.outline.push_back({row[0], row[1]});
+    for (const auto& row : k::points.read(t)) tank.geometry.outline.push_back({row[0], row[1]});
     auto& o = tank.geometry.outline;
     if (o.size() > 1 && o.front().x == o.back().x && o.front().y == o.back().y) o.pop_back();
-    if (o.size() < 3) throw t.error("points", "a tank outline needs at least three points");
-    if (tank.geometry.crosses_itself()) throw t.error("points", "the outline crosses itself");
+    if (o.size() < 3) throw k::points.error(t, "a tank outline needs at least three points");
+    if (tank.geometry.crosses_itself()) throw k::points.error(t, "the outline crosses itself");
     const double area = tank.geometry.signed_area();
     if (!(area > 0))
-      throw t.error("points", area < 0 ? "the outline runs clockwise; list the points counter-clockwise"
+      throw k::points.error(t, area < 0 ? "the outline runs clockwise; list the points counter-clockwise"
                                        : "the outline encloses no area");
     where_key = "points";
   } else if (tank.kind == "aerofoil") {
@@ -231,56 +284,56 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
     check_placement(t, "centre_chord", tank.geometry, f, aerofoil, /*internal=*/false);
   }
   if (tank.kind == "rectangle" || tank.kind == "polygon") {
-    const std::string placement = t.get_choice_or("placement", {"free", "internal", "external"}, "free");
+    const std::string placement = k::placement.read(t);
     if (placement != "free")
       check_placement(t, where_key, tank.geometry, chord_frame(ctx, "placement = \"" + placement + "\""), aerofoil,
                       placement == "internal");
   }
   const Box box = tank.box();
   const double width = box.x_max - box.x_min, height = box.y_max - box.y_min;
-  if (t.has("baffles")) {
-    for (const auto& row : t.get_rows("baffles", 4)) {
+  if (k::baffles.given(t)) {
+    for (const auto& row : k::baffles.read(t)) {
       const Segment s{{row[0], row[1]}, {row[2], row[3]}};
-      if (std::hypot(s.b.x - s.a.x, s.b.y - s.a.y) <= 0) throw t.error("baffles", "a baffle has zero length");
+      if (std::hypot(s.b.x - s.a.x, s.b.y - s.a.y) <= 0) throw k::baffles.error(t, "a baffle has zero length");
       if (!tank.geometry.holds(s, 1e-9 * std::max(width, height)))
-        throw t.error("baffles", "the baffle [" + str(row[0]) + ", " + str(row[1]) + ", " + str(row[2]) + ", " +
+        throw k::baffles.error(t, "the baffle [" + str(row[0]) + ", " + str(row[1]) + ", " + str(row[2]) + ", " +
                                      str(row[3]) + "] does not lie inside the tank");
       tank.geometry.baffles.push_back(s);
     }
   }
 
-  if (p.has("fuel_density") && p.has("density_ratio"))
-    throw p.error("density_ratio", "give one of fuel_density [kg/m^3] and density_ratio (over [reference] density)");
-  if (p.has("density_ratio")) {
+  if (k::fuel_density.given(p) && k::density_ratio.given(p))
+    throw k::density_ratio.error(p, "give one of fuel_density [kg/m^3] and density_ratio (over [reference] density)");
+  if (k::density_ratio.given(p)) {
     const double rho = ctx.reference.require(ctx.reference.density, "density", "fuel key density_ratio");
-    tank.density = p.get_number("density_ratio", Bounds{0, 1e6, true, false}) * rho;
+    tank.density = k::density_ratio.read(p) * rho;
   } else {
-    tank.density = p.get_number("fuel_density", 800.0, Bounds{0, 1e5, true, false});
+    tank.density = k::fuel_density.read(p);
   }
 
-  const int fills = int(p.has("fill")) + int(p.has("fill_volume")) + int(p.has("column"));
+  const int fills = int(k::fill.given(p)) + int(k::fill_volume.given(p)) + int(k::column.given(p));
   if (fills != 1)
-    throw p.error("fill", "give exactly one of fill (liquid depth / tank height), fill_volume [m^2 per metre of span] "
+    throw k::fill.error(p, "give exactly one of fill (liquid depth / tank height), fill_volume [m^2 per metre of span] "
                           "and column = [width, height]");
   const double capacity = tank.geometry.signed_area();
-  if (p.has("column")) {
-    const auto c = p.get_vector("column", Bounds::positive());
-    if (c.size() != 2) throw p.error("column", "expected [width, height] in metres");
-    if (c[0] > width || c[1] > height) throw p.error("column", "the column is larger than the tank");
+  if (k::column.given(p)) {
+    const auto c = p.get_vector(k::column.name, k::column.bounds);
+    if (c.size() != 2) throw k::column.error(p, "expected [width, height] in metres");
+    if (c[0] > width || c[1] > height) throw k::column.error(p, "the column is larger than the tank");
     tank.column = true;
     tank.column_width = c[0];
     tank.column_height = c[1];
     tank.level = box.y_min + c[1];
-  } else if (p.has("fill")) {
-    tank.level = box.y_min + p.get_number("fill", Bounds{0, 1, true, false}) * height;
+  } else if (k::fill.given(p)) {
+    tank.level = box.y_min + k::fill.read(p) * height;
   } else {
-    const double area = p.get_number("fill_volume", Bounds::positive());
+    const double area = k::fill_volume.read(p);
     if (area > capacity * (1 + 1e-12))
-      throw p.error("fill_volume", "value " + str(area) + " exceeds the tank's capacity of " + str(capacity) + " m^2");
+      throw k::fill_volume.error(p, "value " + str(area) + " exceeds the tank's capacity of " + str(capacity) + " m^2");
     tank.level = area >= capacity ? box.y_max : tank.geometry.level_for_area(area);
   }
   tank.fill = (tank.level - box.y_min) / height;
-  if (!(tank.liquid_mass().mass > 0)) throw p.error("fill", "the fill leaves no fuel in the tank");
+  if (!(tank.liquid_mass().mass > 0)) throw k::fill.error(p, "the fill leaves no fuel in the tank");
   return tank;
 }
 

@@ -1,0 +1,205 @@
+#pragma once
+// A plugin's keys, declared once: each key is a constant that holds its name, type, default,
+// bounds, unit and a one-line description, and the plugin reads the key through it, so the value
+// it uses and the documentation cannot differ. `sloshwing plugins --keys NAME` prints a plugin's
+// list (its static keys(), exported by SLOSHWING_PLUGIN) and the README's key tables are checked
+// against it; after configure the core refuses a plugin that read a key it does not declare.
+//
+//   const NumberKey fill_key{.name = "fill", .unit = "", .doc = "liquid depth / tank height",
+//                            .bounds = Bounds{0, 1, true, false}};
+//   const double fill = fill_key.read(p);           // required: p.get_number("fill", bounds)
+//   const IntegerKey modes_key{.name = "modes", .doc = "slosh modes", .lo = 1, .hi = 50, .fallback = 3};
+//   static KeyList keys() { return {fill_key.info(), modes_key.info()}; }
+//
+// A key without a fallback is required when read with read(p); read_optional(p) gives nothing
+// when it is absent, and read(p, fallback) takes a default computed at run time (its default_text
+// says how, for the list).
+#include <sloshwing/params.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sloshwing {
+
+// One key as `sloshwing plugins --keys NAME` prints it.
+struct KeyInfo {
+  std::string name;           // in the plugin's table; "tank.width" for a key of its sub-table tank
+  std::string type;           // number, integer, boolean, string, choice, array, points, table
+  std::string default_value;  // empty when required
+  std::string range;          // "(0, 1]", "one of: a, b", empty when any value of the type goes
+  std::string unit;           // "m", "kg/m^3"; empty for none
+  std::string doc;            // one line
+};
+
+using KeyList = std::vector<KeyInfo>;
+
+namespace detail {
+inline std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+inline std::string bounds_text(const Bounds& b) {
+  if (b.lo == -std::numeric_limits<double>::infinity() && b.hi == std::numeric_limits<double>::infinity()) return "";
+  std::string hi = b.hi == std::numeric_limits<double>::infinity() ? "inf" : number_text(b.hi);
+  std::string lo = b.lo == -std::numeric_limits<double>::infinity() ? "-inf" : number_text(b.lo);
+  return std::string(b.lo_open ? "(" : "[") + lo + ", " + hi + (b.hi_open ? ")" : "]");
+}
+}  // namespace detail
+
+// The keys of a sub-table: "tank" and {width, ...} give "tank.width", ...
+inline KeyList in_table(const std::string& table, KeyList keys) {
+  for (KeyInfo& k : keys) k.name = table + "." + k.name;
+  return keys;
+}
+inline KeyList& append(KeyList& to, const KeyList& more) {
+  to.insert(to.end(), more.begin(), more.end());
+  return to;
+}
+
+struct NumberKey {
+  const char* name;
+  const char* unit = "";
+  const char* doc = "";
+  Bounds bounds = Bounds::any();
+  std::optional<double> fallback = std::nullopt;
+  const char* default_text = nullptr;  // a default computed at run time, or a choice among keys
+
+  double read(const Params& p) const { return fallback ? p.get_number(name, *fallback, bounds) : p.get_number(name, bounds); }
+  double read(const Params& p, double computed_fallback) const { return p.get_number(name, computed_fallback, bounds); }
+  std::optional<double> read_optional(const Params& p) const {
+    return p.has(name) ? std::optional<double>(p.get_number(name, bounds)) : std::nullopt;
+  }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  KeyInfo info() const {
+    return {name, "number", default_text ? default_text : fallback ? detail::number_text(*fallback) : "",
+            detail::bounds_text(bounds), unit, doc};
+  }
+};
+
+struct IntegerKey {
+  const char* name;
+  const char* unit = "";
+  const char* doc = "";
+  std::int64_t lo = std::numeric_limits<std::int64_t>::min();
+  std::int64_t hi = std::numeric_limits<std::int64_t>::max();
+  std::optional<std::int64_t> fallback = std::nullopt;
+  const char* default_text = nullptr;
+
+  std::int64_t read(const Params& p) const {
+    return fallback ? p.get_integer_or(name, *fallback, lo, hi) : p.get_integer(name, lo, hi);
+  }
+  std::int64_t read(const Params& p, std::int64_t computed_fallback) const {
+    return p.get_integer_or(name, computed_fallback, lo, hi);
+  }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  KeyInfo info() const {
+    const bool any_lo = lo == std::numeric_limits<std::int64_t>::min(), any_hi = hi == std::numeric_limits<std::int64_t>::max();
+    std::string range = any_lo && any_hi ? "" : "[" + (any_lo ? std::string("-inf") : std::to_string(lo)) + ", " +
+                                                    (any_hi ? std::string("inf") : std::to_string(hi)) + "]";
+    return {name, "integer", default_text ? default_text : fallback ? std::to_string(*fallback) : "", range, unit, doc};
+  }
+};
+
+struct BoolKey {
+  const char* name;
+  const char* doc = "";
+  std::optional<bool> fallback = std::nullopt;
+
+  bool read(const Params& p) const { return fallback ? p.get_bool_or(name, *fallback) : p.get_bool(name); }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  KeyInfo info() const { return {name, "boolean", fallback ? (*fallback ? "true" : "false") : "", "", "", doc}; }
+};
+
+struct StringKey {
+  const char* name;
+  const char* doc = "";
+  std::optional<std::string> fallback = std::nullopt;
+
+  std::string read(const Params& p) const { return fallback ? p.get_string_or(name, *fallback) : p.get_string(name); }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  KeyInfo info() const { return {name, "string", fallback ? "\"" + *fallback + "\"" : "", "", "", doc}; }
+};
+
+// A string that must be one of `choices`; the error for another lists them.
+struct ChoiceKey {
+  const char* name;
+  const char* doc = "";
+  std::vector<std::string> choices = {};
+  std::optional<std::string> fallback = std::nullopt;
+
+  std::string read(const Params& p) const {
+    return fallback ? p.get_choice_or(name, choices, *fallback) : p.get_choice(name, choices);
+  }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  KeyInfo info() const {
+    std::string range = "one of:";
+    for (std::size_t i = 0; i < choices.size(); ++i) range += (i ? ", \"" : " \"") + choices[i] + "\"";
+    return {name, "choice", fallback ? "\"" + *fallback + "\"" : "", range, "", doc};
+  }
+};
+
+// An array of numbers, each within bounds; `size` > 0 fixes its length.
+struct VectorKey {
+  const char* name;
+  const char* unit = "";
+  const char* doc = "";
+  Bounds bounds = Bounds::any();
+  std::size_t size = 0;
+  const char* default_text = nullptr;  // absent: required when read, or nothing with read_optional
+
+  std::vector<double> read(const Params& p) const {
+    std::vector<double> v = p.get_vector(name, bounds);
+    if (size > 0 && v.size() != size)
+      throw p.error(name, "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+    return v;
+  }
+  std::optional<std::vector<double>> read_optional(const Params& p) const {
+    return p.has(name) ? std::optional<std::vector<double>>(read(p)) : std::nullopt;
+  }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  KeyInfo info() const {
+    const std::string type = size > 0 ? "array of " + std::to_string(size) : "array";
+    return {name, type, default_text ? default_text : "", detail::bounds_text(bounds), unit, doc};
+  }
+};
+
+// An array of rows of `columns` numbers ([[x, y], ...]).
+struct RowsKey {
+  const char* name;
+  const char* unit = "";
+  const char* doc = "";
+  std::size_t columns = 2;
+  const char* default_text = nullptr;
+
+  std::vector<std::vector<double>> read(const Params& p) const { return p.get_rows(name, columns); }
+  std::vector<std::vector<double>> read_or_none(const Params& p) const {
+    return p.has(name) ? read(p) : std::vector<std::vector<double>>{};
+  }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  KeyInfo info() const {
+    return {name, "rows of " + std::to_string(columns), default_text ? default_text : "", "", unit, doc};
+  }
+};
+
+struct TableKey {
+  const char* name;
+  const char* doc = "";
+
+  const Params& read(const Params& p) const { return p.get_table(name); }
+  bool given(const Params& p) const { return p.has(name); }
+  KeyInfo info() const { return {name, "table", "", "", "", doc}; }
+};
+
+}  // namespace sloshwing
