@@ -40,6 +40,7 @@ sanitize: deps
 bench: build
 	cmake --build $(BUILD) --target benchmarks -j $(JOBS)
 	for b in $(BUILD)/bin/*_bench; do echo "== $$b"; $$b; done
+	echo "== tests/bench/sharing.py"; /usr/bin/python3 tests/bench/sharing.py --sloshwing $(BUILD)/bin/sloshwing
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

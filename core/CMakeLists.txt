@@ -26,7 +26,8 @@ add_library(sloshwing_kernel STATIC
   src/run/scene.cpp
   src/run/run.cpp
   src/run/output_lock.cpp
-  src/run/version.cpp)
+  src/run/version.cpp
+  src/run/wait_policy.cpp)
 target_include_directories(sloshwing_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sloshwing_kernel
   PUBLIC sloshwing::sdk spdlog::spdlog HDF5::HDF5

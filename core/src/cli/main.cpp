@@ -14,6 +14,7 @@
 #include "run/progress.hpp"
 #include "run/run.hpp"
 #include "run/version.hpp"
+#include "run/wait_policy.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -156,6 +157,8 @@ int check_contract(const std::string& case_path, const CommonOptions& o, long st
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before anything else: it may start the process again (run/wait_policy.hpp).
+  if (argc > 1 && std::string(argv[1]) == "run") choose_wait_policy(argv);
   CLI::App app{"sloshwing: strongly coupled fuel slosh, structure and aerodynamics of a wing section"};
   app.set_version_flag("--version", sloshwing_version());
   app.require_subcommand(1);
@@ -231,6 +234,7 @@ int main(int argc, char** argv) {
   }
 
   setup_console_logging(common.quiet ? Verbosity::quiet : common.verbose ? Verbosity::verbose : Verbosity::normal);
+  if (const std::string note = wait_policy_note(); !note.empty()) spdlog::info("{}", note);
   try {
     if (plugins->parsed()) return keys_of.empty() ? list_plugins(common) : list_keys(common, keys_of, keys_markdown);
     if (check->parsed()) return check_case(case_path, common, trial_steps);
