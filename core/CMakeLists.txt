@@ -62,6 +62,7 @@ add_library(sloshwing_tools STATIC
   src/sweep/boundary_search.cpp
   src/viz/viz_scripts.cpp
   src/contract/plugin_contract.cpp
+  src/contract/value_comparison.cpp
   src/cli/analysis_commands.cpp
   src/cli/plugin_keys_command.cpp)
 target_link_libraries(sloshwing_tools PUBLIC sloshwing_kernel PRIVATE Boost::headers Boost::filesystem CLI11::CLI11 OpenMP::OpenMP_CXX)

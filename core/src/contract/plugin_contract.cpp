@@ -1,5 +1,7 @@
 #include "contract/plugin_contract.hpp"
 
+#include "contract/value_comparison.hpp"
+
 #include "coupling/scheduler.hpp"
 #include "io/restart_file.hpp"
 #include "plugins/plugin_exceptions.hpp"
@@ -33,75 +35,6 @@ namespace sloshwing::contract {
 namespace {
 
 namespace fs = std::filesystem;
-
-// ---- comparing numbers ----------------------------------------------------------------------
-
-struct Tolerance {
-  double relative = 0, absolute = 0;
-};
-// A trial repeated from the same committed state does the same arithmetic on the same numbers, so
-// it gives the same bits; 1e-12 only spares a plugin whose sums run in some arbitrary order.
-constexpr Tolerance same_trial{1e-12, 0.0};
-// A restarted run, or one whose uncommitted trials were thrown away, goes on from bit-for-bit the
-// same committed state: the same arithmetic again. The absolute floor spares values that are zero
-// up to round-off (a moment of 1e-17 N m on a symmetric body).
-constexpr Tolerance same_run{1e-12, 1e-14};
-// On another number of threads a plugin may reduce its sums (a residual norm, a total force) in
-// another order, which changes their last bits, and a few steps of a coupled run may grow that by
-// some orders; 1e-9 of the value is far above such round-off and far below anything physical.
-constexpr Tolerance other_threads{1e-9, 1e-14};
-
-bool agree(double a, double b, Tolerance tol) {
-  if (a == b || (std::isnan(a) && std::isnan(b))) return true;
-  if (!std::isfinite(a) || !std::isfinite(b)) return false;
-  return std::abs(a - b) <= std::max(tol.absolute, tol.relative * std::max(std::abs(a), std::abs(b)));
-}
-
-std::string number(double v) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
-// What one plugin shows of the committed state, by name: its scalars and what it hands the coupling.
-using Values = std::map<std::string, double>;
-
-class ValueCollector final : public ScalarSink {
- public:
-  explicit ValueCollector(Values& values) : values_(values) {}
-  void add(const std::string& name, double value) override { values_[name] = value; }
-
- private:
-  Values& values_;
-};
-
-Values motion_values(const Motion& m) {
-  static constexpr std::array<const char*, Motion::size> names{"x", "y", "theta", "vx", "vy", "omega", "ax", "ay", "alpha"};
-  const auto a = m.as_array();
-  Values v;
-  for (std::size_t i = 0; i < names.size(); ++i) v[std::string("motion.") + names[i]] = a[i];
-  return v;
-}
-
-Values load_values(const Loads& l) { return {{"loads.fx", l.fx}, {"loads.fy", l.fy}, {"loads.mz", l.mz}}; }
-
-// The first value in which `got` differs from `expected` beyond `tol`, described with the runs'
-// labels ("cl: restored 0.1, uninterrupted 0.2, relative difference 0.5"); empty when they agree.
-std::string first_difference(const Values& expected, const Values& got, Tolerance tol, const std::string& expected_label,
-                             const std::string& got_label) {
-  for (const auto& [name, value] : expected) {
-    const auto it = got.find(name);
-    if (it == got.end()) return name + ": given by the " + expected_label + " run, missing from the " + got_label + " one";
-    if (agree(value, it->second, tol)) continue;
-    const double scale = std::max(std::abs(value), std::abs(it->second));
-    return name + ": " + got_label + " " + number(it->second) + ", " + expected_label + " " + number(value) +
-           ", relative difference " + number(scale > 0 ? std::abs(it->second - value) / scale : NAN);
-  }
-  for (const auto& [name, value] : got)
-    if (!expected.count(name))
-      return name + " = " + number(value) + ": given by the " + got_label + " run only, not by the " + expected_label + " one";
-  return {};
-}
 
 // ---- verdicts --------------------------------------------------------------------------------
 
