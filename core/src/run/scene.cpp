@@ -1,9 +1,9 @@
 #include "run/scene.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <set>
-#include <cstdlib>
 
 namespace sloshwing {
 
@@ -100,8 +100,10 @@ void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::st
   context.case_dir = scene.case_file.directory().string();
   const std::string who = role + " plugin '" + selection.plugin + "' (" + found.path.string() + ")";
   // The plugin's own sub-table (Params::model_table), made here when the case has none.
-  if (!selection.table->has(selection.plugin))
-    scene.case_file.root.table_for_update(role, selection.table->where()).table_for_update(selection.plugin, selection.table->where());
+  if (!selection.table->has(selection.plugin)) {
+    const SourceLocation& where = selection.table->where();
+    scene.case_file.root.table_for_update(role, where).table_for_update(selection.plugin, where);
+  }
   try {
     object->configure(*selection.table, context);
   } catch (const InputError& e) {

@@ -253,7 +253,7 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
   const Params& t = k::tank.read(p);
   tank.kind = k::kind.read(t);
   const SymmetricAerofoil aerofoil = SymmetricAerofoil::naca64a010();
-  std::string where_key = "kind";
+  std::string where_key = k::kind.name;
   if (tank.kind == "rectangle") {
     const double width = k::width.read(t);
     const double height = k::height.read(t);
@@ -262,7 +262,7 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
       const auto c = t.get_vector(k::centre.name);
       if (c.size() != 2) throw k::centre.error(t, "expected [x, y]: the tank's centre in body coordinates [m]");
       centre = {c[0], c[1]};
-      where_key = "centre";
+      where_key = k::centre.name;
     }
     tank.geometry = TankGeometry::rectangle(width, height, centre);
   } else if (tank.kind == "polygon") {
@@ -275,13 +275,13 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
     if (!(area > 0))
       throw k::points.error(t, area < 0 ? "the outline runs clockwise; list the points counter-clockwise"
                                        : "the outline encloses no area");
-    where_key = "points";
+    where_key = k::points.name;
   } else if (tank.kind == "aerofoil") {
     tank.geometry = inside_aerofoil(t, chord_frame(ctx, "a tank inside the aerofoil"), aerofoil);
   } else {
     const ChordFrame f = chord_frame(ctx, "a pod under the aerofoil");
     tank.geometry = pod(t, f);
-    check_placement(t, "centre_chord", tank.geometry, f, aerofoil, /*internal=*/false);
+    check_placement(t, k::centre_chord.name, tank.geometry, f, aerofoil, /*internal=*/false);
   }
   if (tank.kind == "rectangle" || tank.kind == "polygon") {
     const std::string placement = k::placement.read(t);
