@@ -16,6 +16,7 @@ add_library(sloshwing_kernel STATIC
   src/plugins/plugin_exceptions.cpp
   src/coupling/relaxation.cpp
   src/coupling/convergence.cpp
+  src/coupling/predictor.cpp
   src/coupling/scheduler.cpp
   src/io/hdf5_handle.cpp
   src/io/history_file.cpp

@@ -171,6 +171,7 @@ class AeroEuler final : public Aerodynamics {
     out.add("cd", k.cd);
     out.add("cm", k.cm);  // nose-up about the elastic axis, on the chord
     out.add("inner_iterations", flow_->report().iterations);
+    out.add("inner_iterations_step", flow_->step_iterations());  // what the step cost
     out.add("inner_residual", flow_->report().final_residual);
     out.add("inner_converged", flow_->report().converged ? 1.0 : 0.0);
     out.add("entropy_error", entropy_error(flow_->metrics(), flow_->state()));  // rms of s / s_inf - 1

@@ -108,7 +108,7 @@ ForceCoefficients SectionFlow::initialize(const Motion& motion0) {
 ForceCoefficients SectionFlow::trial(const Step& step) {
   const double t_end = step.t + step.dt;
   // A trial that fails leaves no trial behind: the next one starts afresh.
-  const bool follows_trial = has_trial_;
+  const bool same_step = has_trial_ && step.t == trial_t_;
   has_trial_ = false;
   place(section_pose(step.end, reference_, !settings_.steady_mode),
         settings_.steady_mode ? settings_.multigrid.levels : settings_.inner_grids);
@@ -118,10 +118,8 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
     c.reference = steady_reference_;  // the same absolute target as the first solve
     trial_.report = solve(trial_state_, UnsteadyTerm{}, c, t_end, settings_.multigrid.levels);
   } else {
-    const bool retrial = settings_.warm_retrials && follows_trial && step.t == trial_t_ &&
-                         reference_.to_solver_time(step.dt) == trial_dt_;
+    const bool retrial = settings_.warm_retrials && same_step && reference_.to_solver_time(step.dt) == trial_dt_;
     trial_dt_ = reference_.to_solver_time(step.dt);
-    trial_t_ = step.t;
     const double a0 = levels_.history(trial_dt_, history_);
     const UnsteadyTerm term{a0, &history_};
     ConvergenceControl c = settings_.inner;
@@ -141,6 +139,8 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
     trial_.report = solve(trial_state_, term, c, t_end, settings_.inner_grids);
     if (!retrial) trial_reference_ = std::isnan(c.reference) ? trial_.report.first_residual : c.reference;
   }
+  trial_t_ = step.t;
+  trial_.step_iterations = (same_step ? trial_.step_iterations : 0) + trial_.report.iterations;
   trial_.motion = step.end;
   trial_.coefficients = section_coefficients(metrics_, trial_state_, placed_pose_, reference_.mach);
   has_trial_ = true;

@@ -62,6 +62,7 @@ class SectionFlow {
   const std::vector<Conserved>& state() const { return levels_.current; }
   const ForceCoefficients& coefficients() const { return committed_.coefficients; }
   const SolveReport& report() const { return committed_.report; }
+  int step_iterations() const { return committed_.step_iterations; }
   const Motion& motion() const { return committed_.motion; }
   SectionPose pose() const { return section_pose(committed_.motion, reference_, !settings_.steady_mode); }
   // Residual of the last trial (for tests: free-stream preservation).
@@ -79,7 +80,8 @@ class SectionFlow {
   struct Level {
     Motion motion;
     ForceCoefficients coefficients;
-    SolveReport report;
+    SolveReport report;    // of the last trial
+    int step_iterations = 0;  // pseudo-time iterations of all the step's trials
   };
   // Places the grid, and the coarse grids too when the coming solve uses `grids` > 1 of them.
   void place(const SectionPose& pose, int grids);
@@ -109,7 +111,7 @@ class SectionFlow {
   Level trial_;
   std::vector<Conserved> trial_state_, history_;
   double trial_dt_ = 0;
-  double trial_t_ = 0;
+  double trial_t_ = 0;           // the start of the step the last trial was for
   double trial_reference_ = 0;  // the inner target's reference, set at the first trial of a step
   bool has_trial_ = false;
 };

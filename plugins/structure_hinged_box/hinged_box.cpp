@@ -92,6 +92,10 @@ class HingedBoxPlugin final : public Structure {
     committed_mz_ = trial_mz_;
   }
 
+  // The Newmark iteration of the friction hinge needs dt < T_dry / pi (hinged_box_model.hpp): the
+  // core refuses a longer step at the case's own key before any step is taken.
+  double stable_dt() const override { return std::nextafter(box_.largest_step(), 0.0); }
+
   double reference_period() const override {
     if (!(box_.weight_moment_scale() > 0))
       throw NotProvided("hinged_box: with the CG on the hinge (or no gravity) the box has no period; give [simulation] dt and end_time");

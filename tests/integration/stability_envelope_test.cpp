@@ -55,9 +55,15 @@ std::vector<Extreme> extremes() {
       {"box_released_near_vertical", "slosh_box.toml",
        " --set structure.initial_angle_deg=170 --set simulation.end_time=0.3 --set simulation.vtk_every=0",
        Outcome::bounded, ""},
-      // Two coupled steps per swing: the tank jumps so far within one step that the fluid leaves
-      // it, and the run says which particle, where and when.
+      // Two coupled steps per swing: longer than the friction hinge's Newmark iteration allows
+      // (dt < T_dry / pi), refused at the key that sets the step.
       {"box_two_steps_per_period", "slosh_box.toml", " --set simulation.steps_per_period=2 --set simulation.vtk_every=0",
+       Outcome::refused, "[simulation] steps_per_period: structure plugin 'hinged_box' allows a time step of at most"},
+      // A tank driven 0.6 m across in half a period of its forcing, two coupled steps per period:
+      // the fluid is left behind outside the walls, and the run says which particle, where and when.
+      {"tank_jumps_within_one_step", "forced_sway.toml",
+       " --set simulation.steps_per_period=2 --set structure.sway_amplitude=0.3 --set simulation.periods=1"
+       " --set simulation.vtk_every=0 --set fuel.fuel_sph.dx=0.04",
        Outcome::stopped, "has left the tank"},
   };
 }

@@ -66,6 +66,7 @@ RestartData sample() {
   d.t = v[0] * 1e-3;
   d.motion = Motion{v[0], v[1], v[3], v[5], v[4], v[14], -v[0], v[15], v[9]};
   d.loads = Loads{v[0], v[1], v[3]};
+  d.previous_loads = Loads{v[15], v[9], -v[1]};
   d.role_loads["aerodynamics"] = Loads{v[14], -v[14], v[5]};
   d.role_loads["fuel"] = Loads{v[1], v[2], v[15]};
   StateStore fuel;
@@ -100,6 +101,8 @@ void expect_same(const RestartData& a, const RestartData& b) {
   EXPECT_EQ(bits(a.t), bits(b.t));
   expect_same_bits(as_vector(a.motion), as_vector(b.motion), "motion");
   expect_same_bits(as_vector(a.loads), as_vector(b.loads), "loads");
+  ASSERT_EQ(a.previous_loads.has_value(), b.previous_loads.has_value());
+  if (a.previous_loads) expect_same_bits(as_vector(*a.previous_loads), as_vector(*b.previous_loads), "previous_loads");
   ASSERT_EQ(a.role_loads.size(), b.role_loads.size());
   for (const auto& [role, l] : a.role_loads) {
     ASSERT_TRUE(b.role_loads.count(role)) << role;

@@ -7,6 +7,8 @@
 // plugin.
 #include "coupling/scheduler.hpp"
 
+#include "coupling/predictor.hpp"
+
 #include <sloshwing/toolkit/newmark.hpp>
 
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,13 @@ using namespace sloshwing;
 
 // Every call the fakes receive, in order: "advance aero", "commit structure", ...
 using CallLog = std::vector<std::string>;
+
+// Side by side, two load models record their calls from two threads at once.
+void record(CallLog& calls, std::string call) {
+  static std::mutex guard;
+  const std::lock_guard<std::mutex> lock(guard);
+  calls.push_back(std::move(call));
+}
 
 class QuietLog : public Log {
  public:
@@ -47,12 +57,12 @@ class SpringMass : public Structure {
     return to_motion(committed_);
   }
   Motion advance(double, double dt, const Loads& loads_end) override {
-    calls_.push_back("advance structure");
+    record(calls_, "advance structure");
     trial_ = newmark_.step(committed_, dt, Vector1(loads_end.fy));
     return to_motion(trial_);
   }
   void commit() override {
-    calls_.push_back("commit structure");
+    record(calls_, "commit structure");
     committed_ = trial_;
   }
 
@@ -79,12 +89,12 @@ class Spring : public Fuel {
   void configure(const Params&, const Context&) override {}
   Loads initialize(const Motion& m0) override { return {0, -k_ * m0.y, 0}; }
   Loads advance(const Step& step) override {
-    calls_.push_back("advance " + name_);
+    record(calls_, "advance " + name_);
     steps.push_back(step);
     if (nan_from_step > 0 && step.t >= nan_from_step * step.dt - 1e-12) return {0, std::nan(""), 0};
     return {0, -k_ * step.end.y, 0};
   }
-  void commit() override { calls_.push_back("commit " + name_); }
+  void commit() override { record(calls_, "commit " + name_); }
   double stable_dt() const override { return stable_dt_; }
 
   std::vector<Step> steps;  // every trial's step, in order
@@ -163,6 +173,7 @@ TEST(Scheduler, EveryTrialStartsFromTheCommittedStateAndCommitsComeOnceAfterTheL
   CouplingSettings s = tight();
   s.relaxation = RelaxationKind::constant;  // several trials per step (Aitken solves this linear coupling in two)
   Rig rig({30.0, 20.0}, s);
+  // The structure predictor's trial of the structure comes first (its test is below).
   for (int k = 0; k < 3; ++k) {
     const Motion committed = rig.scheduler->committed().motion;
     const std::size_t first = rig.springs[0]->steps.size();
@@ -170,7 +181,7 @@ TEST(Scheduler, EveryTrialStartsFromTheCommittedStateAndCommitsComeOnceAfterTheL
     const StepReport r = rig.scheduler->step(0.05);
     ASSERT_GT(r.iterations, 3);  // a real iteration, not one pass
     // Per iteration: each load model, then the structure; then the commits, load models first.
-    CallLog expected;
+    CallLog expected{"advance structure"};
     for (int i = 0; i < r.iterations; ++i)
       expected.insert(expected.end(), {"advance spring0", "advance spring1", "advance structure"});
     expected.insert(expected.end(), {"commit spring0", "commit spring1", "commit structure"});
@@ -184,8 +195,10 @@ TEST(Scheduler, EveryTrialStartsFromTheCommittedStateAndCommitsComeOnceAfterTheL
   }
 }
 
-TEST(Scheduler, TheFirstGuessIsTheQuadraticPrediction) {
-  Rig rig({30.0}, tight());
+TEST(Scheduler, TheFirstGuessIsTheQuadraticPredictionWhenTheCaseAsksForIt) {
+  CouplingSettings s = tight();
+  s.predictor = Predictor::quadratic;
+  Rig rig({30.0}, s);
   rig.scheduler->step(0.05);
   const Motion c = rig.scheduler->committed().motion;
   const std::size_t first = rig.springs[0]->steps.size();
@@ -193,6 +206,32 @@ TEST(Scheduler, TheFirstGuessIsTheQuadraticPrediction) {
   const Step& guess = rig.springs[0]->steps[first];
   EXPECT_NEAR(guess.end.y, c.y + 0.05 * c.vy + 0.5 * 0.05 * 0.05 * c.ay, 1e-15);
   EXPECT_NEAR(guess.end.vy, c.vy + 0.05 * c.ay, 1e-15);
+}
+
+TEST(Scheduler, TheStructurePredictorIsTheStructureUnderLoadsExtrapolatedLinearly) {
+  // The default first guess: the structure's own step under 2 L(n) - L(n-1), here the spring's
+  // fy = -30 y of the last two committed steps; it lies nearer the converged motion than the
+  // quadratic extrapolation of the motion (this is what saves the load models' inner iterations).
+  const double dt = 0.05;
+  Rig rig({30.0}, tight());
+  for (int k = 0; k < 3; ++k) rig.scheduler->step(dt);
+  const CommittedState c = rig.scheduler->committed();
+  ASSERT_TRUE(c.previous_loads.has_value());
+  const Loads predicted = extrapolate_loads(rig.scheduler->total_loads(), c.previous_loads);
+  EXPECT_DOUBLE_EQ(predicted.fy, 2 * (-30 * c.motion.y) - c.previous_loads->fy);
+  // The structure alone under those loads, from a twin run to the same committed step.
+  Rig twin({30.0}, tight());
+  for (int k = 0; k < 3; ++k) twin.scheduler->step(dt);
+  const Motion expected = twin.structure->advance(c.t, dt, predicted);
+  const std::size_t first = rig.springs[0]->steps.size();
+  rig.scheduler->step(dt);
+  const Motion guess = rig.springs[0]->steps[first].end;
+  EXPECT_EQ(guess.y, expected.y);  // bit for bit: the same computation
+  EXPECT_EQ(guess.vy, expected.vy);
+  const Motion converged = rig.scheduler->committed().motion;
+  const Motion quadratic = extrapolate_motion(c.motion, dt, Predictor::quadratic);
+  EXPECT_LT(std::abs(guess.y - converged.y), 0.1 * std::abs(quadratic.y - converged.y));
+  EXPECT_LT(std::abs(guess.vy - converged.vy), 0.1 * std::abs(quadratic.vy - converged.vy));
 }
 
 TEST(Scheduler, TheFuelIsSubcycledToItsStableStepWithTheMotionInterpolatedLinearly) {
@@ -282,6 +321,9 @@ TEST(Scheduler, ResumeTakesTheCommittedStateOfARestartAndRefusesOneOfAnotherCase
     b.scheduler->step(0.05);
     EXPECT_EQ(a.scheduler->committed().motion.y, b.scheduler->committed().motion.y);
   }
+  // The predictor's second point travels with the state: without it the next step's first guess,
+  // and so its converged answer within the tolerance, differs.
+  EXPECT_TRUE(handed.previous_loads.has_value());
   handed.model_loads.push_back({});  // loads of two load models for a case with one
   EXPECT_THROW(b.scheduler->resume(handed), InputError);
 }

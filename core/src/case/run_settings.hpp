@@ -36,7 +36,7 @@ struct SimulationSettings {
 };
 
 enum class RelaxationKind { none, constant, aitken, iqn_ils };
-enum class Predictor { constant, linear, quadratic };
+enum class Predictor { constant, linear, quadratic, structure };
 
 struct CouplingSettings {
   std::int64_t max_iterations = 50;
@@ -57,7 +57,7 @@ struct CouplingSettings {
   std::optional<std::int64_t> fuel_substeps;  // empty: automatic from the fuel plugin's stable_dt
   double fuel_dt_safety = 0.9;       // automatic substeps keep dt_sub <= safety * stable_dt
   bool fail_on_max_iterations = false;
-  Predictor predictor = Predictor::quadratic;
+  Predictor predictor = Predictor::structure;  // coupling/predictor.hpp
 };
 
 struct RoleSelection {

@@ -2,6 +2,7 @@
 
 #include "contract/value_comparison.hpp"
 
+#include "coupling/predictor.hpp"
 #include "coupling/scheduler.hpp"
 #include "io/restart_file.hpp"
 #include "plugins/plugin_exceptions.hpp"
@@ -218,18 +219,8 @@ Reference run_reference(const ContractOptions& options, const Plan& plan) {
 // ---- repeated trial --------------------------------------------------------------------------
 
 // The end motion the trials are tried against: the committed motion carried on at its rates and
-// accelerations, as the scheduler's quadratic predictor makes its first guess.
-Motion extrapolate(const Motion& c, double dt) {
-  Motion m = c;
-  const double k = 0.5 * dt * dt;
-  m.x += dt * c.vx + k * c.ax;
-  m.y += dt * c.vy + k * c.ay;
-  m.theta += dt * c.omega + k * c.alpha;
-  m.vx += dt * c.ax;
-  m.vy += dt * c.ay;
-  m.omega += dt * c.alpha;
-  return m;
-}
+// accelerations (any motion near the step's would do).
+Motion extrapolate(const Motion& c, double dt) { return extrapolate_motion(c, dt, Predictor::quadratic); }
 
 Verdict compare_trials(const Values& first, const Values& second) {
   const std::string d = first_difference(first, second, same_trial, "first trial", "second trial");
@@ -337,13 +328,7 @@ bool load_states(Run& run, const io::RestartData& data, Verdicts& verdicts) {
 
 // The scheduler's committed state from the restart data, as run.cpp's restore() builds it.
 void resume(Run& run, const io::RestartData& data) {
-  CommittedState state;
-  state.step = data.step;
-  state.t = data.t;
-  state.motion = data.motion;
-  state.relaxation = data.relaxation;
-  for (const auto& m : run.scheduler->models()) state.model_loads.push_back(data.role_loads.at(role_name(m.role)));
-  run.scheduler->resume(state);
+  run.scheduler->resume(committed_state(data, *run.scheduler));
   finish_start(run);
 }
 

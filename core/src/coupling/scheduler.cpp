@@ -1,5 +1,7 @@
 #include "coupling/scheduler.hpp"
 
+#include "coupling/predictor.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -142,24 +144,17 @@ void Scheduler::check_time_step(double dt, const SourceLocation& where, const st
   }
 }
 
-Motion Scheduler::predict(double dt) const {
-  const Motion& c = committed_.motion;
-  Motion p = c;
-  if (settings_.predictor == Predictor::constant) {
-    p.ax = p.ay = p.alpha = 0;
-    return p;
-  }
-  const bool quadratic = settings_.predictor == Predictor::quadratic;
-  const double k = quadratic ? 0.5 * dt * dt : 0.0;
-  p.x = c.x + dt * c.vx + k * c.ax;
-  p.y = c.y + dt * c.vy + k * c.ay;
-  p.theta = c.theta + dt * c.omega + k * c.alpha;
-  if (quadratic) {
-    p.vx = c.vx + dt * c.ax;
-    p.vy = c.vy + dt * c.ay;
-    p.omega = c.omega + dt * c.alpha;
-  }
-  return p;
+Motion Scheduler::predict(double dt) {
+  if (settings_.predictor != Predictor::structure) return extrapolate_motion(committed_.motion, dt, settings_.predictor);
+  // A trial of the structure like those of the iterations: the first iteration's advance replaces it.
+  const Loads loads = extrapolate_loads(total_loads(), committed_.previous_loads);
+  const auto start = std::chrono::steady_clock::now();
+  const Motion guess = structure_->advance(committed_.t, dt, loads);
+  cost_.structure += seconds_since(start);
+  if (!guess.finite())
+    throw Unstable("structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
+                   std::to_string(committed_.t + dt) + " under the predicted loads " + describe(loads));
+  return guess;
 }
 
 StepReport Scheduler::step(double dt) {
@@ -229,6 +224,7 @@ StepReport Scheduler::step(double dt) {
   committed_.step += 1;
   committed_.t = t + dt;
   committed_.motion = result;
+  committed_.previous_loads = total_loads();
   committed_.model_loads = loads;
   committed_.model_quantities = previous_quantities;
   committed_.relaxation = relaxation_.carried();

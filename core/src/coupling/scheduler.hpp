@@ -10,6 +10,7 @@
 #include <sloshwing/plugin.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct CommittedState {
   std::vector<Loads> model_loads;  // one per load model, in order
   std::vector<std::vector<double>> model_quantities;
   double relaxation = 0;           // Aitken factor the next step starts from (0: the case's)
+  // The total loads of the step before the committed one, for the structure predictor (none at
+  // the first step, nor after a restart from a file that lacks them).
+  std::optional<Loads> previous_loads;
 };
 
 class Scheduler {
@@ -81,7 +85,7 @@ class Scheduler {
   int fuel_substeps(double dt) const;
 
  private:
-  Motion predict(double dt) const;
+  Motion predict(double dt);
   // Every load model's trial step under `guess`, in turn or side by side; loads[i] and the time
   // each took.
   void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads);

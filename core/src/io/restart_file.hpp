@@ -8,6 +8,7 @@
 //   /t                                 float64 scalar
 //   /motion                            float64 (9)   x y theta vx vy omega ax ay alpha
 //   /loads                             float64 (3)   fx fy mz, committed total loads
+//   /previous_loads                    float64 (3)   total loads of the step before (absent at step 0)
 //   /role_loads/<role>                 float64 (3)   committed loads per load-model role
 //   /plugins                           group; one string attribute per role = plugin name
 //   /states/<role>/reals/<name>        float64 (n)   StateStore::put arrays (n may be 0)
@@ -20,6 +21,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace sloshwing::io {
@@ -36,6 +38,8 @@ struct RestartData {
   std::map<std::string, std::string> plugins;            // role -> plugin name (see check_restart_plugins)
   std::string case_text;
   double relaxation = 0;   // the coupling's carried Aitken factor (0: none; absent in older files)
+  // Total loads of the step before the committed one (the structure predictor's second point).
+  std::optional<sloshwing::Loads> previous_loads;
 };
 
 // Writes `data` to path + ".tmp", then renames that onto `path`. Throws std::runtime_error naming

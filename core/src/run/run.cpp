@@ -150,13 +150,7 @@ void restore(const io::RestartData& data, Scene& scene, Scheduler& scheduler, co
                        "does not fit the case's " + p.who() + ": " + e.what());
     }
   }
-  CommittedState state;
-  state.step = data.step;
-  state.t = data.t;
-  state.motion = data.motion;
-  state.relaxation = data.relaxation;
-  for (const auto& m : scheduler.models()) state.model_loads.push_back(data.role_loads.at(role_name(m.role)));
-  scheduler.resume(state);
+  scheduler.resume(committed_state(data, scheduler));
 }
 
 // Where the coupled steps' time went: each load model, the structure, the rest (prediction,
@@ -325,10 +319,22 @@ io::RestartData committed_restart_data(const Scheduler& scheduler) {
   data.t = c.t;
   data.motion = c.motion;
   data.relaxation = c.relaxation;
+  data.previous_loads = c.previous_loads;
   data.loads = scheduler.total_loads();
   const auto models = scheduler.models();
   for (std::size_t i = 0; i < models.size(); ++i) data.role_loads[role_name(models[i].role)] = c.model_loads[i];
   return data;
+}
+
+CommittedState committed_state(const io::RestartData& data, const Scheduler& scheduler) {
+  CommittedState state;
+  state.step = data.step;
+  state.t = data.t;
+  state.motion = data.motion;
+  state.relaxation = data.relaxation;
+  state.previous_loads = data.previous_loads;
+  for (const auto& m : scheduler.models()) state.model_loads.push_back(data.role_loads.at(role_name(m.role)));
+  return state;
 }
 
 }  // namespace sloshwing

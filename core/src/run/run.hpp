@@ -47,5 +47,7 @@ std::map<std::string, double> scene_parameters(const Scene& scene);
 // The scheduler's committed state as a restart file holds it (step, time, motion, loads by role,
 // relaxation), without the plugins' states.
 io::RestartData committed_restart_data(const Scheduler& scheduler);
+// Its inverse: the state Scheduler::resume takes, from a restart file's data.
+CommittedState committed_state(const io::RestartData& data, const Scheduler& scheduler);
 
 }  // namespace sloshwing

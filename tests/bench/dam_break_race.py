@@ -1,0 +1,649 @@
+#!/usr/bin/env python3
+"""Time to accuracy on Martin & Moyce's dam break: sloshwing's fuel_sph against OpenFOAM's
+interFoam, side by side, one thread each, in one run of this script.
+
+    /usr/bin/python3 tests/bench/dam_break_race.py [--sloshwing build/bin/sloshwing]
+        [--resolutions 10,20,40] [--set fuel.fuel_sph.h_factor=1.5 ...] [--work DIR]
+
+Problem: a water column a wide and 2a high (a = 2.25 in = 0.05715 m, Martin & Moyce's column,
+n^2 = 2) at the left wall of a tank 6a long and 2.5a high, released at t = 0 and followed to
+T = t sqrt(2 g / a) = 3.4, before the front reaches the right wall. cases/dam_break.toml is the
+same problem at a = 0.1 m with the same fuel_sph numerics (symplectic, delta_sph = 0.1); here the
+column is Martin & Moyce's own so that both solvers and the experiment share one geometry. A
+resolution N means N particles (sloshwing) or N cells (interFoam) across a.
+
+Metric, the same for both solvers: the front Z = x / a against Martin & Moyce's 15 points, as
+  raw rms      rms of Z_sim - Z_exp at the experiment's T (Z_sim interpolated, never extrapolated);
+  shift        the time shift s in [0, 0.4] (steps of 0.01) that minimises the rms of
+               Z_sim(T + s) - Z_exp: their gate took time to open, so every converged simulation
+               runs ahead of the measured front by a nearly constant lag in T;
+  shifted rms  that minimum;
+  speed error  the front speed dZ/dT over T >= 1.6 (least squares) against the experiment's.
+Because of that lag the raw error does not fall with resolution (interFoam's stays near 0.23, and
+fuel_sph's rises towards it as its numerical dissipation, which slows the front, goes): the
+shifted rms and the front speed are what still measure accuracy. A run is "on plateau" when its
+shifted rms is at most 0.05 and its speed within 3 %: as close to the measurement as these models
+get, so the cheapest run on the plateau is each solver's time to accuracy. The goal is sloshwing in
+at most a third of interFoam's wall time at the same resolution.
+
+Wall times are measured here, one run at a time (never two at once, so neither slows the other),
+and include everything a user waits for: the whole `sloshwing run`, and blockMesh + setFields +
+interFoam. The machine line says how busy the machine was; compare times within one table only.
+
+interFoam comes from Debian's `openfoam` package (`apt-get install openfoam`, OpenFOAM v1912),
+whose recommended `openfoam-examples` holds the damBreak tutorial the case is built from: its
+physical properties, schemes and solver settings unchanged, and the closed box, the column,
+the end time and the floor sampling written here. Without interFoam only sloshwing's figures are
+printed. interFoam's cost grows about tenfold per doubling of the resolution (4 times the cells,
+twice the steps): about 3 s at 20 per a, 25 s at 40 and 5 min at 80 on one core of a 2-core EPYC.
+"""
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+import pyenv  # noqa: E402
+
+pyenv.require("h5py", "numpy")
+
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+# Martin & Moyce's problem.
+A = 0.05715                  # column width a [m] (2.25 in)
+G = 9.81                     # gravity [m/s^2]
+TANK_LENGTH = 6.0            # in a: the front stays clear of the right wall up to T = 3.4
+TANK_HEIGHT = 2.5            # in a: above the column (2a), room for the surge to rise
+T_END = 3.4                  # nondimensional end time
+TSCALE = math.sqrt(2.0 * G / A)   # T = t * TSCALE
+
+# Surge front of a column with n^2 = 2 (height twice the width), as (T, Z): J. C. Martin and
+# W. J. Moyce, "An experimental study of the collapse of liquid columns on a rigid horizontal
+# plane", Phil. Trans. R. Soc. Lond. A 244 (1952) 312-324.
+MARTIN_MOYCE = np.array([
+    (0.41, 1.11), (0.84, 1.22), (1.19, 1.44), (1.43, 1.67), (1.63, 1.89),
+    (1.83, 2.11), (1.98, 2.33), (2.20, 2.56), (2.32, 2.78), (2.51, 3.00),
+    (2.65, 3.22), (2.83, 3.44), (2.98, 3.67), (3.11, 3.89), (3.33, 4.11),
+])
+
+SHIFTS = np.arange(0.0, 0.41, 0.01)   # candidate lags of the experiment's release, in T
+SPEED_FROM_T = 1.6                    # after the collapse's acceleration: a steady surge
+PLATEAU_RMS = 0.05                    # shifted rms dZ
+PLATEAU_SPEED_PERCENT = 3.0           # |front speed error|
+GOAL_RATIO = 1.0 / 3.0                # sloshwing wall / interFoam wall
+
+# sloshwing: fuel_sph as in cases/dam_break.toml, at Martin & Moyce's scale. The coupled step only
+# paces the output (the plugin subcycles at its own stable step), so every step gives a front.
+SLOSHWING_CASE = """\
+# Martin & Moyce's dam break (n^2 = 2, a = {a} m) in a tank {length:g}a x {height:g}a, to T = {t_end}.
+[simulation]
+dt = 0.0005
+end_time = {end_time:.12g}
+vtk_every = 0
+
+[reference]
+gravity = {g}
+
+[structure]
+plugin = "prescribed"
+kind = "fixed"
+
+[fuel]
+plugin = "fuel_sph"
+column = [{a}, {a2:.12g}]
+fuel_density = 1000.0
+
+[fuel.tank]
+kind = "rectangle"
+width = {width:.12g}
+height = {tank_height:.12g}
+centre = [{cx:.12g}, {cy:.12g}]
+
+[fuel.fuel_sph]
+dx = {dx:.12g}
+integrator = "symplectic"
+delta_sph = 0.1
+"""
+
+# Where Debian (and OpenFOAM's own installs) keep the tutorial the interFoam case starts from.
+TUTORIAL = os.path.join("multiphase", "interFoam", "laminar", "damBreak", "damBreak")
+TUTORIAL_ROOTS = ["/usr/share/doc/openfoam-examples/examples"]
+DEBIAN_OPENFOAM = "/usr/share/openfoam"
+INTERFOAM_TIMEOUT = 900.0    # s: a resolution that needs longer is beyond a comparison's budget
+
+
+# ---------------------------------------------------------------------------------------------
+# The metric
+
+
+def experiment():
+    """Martin & Moyce's front: (T, Z) arrays."""
+    return MARTIN_MOYCE[:, 0], MARTIN_MOYCE[:, 1]
+
+
+def rms_error(T, Z):
+    """Rms of Z(T) - Z_exp at the experiment's T; nan when the history stops before the last
+    measured point (a history is interpolated, never extrapolated)."""
+    order = np.argsort(T, kind="stable")
+    T, Z = T[order], Z[order]
+    Te, Ze = experiment()
+    if len(T) < 2 or T[-1] < Te[-1] - 1e-12:
+        return float("nan")
+    return float(np.sqrt(np.mean((np.interp(Te, T, Z) - Ze) ** 2)))
+
+
+def best_shift(T, Z):
+    """(shift, rms) of the time shift that brings the history closest to the experiment."""
+    best = (float("nan"), float("inf"))
+    for s in SHIFTS:
+        rms = rms_error(T + s, Z)
+        if rms < best[1]:
+            best = (float(s), rms)
+    return best if math.isfinite(best[1]) else (float("nan"), float("nan"))
+
+
+def speed_error_percent(T, Z):
+    """Front speed dZ/dT over T >= 1.6 (up to the last measured point) against the experiment's,
+    in percent."""
+    Te, Ze = experiment()
+    measured = np.polyfit(Te[Te >= SPEED_FROM_T], Ze[Te >= SPEED_FROM_T], 1)[0]
+    window = (T >= SPEED_FROM_T) & (T <= Te[-1])
+    if window.sum() < 2:
+        return float("nan")
+    return 100.0 * (np.polyfit(T[window], Z[window], 1)[0] / measured - 1.0)
+
+
+def front_figures(t, x):
+    """The metric of a front history x(t) [s, m from the left wall]."""
+    T, Z = np.asarray(t) * TSCALE, np.asarray(x) / A
+    shift, shifted = best_shift(T, Z)
+    speed = speed_error_percent(T, Z)
+    return {"raw_rms": rms_error(T, Z), "shift": shift, "shifted_rms": shifted, "speed": speed,
+            "plateau": shifted <= PLATEAU_RMS and abs(speed) <= PLATEAU_SPEED_PERCENT}
+
+
+# ---------------------------------------------------------------------------------------------
+# sloshwing
+
+
+def sloshwing_case(n):
+    """The case file text at n particles across a, and its lattice spacing."""
+    dx = A / n
+    return SLOSHWING_CASE.format(
+        a=A, a2=2 * A, length=TANK_LENGTH, height=TANK_HEIGHT, t_end=T_END, g=G,
+        end_time=T_END / TSCALE, width=TANK_LENGTH * A, tank_height=TANK_HEIGHT * A,
+        cx=TANK_LENGTH * A / 2, cy=TANK_HEIGHT * A / 2, dx=dx), dx
+
+
+def sloshwing_environment():
+    """One OpenMP thread, waiting passively, so the run takes one core as interFoam does."""
+    env = dict(os.environ)
+    env.update(OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
+    return env
+
+
+def sloshwing_front(history, dx):
+    """(t, x) of the front: the foremost fluid particle plus half a spacing, its volume's edge
+    (so that the front starts at x = a, as the column's edge does in the VOF run)."""
+    with h5py.File(history, "r") as f:
+        return f["history/t"][:], f["history/scalars/fuel/fluid_x_max"][:] + dx / 2
+
+
+def run_sloshwing(sloshwing, n, sets, work):
+    """Runs fuel_sph at n particles across a; returns (wall s, front figures or None, note)."""
+    text, dx = sloshwing_case(n)
+    case = os.path.join(work, f"sloshwing_{n}.toml")
+    with open(case, "w") as f:
+        f.write(text)
+    out = os.path.join(work, f"sloshwing_{n}")
+    command = [sloshwing, "run", case, "--out", out, "-q", "--no-progress"]
+    for s in sets:
+        command += ["--set", s]
+    start = time.monotonic()
+    r = subprocess.run(command, env=sloshwing_environment(), capture_output=True, text=True)
+    wall = time.monotonic() - start
+    if r.returncode == 2:
+        # Bad input (a mistyped --set): every other run would be refused too.
+        raise SystemExit(f"sloshwing a/{n}: {' '.join(command)} refused its input:\n{r.stdout}{r.stderr}")
+    if r.returncode != 0:
+        # An unstable run (exit 3) keeps its history, but that stops short of the metric; the
+        # other resolutions and solvers still say something.
+        sys.stderr.write(f"sloshwing a/{n}: {' '.join(command)} exited {r.returncode}:\n"
+                         f"{r.stdout}{r.stderr}\n")
+        return wall, None, f"exit {r.returncode}"
+    return wall, front_figures(*sloshwing_front(os.path.join(out, "history.h5"), dx)), ""
+
+
+# ---------------------------------------------------------------------------------------------
+# interFoam: the damBreak tutorial turned into Martin & Moyce's closed box
+
+
+def openfoam_environment():
+    """The environment OpenFOAM's tools need: Debian's v1912 dies with "Could not find mandatory
+    etc entry 'controlDict'" unless WM_PROJECT_DIR names its installation, which a sourced
+    OpenFOAM environment sets itself."""
+    env = dict(os.environ)
+    if "WM_PROJECT_DIR" not in env and os.path.isdir(DEBIAN_OPENFOAM):
+        env["WM_PROJECT_DIR"] = DEBIAN_OPENFOAM
+    return env
+
+
+def find_tutorial(env):
+    """The damBreak tutorial's directory, or None."""
+    roots = TUTORIAL_ROOTS[:]
+    if "WM_PROJECT_DIR" in env:
+        roots.append(os.path.join(env["WM_PROJECT_DIR"], "tutorials"))
+    for root in roots:
+        path = os.path.join(root, TUTORIAL)
+        if os.path.isfile(os.path.join(path, "system", "controlDict")):
+            return path
+    return None
+
+
+def openfoam_geometry(n):
+    """The mesh at n cells across a: uniform square cells whose faces line up with x = a and
+    y = 2a, so that setFields fills exactly n x 2n cells and the column is the same as the SPH
+    one; the tank is rounded up to whole cells in height."""
+    dx = A / n
+    nx = int(round(TANK_LENGTH * n))
+    ny = int(math.ceil(TANK_HEIGHT * n - 1e-9))
+    return {"dx": dx, "nx": nx, "ny": ny, "length": nx * dx, "height": ny * dx,
+            "end_time": T_END / TSCALE}
+
+
+def foam_number(value):
+    """A number as the case files write it."""
+    return "%.12g" % value
+
+
+def foam_file(cls, obj, body):
+    """An OpenFOAM dictionary file: its FoamFile header and body."""
+    return ("FoamFile\n{\n    version     2.0;\n    format      ascii;\n"
+            f"    class       {cls};\n    object      {obj};\n}}\n\n{body}")
+
+
+def block_mesh_dict(geo):
+    """One block, the closed box: the tutorial's obstacle is not in Martin & Moyce's tank, and its
+    open top would let the air escape where the SPH tank has a lid (which the surge never
+    reaches before T = 3.4)."""
+    L, H, dz = foam_number(geo["length"]), foam_number(geo["height"]), foam_number(geo["dx"])
+    return foam_file("dictionary", "blockMeshDict", f"""scale   1;
+
+vertices
+(
+    (0 0 0) ({L} 0 0) ({L} {H} 0) (0 {H} 0)
+    (0 0 {dz}) ({L} 0 {dz}) ({L} {H} {dz}) (0 {H} {dz})
+);
+
+blocks
+(
+    hex (0 1 2 3 4 5 6 7) ({geo["nx"]} {geo["ny"]} 1) simpleGrading (1 1 1)
+);
+
+boundary
+(
+    walls
+    {{
+        type wall;
+        faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2));
+    }}
+    frontAndBack
+    {{
+        type empty;
+        faces ((0 3 2 1) (4 5 6 7));
+    }}
+);
+""")
+
+
+def set_fields_dict():
+    """The column a wide and 2a high at the left wall."""
+    return foam_file("dictionary", "setFieldsDict", f"""defaultFieldValues
+(
+    volScalarFieldValue alpha.water 0
+);
+
+regions
+(
+    boxToCell
+    {{
+        box (-1 -1 -1) ({foam_number(A)} {foam_number(2 * A)} 1);
+        fieldValues (volScalarFieldValue alpha.water 1);
+    }}
+);
+""")
+
+
+def sampling_dict(geo):
+    """The water fraction at every cell centre of the bottom row, exact cell values, every time
+    step: the front is read from it as the SPH front is read from the particles."""
+    half = foam_number(geo["dx"] / 2)
+    return foam_file("dictionary", "sampling", f"""functions
+{{
+    floorLine
+    {{
+        type    sets;
+        libs    (sampling);
+        writeControl  timeStep;
+        writeInterval 1;
+        setFormat           raw;
+        interpolationScheme cell;
+        fields ( alpha.water );
+        sets
+        (
+            floor
+            {{
+                type    uniform;
+                axis    x;
+                start   ({half} {half} {half});
+                end     ({foam_number(geo["length"] - geo["dx"] / 2)} {half} {half});
+                nPoints {geo["nx"]};
+            }}
+        );
+    }}
+}}
+""")
+
+
+def initial_field(cls, obj, dimensions, internal, wall):
+    """An initial field on the two patches of the closed box."""
+    return foam_file(cls, obj, f"""dimensions      {dimensions};
+
+internalField   uniform {internal};
+
+boundaryField
+{{
+    walls
+    {{
+{wall}
+    }}
+    frontAndBack
+    {{
+        type            empty;
+    }}
+}}
+""")
+
+
+def initial_fields():
+    """U, p_rgh and alpha.water as the tutorial's walls have them (no slip, fixed flux pressure,
+    zero gradient), on every wall now that there is no atmosphere."""
+    return {
+        "U": initial_field("volVectorField", "U", "[0 1 -1 0 0 0 0]", "(0 0 0)",
+                           "        type            noSlip;"),
+        "p_rgh": initial_field("volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "0",
+                               "        type            fixedFluxPressure;\n"
+                               "        value           uniform 0;"),
+        "alpha.water": initial_field("volScalarField", "alpha.water", "[0 0 0 0 0 0 0]", "0",
+                                     "        type            zeroGradient;"),
+    }
+
+
+def set_entry(text, key, value):
+    """The dictionary text with the one top-level entry `key` set to `value`; a tutorial that no
+    longer has the entry stops the script rather than run another case than intended."""
+    new, count = re.subn(rf"^(\s*{re.escape(key)}\s+)[^;\n]*;", rf"\g<1>{value};", text,
+                         count=1, flags=re.M)
+    if count != 1:
+        raise SystemExit(f"interFoam: the tutorial's controlDict has no `{key}` entry")
+    return new
+
+
+def control_dict(text, geo):
+    """The tutorial's controlDict, with its own time control (adjustable step, Courant 1): it ends
+    at T = 3.4, starts from a step small enough for the first Courant adjustment, writes fields
+    only four times, names times with enough digits that per-step sample directories cannot
+    collide, and must find the sampling (#include, where the tutorial tolerates its absence)."""
+    text = set_entry(text, "endTime", foam_number(geo["end_time"]))
+    text = set_entry(text, "deltaT", "1e-05")
+    text = set_entry(text, "writeInterval", foam_number(geo["end_time"] / 4))
+    text = set_entry(text, "timePrecision", "8")
+    text, count = re.subn(r"#sinclude(\s+)\"sampling\"", r'#include\1"sampling"', text)
+    if count == 0 and '#include   "sampling"' not in text:
+        text += '\n#include   "sampling"\n'
+    return text
+
+
+def fv_solution(text, geo):
+    """The tutorial's fvSolution with a pressure reference, which a closed box needs ("Unable to
+    set reference cell for field p"): the top right corner, in the air throughout."""
+    half = geo["dx"] / 2
+    point = " ".join(foam_number(v) for v in (geo["length"] - half, geo["height"] - half, half))
+    new, count = re.subn(r"(PIMPLE\s*\{[^}]*?)(\n\})",
+                         rf"\1\n    pRefPoint           ({point});\n    pRefValue           0;\2",
+                         text, count=1)
+    if count != 1:
+        raise SystemExit("interFoam: the tutorial's fvSolution has no PIMPLE dictionary")
+    return new
+
+
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def build_interfoam_case(tutorial, case, n):
+    """The interFoam case at n cells across a in `case`: the tutorial's constant/ and fvSchemes
+    as they are, its controlDict and fvSolution adapted, the rest written for the closed box."""
+    geo = openfoam_geometry(n)
+    shutil.rmtree(case, ignore_errors=True)
+    for name in ("g", "transportProperties", "turbulenceProperties"):
+        write(os.path.join(case, "constant", name), read(os.path.join(tutorial, "constant", name)))
+    write(os.path.join(case, "system", "fvSchemes"), read(os.path.join(tutorial, "system", "fvSchemes")))
+    write(os.path.join(case, "system", "fvSolution"),
+          fv_solution(read(os.path.join(tutorial, "system", "fvSolution")), geo))
+    write(os.path.join(case, "system", "controlDict"),
+          control_dict(read(os.path.join(tutorial, "system", "controlDict")), geo))
+    write(os.path.join(case, "system", "blockMeshDict"), block_mesh_dict(geo))
+    write(os.path.join(case, "system", "setFieldsDict"), set_fields_dict())
+    write(os.path.join(case, "system", "sampling"), sampling_dict(geo))
+    for name, text in initial_fields().items():
+        write(os.path.join(case, "0", name), text)
+    return geo
+
+
+def front_from_line(x, alpha):
+    """The front on one floor sample: the first crossing of alpha = 0.5 walking right from the
+    left wall, placed between the two cell centres that bracket it. Only the wet run attached to
+    the column counts, so that drops thrown ahead are not taken for the front."""
+    if alpha[0] <= 0.5:
+        return 0.0
+    dry = np.nonzero(alpha <= 0.5)[0]
+    if len(dry) == 0:
+        return float(x[-1])
+    i = dry[0]
+    a0, a1 = alpha[i - 1], alpha[i]
+    return float(x[i - 1] + (a0 - 0.5) / (a0 - a1) * (x[i] - x[i - 1]))
+
+
+def interfoam_front(case):
+    """(t, x) of the front from every time step's floor sample, starting from the column's edge
+    at t = 0. The sample directories are named by time in OpenFOAM's general format (1e-05, ...),
+    so they are sorted by value."""
+    root = os.path.join(case, "postProcessing", "floorLine")
+    samples = [(0.0, A)]
+    for name in os.listdir(root):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        path = os.path.join(root, name, "floor_alpha.water.xy")
+        if t == 0.0 or not os.path.exists(path):
+            continue
+        data = np.loadtxt(path, ndmin=2)
+        if data.shape[0] >= 2:
+            samples.append((t, front_from_line(data[:, 0], data[:, 1])))
+    samples.sort()
+    return np.array([s[0] for s in samples]), np.array([s[1] for s in samples])
+
+
+def run_foam_tool(tool, case, env, timeout=None):
+    """Runs one OpenFOAM tool serially in `case`, its log in log.<tool>; returns its exit code
+    (124 past the timeout, as timeout(1) reports it). PWD names the case, or OpenFOAM warns that
+    it is not the working directory."""
+    env = dict(env, PWD=case)
+    with open(os.path.join(case, f"log.{tool}"), "w") as log:
+        try:
+            return subprocess.run([tool], cwd=case, env=env, stdout=log, stderr=subprocess.STDOUT,
+                                  timeout=timeout).returncode
+        except subprocess.TimeoutExpired:
+            return 124
+
+
+def run_interfoam(tutorial, n, work, env, timeout):
+    """Builds and runs the interFoam case at n cells across a; returns (wall s, front figures
+    or None, note). The wall time covers meshing, setting the column and solving, as the SPH
+    run's covers placing its particles and running."""
+    case = os.path.join(work, f"interfoam_{n}")
+    build_interfoam_case(tutorial, case, n)
+    start = time.monotonic()
+    for tool, limit in (("blockMesh", None), ("setFields", None), ("interFoam", timeout)):
+        rc = run_foam_tool(tool, case, env, limit)
+        if rc != 0:
+            wall = time.monotonic() - start
+            note = f"timed out after {timeout:.0f} s" if rc == 124 else f"{tool} exit {rc}"
+            sys.stderr.write(f"interFoam {n}: {note}; see {os.path.join(case, 'log.' + tool)}\n")
+            return wall, None, note
+    wall = time.monotonic() - start
+    return wall, front_figures(*interfoam_front(case)), ""
+
+
+def interfoam_setup():
+    """(tutorial, environment) when interFoam can run here, else (None, the reason and the fix)."""
+    env = openfoam_environment()
+    if shutil.which("interFoam", path=env.get("PATH")) is None:
+        return None, ("interFoam not found: sloshwing's figures only. For the comparison install "
+                      "OpenFOAM (Debian 12: `apt-get install openfoam`, which brings the "
+                      "openfoam-examples tutorials).")
+    tutorial = find_tutorial(env)
+    if tutorial is None:
+        return None, ("interFoam found but not its damBreak tutorial: sloshwing's figures only. "
+                      "Install it with `apt-get install openfoam-examples`.")
+    return (tutorial, env), ""
+
+
+# ---------------------------------------------------------------------------------------------
+# Report
+
+
+def machine_line():
+    """The cores and how busy they are, since wall times mean little without it."""
+    model = ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next((line.split(":", 1)[1].strip() for line in f if line.startswith("model name")), "")
+    except OSError:
+        pass
+    load = " ".join("%.2f" % v for v in os.getloadavg())
+    return f"machine: nproc {len(os.sched_getaffinity(0))}{', ' + model if model else ''}; load average {load}"
+
+
+def number(value, fmt):
+    return "-" if value is None or not math.isfinite(value) else fmt % value
+
+
+def table(rows):
+    """The rows as an aligned text table; `ratio` is sloshwing's wall over interFoam's at the same
+    resolution."""
+    header = ("solver", "res (per a)", "wall s", "raw rms dZ", "shift T", "shifted rms dZ",
+              "front speed err % (T>=1.6)", "on plateau", "wall / interFoam", "note")
+    lines = [header]
+    for r in rows:
+        f = r["figures"] or {}
+        lines.append((r["solver"], str(r["res"]), number(r["wall"], "%.1f"),
+                      number(f.get("raw_rms"), "%.3f"), number(f.get("shift"), "%.2f"),
+                      number(f.get("shifted_rms"), "%.3f"), number(f.get("speed"), "%+.1f"),
+                      ("yes" if f["plateau"] else "no") if f else "-",
+                      number(r.get("ratio"), "%.2f"), r["note"]))
+    widths = [max(len(line[i]) for line in lines) for i in range(len(header))]
+    return "\n".join("  ".join(c.ljust(w) for c, w in zip(line, widths)).rstrip() for line in lines)
+
+
+def goal_lines(rows):
+    """Whether sloshwing met the goal at each resolution where both solvers ran."""
+    out = []
+    for r in rows:
+        if r.get("ratio") is not None:
+            met = "met" if r["ratio"] <= GOAL_RATIO else "not met"
+            out.append(f"goal sloshwing wall / interFoam wall <= 1/3 ({GOAL_RATIO:.2f}) at "
+                       f"{r['res']} per a: {r['ratio']:.2f}, {met}")
+    return out
+
+
+def parse_arguments():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--sloshwing", default=os.path.join(ROOT, "build", "bin", "sloshwing"),
+                   help="the sloshwing executable (default: build/bin/sloshwing)")
+    p.add_argument("--resolutions", default="20",
+                   help="comma-separated particles (cells) per column width a (default: 20)")
+    p.add_argument("--set", dest="sets", action="append", default=[], metavar="TABLE.KEY=VALUE",
+                   help="a --set override for every sloshwing run (repeatable), e.g. "
+                        "fuel.fuel_sph.h_factor=1.5")
+    p.add_argument("--work", help="keep the cases and runs in this directory "
+                                  "(default: a temporary one, removed at the end)")
+    p.add_argument("--interfoam-timeout", type=float, default=INTERFOAM_TIMEOUT,
+                   help=f"interFoam's wall-time limit per run, s (default: {INTERFOAM_TIMEOUT:.0f})")
+    args = p.parse_args()
+    try:
+        args.resolutions = [int(v) for v in args.resolutions.split(",") if v.strip()]
+    except ValueError:
+        p.error(f"--resolutions: integers separated by commas, not {args.resolutions!r}")
+    if not args.resolutions or min(args.resolutions) < 2:
+        p.error("--resolutions: at least 2 per a")
+    if not os.access(args.sloshwing, os.X_OK):
+        p.error(f"--sloshwing: {args.sloshwing} is not an executable")
+    return args
+
+
+def race(args, work):
+    """Both solvers at each resolution, one run at a time; returns the table's rows."""
+    foam, why_not = interfoam_setup()
+    if foam is None:
+        print(why_not)
+    rows = []
+    for n in args.resolutions:
+        wall, figures, note = run_sloshwing(args.sloshwing, n, args.sets, work)
+        sph = {"solver": "sloshwing fuel_sph", "res": n, "wall": wall, "figures": figures, "note": note}
+        rows.append(sph)
+        if foam is not None:
+            wall, figures, note = run_interfoam(foam[0], n, work, foam[1], args.interfoam_timeout)
+            rows.append({"solver": "interFoam", "res": n, "wall": wall, "figures": figures, "note": note})
+            if not note and not sph["note"]:
+                sph["ratio"] = sph["wall"] / wall
+    return rows
+
+
+def main():
+    args = parse_arguments()
+    print(machine_line())
+    if args.sets:
+        print("sloshwing overrides: " + " ".join(args.sets))
+    if args.work:
+        os.makedirs(args.work, exist_ok=True)
+        rows = race(args, os.path.abspath(args.work))
+    else:
+        with tempfile.TemporaryDirectory(prefix="dam_break_race_") as work:
+            rows = race(args, work)
+    print(table(rows))
+    for line in goal_lines(rows):
+        print(line)
+    print(f"on plateau: shifted rms dZ <= {PLATEAU_RMS} and |front speed error| <= "
+          f"{PLATEAU_SPEED_PERCENT:.0f} %")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,219 @@
+#!/usr/bin/env python3
+"""Time to an answer: the wall time of two coupled scenes with the current defaults ("now") and
+with the settings the code had before its speed levers ("before": the structure's motion predicted
+quadratically, the Euler plugin's load coefficients refreshed at every coupling iteration).
+
+- isogai_flutter as shipped (Euler 160 x 48, 10 pitch periods); goal: now under 30 s.
+- isogai_fuel_internal_40 for 10 periods (no VTK, no restart files); goals: now at most a third of
+  before, and the pitch history within 1 % of before's (max over t of |alpha_now - alpha_before|
+  over max |alpha_before|), since a faster run is only an answer if it is the same answer.
+
+Both settings of a scene run in one run of this script, one after the other on 2 threads
+(OMP_NUM_THREADS=2), so that their ratio is measured on one machine at one time; the machine's
+speed drifts between runs by more than the levers are worth to the flutter scene. Run it on an
+otherwise idle machine: a run that finds the CPUs busy waits passively (README "Sharing the
+machine"), which the table notes, and its time is then not comparable.
+
+    /usr/bin/python3 tests/bench/time_to_answer.py
+    /usr/bin/python3 tests/bench/time_to_answer.py --only fuelled --periods 2 --keep
+
+Prints the machine, a Markdown table (wall time, coupling iterations per step, the Euler plugin's
+pseudo-time iterations per step, the ratio now/before, the pitch difference, the goal and whether
+it is met) and each run's split of its coupled steps' time between the plugins.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pyenv  # noqa: E402
+
+pyenv.require("h5py", "numpy")
+
+from sloshwing_runs import run_case  # noqa: E402
+
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+THREADS = "2"
+
+# The settings before the speed levers; "now" is the case with no overrides.
+BEFORE = ['coupling.predictor="quadratic"', "aerodynamics.coefficient_refresh=1"]
+SETTINGS = {"now": [], "before": BEFORE}
+
+FLUTTER_GOAL_S = 30.0   # flutter scene: now under this many seconds
+FUELLED_SPEED_UP = 3.0  # fuelled scene: now at most before / this
+FUELLED_PITCH = 0.01    # fuelled scene: pitch histories this close, relative to max |alpha_before|
+
+
+def machine():
+    """The CPUs and the load when the script starts: the figures mean little on a busy machine."""
+    with open("/proc/loadavg") as f:
+        load = f.read().strip()
+    return f"machine: nproc {os.cpu_count()}, /proc/loadavg {load}, OMP_NUM_THREADS={THREADS}"
+
+
+def check_keys(sloshwing):
+    """The "before" settings need keys an older build does not have: say so before any run."""
+    r = subprocess.run([sloshwing, "plugins", "--keys", "aero_euler"], capture_output=True, text=True)
+    if r.returncode != 0 or "coefficient_refresh" not in r.stdout:
+        raise SystemExit(f"time_to_answer: {sloshwing} has no aerodynamics.coefficient_refresh "
+                         f"(exit {r.returncode}); rebuild it:\n{r.stdout}{r.stderr}")
+
+
+def scenes(periods):
+    """(scene name, case file, overrides common to both settings) of each scene."""
+    return {
+        "flutter": ("isogai_flutter", []),
+        "fuelled": ("isogai_fuel_internal_40",
+                    [f"simulation.periods={periods}", "simulation.vtk_every=0", "simulation.restart_every=0"]),
+    }
+
+
+def run(sloshwing, case, out, sets):
+    """One run; returns its wall seconds. run_case runs it with -q, which quiets the console only:
+    the run's own run.log in `out` keeps every info line, which log_figures reads."""
+    _, wall = run_case(sloshwing, os.path.join(ROOT, "cases", case + ".toml"), out, sets, "time_to_answer")
+    return wall
+
+
+def mean_after_first(values, step):
+    """Mean over the steps from 1 on: step 0 is the initial state, not a coupled step."""
+    keep = step >= 1
+    return float(np.mean(values[keep])) if keep.any() else float("nan")
+
+
+def history(out):
+    """Time, pitch, coupling iterations per step and the Euler plugin's pseudo-time iterations per
+    step (nan when the history has no such scalar) from the run's history.h5."""
+    with h5py.File(os.path.join(out, "history.h5"), "r") as f:
+        h = f["history"]
+        step = h["step"][:]
+        inner = "scalars/aerodynamics/inner_iterations_step"
+        return {
+            "t": h["t"][:],
+            "alpha": h["scalars/structure/alpha"][:],
+            "steps": int(step.max()) if len(step) else 0,
+            "iterations": mean_after_first(h["iterations"][:], step),
+            "inner": mean_after_first(h[inner][:], step) if inner in h else float("nan"),
+        }
+
+
+def log_figures(out):
+    """From run.log: where the coupled steps' time went, and the note a run logs when it found the
+    machine busy and let its threads wait passively (then its time is not a fair one)."""
+    with open(os.path.join(out, "run.log")) as f:
+        text = f.read()
+    split = re.search(r"time in the coupled steps \(([^)]*)\): (.*)", text)
+    busy = re.search(r"the machine was busy at the start \(([^)]*)\)", text)
+    return {"split": f"{split.group(1)}: {split.group(2).strip()}" if split else "not logged",
+            "busy": busy.group(1) if busy else ""}
+
+
+def pitch_difference(now, before):
+    """max over t of |alpha_now(t) - alpha_before(t)| / max |alpha_before|, on before's times
+    (the two runs take the same steps; interpolation only guards against a run that stopped)."""
+    t = before["t"][before["t"] <= now["t"][-1]]
+    a_before = before["alpha"][: len(t)]
+    a_now = np.interp(t, now["t"], now["alpha"])
+    return float(np.max(np.abs(a_now - a_before)) / max(np.max(np.abs(before["alpha"])), 1e-300))
+
+
+def measure(sloshwing, scene, case, common, out_root):
+    """Runs one scene "before" then "now"; returns {settings: figures}."""
+    results = {}
+    for name in ("before", "now"):
+        out = os.path.join(out_root, f"{scene}_{name}")
+        sets = common + SETTINGS[name]
+        print(f"{scene} {name}: sloshwing run {case} {' '.join('--set ' + s for s in sets)}", flush=True)
+        wall = run(sloshwing, case, out, sets)
+        results[name] = {"wall": wall, **history(out), **log_figures(out)}
+        print(f"  {wall:.1f} s", flush=True)
+    return results
+
+
+def goal(scene, results, difference, periods):
+    """The goal's text and whether it is met."""
+    now, before = results["now"]["wall"], results["before"]["wall"]
+    if scene == "flutter":
+        return f"now < {FLUTTER_GOAL_S:g} s", now < FLUTTER_GOAL_S
+    text = f"now <= before / {FUELLED_SPEED_UP:g}, pitch within {100 * FUELLED_PITCH:g} %"
+    if periods != 10:
+        text += f" (stated for 10 periods; here {periods:g})"
+    return text, now <= before / FUELLED_SPEED_UP and difference <= FUELLED_PITCH
+
+
+def number(x, form):
+    return "n/a" if x != x else format(x, form)
+
+
+def table(rows):
+    """rows: (scene, case, results, pitch difference, goal text, met)."""
+    lines = ["| scene | settings | wall s | coupling it/step | inner it/step | ratio now/before "
+             "| pitch difference | goal | met |", "|---|---|---|---|---|---|---|---|---|"]
+    for scene, case, results, difference, text, met in rows:
+        ratio = results["now"]["wall"] / results["before"]["wall"]
+        for name in ("now", "before"):
+            r = results[name]
+            wall = f"{r['wall']:.1f}" + (f" (busy: {r['busy']} idle)" if r["busy"] else "")
+            first = name == "now"
+            lines.append(f"| {case} | {name} | {wall} | {number(r['iterations'], '.2f')} | {number(r['inner'], '.1f')} "
+                         f"| {f'{ratio:.2f}' if first else ''} | {f'{100 * difference:.3f} %' if first else ''} "
+                         f"| {text if first else ''} | {('yes' if met else 'NO') if first else ''} |")
+    return "\n".join(lines)
+
+
+def splits(rows):
+    """Each run's time split, as its log gives it."""
+    lines = []
+    for scene, case, results, *_ in rows:
+        for name in ("now", "before"):
+            r = results[name]
+            lines.append(f"- {case} {name} ({r['steps']} steps): time in the coupled steps ({r['split']})")
+    return "\n".join(lines)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sloshwing", default=os.path.join(ROOT, "build", "bin", "sloshwing"))
+    ap.add_argument("--only", choices=["flutter", "fuelled"], help="run one scene only")
+    ap.add_argument("--periods", type=float, default=10, help="pitch periods of the fuelled scene (default 10)")
+    ap.add_argument("--out", help="directory for the runs, kept (default: a temporary one, removed at the end)")
+    ap.add_argument("--keep", action="store_true", help="keep the temporary directory at the end")
+    args = ap.parse_args()
+
+    # Both settings on the same 2 threads; the wait policy is left to sloshwing (spinning when idle).
+    os.environ["OMP_NUM_THREADS"] = THREADS
+    print(machine(), flush=True)
+    check_keys(args.sloshwing)
+    out_root = os.path.abspath(args.out) if args.out else tempfile.mkdtemp(prefix="time_to_answer_")
+    os.makedirs(out_root, exist_ok=True)
+    try:
+        rows = []
+        for scene, (case, common) in scenes(args.periods).items():
+            if args.only and scene != args.only:
+                continue
+            results = measure(args.sloshwing, scene, case, common, out_root)
+            difference = pitch_difference(results["now"], results["before"])
+            text, met = goal(scene, results, difference, args.periods)
+            rows.append((scene, case, results, difference, text, met))
+        print()
+        print(table(rows))
+        print()
+        print(splits(rows))
+    finally:
+        # Only the directory this script made is removed; one given with --out is the caller's.
+        if args.out or args.keep:
+            print(f"\nruns kept in {out_root}")
+        else:
+            shutil.rmtree(out_root, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
