@@ -91,6 +91,7 @@ class AeroEuler final : public Aerodynamics {
     // The residual smoothing's strength is the CFL number over the largest the five-stage scheme
     // takes unsmoothed (about 3); it sets the local coefficients (residual_smoothing.hpp).
     s.pseudo_time.smoothing.cfl_ratio = keys::smoothing.read(p, s.pseudo_time.cfl / 3.0);
+    s.pseudo_time.coefficient_refresh = static_cast<int>(keys::coefficient_refresh.read(p));
     s.dissipation.kappa2 = keys::kappa2.read(p);
     s.dissipation.kappa4 = keys::kappa4.read(p);
     s.inner = read_convergence(p, keys::inner_iterations, keys::inner_residual_drop);

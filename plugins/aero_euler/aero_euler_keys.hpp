@@ -46,6 +46,9 @@ inline const NumberKey cfl{
 inline const NumberKey smoothing{
     .name = "smoothing", .doc = "implicit residual smoothing strength (<= 1: off)",
     .bounds = Bounds::closed(0, 10), .default_text = "cfl / 3"};
+inline const IntegerKey coefficient_refresh{
+    .name = "coefficient_refresh", .doc = "dual time: pseudo-time steps between new local time steps and smoothing factors",
+    .lo = 1, .hi = 1000, .fallback = PseudoTimeSettings{}.coefficient_refresh};
 inline const NumberKey kappa2{
     .name = "kappa2", .doc = "JST second-difference dissipation coefficient",
     .bounds = Bounds::closed(0, 2), .fallback = DissipationSettings{}.kappa2};
@@ -98,7 +101,7 @@ inline KeyList all_keys() {
   return {cells_around.info(),         cells_normal.info(),           far_field_radius_chords.info(),
           wall_spacing_chords.info(),  max_stretching.info(),         mode.info(),
           initial.info(),              cfl.info(),                    smoothing.info(),
-          kappa2.info(),               kappa4.info(),                 inner_iterations.info(),
+          coefficient_refresh.info(),  kappa2.info(),               kappa4.info(),                 inner_iterations.info(),
           inner_residual_drop.info(),  on_unconverged.info(),         inner_start.info(),
           retrial_start.info(),        steady_iterations.info(),      steady_residual_drop.info(),
           multigrid_levels.info(),     inner_multigrid_levels.info(), multigrid_cycle.info(),

@@ -92,6 +92,7 @@ SolveReport Multigrid::solve(std::vector<Conserved>& U, const UnsteadyTerm& term
   steady_ = term.steady();
   const BodyMetrics& fine = fine_.scheme().metrics();
   fine_ni_ = fine.ni;
+  fine_.begin_solve(term);
   while (fine_.step(U, term, nullptr, [&](double r) { return monitor.done(r); })) {
     if (coarse_levels_ == 0) continue;
     fine_.residual(U, term, nullptr, fine_residual_);

@@ -1,5 +1,7 @@
 #include "pseudo_time_solver.hpp"
 
+#include <algorithm>
+
 namespace sloshwing::aero_euler {
 namespace {
 
@@ -120,11 +122,13 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
   for (int s = 0; s < stages; ++s) {
     if (s == 0) {
       scheme_.update_spectral_radii();
-      const std::vector<double>& li = scheme_.radius_i();
-      const std::vector<double>& lj = scheme_.radius_j();
+      if (steps_taken_ % refresh_every_ == 0) {
+        const std::vector<double>& li = scheme_.radius_i();
+        const std::vector<double>& lj = scheme_.radius_j();
 #pragma omp parallel for schedule(static)
-      for (std::size_t c = 0; c < n; ++c) dtau_[c] = settings_.cfl * m.area[c] / (li[c] + lj[c]);
-      smoother_.set_coefficients(li, lj);
+        for (std::size_t c = 0; c < n; ++c) dtau_[c] = settings_.cfl * m.area[c] / (li[c] + lj[c]);
+        smoother_.set_coefficients(li, lj);
+      }
     }
     scheme_.convective_fluxes(U);
     const double w = dissipation_weight[s];
@@ -148,12 +152,19 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
     }
     if (first_bad < cells) throw FlowDiverged(first_bad, U[static_cast<std::size_t>(first_bad)]);
   }
+  ++steps_taken_;
   return true;
+}
+
+void PseudoTimeSolver::begin_solve(const UnsteadyTerm& term) {
+  refresh_every_ = term.steady() ? 1 : std::max(1, settings_.coefficient_refresh);
+  steps_taken_ = 0;
 }
 
 SolveReport PseudoTimeSolver::solve(std::vector<Conserved>& U, const UnsteadyTerm& term,
                                     const ConvergenceControl& control) {
   ConvergenceMonitor monitor(control);
+  begin_solve(term);
   while (step(U, term, nullptr, [&](double r) { return monitor.done(r); })) {
   }
   return monitor.report();

@@ -14,6 +14,14 @@
 // (the dissipation itself is re-evaluated at stages 1, 3 and 5). Nothing of this changes the
 // converged solution, where the stages all see the same state.
 //
+// In dual time (solve() with a real-time term) the local time steps and the smoothing's
+// factorisation are refreshed every `coefficient_refresh` steps only: over one real step's
+// iterations the state, and with it the spectral radii, changes by a fraction of a per cent, and
+// these coefficients shape the path to the solution, not the solution (the dissipation, which does
+// set it, always takes the current radii). Factorising the smoothing's tridiagonal systems was a
+// tenth of an iteration's cost. Steady solves, which start far from their solution, refresh them
+// at every step.
+//
 // Convergence is judged on the root mean square over the cells of the density component of R*/A,
 // measured before each step; the sums run in a fixed order, so the number of steps, like the
 // solution, does not depend on the number of threads.
@@ -33,6 +41,7 @@ namespace sloshwing::aero_euler {
 
 struct PseudoTimeSettings {
   double cfl = 6.0;
+  int coefficient_refresh = 4;  // dual time: steps between new local time steps and smoothing factors
   SmoothingCoefficients smoothing;  // cfl_ratio = cfl / 3: cfl over the unsmoothed limit (about 3)
 };
 
@@ -89,6 +98,9 @@ class PseudoTimeSolver {
  public:
   PseudoTimeSolver(JstScheme& scheme, PseudoTimeSettings settings);
 
+  // Starts the steps of one solve of R*(U) = 0 (solve() calls it; so does the multigrid for its
+  // finest grid): sets how often step() refreshes the local time steps and smoothing factors.
+  void begin_solve(const UnsteadyTerm& term);
   // Marches U in place. Throws FlowDiverged.
   SolveReport solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& control);
   // The residual norm of U, without changing it.
@@ -120,6 +132,9 @@ class PseudoTimeSolver {
   std::vector<Conserved> unscaled_;  // R* itself, for residual_norm()
   std::vector<double> dtau_;
   std::vector<double> row_sums_;
+  // step() computes dtau and the smoothing factors afresh when steps_taken_ % refresh_every_ == 0.
+  int refresh_every_ = 1;
+  long steps_taken_ = 0;
 };
 
 }  // namespace sloshwing::aero_euler

@@ -6,6 +6,8 @@
 namespace sloshwing::aero_euler {
 namespace {
 
+constexpr int smoothing_block = 16;  // columns swept together along j, for contiguous memory access
+
 double coefficient(double n, double psi, double ratio_other) {
   const double a = n / (1 + psi * ratio_other);
   return std::max(0.0, 0.25 * (a * a - 1));
@@ -67,16 +69,20 @@ void ResidualSmoother::factor_i() {
 
 void ResidualSmoother::factor_j() {
   const std::size_t ni = static_cast<std::size_t>(ni_);
+  // Columns swept together, as in smooth_j: one column at a time strides through memory.
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < ni_; ++i)
-    for (int j = 0; j < nj_; ++j) {
-      const std::size_t c = i + ni * j;
-      const double e = eps_j_[c];
-      const double b = (j == 0 || j == nj_ - 1) ? 1 + e : 1 + 2 * e;  // zero-gradient ends
-      const double den = j == 0 ? b : b + e * cp_j_[c - ni];
-      inv_j_[c] = 1 / den;
-      cp_j_[c] = -e * inv_j_[c];
-    }
+  for (int i0 = 0; i0 < ni_; i0 += smoothing_block) {
+    const int i1 = std::min(ni_, i0 + smoothing_block);
+    for (int j = 0; j < nj_; ++j)
+      for (int i = i0; i < i1; ++i) {
+        const std::size_t c = i + ni * j;
+        const double e = eps_j_[c];
+        const double b = (j == 0 || j == nj_ - 1) ? 1 + e : 1 + 2 * e;  // zero-gradient ends
+        const double den = j == 0 ? b : b + e * cp_j_[c - ni];
+        inv_j_[c] = 1 / den;
+        cp_j_[c] = -e * inv_j_[c];
+      }
+  }
 }
 
 void ResidualSmoother::smooth_i(std::vector<Conserved>& R) {
@@ -101,11 +107,10 @@ void ResidualSmoother::smooth_i(std::vector<Conserved>& R) {
 }
 
 void ResidualSmoother::smooth_j(std::vector<Conserved>& R) {
-  constexpr int block = 16;  // columns swept together, for contiguous memory access
   const std::size_t ni = static_cast<std::size_t>(ni_);
 #pragma omp parallel for schedule(static)
-  for (int i0 = 0; i0 < ni_; i0 += block) {
-    const int i1 = std::min(ni_, i0 + block);
+  for (int i0 = 0; i0 < ni_; i0 += smoothing_block) {
+    const int i1 = std::min(ni_, i0 + smoothing_block);
     for (int i = i0; i < i1; ++i)
       for (int k = 0; k < 4; ++k) R[i][k] *= inv_j_[i];
     for (int j = 1; j < nj_; ++j)

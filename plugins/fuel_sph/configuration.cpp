@@ -13,6 +13,7 @@
 //   sound_speed | max_speed    c0 directly, or the largest fluid speed expected besides free fall
 //   walls = "dynamic" | "extrapolated"   wall-particle pressure from their own density, or from the fluid
 //   integrator = "newmark" | "symplectic";  newmark_tolerance = 1e-8, newmark_max_iterations = 20
+//   courant = 0.25             the substep's Courant number (acoustic and force criteria)
 //   on_unconverged = "warn" | "error"   a Newmark substep at newmark_max_iterations: warn (counted in
 //                                       the scalar unconverged_substeps) or stop the run (exit 3)
 //   delta_sph = 0              density diffusion coefficient (0.1 is usual)
@@ -128,6 +129,9 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // The paper states no tolerance. 1e-8 (of dx, and of rho0, per fixed-point pass) takes 3-4
   // passes per substep at the time step used here; in a tank 1 m wide and 0.3 m deep at rest,
   // 1e-6 (2 passes) let the total energy rise by 3e-5 J/m in a second, 1e-8 kept it falling.
+  // Monaghan's 0.25 by default, validated with both integrators; the dam break on the accuracy
+  // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
+  cfg.settings.courant = key::courant.read(m);
   cfg.settings.newmark_tolerance = key::newmark_tolerance.read(m);
   cfg.settings.newmark_max_iterations = static_cast<int>(key::newmark_max_iterations.read(m));
 

@@ -16,6 +16,9 @@ struct PackedParticles {
   std::vector<double> fluid;          // 1 for a fluid particle, 0 for a wall particle (a mask)
   std::vector<std::uint32_t> index;   // position in Particles
   std::vector<std::uint32_t> slot;    // the inverse: slot[index[k]] = k
+  // fluid_before[k]: fluid particles among packed [0, k), so that a range of candidates says at
+  // once whether it holds any fluid (a wall particle with none has nothing to sum).
+  std::vector<std::uint32_t> fluid_before;
 
   // Positions, velocities and densities of `s` in the order of `cells`; the pressure terms are
   // filled only if `pressures` (a continuity-only pass needs none). Wall pressures follow the
@@ -43,6 +46,15 @@ struct PackedParticles {
         pressure_term[k] = pressure[k] * inv_rho[k] * inv_rho[k];
       }
     }
+    fluid_before.resize(n + 1);
+    fluid_before[0] = 0;
+    for (std::size_t k = 0; k < n; ++k) fluid_before[k + 1] = fluid_before[k] + (order[k] < nf ? 1u : 0u);
+  }
+  // Fluid particles among the candidates of (x, y) in `cells`.
+  std::uint32_t fluid_candidates(const CellList& cells, double x, double y) const {
+    std::uint32_t wet = 0;
+    cells.for_each_row(x, y, [&](std::uint32_t begin, std::uint32_t end) { wet += fluid_before[end] - fluid_before[begin]; });
+    return wet;
   }
   std::size_t size() const { return index.size(); }
 };

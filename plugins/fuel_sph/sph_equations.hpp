@@ -155,8 +155,12 @@ class SphEquations {
       const std::size_t k_end = adapted ? shares.start(thread + 1, work_before_) : range_start(thread + 1, threads);
       for (std::size_t k = k_begin; k < k_end; ++k) {
         const bool fluid_i = FLUID[k] != 0.0;
-        if (!momentum && !fluid_i && !wall_continuity) {
-          packed_rates_.drho[k] = 0.0;
+        // A wall particle with no fluid within its cells (a dry wall: most of a part-filled
+        // tank's) sums nothing, wall-wall pairs being skipped: its rates are zero. So has one
+        // whose only sum, its continuity under the extrapolated model, is unused.
+        if (!fluid_i && !active_[k]) {
+          if constexpr (momentum) packed_rates_.ax[k] = packed_rates_.ay[k] = 0.0;
+          if constexpr (continuity) packed_rates_.drho[k] = 0.0;
           continue;
         }
         const double xi = X[k], yi = Y[k], ui = U[k], vi = V[k], rhoi = RHO[k], iri = IR[k];
@@ -225,7 +229,7 @@ class SphEquations {
 
   // The running work estimate over the packed particles: each particle costs its candidates (the
   // particles of its five rows of cells), walls nothing when only their unused continuity sum
-  // would be asked for.
+  // would be asked for or when no fluid is near them (sum() skips them).
   void balance(bool walls_work) {
     const std::size_t n = packed_.size();
     work_before_.resize(n + 1);
@@ -233,12 +237,15 @@ class SphEquations {
     const double* X = packed_.x.data();
     const double* Y = packed_.y.data();
     const double* FLUID = packed_.fluid.data();
+    active_.resize(n);
     // The counts on all threads (a serial count would leave the other threads idle for a part of
     // every evaluation), then their running sum, which is cheap.
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       std::uint64_t candidates = 0;
-      if (walls_work || FLUID[k] != 0.0)
+      const bool fluid = FLUID[k] != 0.0;
+      active_[k] = fluid || (walls_work && packed_.fluid_candidates(cells_, X[k], Y[k]) > 0);
+      if (active_[k])
         cells_.for_each_row(X[k], Y[k], [&](std::uint32_t begin, std::uint32_t end) { candidates += end - begin; });
       work_before_[k + 1] = candidates + 1;
     }
@@ -254,6 +261,7 @@ class SphEquations {
   SphPhysics physics_;
   CellList cells_;
   std::vector<std::uint64_t> work_before_;
+  std::vector<std::uint8_t> active_;  // per packed particle: has something to sum (see balance)
   // Per kind of sum (both, momentum, continuity: their costs differ), the threads' shares.
   std::array<ThreadShares, 3> shares_;
   std::vector<double> seconds_;

@@ -35,6 +35,7 @@ struct SolverSettings {
   double dx = 0.01;               // lattice spacing of the initial particles [m]
   int wall_layers = 4;            // ceil(2h / dx): the kernel support
   Scheme scheme = Scheme::newmark;
+  double courant = 0.25;          // the acoustic and force criteria's constant (stable_dt)
   double newmark_tolerance = 1e-8;  // see configuration.cpp
   int newmark_max_iterations = 20;
   double density_min_ratio = 0.5, density_max_ratio = 2.0;
@@ -154,10 +155,10 @@ class SphSolver {
     committed_summary_ = trial_summary_;
   }
 
-  // The largest stable substep at the committed state (Monaghan's criteria with the constants
-  // of the brief): acoustic CFL 0.25 h / (c + |v|max), with c the largest particle sound speed
-  // (c0 (rho/rho0)^3, slightly above c0 in compressed fluid); force 0.25 sqrt(h / |a|max);
-  // viscous diffusion 0.125 h^2 / nu.
+  // The largest stable substep at the committed state (Monaghan's criteria, with the constants
+  // of the brief by default): acoustic CFL C h / (c + |v|max), with c the largest particle sound
+  // speed (c0 (rho/rho0)^3, slightly above c0 in compressed fluid); force C sqrt(h / |a|max);
+  // viscous diffusion 0.125 h^2 / nu; C = courant (0.25).
   double stable_dt() const {
     const Particles& s = committed_;
     const double h = settings_.physics.kernel.h();
@@ -167,8 +168,9 @@ class SphSolver {
       a2 = std::max(a2, s.rates.ax[i] * s.rates.ax[i] + s.rates.ay[i] * s.rates.ay[i]);
       c = std::max(c, settings_.physics.eos.sound_speed(s.rho[i]));
     }
-    double dt = 0.25 * h / (c + std::sqrt(v2));
-    if (a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2)));
+    const double C = settings_.courant;
+    double dt = C * h / (c + std::sqrt(v2));
+    if (a2 > 0) dt = std::min(dt, C * std::sqrt(h / std::sqrt(a2)));
     if (settings_.physics.viscosity > 0) dt = std::min(dt, 0.125 * h * h / settings_.physics.viscosity);
     return dt;
   }
@@ -207,9 +209,10 @@ class SphSolver {
     const std::size_t nf = s.fluid_count, nw = wall_count();
     s.wall_ax.resize(nw);
     s.wall_ay.resize(nw);
+    const BodyFrame body(pose);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nw; ++k) {
-      const PointKinematics p = body_point(pose, layout_.walls[k].x, layout_.walls[k].y);
+      const PointKinematics p = body.point(layout_.walls[k].x, layout_.walls[k].y);
       s.x[nf + k] = p.x;
       s.y[nf + k] = p.y;
       s.vx[nf + k] = p.vx;

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Time to an answer: the wall time of two coupled scenes with the current defaults ("now") and
-with the settings the code had before its speed levers ("before": the structure's motion predicted
-quadratically, the Euler plugin's load coefficients refreshed at every coupling iteration).
+with the settings the code had before its speed levers ("before": each step's first guess the
+motion extrapolated quadratically, `coupling.predictor = "quadratic"`, rather than the structure
+moved under the loads extrapolated; the Euler plugin's local time steps and smoothing factors
+recomputed at every pseudo-time step, `aerodynamics.coefficient_refresh = 1`).
 
 - isogai_flutter as shipped (Euler 160 x 48, 10 pitch periods); goal: now under 30 s.
 - isogai_fuel_internal_40 for 10 periods (no VTK, no restart files); goals: now at most a third of
@@ -9,21 +11,24 @@ quadratically, the Euler plugin's load coefficients refreshed at every coupling 
   over max |alpha_before|), since a faster run is only an answer if it is the same answer.
 
 Both settings of a scene run in one run of this script, one after the other on 2 threads
-(OMP_NUM_THREADS=2), so that their ratio is measured on one machine at one time; the machine's
-speed drifts between runs by more than the levers are worth to the flutter scene. Run it on an
-otherwise idle machine: a run that finds the CPUs busy waits passively (README "Sharing the
-machine"), which the table notes, and its time is then not comparable.
+(OMP_NUM_THREADS=2), so that their ratio is measured on one machine at one time: this machine's
+speed drifts between runs (README "Tests, benchmarks"). Run it on an otherwise idle machine. A run
+beside another process is slowed far beyond its share, and one that finds the CPUs busy at its
+start waits passively (README "Sharing the machine"); the table's last column gives the CPUs other
+processes kept busy during each run, and a warning names the runs whose times are not fair ones.
 
     /usr/bin/python3 tests/bench/time_to_answer.py
     /usr/bin/python3 tests/bench/time_to_answer.py --only fuelled --periods 2 --keep
 
 Prints the machine, a Markdown table (wall time, coupling iterations per step, the Euler plugin's
 pseudo-time iterations per step, the ratio now/before, the pitch difference, the goal and whether
-it is met) and each run's split of its coupled steps' time between the plugins.
+it is met, the CPUs other processes used during the run) and each run's split of its coupled
+steps' time between the plugins.
 """
 import argparse
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -50,6 +55,7 @@ SETTINGS = {"now": [], "before": BEFORE}
 FLUTTER_GOAL_S = 30.0   # flutter scene: now under this many seconds
 FUELLED_SPEED_UP = 3.0  # fuelled scene: now at most before / this
 FUELLED_PITCH = 0.01    # fuelled scene: pitch histories this close, relative to max |alpha_before|
+OTHER_LOAD_LIMIT = 0.1  # CPUs other processes may keep busy during a run before its time is suspect
 
 
 def machine():
@@ -76,11 +82,30 @@ def scenes(periods):
     }
 
 
+def busy_cpu_seconds():
+    """CPU seconds the whole machine has spent busy since boot (/proc/stat's first line: user,
+    nice, system, irq, softirq, steal; idle and iowait left out)."""
+    with open("/proc/stat") as f:
+        ticks = [float(x) for x in f.readline().split()[1:9]]
+    return (sum(ticks) - ticks[3] - ticks[4]) / os.sysconf("SC_CLK_TCK")
+
+
+def children_cpu_seconds():
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def run(sloshwing, case, out, sets):
-    """One run; returns its wall seconds. run_case runs it with -q, which quiets the console only:
-    the run's own run.log in `out` keeps every info line, which log_figures reads."""
+    """One run; returns its wall seconds and the CPUs other processes kept busy meanwhile, on
+    average: the machine's busy CPU time less the run's own, over the wall time. A run beside
+    another one is slowed far more than its share (its spinning threads wait for descheduled ones),
+    so a figure well above 0 means its time is not a fair one.
+    run_case runs it with -q, which quiets the console only: the run's own run.log in `out` keeps
+    every info line, which log_figures reads."""
+    machine_before, own_before = busy_cpu_seconds(), children_cpu_seconds()
     _, wall = run_case(sloshwing, os.path.join(ROOT, "cases", case + ".toml"), out, sets, "time_to_answer")
-    return wall
+    others = (busy_cpu_seconds() - machine_before) - (children_cpu_seconds() - own_before)
+    return wall, max(others, 0.0) / wall
 
 
 def mean_after_first(values, step):
@@ -132,9 +157,9 @@ def measure(sloshwing, scene, case, common, out_root):
         out = os.path.join(out_root, f"{scene}_{name}")
         sets = common + SETTINGS[name]
         print(f"{scene} {name}: sloshwing run {case} {' '.join('--set ' + s for s in sets)}", flush=True)
-        wall = run(sloshwing, case, out, sets)
-        results[name] = {"wall": wall, **history(out), **log_figures(out)}
-        print(f"  {wall:.1f} s", flush=True)
+        wall, others = run(sloshwing, case, out, sets)
+        results[name] = {"wall": wall, "others": others, **history(out), **log_figures(out)}
+        print(f"  {wall:.1f} s, other processes {others:.2f} CPUs on average", flush=True)
     return results
 
 
@@ -156,7 +181,7 @@ def number(x, form):
 def table(rows):
     """rows: (scene, case, results, pitch difference, goal text, met)."""
     lines = ["| scene | settings | wall s | coupling it/step | inner it/step | ratio now/before "
-             "| pitch difference | goal | met |", "|---|---|---|---|---|---|---|---|---|"]
+             "| pitch difference | goal | met | other load, CPUs |", "|---|---|---|---|---|---|---|---|---|---|"]
     for scene, case, results, difference, text, met in rows:
         ratio = results["now"]["wall"] / results["before"]["wall"]
         for name in ("now", "before"):
@@ -165,7 +190,19 @@ def table(rows):
             first = name == "now"
             lines.append(f"| {case} | {name} | {wall} | {number(r['iterations'], '.2f')} | {number(r['inner'], '.1f')} "
                          f"| {f'{ratio:.2f}' if first else ''} | {f'{100 * difference:.3f} %' if first else ''} "
-                         f"| {text if first else ''} | {('yes' if met else 'NO') if first else ''} |")
+                         f"| {text if first else ''} | {('yes' if met else 'NO') if first else ''} | {r['others']:.2f} |")
+    return "\n".join(lines)
+
+
+def warnings(rows):
+    """A line for each run that shared the machine: its time, and the ratio, are not fair ones."""
+    lines = []
+    for scene, case, results, *_ in rows:
+        for name in ("now", "before"):
+            r = results[name]
+            if r["others"] > OTHER_LOAD_LIMIT or r["busy"]:
+                lines.append(f"warning: {case} {name} shared the machine (other processes {r['others']:.2f} CPUs"
+                             f"{', busy at the start: ' + r['busy'] + ' idle' if r['busy'] else ''}); run again alone")
     return "\n".join(lines)
 
 
@@ -207,6 +244,8 @@ def main():
         print(table(rows))
         print()
         print(splits(rows))
+        if warnings(rows):
+            print("\n" + warnings(rows))
     finally:
         # Only the directory this script made is removed; one given with --out is the caller's.
         if args.out or args.keep:

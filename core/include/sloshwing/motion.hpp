@@ -70,15 +70,27 @@ inline Arm rotate_nose_up(double theta, double bx, double by) {
 struct PointKinematics {
   double x, y, vx, vy, ax, ay;
 };
-inline PointKinematics body_point(const Motion& m, double bx, double by) {
-  const Arm r = rotate_nose_up(m.theta, bx, by);
-  return {m.x + r.x,
-          m.y + r.y,
-          m.vx + m.omega * r.y,
-          m.vy - m.omega * r.x,
-          m.ax + m.alpha * r.y - m.omega * m.omega * r.x,
-          m.ay - m.alpha * r.x - m.omega * m.omega * r.y};
-}
+// The same for many points of one body: the cosine and sine of its pitch are taken once (a tank's
+// thousands of wall particles are placed at every fuel substep).
+class BodyFrame {
+ public:
+  explicit BodyFrame(const Motion& m) : m_(m), c_(std::cos(m.theta)), s_(std::sin(m.theta)) {}
+  Arm arm(double bx, double by) const { return {c_ * bx + s_ * by, -s_ * bx + c_ * by}; }
+  PointKinematics point(double bx, double by) const {
+    const Arm r = arm(bx, by);
+    return {m_.x + r.x,
+            m_.y + r.y,
+            m_.vx + m_.omega * r.y,
+            m_.vy - m_.omega * r.x,
+            m_.ax + m_.alpha * r.y - m_.omega * m_.omega * r.x,
+            m_.ay - m_.alpha * r.x - m_.omega * m_.omega * r.y};
+  }
+
+ private:
+  Motion m_;
+  double c_, s_;
+};
+inline PointKinematics body_point(const Motion& m, double bx, double by) { return BodyFrame(m).point(bx, by); }
 
 // Nose-up moment about the reference point of a force (fx, fy) acting at inertial arm (rx, ry):
 // a lift ahead of the reference point (rx < 0, fy > 0) pitches the nose up.
