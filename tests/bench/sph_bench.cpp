@@ -37,8 +37,8 @@ using namespace sloshwing::fuel_sph;
 
 constexpr double g = 9.80665;
 
-std::unique_ptr<SphSolver> standing_wave(Scheme scheme) {
-  SolverSettings s = make_settings(0.01, 2.0, 800.0, 10 * std::sqrt(2 * g * 1.0), 1e-6, g);
+std::unique_ptr<SphSolver> standing_wave(Scheme scheme, double dx = 0.01) {
+  SolverSettings s = make_settings(dx, 2.0, 800.0, 10 * std::sqrt(2 * g * 1.0), 1e-6, g);
   s.scheme = scheme;
   FillSpec fill;
   fill.level = 0.0;  // 0.5 m deep in a tank 1 m high centred on the reference point
@@ -97,6 +97,30 @@ BENCHMARK(BM_RatesOnCpu)
     ->UseRealTime()
     ->Repetitions(10)
     ->Unit(benchmark::kMillisecond);
+
+// Both right-hand sides on one thread for about 1e4, 1e5 and 1e6 particles (dx = 7, 2.2 and
+// 0.7 mm): the cost per particle should not grow with their number (cell lists are O(n); what
+// can grow is the cache misses once the particles no longer fit in the caches).
+constexpr double scaling_dx[] = {0.007, 0.0022, 0.0007};
+void BM_RatesScaling(benchmark::State& state) {
+  omp_set_num_threads(1);
+  auto solver = standing_wave(Scheme::symplectic, scaling_dx[state.range(0)]);
+  SphEquations equations(solver->settings().physics);
+  const Particles particles = solver->committed();
+  const Box domain = solver->tank().bounding_box().expanded(0.2);
+  Rates rates;
+  // Once untimed: a million particles take a single timed evaluation, which would otherwise
+  // include the first touch of every buffer the equations keep.
+  PairCounts pairs = equations.evaluate(particles, domain, rates);
+  for (auto _ : state) {
+    pairs = equations.evaluate(particles, domain, rates);
+    benchmark::DoNotOptimize(rates.ax.data());
+  }
+  state.counters["particles"] = static_cast<double>(particles.size());
+  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(pairs.total()) * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RatesScaling)->DenseRange(0, 2)->UseRealTime()->Repetitions(3)->Unit(benchmark::kMillisecond);
 
 // A coupled step (fluid renumbered, then per substep walls placed, integrated, checked), advanced
 // and committed.
@@ -196,6 +220,15 @@ int main(int argc, char** argv) {
               100 * (1 / time(rates2)) / (1 / cpu0 + 1 / cpu1));
   std::printf("  Newmark / symplectic cost        %.2f per simulated second (%.0f fixed-point passes)\n",
               time(newm1) / time(symp1), counter(newm1, "newmark_passes"));
+  std::printf("  cost against particle count (right-hand sides, one thread):\n");
+  double first_per_particle = NAN;
+  for (int k = 0; k < 3; ++k) {
+    const std::string name = "BM_RatesScaling/" + std::to_string(k) + "/real_time";
+    const double n = counter(name, "particles"), per_particle = time(name) * 1e6 / n;  // ns
+    if (k == 0) first_per_particle = per_particle;
+    std::printf("    %9.0f particles  %9.2f ms  %6.1f ns per particle (%.2f of the smallest)  %.3g distinct pairs per second\n",
+                n, time(name), per_particle, per_particle / first_per_particle, counter(name, "pairs_per_s"));
+  }
   std::printf("  heap bytes per particle          %.0f (symplectic), %.0f (Newmark)\n",
               bytes_per_particle(Scheme::symplectic), bytes_per_particle(Scheme::newmark));
   return 0;
