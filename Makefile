@@ -41,6 +41,8 @@ bench: build
 	cmake --build $(BUILD) --target benchmarks -j $(JOBS)
 	for b in $(BUILD)/bin/*_bench; do echo "== $$b"; $$b; done
 	echo "== tests/bench/sharing.py"; /usr/bin/python3 tests/bench/sharing.py --sloshwing $(BUILD)/bin/sloshwing
+	echo "== tests/bench/dam_break_race.py"; /usr/bin/python3 tests/bench/dam_break_race.py --sloshwing $(BUILD)/bin/sloshwing
+	echo "== tests/bench/time_to_answer.py"; /usr/bin/python3 tests/bench/time_to_answer.py --sloshwing $(BUILD)/bin/sloshwing
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -65,10 +65,11 @@ double slope(const std::vector<double>& t, const std::vector<double>& z, double 
   return (n * stz - st * sz) / (n * stt - st * st);
 }
 
-// The case at spacing dx, until just after the data's last point (T = 3.33, t = 0.238 s).
-Front run_front(double dx) {
-  const auto h5 = run_case(case_file, "dx_" + std::to_string(dx),
-                           "--set simulation.end_time=0.26 --set fuel.fuel_sph.dx=" + std::to_string(dx));
+// The case at spacing dx, until just after the data's last point (T = 3.33, t = 0.238 s), with
+// any further settings.
+Front run_front(double dx, const std::string& sets = "", const std::string& tag = "") {
+  const auto h5 = run_case(case_file, "dx_" + std::to_string(dx) + tag,
+                           "--set simulation.end_time=0.26 --set fuel.fuel_sph.dx=" + std::to_string(dx) + sets);
   const auto t = read_h5_doubles(h5, "/history/t");
   const auto x = read_h5_doubles(h5, "/history/scalars/fuel/fluid_x_max");
   Front f;
@@ -107,6 +108,21 @@ TEST(SphDamBreak, SurgeFrontFollowsMartinMoyce) {
             << " in T, rms dZ = " << c.rms << "\n";
   EXPECT_NEAR(c.speed_error, 0.0, 0.03);
   EXPECT_LE(c.rms, 0.06);
+  EXPECT_GE(c.shift, 0.0);
+  EXPECT_LE(c.shift, 0.4);
+}
+
+TEST(SphDamBreak, TheFastSettingsStayOnTheAccuracyPlateau) {
+  // The settings that reach the accuracy plateau fastest (README, "Speed"): 15 particles across
+  // the column, h = 1.5 dx and substeps at Courant number 0.45, about a fifth of the case's cost.
+  // The plateau is where finer runs no longer get closer to the data: rms dZ <= 0.05 after the
+  // shift and the front speed within 3 % (measured at Martin & Moyce's scale by
+  // tests/bench/dam_break_race.py: 0.037 and +0.4 %; finer runs give 0.038-0.039).
+  const Front f = run_front(0.1 / 15, " --set fuel.fuel_sph.h_factor=1.5 --set fuel.fuel_sph.courant=0.45", "_fast");
+  const Comparison c = compare(f);
+  std::cout << "fast settings: speed " << 100 * c.speed_error << "%, shift " << c.shift << ", rms dZ " << c.rms << "\n";
+  EXPECT_NEAR(c.speed_error, 0.0, 0.03);
+  EXPECT_LE(c.rms, 0.05);
   EXPECT_GE(c.shift, 0.0);
   EXPECT_LE(c.shift, 0.4);
 }
