@@ -212,6 +212,18 @@ TEST(LiveHistory, ReadWhileTheRunGoesAndOneRunPerDirectory) {
   EXPECT_EQ(read_h5_doubles(out / "history.h5", "/history/t").size(), 201u);
 }
 
+TEST(RunOutputs, AnOutputPathThatIsAFileIsRefusedNamingIt) {
+  const auto dir = scratch_dir();
+  const auto file = dir / "not_a_directory";
+  std::ofstream(file) << "a file where the output directory would go\n";
+  const auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_linear_flutter.toml") +
+                               " -q --no-progress --out " + quote((file / "run").string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((file / "run").string() + ": cannot use this as the output directory"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+}
+
 TEST(Unstable, StopsWithExitThreeAndKeepsWhatWasWritten) {
   const auto dir = scratch_dir();
   const auto r = run_sloshwing(run_command("probe.toml", dir, "--set aerodynamics.nan_after_steps=30 --set simulation.vtk_every=10"));

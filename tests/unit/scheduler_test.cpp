@@ -172,8 +172,8 @@ TEST(Scheduler, ConvergedStepsAreTheMonolithicOnes) {
 TEST(Scheduler, EveryTrialStartsFromTheCommittedStateAndCommitsComeOnceAfterTheLast) {
   CouplingSettings s = tight();
   s.relaxation = RelaxationKind::constant;  // several trials per step (Aitken solves this linear coupling in two)
+  s.predictor = Predictor::structure;  // its trial of the structure comes first (its test is below)
   Rig rig({30.0, 20.0}, s);
-  // The structure predictor's trial of the structure comes first (its test is below).
   for (int k = 0; k < 3; ++k) {
     const Motion committed = rig.scheduler->committed().motion;
     const std::size_t first = rig.springs[0]->steps.size();
@@ -195,10 +195,8 @@ TEST(Scheduler, EveryTrialStartsFromTheCommittedStateAndCommitsComeOnceAfterTheL
   }
 }
 
-TEST(Scheduler, TheFirstGuessIsTheQuadraticPredictionWhenTheCaseAsksForIt) {
-  CouplingSettings s = tight();
-  s.predictor = Predictor::quadratic;
-  Rig rig({30.0}, s);
+TEST(Scheduler, TheFirstGuessIsTheQuadraticPredictionByDefault) {
+  Rig rig({30.0}, tight());
   rig.scheduler->step(0.05);
   const Motion c = rig.scheduler->committed().motion;
   const std::size_t first = rig.springs[0]->steps.size();
@@ -209,18 +207,20 @@ TEST(Scheduler, TheFirstGuessIsTheQuadraticPredictionWhenTheCaseAsksForIt) {
 }
 
 TEST(Scheduler, TheStructurePredictorIsTheStructureUnderLoadsExtrapolatedLinearly) {
-  // The default first guess: the structure's own step under 2 L(n) - L(n-1), here the spring's
+  // predictor = "structure": the structure's own step under 2 L(n) - L(n-1), here the spring's
   // fy = -30 y of the last two committed steps; it lies nearer the converged motion than the
   // quadratic extrapolation of the motion (this is what saves the load models' inner iterations).
   const double dt = 0.05;
-  Rig rig({30.0}, tight());
+  CouplingSettings s = tight();
+  s.predictor = Predictor::structure;
+  Rig rig({30.0}, s);
   for (int k = 0; k < 3; ++k) rig.scheduler->step(dt);
   const CommittedState c = rig.scheduler->committed();
   ASSERT_TRUE(c.previous_loads.has_value());
   const Loads predicted = extrapolate_loads(rig.scheduler->total_loads(), c.previous_loads);
   EXPECT_DOUBLE_EQ(predicted.fy, 2 * (-30 * c.motion.y) - c.previous_loads->fy);
   // The structure alone under those loads, from a twin run to the same committed step.
-  Rig twin({30.0}, tight());
+  Rig twin({30.0}, s);
   for (int k = 0; k < 3; ++k) twin.scheduler->step(dt);
   const Motion expected = twin.structure->advance(c.t, dt, predicted);
   const std::size_t first = rig.springs[0]->steps.size();

@@ -61,7 +61,7 @@ CouplingSettings read_coupling(const Params* table) {
   s.fuel_dt_safety = p.get_number("fuel_dt_safety", s.fuel_dt_safety, Bounds{0, 1, true, false});
   s.fail_on_max_iterations = p.get_choice_or("on_max_iterations", {"warn", "error"}, "warn") == "error";
   const std::string pred =
-      p.get_choice_or("predictor", {"structure", "quadratic", "linear", "constant"}, "structure");
+      p.get_choice_or("predictor", {"quadratic", "structure", "linear", "constant"}, "quadratic");
   s.predictor = pred == "structure"   ? Predictor::structure
                 : pred == "quadratic" ? Predictor::quadratic
                 : pred == "linear"    ? Predictor::linear

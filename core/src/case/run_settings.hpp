@@ -57,7 +57,7 @@ struct CouplingSettings {
   std::optional<std::int64_t> fuel_substeps;  // empty: automatic from the fuel plugin's stable_dt
   double fuel_dt_safety = 0.9;       // automatic substeps keep dt_sub <= safety * stable_dt
   bool fail_on_max_iterations = false;
-  Predictor predictor = Predictor::structure;  // coupling/predictor.hpp
+  Predictor predictor = Predictor::quadratic;  // coupling/predictor.hpp says which to choose
 };
 
 struct RoleSelection {

@@ -8,7 +8,12 @@
 // exact in the guess, and only the change of the loads over the step is guessed. For a section
 // with a mass ratio of 60 the first guess of the pitch rate is then within about 0.3 % of the
 // converged one instead of 10-50 %, so the second coupling iteration starts next to the answer
-// and the load models' inner iterations there are few.
+// and the load models' inner iterations there are few (isogai_flutter: 58 pseudo-time iterations
+// per step instead of 83). With SPH fuel it does worse: the fuel's loads carry the weakly
+// compressible fluid's acoustic noise, which the linear extrapolation amplifies, and the fuelled
+// scenes took 4.55 coupling iterations per step against 3.9 with the quadratic extrapolation of
+// the motion. So the quadratic extrapolation is the default and the aerodynamic cases ask for
+// the structure predictor.
 #include "case/run_settings.hpp"
 
 #include <sloshwing/motion.hpp>

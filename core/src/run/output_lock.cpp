@@ -11,6 +11,11 @@
 namespace sloshwing {
 
 OutputLock::OutputLock(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir.string() + ": cannot use this as the output directory (" +
+                     (ec ? ec.message() : std::string("it is not a directory")) + "); give another one with --out");
   const auto file = dir / ".sloshwing.lock";
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError("cannot create " + file.string() + ": " + std::strerror(errno));

@@ -9,7 +9,9 @@ namespace sloshwing {
 
 class OutputLock {
  public:
-  // Takes the lock or throws InputError naming the directory.
+  // Creates the directory (with its parents) if it is missing and takes the lock, or throws
+  // InputError naming the directory: one that cannot be made (a file of that name, no permission)
+  // or that another run holds.
   explicit OutputLock(const std::filesystem::path& dir);
   ~OutputLock();
   OutputLock(const OutputLock&) = delete;

@@ -228,8 +228,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
 
   RunSummary summary;
   summary.output_dir = resolve_output_dir(options, sim);
-  fs::create_directories(summary.output_dir);
-  const OutputLock lock(summary.output_dir);
+  const OutputLock lock(summary.output_dir);  // creates the directory
   add_log_file(summary.output_dir / "run.log", options.restart.has_value());
 
   Scheduler scheduler(scene->structure(), scene->plugin(Role::structure)->name, scene->load_models(),
