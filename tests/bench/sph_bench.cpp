@@ -59,19 +59,22 @@ Step coupled_step(const SphSolver& solver, double t) {
   return step;
 }
 
-// Both right-hand sides at one state, on the threads set.
-void BM_Rates_body(benchmark::State& state) {
-  auto solver = standing_wave(Scheme::symplectic);
+// Both right-hand sides at one state of the standing wave at spacing dx, on the threads set.
+void BM_Rates_body(benchmark::State& state, double dx = 0.01) {
+  auto solver = standing_wave(Scheme::symplectic, dx);
   SphEquations equations(solver->settings().physics);
   const Particles particles = solver->committed();
   const Box domain = solver->tank().bounding_box().expanded(0.2);
   Rates rates;
-  PairCounts pairs;
+  // Once untimed: a million particles take a single timed evaluation, which would otherwise
+  // include the first touch of every buffer the equations keep.
+  PairCounts pairs = equations.evaluate(particles, domain, rates);
   for (auto _ : state) {
     pairs = equations.evaluate(particles, domain, rates);
     benchmark::DoNotOptimize(rates.ax.data());
   }
   const double evaluations = static_cast<double>(state.iterations());
+  state.counters["particles"] = static_cast<double>(particles.size());
   state.counters["pairs"] = static_cast<double>(pairs.total());
   state.counters["terms_per_s"] = benchmark::Counter(2.0 * static_cast<double>(pairs.total()) * evaluations,
                                                      benchmark::Counter::kIsRate);
@@ -104,21 +107,7 @@ BENCHMARK(BM_RatesOnCpu)
 constexpr double scaling_dx[] = {0.007, 0.0022, 0.0007};
 void BM_RatesScaling(benchmark::State& state) {
   omp_set_num_threads(1);
-  auto solver = standing_wave(Scheme::symplectic, scaling_dx[state.range(0)]);
-  SphEquations equations(solver->settings().physics);
-  const Particles particles = solver->committed();
-  const Box domain = solver->tank().bounding_box().expanded(0.2);
-  Rates rates;
-  // Once untimed: a million particles take a single timed evaluation, which would otherwise
-  // include the first touch of every buffer the equations keep.
-  PairCounts pairs = equations.evaluate(particles, domain, rates);
-  for (auto _ : state) {
-    pairs = equations.evaluate(particles, domain, rates);
-    benchmark::DoNotOptimize(rates.ax.data());
-  }
-  state.counters["particles"] = static_cast<double>(particles.size());
-  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(pairs.total()) * static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  BM_Rates_body(state, scaling_dx[state.range(0)]);
 }
 BENCHMARK(BM_RatesScaling)->DenseRange(0, 2)->UseRealTime()->Repetitions(3)->Unit(benchmark::kMillisecond);
 

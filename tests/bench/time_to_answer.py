@@ -211,26 +211,24 @@ def table(rows):
     return "\n".join(lines)
 
 
+def each_run(rows):
+    """(case, settings name, figures) of every run, "now" before "before", as the table lists them."""
+    for _scene, case, results, *_ in rows:
+        for name in ("now", "before"):
+            yield case, name, results[name]
+
+
 def warnings(rows):
     """A line for each run that shared the machine: its time, and the ratio, are not fair ones."""
-    lines = []
-    for scene, case, results, *_ in rows:
-        for name in ("now", "before"):
-            r = results[name]
-            if r["others"] > OTHER_LOAD_LIMIT or r["busy"]:
-                lines.append(f"warning: {case} {name} shared the machine (other processes {r['others']:.2f} CPUs"
-                             f"{', busy at the start: ' + r['busy'] + ' idle' if r['busy'] else ''}); run again alone")
-    return "\n".join(lines)
+    return "\n".join(f"warning: {case} {name} shared the machine (other processes {r['others']:.2f} CPUs"
+                     f"{', busy at the start: ' + r['busy'] + ' idle' if r['busy'] else ''}); run again alone"
+                     for case, name, r in each_run(rows) if r["others"] > OTHER_LOAD_LIMIT or r["busy"])
 
 
 def splits(rows):
     """Each run's time split, as its log gives it."""
-    lines = []
-    for scene, case, results, *_ in rows:
-        for name in ("now", "before"):
-            r = results[name]
-            lines.append(f"- {case} {name} ({r['steps']} steps): time in the coupled steps ({r['split']})")
-    return "\n".join(lines)
+    return "\n".join(f"- {case} {name} ({r['steps']} steps): time in the coupled steps ({r['split']})"
+                     for case, name, r in each_run(rows))
 
 
 def main():
