@@ -49,6 +49,7 @@ add_library(sloshwing_tools STATIC
   src/flutter/flutter_csv.cpp
   src/flutter/flutter_plot.cpp
   src/flutter/flutter_command.cpp
+  src/analysis/attractor.cpp
   src/analysis/oscillation_fit.cpp
   src/analysis/response_analysis.cpp
   src/analysis/lyapunov.cpp

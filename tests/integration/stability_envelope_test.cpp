@@ -89,6 +89,10 @@ TEST_P(StabilityEnvelope, BoundedRefusedOrStoppedNeverGarbage) {
   for (double v : motion) ASSERT_TRUE(std::isfinite(v));
   if (e.expected == Outcome::stopped) {
     EXPECT_NE(r.output.find("the history up to step"), std::string::npos) << r.output;
+    // The history says the run stopped, and analyze reports it so rather than as growth.
+    const auto a = run_sloshwing("analyze " + quote((out / "history.h5").string()));
+    ASSERT_EQ(a.exit_code, 0) << a.output;
+    EXPECT_NE(a.output.find("  stopped at "), std::string::npos) << a.output;
   }
 }
 

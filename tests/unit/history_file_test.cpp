@@ -265,6 +265,29 @@ TEST_F(HistoryFileTest, ResumeKeepsRowsThenAppends) {
   H5Fclose(f);
 }
 
+TEST_F(HistoryFileTest, AStopIsRecordedAndARestartThatContinuesClearsIt) {
+  {
+    HistoryFile h = HistoryFile::create(path_, run_info());
+    for (long step = 0; step < 4; ++step) h.append(make_row(step));
+    h.mark_stopped(sloshwing::io::StopRecord{"aerodynamics", "the Euler flow diverged", 0.4});
+  }
+  auto stop_of = [&] {
+    const hid_t f = open_read_only(path_);
+    const hid_t g = H5Gopen2(f, "/history", H5P_DEFAULT);
+    const auto r = sloshwing::io::read_stop_record(g);
+    H5Gclose(g);
+    H5Fclose(f);
+    return r;
+  };
+  const auto stop = stop_of();
+  ASSERT_TRUE(stop.has_value());
+  EXPECT_EQ(stop->by, "aerodynamics");
+  EXPECT_EQ(stop->reason, "the Euler flow diverged");
+  EXPECT_EQ(stop->time, 0.4);
+  { HistoryFile h = HistoryFile::resume(path_, 2); }
+  EXPECT_FALSE(stop_of().has_value());
+}
+
 TEST_F(HistoryFileTest, ResumeWithTooFewRowsThrows) {
   {
     HistoryFile h = HistoryFile::create(path_, run_info());

@@ -1,8 +1,9 @@
 // Classification of a response (the rule in analysis/response_analysis.hpp) on constructed records
 // whose kind is known by construction: decay, growth, a linear system at its boundary (neutral), a
-// limit cycle grown from rest, a steady amplitude reached from above, a beating limit cycle (two close
-// frequencies), an irregular one (amplitude scattered from cycle to cycle), and a beating record
-// too short to judge.
+// limit cycle grown from rest, a steady amplitude reached from above (quickly, or slowly enough that
+// the window decays), exponential decay and slow growth that must not be taken for settling, growth
+// that settles inside the window, a stopped run, a beating limit cycle (two close frequencies), an
+// irregular one (amplitude scattered from cycle to cycle), and a beating record too short to judge.
 #include "analysis/response_analysis.hpp"
 
 #include <gtest/gtest.h>
@@ -45,11 +46,71 @@ TEST(ResponseAnalysis, LimitCycleGrownFromRest) {
   EXPECT_NEAR(quick.amplitude, 0.05, 0.001);
 }
 
-TEST(ResponseAnalysis, SettlingFromAboveIsNeutral) {
-  // A steady amplitude reached from a larger start: a linear system at its boundary whose faster
-  // mode decayed looks the same, so it is not called a limit cycle.
+TEST(ResponseAnalysis, SettlingFromAboveIsALimitCycle) {
+  // A steady amplitude reached from a larger start within the transient: bounded over the window,
+  // with an amplitude five times below the first period's.
   const auto r = classify([](double t) { return 0.2 * std::sin(3 * t) + 0.8 * std::exp(-t / 10) * std::sin(2 * t); });
-  EXPECT_EQ(r.kind, ResponseKind::neutral);
+  EXPECT_EQ(r.kind, ResponseKind::limit_cycle);
+  EXPECT_EQ(r.approach, Approach::from_above);
+  EXPECT_NEAR(r.amplitude, 0.2, 0.01);
+}
+
+TEST(ResponseAnalysis, SlowSettlingFromAboveIsALimitCycleNotADecay) {
+  // From 0.04 onto a steady 0.02 with a time constant of 40 s: over the window (50-200 s) the
+  // amplitude falls by a fifth, beyond the bounded threshold, but all of that in the first half.
+  const auto r = classify([](double t) { return (0.02 + 0.02 * std::exp(-t / 40)) * std::sin(3 * t); });
+  EXPECT_LT(r.log_change, -0.1);
+  EXPECT_EQ(r.kind, ResponseKind::limit_cycle) << r.early_log_change << " " << r.late_log_change;
+  EXPECT_EQ(r.approach, Approach::from_above);
+  EXPECT_NEAR(r.amplitude, 0.02, 0.001);
+}
+
+TEST(ResponseAnalysis, DecayToZeroStaysADecay) {
+  // Exponential decay, fast and slow: the second half decays as the first, so it has not settled.
+  EXPECT_EQ(classify([](double t) { return std::exp(-0.05 * t) * std::sin(3 * t); }).kind, ResponseKind::decaying);
+  const auto slow = classify([](double t) { return std::exp(-0.0012 * t) * std::sin(3 * t); });
+  EXPECT_EQ(slow.kind, ResponseKind::decaying) << slow.log_change << " " << slow.late_log_change;
+  EXPECT_EQ(slow.approach, Approach::none);
+}
+
+TEST(ResponseAnalysis, SlowGrowthStaysGrowth) {
+  const auto r = classify([](double t) { return 0.01 * std::exp(0.004 * t) * std::sin(3 * t); });
+  EXPECT_EQ(r.kind, ResponseKind::growing) << r.log_change << " " << r.late_log_change;
+}
+
+TEST(ResponseAnalysis, GrowthThatSettlesInTheWindowIsALimitCycleFromBelow) {
+  // Grows through the first half of the window (saturating near t = 100 s) and holds in the second.
+  const auto r = classify([](double t) { return std::sin(3 * t) / std::sqrt(1 + 1e4 * std::exp(-0.1 * t)); });
+  EXPECT_GT(r.log_change, 0.1);
+  EXPECT_EQ(r.kind, ResponseKind::limit_cycle) << r.early_log_change << " " << r.late_log_change;
+  EXPECT_EQ(r.approach, Approach::from_below);
+}
+
+TEST(ResponseAnalysis, AStoppedRunIsStoppedNotGrowing) {
+  // Growth cut off at 120 s by a pitch limit: the record grows, the run is stopped, and what it
+  // reached is the last period's excursion.
+  std::vector<double> t, y;
+  for (double s = 0; s < 120; s += 0.02) {
+    t.push_back(s);
+    y.push_back(0.001 * std::exp(0.03 * s) * std::sin(3 * s));
+  }
+  QuantityResponse q = analyze_series("structure/alpha", t, y, ResponseOptions{});
+  ASSERT_EQ(q.kind, ResponseKind::growing);
+  mark_stopped(q, t, y, 2 * M_PI / 3);
+  EXPECT_EQ(q.kind, ResponseKind::stopped);
+  EXPECT_EQ(q.before_stop, ResponseKind::growing);
+  // Within the last period the envelope is at most 6 % below its value at the end.
+  const double end_amplitude = 0.001 * std::exp(0.03 * 120);
+  EXPECT_NEAR(q.last_amplitude, end_amplitude, 0.07 * end_amplitude);
+  ResponseSummary s;
+  s.t_end = t.back();
+  s.reference_period = 2.0;
+  s.stop = sloshwing::io::StopRecord{"structure", "the section left the range of the linear model", 120};
+  // 0.0366 rad after 119.98 s of 2 s periods.
+  const std::string line = describe_stop(q, s);
+  EXPECT_EQ(line.rfind("stopped at 2.", 0), 0u) << line;
+  EXPECT_NE(line.find(" deg after 60 periods"), std::string::npos) << line;
+  EXPECT_NE(line.find("structure: the section left"), std::string::npos) << line;
 }
 
 TEST(ResponseAnalysis, BeatingLimitCycle) {

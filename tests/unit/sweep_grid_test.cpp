@@ -107,6 +107,37 @@ TEST(BoundarySearch, ReportsLimitCyclesThatReachTheTopOfTheInterval) {
   EXPECT_NE(b.problem.find("top of the interval"), std::string::npos) << b.problem;
 }
 
+TEST(BoundarySearch, StoppedRunsEndTheBandAndTheBoundarySaysItRestsOnThem) {
+  // Decay below 0.8, limit cycles on [0.8, 1.05), and above that every run stops at its pitch
+  // limit before its end (its growth rate unknown: NaN).
+  BoundaryOptions o;
+  o.speed_low = 0.5;
+  o.speed_high = 1.5;
+  o.tolerance = 0.005;
+  auto run = [](double v) {
+    if (v < 1.05) return verdict(v, -0.1, 0.8, 1.05);
+    RunVerdict r;
+    r.kind = ResponseKind::stopped;
+    r.growth = NAN;
+    r.problem = "stopped at 8 deg after 12 periods";
+    return r;
+  };
+  const auto b = search_boundaries(run, o);
+  ASSERT_TRUE(b.found) << b.problem;
+  EXPECT_TRUE(b.soft);
+  EXPECT_NEAR(b.band_end, 1.05, 0.005 * 1.05);
+  EXPECT_TRUE(b.rests_on_stopped);
+  for (const auto& r : b.runs) EXPECT_NE(r.kind, ResponseKind::growing) << r.speed;
+}
+
+TEST(BoundarySearch, ABoundaryOfDecayingAndGrowingRunsDoesNotRestOnStoppedOnes) {
+  BoundaryOptions o;
+  o.speed_low = 0.5;
+  o.speed_high = 1.5;
+  o.tolerance = 0.005;
+  EXPECT_FALSE(search_boundaries([](double v) { return verdict(v, v - 1.0); }, o).rests_on_stopped);
+}
+
 TEST(BoundarySearch, ReportsWhenThereIsNoCrossing) {
   BoundaryOptions o;
   o.speed_low = 0.5;

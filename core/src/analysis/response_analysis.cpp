@@ -54,6 +54,16 @@ const char* response_kind_name(ResponseKind k) {
     case ResponseKind::limit_cycle: return "limit-cycle";
     case ResponseKind::growing: return "growing";
     case ResponseKind::undetermined: return "undetermined";
+    case ResponseKind::stopped: return "stopped";
+  }
+  return "?";
+}
+
+const char* approach_name(Approach a) {
+  switch (a) {
+    case Approach::none: return "-";
+    case Approach::from_below: return "from below";
+    case Approach::from_above: return "from above";
   }
   return "?";
 }
@@ -197,22 +207,70 @@ QuantityResponse analyze_series(const std::string& name, const std::vector<doubl
   // amplitude.
   const double threshold =
       std::max(options.bounded_log_change, std::isfinite(trend.standard_error) ? 2 * trend.standard_error * window : 0.0);
-  if (r.log_change > threshold) {
-    r.kind = ResponseKind::growing;
-  } else if (r.log_change < -threshold) {
-    r.kind = ResponseKind::decaying;
-  } else {
-    // 3. Bounded: a limit cycle if it grew to its amplitude.
-    const double ratio = r.start_amplitude > 0 ? r.amplitude / r.start_amplitude : INFINITY;
-    const bool reached = ratio > options.limit_cycle_ratio;
-    r.kind = reached ? ResponseKind::limit_cycle : ResponseKind::neutral;
-    // 4. Its shape.
-    if (reached)
-      r.shape = r.beating.beating ? CycleShape::beating
-                : r.amplitude_spread > options.irregular_spread ? CycleShape::irregular
-                                                                : CycleShape::steady;
+  // 3. The halves: has the amplitude settled?
+  bool settled = false;
+  if (!r.beating.beating) {
+    const double middle = 0.5 * (trend_window.skip_fraction + trend_window.end_fraction);
+    const RmsTrend early = rms_trend(t, y, FitWindow{trend_window.skip_fraction, middle}, 4);
+    const RmsTrend late = rms_trend(t, y, FitWindow{middle, trend_window.end_fraction}, 4);
+    const double half = 0.5 * (trend_window.end_fraction - trend_window.skip_fraction) * duration;
+    r.early_log_change = early.slope * half;
+    r.late_log_change = late.slope * half;
+    settled = std::abs(r.late_log_change) <= options.bounded_log_change &&
+              options.settle_ratio * std::abs(r.late_log_change) <= std::abs(r.early_log_change);
   }
+  const double largest = largest_excursion(y, {0, t.size()}, mean);
+  const bool above_zero = r.amplitude > options.zero_fraction * largest;
+  if (r.log_change > threshold) {
+    r.kind = settled ? ResponseKind::limit_cycle : ResponseKind::growing;
+    if (settled) r.approach = Approach::from_below;
+  } else if (r.log_change < -threshold) {
+    r.kind = settled && above_zero ? ResponseKind::limit_cycle : ResponseKind::decaying;
+    if (r.kind == ResponseKind::limit_cycle) r.approach = Approach::from_above;
+  } else {
+    // 4. Bounded: a limit cycle if it grew to its amplitude or settled onto it from above.
+    const double ratio = r.start_amplitude > 0 ? r.amplitude / r.start_amplitude : INFINITY;
+    r.approach = ratio > options.limit_cycle_ratio                   ? Approach::from_below
+                 : ratio * options.limit_cycle_ratio < 1 && above_zero ? Approach::from_above
+                                                                       : Approach::none;
+    r.kind = r.approach == Approach::none ? ResponseKind::neutral : ResponseKind::limit_cycle;
+  }
+  // 5. Its shape.
+  if (r.kind == ResponseKind::limit_cycle)
+    r.shape = r.beating.beating ? CycleShape::beating
+              : r.amplitude_spread > options.irregular_spread ? CycleShape::irregular
+                                                              : CycleShape::steady;
   return r;
+}
+
+void mark_stopped(QuantityResponse& q, const std::vector<double>& t, const std::vector<double>& y, double period) {
+  q.before_stop = q.kind;
+  q.kind = ResponseKind::stopped;
+  q.shape = CycleShape::none;
+  q.approach = Approach::none;
+  if (t.empty()) return;
+  const double span = std::isfinite(period) && period > 0 ? period : 0.1 * (t.back() - t.front());
+  const Range last = samples_after(t, t.back() - span);
+  const double about = mean_over(y, {0, t.size()});
+  q.last_amplitude = largest_excursion(y, last, about);
+}
+
+std::string describe_stop(const QuantityResponse& q, const ResponseSummary& s) {
+  if (!s.stop) return "";
+  const bool angle = q.name.find("alpha") != std::string::npos || q.name == "theta";
+  char text[160];
+  const double when = s.t_end;
+  if (angle)
+    std::snprintf(text, sizeof text, "stopped at %.3g deg", q.last_amplitude * 180 / std::numbers::pi);
+  else
+    std::snprintf(text, sizeof text, "stopped at %.4g", q.last_amplitude);
+  std::string out = text;
+  if (std::isfinite(s.reference_period) && s.reference_period > 0)
+    std::snprintf(text, sizeof text, " after %.3g periods", when / s.reference_period);
+  else
+    std::snprintf(text, sizeof text, " after %.4g s", when);
+  out += text;
+  return out + " (" + s.stop->by + ": " + s.stop->reason + ")";
 }
 
 namespace {
@@ -242,7 +300,14 @@ ResponseSummary analyze_open_history(const std::filesystem::path& file, const Re
     const bool section = std::find(known.begin(), known.end(), "structure/alpha") != known.end();
     names = section ? std::vector<std::string>{"structure/alpha", "structure/h"} : std::vector<std::string>{"theta", "y"};
   }
-  for (const auto& n : names) s.quantities.push_back(analyze_series(n, t, read_quantity(h.history.get(), n, file), options));
+  s.stop = io::read_stop_record(h.history.get());
+  if (io::attribute_exists(h.file.get(), "reference_period"))
+    s.reference_period = io::read_double_attribute(h.file.get(), "reference_period");
+  for (const auto& n : names) {
+    const std::vector<double> y = read_quantity(h.history.get(), n, file);
+    s.quantities.push_back(analyze_series(n, t, y, options));
+    if (s.stop) mark_stopped(s.quantities.back(), t, y, s.reference_period);
+  }
   return s;
 }
 

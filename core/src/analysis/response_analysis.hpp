@@ -14,28 +14,46 @@
 //      envelope periods cannot be judged unless its trend exceeds the envelope's swing: undetermined.
 //      Two frequencies closer than about 4 pi / window do not resolve into two peaks at all; their
 //      envelope then reads as a trend, so a record must be long against the beating it may hold.
-//   3. A bounded response is a limit cycle if its amplitude exceeds the amplitude it started with
+//   3. The trend of each half of the window (ln(rms) over four spans each): a record whose amplitude
+//      changed over the first half and holds still over the second (its change there within
+//      bounded_log_change, and at most a `settle_ratio`-th of the first half's) has settled. A
+//      growing record that settled is a limit cycle reached from below; a decaying one that settled
+//      onto an amplitude above `zero_fraction` of its largest excursion is a limit cycle reached from
+//      above: it decays onto a non-zero amplitude, not to zero. (Beating records are judged on the
+//      whole window only: their halves would split envelope periods.)
+//   4. A bounded response is a limit cycle if its amplitude exceeds the amplitude it started with
 //      (the largest excursion in the record's first period) by more than a factor
-//      `limit_cycle_ratio`: it grew and then stopped growing, which a linear system cannot do.
-//      Otherwise it is neutral. A response that settles onto a steady amplitude from a larger
-//      start is neutral too: on the record alone it cannot be told from a linear system at its
-//      stability boundary whose other modes have died away.
-//   4. A limit cycle is beating (step 1), irregular when its cycles' amplitudes scatter (the
+//      `limit_cycle_ratio`: it grew and then stopped growing, which a linear system cannot do; or if
+//      its start exceeds its amplitude by that factor while the amplitude stays above zero_fraction
+//      of the start: it settled from above. Otherwise it is neutral.
+//   5. A limit cycle is beating (step 1), irregular when its cycles' amplitudes scatter (the
 //      extrema's magnitudes have a coefficient of variation above `irregular_spread`), or steady.
+//   6. A run that stopped before its end (the history's stop record: a plugin's limit, a flow
+//      that diverged) is `stopped`, whatever its trend; the trend up to the stop is kept in
+//      `before_stop`, and `last_amplitude` is its largest excursion over the last reference period.
+// Two records of one scene from a small and a large start decide together what one record cannot:
+// attractor.hpp.
 #include "analysis/oscillation_fit.hpp"
 #include "analysis/spectral_peaks.hpp"
+#include "io/history_file.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace sloshwing::analysis {
 
 // neutral: neither decaying nor growing over the window, at the amplitude it started with (a
-// linear system at its stability boundary); limit_cycle: the same, but at an amplitude it reached
-// by growing from a smaller start (a nonlinearity saturates the growth).
-enum class ResponseKind { decaying, neutral, limit_cycle, growing, undetermined };
+// linear system at its stability boundary); limit_cycle: bounded at an amplitude it reached by
+// growing from a smaller start or by settling from a larger one (a nonlinearity holds it there);
+// stopped: the run ended before its last step (see rule 6).
+enum class ResponseKind { decaying, neutral, limit_cycle, growing, undetermined, stopped };
 const char* response_kind_name(ResponseKind k);
+// How a limit cycle was reached; none for the other kinds.
+enum class Approach { none, from_below, from_above };
+const char* approach_name(Approach a);
 // What a limit cycle looks like; none for the other kinds.
 enum class CycleShape { none, steady, beating, irregular };
 const char* cycle_shape_name(CycleShape s);
@@ -53,9 +71,15 @@ struct QuantityResponse {
   double amplitude_spread = 0; // coefficient of variation of the window's extrema magnitudes
   std::vector<SpectralPeak> peaks;  // of the window, largest first
   Beating beating;
+  double early_log_change = NAN, late_log_change = NAN;  // over the window's halves (rule 3)
   ResponseKind kind = ResponseKind::undetermined;
+  Approach approach = Approach::none;
   CycleShape shape = CycleShape::none;
   std::string problem;  // why undetermined
+  // A stopped run (rule 6): the kind its record had up to the stop, and its largest excursion over
+  // the last reference period (or the last tenth of the record when there is no period).
+  ResponseKind before_stop = ResponseKind::undetermined;
+  double last_amplitude = 0;
 };
 
 struct ResponseOptions {
@@ -65,6 +89,10 @@ struct ResponseOptions {
   // response is neither decaying nor growing at the resolution of the record (see the rule above).
   double bounded_log_change = 0.1;
   double limit_cycle_ratio = 1.5;
+  // Rule 3: the second half's change at most this fraction of the first half's; an amplitude below
+  // zero_fraction of the largest excursion is zero.
+  double settle_ratio = 3;
+  double zero_fraction = 0.02;
   double irregular_spread = 0.15;
   BeatingOptions beating;
 };
@@ -73,8 +101,17 @@ struct ResponseSummary {
   std::filesystem::path file;
   double t_end = 0;
   long steps = 0;
+  double reference_period = NAN;    // [s], NaN when the history has none
+  std::optional<io::StopRecord> stop;  // the run stopped before its end
   std::vector<QuantityResponse> quantities;
 };
+
+// Rule 6 on one analysed quantity of a stopped run; `period` the reference period (NaN: none).
+void mark_stopped(QuantityResponse& q, const std::vector<double>& t, const std::vector<double>& y, double period);
+
+// "stopped at 12.3 deg after 36.2 periods (structure: the section left ...)": a stopped run's one
+// line, angles in degrees when the quantity is one (alpha, theta), periods when the history has one.
+std::string describe_stop(const QuantityResponse& q, const ResponseSummary& s);
 
 struct HistorySeries {
   std::vector<double> t, y;

@@ -1,5 +1,6 @@
 #include "cli/analysis_commands.hpp"
 
+#include "analysis/attractor.hpp"
 #include "analysis/lyapunov.hpp"
 #include "analysis/response_analysis.hpp"
 #include "analysis/tank_acceleration.hpp"
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 struct AnalysisCommands::Options {
   CLI::App *analyze = nullptr, *sweep = nullptr, *boundary = nullptr;
   // analyze
-  std::string history;
+  std::string history, high_start;
   std::vector<std::string> quantities;
   double skip = 0.25;
   bool lyapunov = false, plot = false;
@@ -91,7 +92,8 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
   auto value = [](double v) { return std::isfinite(v) ? sweep::format_value(v) : std::string(); };
   auto mach_name = [](double m) { return std::isnan(m) ? std::string("case") : sweep::format_value(m); };
   const fs::path csv = dir / "boundary.csv", runs_csv = dir / "runs.csv";
-  const std::string header = "mach,found,speed_index,band_end,crossing,frequency,lco_amplitudes,evaluations,problem";
+  const std::string header =
+      "mach,found,speed_index,band_end,crossing,frequency,lco_amplitudes,evaluations,problem,rests_on_stopped";
   const std::string runs_header = "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem";
   std::vector<std::string> machs;
   for (const auto& p : points) machs.push_back(value(p.mach));
@@ -112,7 +114,7 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
     const char* crossing = !p.found ? "" : p.soft ? "soft" : "hard";
     out << value(p.mach) << "," << int(p.found) << "," << (p.found ? value(p.speed) : "") << ","
         << (p.found ? value(p.band_end) : "") << "," << crossing << "," << (p.found ? value(p.frequency) : "") << ","
-        << cycles << "," << p.evaluations << "," << p.problem << "\n";
+        << cycles << "," << p.evaluations << "," << p.problem << "," << int(p.rests_on_stopped) << "\n";
     for (const auto* r : sorted)
       runs << value(p.mach) << "," << value(r->speed) << "," << analysis::response_kind_name(r->kind) << ","
            << analysis::cycle_shape_name(r->shape) << "," << value(r->growth) << "," << value(r->frequency) << ","
@@ -125,6 +127,10 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
     }
     std::printf("Mach %-6s onset at %s = %.6g (response frequency %.4g rad/s), %d runs\n", m.c_str(), speed_key.c_str(),
                 p.speed, p.frequency, p.evaluations);
+    if (p.rests_on_stopped)
+      std::printf("Mach %-6s note: the boundary rests on a run that stopped before its end (see runs.csv): it left "
+                  "the small amplitudes, but how it grew is not known\n",
+                  m.c_str());
     if (!p.soft)
       std::printf("Mach %-6s hard crossing: no limit cycles between decay and growth\n", m.c_str());
     else if (std::isfinite(p.band_end))
@@ -228,6 +234,35 @@ void print_lyapunov(const AnalysisCommands::Options& o, const analysis::Quantity
                 q.rms_growth);
 }
 
+void print_responses(const analysis::ResponseSummary& summary) {
+  std::printf("%-22s %-13s %-10s %-9s %14s %14s %16s %12s %12s\n", "quantity", "response", "reached", "shape",
+              "growth [1/s]", "damping ratio", "frequency [r/s]", "amplitude", "peak");
+  for (const auto& q : summary.quantities) {
+    std::printf("%-22s %-13s %-10s %-9s %14.6g %14.6g %16.6g %12.6g %12.6g\n", q.name.c_str(),
+                analysis::response_kind_name(q.kind), analysis::approach_name(q.approach),
+                analysis::cycle_shape_name(q.shape), q.rms_growth, q.fit.damping_ratio, q.fit.frequency, q.amplitude,
+                q.peak);
+    if (q.kind == analysis::ResponseKind::stopped)
+      std::printf("  %s; up to the stop the record was %s\n", analysis::describe_stop(q, summary).c_str(),
+                  analysis::response_kind_name(q.before_stop));
+    if (!q.problem.empty()) std::printf("  (%s)\n", q.problem.c_str());
+    if (!q.fit.valid) std::printf("  (extrema fit: %s)\n", q.fit.problem.c_str());
+  }
+}
+
+// The verdict of the two starts together (analysis/attractor.hpp), quantity by quantity.
+void print_attractors(const analysis::ResponseSummary& small, const analysis::ResponseSummary& high) {
+  std::printf("with the high start %s:\n", high.file.string().c_str());
+  print_responses(high);
+  for (std::size_t i = 0; i < small.quantities.size() && i < high.quantities.size(); ++i) {
+    const auto v = analysis::classify_attractor(small.quantities[i], high.quantities[i], small.reference_period);
+    std::printf("%s from both starts: %s", small.quantities[i].name.c_str(), analysis::attractor_kind_name(v.kind));
+    if (v.kind == analysis::AttractorKind::limit_cycle) std::printf(", amplitude band %.4g to %.4g", v.band_low, v.band_high);
+    std::printf("\n  (%s)\n", v.evidence.c_str());
+    if (!v.to_decide.empty()) std::printf("  to decide: %s\n", v.to_decide.c_str());
+  }
+}
+
 int analyze(const AnalysisCommands::Options& o) {
   analysis::ResponseOptions r;
   r.quantities = o.quantities;
@@ -239,15 +274,8 @@ int analyze(const AnalysisCommands::Options& o) {
     std::printf("note: the history is partial: it starts at step %ld, after the restart step of a run restarted into a "
                 "directory without the earlier history, so it holds neither the initial state nor the steps before\n",
                 first);
-  std::printf("%-22s %-13s %-9s %14s %14s %16s %12s %12s\n", "quantity", "response", "shape", "growth [1/s]",
-              "damping ratio", "frequency [r/s]", "amplitude", "peak");
-  for (const auto& q : summary.quantities) {
-    std::printf("%-22s %-13s %-9s %14.6g %14.6g %16.6g %12.6g %12.6g\n", q.name.c_str(),
-                analysis::response_kind_name(q.kind), analysis::cycle_shape_name(q.shape), q.rms_growth,
-                q.fit.damping_ratio, q.fit.frequency, q.amplitude, q.peak);
-    if (!q.problem.empty()) std::printf("  (%s)\n", q.problem.c_str());
-    if (!q.fit.valid) std::printf("  (extrema fit: %s)\n", q.fit.problem.c_str());
-  }
+  print_responses(summary);
+  if (!o.high_start.empty()) print_attractors(summary, analysis::analyze_history(o.high_start, r));
   for (const auto& q : summary.quantities) print_spectrum(q);
   print_tank_acceleration(o.history, o.skip);
   if (o.lyapunov) print_lyapunov(o, summary.quantities.front());
@@ -272,6 +300,9 @@ AnalysisCommands::AnalysisCommands(CLI::App& app, bool& quiet, bool& verbose) : 
       ->expected(1)->take_all();
   o.analyze->add_option("--skip", o.skip, "fraction of the record skipped as transient (default 0.25)")
       ->check(CLI::Range(0.0, 0.9));
+  o.analyze->add_option("--high-start", o.high_start,
+                        "history.h5 of the same scene from a start above the limit cycle: classify both together")
+      ->check(CLI::ExistingFile);
   o.analyze->add_flag("--lyapunov", o.lyapunov, "also the largest Lyapunov exponent (Rosenstein et al. 1993)");
   o.analyze->add_option("--embedding", o.embedding, "embedding dimension for --lyapunov (default 3)")
       ->check(CLI::Range(1, 20));

@@ -1,5 +1,7 @@
 #include "coupling/scheduler.hpp"
 
+#include "coupling/run_stopped.hpp"
+
 #include "coupling/predictor.hpp"
 
 #include <chrono>
@@ -34,7 +36,7 @@ void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<
   const auto phase = std::chrono::steady_clock::now();
   auto advance = [&](std::size_t i) {
     const auto start = std::chrono::steady_clock::now();
-    loads[i] = models_[i].model->advance(steps[i]);
+    loads[i] = attributed_to(role_name(models_[i].role), [&] { return models_[i].model->advance(steps[i]); });
     cost_.models[i] += seconds_since(start);
   };
   if (cost_.side_by_side) {
@@ -149,10 +151,10 @@ Motion Scheduler::predict(double dt) {
   // A trial of the structure like those of the iterations: the first iteration's advance replaces it.
   const Loads loads = extrapolate_loads(total_loads(), committed_.previous_loads);
   const auto start = std::chrono::steady_clock::now();
-  const Motion guess = structure_->advance(committed_.t, dt, loads);
+  const Motion guess = attributed_to("structure", [&] { return structure_->advance(committed_.t, dt, loads); });
   cost_.structure += seconds_since(start);
   if (!guess.finite())
-    throw Unstable("structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
+    throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
                    std::to_string(committed_.t + dt) + " under the predicted loads " + describe(loads));
   return guess;
 }
@@ -183,7 +185,7 @@ StepReport Scheduler::step(double dt) {
     for (std::size_t i = 0; i < models_.size(); ++i) {
       auto& m = models_[i];
       if (!loads[i].finite())
-        throw Unstable(m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
+        throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
                        " (" + describe(loads[i]) + ")");
       total += loads[i];
       auto q = m.model->convergence_quantities();
@@ -191,10 +193,10 @@ StepReport Scheduler::step(double dt) {
       previous_quantities[i] = std::move(q);
     }
     const auto structure_start = std::chrono::steady_clock::now();
-    result = structure_->advance(t, dt, total);
+    result = attributed_to("structure", [&] { return structure_->advance(t, dt, total); });
     cost_.structure += seconds_since(structure_start);
     if (!result.finite())
-      throw Unstable("structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
+      throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
                      std::to_string(t + dt) + " under loads " + describe(total));
     report.iterations = k;
     if (!iterate) break;
@@ -211,7 +213,7 @@ StepReport Scheduler::step(double dt) {
       s << "step " << committed_.step + 1 << " (t = " << t + dt << " s) did not converge in " << k
         << " iterations: residual " << report.residual << " (" << convergence_.worst_group() << "), tolerance "
         << settings_.tolerance;
-      if (settings_.fail_on_max_iterations) throw Unstable(s.str() + "; [coupling] on_max_iterations = \"error\"");
+      if (settings_.fail_on_max_iterations) throw RunStopped("coupling", s.str() + "; [coupling] on_max_iterations = \"error\"");
       log_.warn(s.str());
       break;
     }
@@ -219,8 +221,8 @@ StepReport Scheduler::step(double dt) {
   }
 
   if (iterate) relaxation_.end_step();
-  for (auto& m : models_) m.model->commit();
-  structure_->commit();
+  for (auto& m : models_) attributed_to(role_name(m.role), [&] { m.model->commit(); });
+  attributed_to("structure", [&] { structure_->commit(); });
   committed_.step += 1;
   committed_.t = t + dt;
   committed_.motion = result;

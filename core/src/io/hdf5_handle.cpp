@@ -300,6 +300,11 @@ void write_double_attribute(hid_t obj, const std::string& name, double value) {
   check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "cannot write " + what, object, file);
 }
 
+void delete_attribute(hid_t obj, const std::string& name) {
+  if (!attribute_exists(obj, name)) return;
+  check(H5Adelete(obj, name.c_str()), "cannot delete attribute '" + name + "' of", object_name_of(obj), file_name_of(obj));
+}
+
 double read_double_attribute(hid_t obj, const std::string& name) {
   const std::string object = object_name_of(obj), file = file_name_of(obj);
   const std::string what = "attribute '" + name + "' of";

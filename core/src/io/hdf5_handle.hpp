@@ -134,6 +134,8 @@ std::vector<std::string> attribute_names(hid_t obj);
 // Writes (or replaces) a scalar variable-length UTF-8 string attribute.
 void write_string_attribute(hid_t obj, const std::string& name, const std::string& value);
 void write_double_attribute(hid_t obj, const std::string& name, double value);
+// Removes an attribute if the object has it.
+void delete_attribute(hid_t obj, const std::string& name);
 // Reads a scalar string attribute (variable- or fixed-length).
 std::string read_string_attribute(hid_t obj, const std::string& name);
 // Reads a scalar numeric attribute as a double.

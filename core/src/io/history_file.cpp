@@ -20,6 +20,10 @@ namespace {
 constexpr const char* history_format = "sloshwing-history-1";
 constexpr const char* motion_columns = "x y theta vx vy omega ax ay alpha";
 constexpr const char* loads_columns = "fx fy mz";
+// The stop record's attributes on /history.
+constexpr const char* stopped_by_attribute = "stopped_by";
+constexpr const char* stop_reason_attribute = "stop_reason";
+constexpr const char* stop_time_attribute = "stop_time";
 // A profile row holds a few hundred values: chunks of 16 rows stay within HDF5's chunk cache.
 constexpr hsize_t profile_chunk_rows = 16;
 
@@ -305,6 +309,9 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
     throw InputError(where + " starts at step " + std::to_string(first_step) + ", after the step " +
                      std::to_string(keep_rows - 1) + " the restart continues from");
   const auto wanted = static_cast<hsize_t>(keep_rows - first_step);
+  // The run goes on: a stop recorded by the run that wrote the file no longer describes it.
+  for (const char* a : {stopped_by_attribute, stop_reason_attribute, stop_time_attribute})
+    delete_attribute(history.get(), a);
   if (link_exists(history.get(), "step")) {
     im->open_columns(history.get());
     const auto ids = im->all_datasets();
@@ -388,6 +395,27 @@ void HistoryFile::append_profiles(const ProfileRow& row) {
   flush_file(im.file.get());
   im.profile_rows = static_cast<long>(at) + 1;
   im.last_profile_step = row.step;
+}
+
+void HistoryFile::mark_stopped(const StopRecord& stop) {
+  Impl& im = impl();
+  Handle history = open_group(im.file.get(), "history");
+  write_string_attribute(history.get(), stopped_by_attribute, stop.by);
+  write_string_attribute(history.get(), stop_reason_attribute, stop.reason);
+  write_double_attribute(history.get(), stop_time_attribute, stop.time);
+  history.reset();
+  flush_file(im.file.get());
+}
+
+std::optional<StopRecord> read_stop_record(hid_t history_group) {
+  if (!attribute_exists(history_group, stopped_by_attribute)) return std::nullopt;
+  StopRecord r;
+  r.by = read_string_attribute(history_group, stopped_by_attribute);
+  if (attribute_exists(history_group, stop_reason_attribute))
+    r.reason = read_string_attribute(history_group, stop_reason_attribute);
+  r.time = attribute_exists(history_group, stop_time_attribute) ? read_double_attribute(history_group, stop_time_attribute)
+                                                                 : std::numeric_limits<double>::quiet_NaN();
+  return r;
 }
 
 long HistoryFile::rows() const { return impl().rows; }

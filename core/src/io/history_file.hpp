@@ -20,6 +20,13 @@
 //   /history                        group; attribute first_step (float64) only when the history is
 //                                     partial: the step of its first row, for a restarted run that had
 //                                     no history of the steps before (row 0 is then not the initial state)
+//                                   and, when the run stopped before its end (it went unstable, or a
+//                                     plugin's limit stopped it), the attributes
+//                                     stopped_by   string: the role that stopped it ("structure",
+//                                                  "aerodynamics", "fuel") or "coupling"
+//                                     stop_reason  string: the diagnostic
+//                                     stop_time    float64: the end of the step that failed [s]
+//                                   a restarted run that continues the history removes them
 //   /history/step                   int64   (N)        coupled step number
 //   /history/t                      float64 (N)        time [s]
 //   /history/motion                 float64 (N x 9)    attribute columns = "x y theta vx vy omega ax ay alpha"
@@ -59,9 +66,12 @@
 // HDF5_USE_FILE_LOCKING=FALSE to peek at it (they may then see a row being written).
 #include <sloshwing/motion.hpp>
 
+#include <hdf5.h>
+
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,6 +97,15 @@ struct HistoryRow {
   bool converged = false;
   std::map<std::string, std::map<std::string, double>> scalars;  // role -> name -> value
 };
+
+// Why a run ended before its last step (see the layout above).
+struct StopRecord {
+  std::string by;      // "structure", "aerodynamics", "fuel" or "coupling"
+  std::string reason;  // the diagnostic
+  double time = 0;     // the end of the step that failed [s]
+};
+// The stop record of an open history group, if it has one.
+std::optional<StopRecord> read_stop_record(hid_t history_group);
 
 struct ProfileRow {
   long step = 0;
@@ -120,6 +139,8 @@ class HistoryFile {
   // replaces it. Throws std::runtime_error on a name the first profile row did not have or a
   // length other than its first one (nothing is written then). A row without profiles is ignored.
   void append_profiles(const ProfileRow& row);
+  // Marks the history as that of a stopped run (attributes on /history) and flushes the file.
+  void mark_stopped(const StopRecord& stop);
   long rows() const;
   const std::filesystem::path& path() const;
 

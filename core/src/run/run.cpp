@@ -1,5 +1,6 @@
 #include "run/run.hpp"
 
+#include "coupling/run_stopped.hpp"
 #include "io/history_file.hpp"
 #include "io/restart_file.hpp"
 #include "plugins/plugin_exceptions.hpp"
@@ -119,6 +120,9 @@ class RunOutputs {
     std::snprintf(name, sizeof name, "restart_%06ld.h5", data.step);
     io::write_restart(dir_ / "restart" / name, data);
   }
+
+  // The history says the run stopped, who stopped it and why.
+  void mark_stopped(const io::StopRecord& stop) { history_->mark_stopped(stop); }
 
   const fs::path& dir() const { return dir_; }
 
@@ -251,7 +255,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   outputs.start_history(resume_rows, parameters);
 
   std::string roles;
-  for (const auto& p : scene->plugins) roles += " " + std::string(role_name(p.role)) + "=" + p.name;
+  for (const auto& p : scene->plugins) roles.append(" ").append(role_name(p.role)).append("=").append(p.name);
   spdlog::info("case {}:{}; dt = {} s, {} steps, output in {}", scene->case_file.path.string(), roles, grid.dt,
                grid.steps, summary.output_dir.string());
   std::string groups;
@@ -280,6 +284,8 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
     progress.finish();
     // Keep the last good state for inspection; the history already holds every completed step.
     const CommittedState& c = scheduler.committed();
+    const auto* attributed = dynamic_cast<const RunStopped*>(&e);
+    outputs.mark_stopped(io::StopRecord{attributed ? attributed->by() : "coupling", e.what(), c.t + grid.dt});
     if (sim.vtk_every > 0) outputs.write_output_step();
     // What the steps that did complete cost, as a finished run reports it.
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -15,9 +15,18 @@ namespace {
 std::string labelled(const char* prefix, double value) { return std::string(prefix).append(format_value(value)); }
 
 bool is_limit_cycle(const RunVerdict& r) { return r.kind == ResponseKind::limit_cycle; }
-bool usable(const RunVerdict& r) { return r.kind != ResponseKind::undetermined && std::isfinite(r.growth); }
-// Past the onset: a limit cycle, or a point of the smooth growth curve at or above zero.
-bool past_onset(const RunVerdict& r) { return is_limit_cycle(r) || r.growth >= 0; }
+// A run stopped before its end (a plugin's limit, a flow that diverged) left the small amplitudes
+// it started from: it is past the onset and beyond the band, but its growth rate is no point of
+// the smooth growth curve, so the bracket it ends is bisected, and the boundary says it rests on it.
+bool is_stopped(const RunVerdict& r) { return r.kind == ResponseKind::stopped; }
+bool unbounded(const RunVerdict& r) { return r.kind == ResponseKind::growing || is_stopped(r); }
+// Ends of a bracket that carry no distance to the crossing: bisect rather than interpolate.
+bool off_the_growth_curve(const RunVerdict& r) { return is_limit_cycle(r) || is_stopped(r); }
+bool usable(const RunVerdict& r) {
+  return is_stopped(r) || (r.kind != ResponseKind::undetermined && std::isfinite(r.growth));
+}
+// Past the onset: a limit cycle, a stopped run, or a point of the smooth growth curve at or above zero.
+bool past_onset(const RunVerdict& r) { return off_the_growth_curve(r) || r.growth >= 0; }
 bool narrow(double lo, double hi, double tolerance) { return hi - lo <= tolerance * std::abs(hi); }
 
 // Zero of the line through (lo, g_lo) and (hi, g_hi).
@@ -57,7 +66,7 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
       }
       hi = r;
     }
-    if (r.kind == ResponseKind::growing) break;
+    if (unbounded(r)) break;
   }
   if (!lo || !hi) {
     b.problem = "no crossing from decaying between the interval's ends";
@@ -74,7 +83,7 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
   double g_lo = lo->growth, g_hi = hi->growth;
   int side = 0;
   while (budget_left() && !narrow(lo->speed, hi->speed, o.tolerance)) {
-    const bool falsi = !is_limit_cycle(*hi);
+    const bool falsi = !off_the_growth_curve(*hi);
     const double v = falsi ? false_position(lo->speed, g_lo, hi->speed, g_hi) : 0.5 * (lo->speed + hi->speed);
     const RunVerdict r = evaluate(v);
     if (!usable(r)) break;
@@ -91,14 +100,15 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
     }
   }
   b.found = true;
-  b.speed = is_limit_cycle(*hi) ? 0.5 * (lo->speed + hi->speed)
-                                : false_position(lo->speed, lo->growth, hi->speed, hi->growth);
-  b.frequency = is_limit_cycle(*hi) || std::abs(hi->growth) < std::abs(lo->growth) ? hi->frequency : lo->frequency;
+  b.speed = off_the_growth_curve(*hi) ? 0.5 * (lo->speed + hi->speed)
+                                      : false_position(lo->speed, lo->growth, hi->speed, hi->growth);
+  b.frequency = off_the_growth_curve(*hi) || std::abs(hi->growth) < std::abs(lo->growth) ? hi->frequency : lo->frequency;
+  if (is_stopped(*hi)) b.rests_on_stopped = true;
 
   // The band's end: between the highest limit cycle below the lowest growing run and that run.
   double lowest_growing = INFINITY;
   for (const auto& r : b.runs)
-    if (r.kind == ResponseKind::growing) lowest_growing = std::min(lowest_growing, r.speed);
+    if (unbounded(r)) lowest_growing = std::min(lowest_growing, r.speed);
   double highest_cycle = -INFINITY;
   for (const auto& r : b.runs)
     if (is_limit_cycle(r) && r.speed < lowest_growing) highest_cycle = std::max(highest_cycle, r.speed);
@@ -116,9 +126,11 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
     const double v = 0.5 * (bounded + growing);
     const RunVerdict r = evaluate(v);
     if (!usable(r)) break;
-    (r.kind == ResponseKind::growing ? growing : bounded) = v;
+    (unbounded(r) ? growing : bounded) = v;
   }
   b.band_end = 0.5 * (bounded + growing);
+  for (const auto& r : b.runs)
+    if (is_stopped(r) && r.speed == growing) b.rests_on_stopped = true;
   return b;
 }
 
@@ -136,7 +148,7 @@ RunVerdict verdict_of_run(double speed, const fs::path& history, const std::stri
   r.amplitude = q.amplitude;
   r.peak = q.peak;
   r.envelope_period = q.beating.beating ? q.beating.envelope_period : 0;
-  r.problem = q.problem;
+  r.problem = q.kind == ResponseKind::stopped ? analysis::describe_stop(q, summary) : q.problem;
   return r;
 }
 

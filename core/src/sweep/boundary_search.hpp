@@ -11,8 +11,10 @@
 // falsi on the growth rate (Illinois variant, so it never stalls on one side) while both its ends
 // are runs on the smooth growth curve, and by bisection once one end is a limit cycle (whose
 // growth rate is zero by definition and carries no distance); the band's end by bisection on
-// "growing or not". Both stop when the bracket is narrower than the tolerance. A band narrower than
-// the onset's final bracket is not seen: the crossing is then reported as hard.
+// "growing or not". A run stopped before its end counts as beyond the band, and a boundary whose
+// final bracket ends on one says so (rests_on_stopped). Both stop when the bracket is narrower
+// than the tolerance. A band narrower than the onset's final bracket is not seen: the crossing is
+// then reported as hard.
 #include "analysis/response_analysis.hpp"
 #include "sweep/sweep_runner.hpp"
 
@@ -43,7 +45,7 @@ struct RunVerdict {
   double amplitude = 0;  // at the end of the record
   double peak = 0;       // largest excursion after the transient
   double envelope_period = 0;  // when beating, else 0
-  std::string problem;   // why undetermined
+  std::string problem;   // why undetermined; for a stopped run, where and why it stopped
 };
 
 struct BoundaryPoint {
@@ -55,6 +57,7 @@ struct BoundaryPoint {
   double band_end = 0;            // where growth begins; = speed for a hard crossing; NaN if the
                                   // limit cycles reach the top of the interval
   double frequency = 0;           // of the response nearest the onset [rad/s]
+  bool rests_on_stopped = false;  // an end of the onset's or the band's final bracket is a stopped run
   int evaluations = 0;
   std::vector<RunVerdict> runs;   // in evaluation order
 };

@@ -1,0 +1,108 @@
+#include "analysis/attractor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sloshwing::analysis {
+namespace {
+
+bool decays(const QuantityResponse& q) { return q.kind == ResponseKind::decaying; }
+bool grows(const QuantityResponse& q) { return q.kind == ResponseKind::growing; }
+bool stopped(const QuantityResponse& q) { return q.kind == ResponseKind::stopped; }
+
+std::string one_start(const char* label, const QuantityResponse& q) {
+  char text[200];
+  if (stopped(q))
+    std::snprintf(text, sizeof text, "%s: stopped (%s before) at %.4g", label, response_kind_name(q.before_stop),
+                  q.last_amplitude);
+  else
+    std::snprintf(text, sizeof text, "%s: %s%s%s, amplitude %.4g, growth %.3g /s", label, response_kind_name(q.kind),
+                  q.approach == Approach::none ? "" : " ", q.approach == Approach::none ? "" : approach_name(q.approach),
+                  q.amplitude, q.rms_growth);
+  return text;
+}
+
+}  // namespace
+
+const char* attractor_kind_name(AttractorKind k) {
+  switch (k) {
+    case AttractorKind::decaying: return "decaying";
+    case AttractorKind::limit_cycle: return "limit-cycle";
+    case AttractorKind::growing: return "growing";
+    case AttractorKind::stopped: return "stopped";
+    case AttractorKind::not_decided: return "not-decided";
+  }
+  return "?";
+}
+
+AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityResponse& high, double period,
+                                    const AttractorOptions& options) {
+  AttractorVerdict v;
+  v.evidence = one_start("small start", low) + "; " + one_start("high start", high);
+  // 1. Stops.
+  if (stopped(low)) {
+    v.kind = AttractorKind::stopped;
+    return v;
+  }
+  // 2, 3. Decay or growth from both starts.
+  if (decays(low) && decays(high)) {
+    v.kind = AttractorKind::decaying;
+    return v;
+  }
+  if (grows(low) && (grows(high) || stopped(high))) {
+    v.kind = AttractorKind::growing;
+    return v;
+  }
+  // 4. One band from both sides.
+  const double a = low.amplitude, b = high.amplitude;
+  const bool high_bounded = !grows(high) && !stopped(high) && !decays(high);
+  const bool low_bounded = !grows(low) && !decays(low);
+  const double gap = std::abs(b - a) / std::max(a, b);
+  if (low_bounded && high_bounded && gap <= options.band_tolerance) {
+    v.kind = AttractorKind::limit_cycle;
+    v.band_low = std::min(a, b);
+    v.band_high = std::max(a, b);
+    return v;
+  }
+  // 5. What would decide it.
+  const bool periods = std::isfinite(period) && period > 0;
+  const double unit = periods ? period : 1.0;
+  const char* units = periods ? "periods" : "s";
+  char text[300];
+  if (decays(low) && !decays(high)) {
+    v.to_decide = stopped(high) ? "the small start decays and the high start grew until it stopped: the small amplitude is "
+                                  "stable, larger ones are not; no limit cycle between them is seen"
+                                : "the small start decays while the high start holds: two attractors (rest and a limit "
+                                  "cycle), unless the high start is still decaying slowly: run it longer";
+    return v;
+  }
+  // The gap closes when the ratio of the amplitudes changed over the windows by more than the
+  // bounded threshold of one record (ResponseOptions::bounded_log_change).
+  const double sign = a < b ? 1 : -1;
+  const double closing = sign * (low.rms_growth - high.rms_growth);
+  const double closed_over_window = sign * (low.log_change - high.log_change);
+  if (gap > options.band_tolerance && closed_over_window > options.closing_log_change && std::isfinite(closing)) {
+    // ln of the amplitude ratio falls at `closing` per second until it is within the tolerance.
+    const double to_close = std::log(std::max(a, b) / std::min(a, b)) + std::log(1 - options.band_tolerance);
+    v.periods_to_decide = std::max(0.0, to_close / closing / unit);
+    std::snprintf(text, sizeof text,
+                  "the starts are %.0f %% apart and closing: about %.3g more %s at today's rates (extend both runs "
+                  "from their restart files)",
+                  100 * gap, v.periods_to_decide, units);
+    v.to_decide = text;
+    return v;
+  }
+  if (gap > options.band_tolerance) {
+    std::snprintf(text, sizeof text,
+                  "the starts hold %.0f %% apart without closing: two attractors, or an approach slower than the "
+                  "records resolve (extend both runs)",
+                  100 * gap);
+    v.to_decide = text;
+    return v;
+  }
+  v.to_decide = "the starts meet, but one of them still grows or decays: extend both runs";
+  return v;
+}
+
+}  // namespace sloshwing::analysis

@@ -1,0 +1,206 @@
+#!/usr/bin/env python3
+"""Limit cycles as attractors: each scene run from two starts, the paper's small impulsive pitch
+rate and a start above the limit cycle, long enough for `sloshwing analyze --high-start` to say
+whether both approach one amplitude band (core/src/analysis/attractor.hpp), at several SPH
+spacings. The decisive experiment of the fuelled study:
+
+    # the 40 % internal tank at M 0.825, V_f 0.95, dx 4 and 8 cm, 50 periods, both starts,
+    # as two one-thread shares on a 2-core machine (about 40 minutes each), then the table:
+    for r in 0 1; do /usr/bin/python3 tests/bench/attractor_study.py --rank $r/2 --threads 1 --runs-only & done; wait
+    /usr/bin/python3 tests/bench/attractor_study.py --report-only
+
+Every run is resumable: a run that was killed, or is asked for more periods than it has, goes on
+from its last restart file (written every 200 steps) instead of starting again; a finished or
+stopped run is kept. The table (OUT/attractor.md) gives, per spacing and speed index, what each
+start did, the verdict of both together with the amplitude band, the periods run and the wall time
+each run took.
+
+Starts: "small" is the case's own (initial_alpha_rate = 0.01 per unit tau, about 0.3 deg);
+"high" is initial_alpha_rate = --high-rate (0.06: about 1.8 deg, twice the amplitude at which the
+40 % tank's floor first accelerates downwards faster than gravity at dx 4 cm, 0.9 deg).
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+import pyenv  # noqa: E402
+
+pyenv.require("h5py")
+
+import h5py  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+STEPS_PER_PERIOD = 40  # the fuelled cases' own
+DEGREE = 3.141592653589793 / 180
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--sloshwing", default=os.path.join(ROOT, "build", "bin", "sloshwing"))
+    p.add_argument("--case", default=os.path.join(ROOT, "cases", "isogai_fuel_internal_40.toml"))
+    p.add_argument("--out", default=os.path.join(ROOT, "output", "attractor"))
+    p.add_argument("--mach", type=float, default=0.825)
+    p.add_argument("--speeds", default="0.95", help="speed indices, comma-separated")
+    p.add_argument("--spacings", default="0.04,0.08", help="SPH dx [m], comma-separated")
+    p.add_argument("--periods", type=int, default=50)
+    p.add_argument("--high-rate", type=float, default=0.06, help="initial_alpha_rate of the high start")
+    p.add_argument("--set", action="append", default=[], dest="sets", help="extra override for every run")
+    p.add_argument("--rank", default="0/1", help="R/N: run every N-th run from the R-th (shares without MPI)")
+    p.add_argument("--threads", type=int, default=0, help="OMP_NUM_THREADS of each run (0: the machine's)")
+    p.add_argument("--runs-only", action="store_true")
+    p.add_argument("--report-only", action="store_true")
+    return p.parse_args()
+
+
+# The settings every run takes besides the case's: those of the speed issue's measured levers that
+# leave the answer unchanged (README, "Time to an answer"), and a pitch limit above the cycles.
+COMMON_SETS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2", "structure.limit_alpha_deg=25",
+               "simulation.vtk_every=40", "simulation.restart_every=200"]
+
+
+def runs_of(a):
+    runs = []
+    for dx in [float(v) for v in a.spacings.split(",")]:
+        for vf in [float(v) for v in a.speeds.split(",")]:
+            for start in ("small", "high"):
+                sets = [f"reference.mach={a.mach}", f"structure.speed_index={vf}", f"fuel.fuel_sph.dx={dx}",
+                        f"simulation.periods={a.periods}"] + COMMON_SETS + a.sets
+                if start == "high":
+                    sets.append(f"structure.initial_alpha_rate={a.high_rate}")
+                name = f"dx{dx:g}_vf{vf:g}_{start}"
+                runs.append({"name": name, "dx": dx, "vf": vf, "start": start, "sets": sets})
+    return runs
+
+
+def history_state(directory):
+    """(completed steps, stop record or None) of a run's history.h5; (-1, None) when there is none."""
+    path = os.path.join(directory, "history.h5")
+    if not os.path.exists(path):
+        return -1, None
+    try:
+        with h5py.File(path, "r") as f:
+            h = f["history"]
+            steps = int(h["step"][-1]) if "step" in h and len(h["step"]) else 0
+            stop = None
+            if "stopped_by" in h.attrs:
+                stop = {"by": h.attrs["stopped_by"], "reason": h.attrs.get("stop_reason", "")}
+            return steps, stop
+    except (OSError, KeyError):
+        return -1, None
+
+
+def last_restart(directory):
+    folder = os.path.join(directory, "restart")
+    if not os.path.isdir(folder):
+        return None
+    files = sorted(f for f in os.listdir(folder) if re.fullmatch(r"restart_\d+\.h5", f))
+    return os.path.join(folder, files[-1]) if files else None
+
+
+def execute(a, run, env):
+    directory = os.path.join(a.out, run["name"])
+    wanted = a.periods * STEPS_PER_PERIOD
+    steps, stop = history_state(directory)
+    if stop or steps >= wanted:
+        return
+    command = [a.sloshwing, "run", a.case, "-q", "--no-progress", "--out", directory]
+    restart = last_restart(directory) if steps > 0 else None
+    if restart:
+        command += ["--restart", restart]
+    for s in run["sets"]:
+        command += ["--set", s]
+    os.makedirs(directory, exist_ok=True)
+    print(f"{run['name']}: {'from ' + os.path.basename(restart) if restart else 'from the start'} to {wanted} steps",
+          flush=True)
+    start = time.monotonic()
+    with open(os.path.join(directory, "console.log"), "a") as log:
+        code = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT, env=env).returncode
+    wall = time.monotonic() - start
+    cost_file = os.path.join(directory, "wall.json")
+    cost = json.load(open(cost_file)) if os.path.exists(cost_file) else {"wall_seconds": 0.0, "invocations": 0}
+    cost["wall_seconds"] += wall
+    cost["invocations"] += 1
+    cost["threads"] = env.get("OMP_NUM_THREADS", "all")
+    json.dump(cost, open(cost_file, "w"))
+    print(f"{run['name']}: exit {code} after {wall / 60:.1f} min", flush=True)
+
+
+def analyze(a, small, high):
+    """The verdict lines of `sloshwing analyze SMALL --high-start HIGH` for structure/alpha."""
+    command = [a.sloshwing, "analyze", os.path.join(small, "history.h5"), "-Q", "structure/alpha",
+               "--high-start", os.path.join(high, "history.h5")]
+    r = subprocess.run(command, capture_output=True, text=True)
+    if r.returncode != 0:
+        return {"error": (r.stdout + r.stderr).strip().splitlines()[-1]}
+    text = r.stdout
+    rows = re.findall(r"^structure/alpha\s+(\S+)\s+(from below|from above|-)\s+(\S+)\s+(\S+)\s+\S+\s+\S+\s+(\S+)",
+                      text, re.M)
+    verdict = re.search(r"structure/alpha from both starts: (\S+)(?:, amplitude band (\S+) to (\S+))?", text)
+    decide = re.search(r"to decide: (.*)", text)
+    out = {"text": text}
+    if len(rows) >= 2:
+        for label, row in zip(("small", "high"), rows[:2]):
+            out[label] = {"kind": row[0] + ("" if row[1] == "-" else " " + row[1]), "growth": float(row[3]),
+                          "amplitude": float(row[4])}
+    if verdict:
+        out["verdict"] = verdict.group(1)
+        if verdict.group(2):
+            out["band"] = (float(verdict.group(2)), float(verdict.group(3)))
+    out["to_decide"] = decide.group(1) if decide else ""
+    return out
+
+
+def report(a):
+    lines = ["| dx [cm] | V_f | small start | high start | both starts | band [deg] | growth small / high [1/s] "
+             "| periods | wall [min] small / high |", "|---|---|---|---|---|---|---|---|---|"]
+    notes = []
+    runs = runs_of(a)
+    for small, high in zip(runs[0::2], runs[1::2]):
+        ds, dh = os.path.join(a.out, small["name"]), os.path.join(a.out, high["name"])
+        steps = [history_state(d)[0] for d in (ds, dh)]
+        if min(steps) < 1:
+            continue
+        walls = []
+        for d in (ds, dh):
+            f = os.path.join(d, "wall.json")
+            walls.append(json.load(open(f))["wall_seconds"] / 60 if os.path.exists(f) else float("nan"))
+        v = analyze(a, ds, dh)
+        if "error" in v or "small" not in v:
+            notes.append(f"- dx {small['dx']}, V_f {small['vf']}: {v.get('error', 'no verdict')}")
+            continue
+        band = "%.2f-%.2f" % (v["band"][0] / DEGREE, v["band"][1] / DEGREE) if "band" in v else ""
+        periods = "/".join("%.1f" % (s / STEPS_PER_PERIOD) for s in steps)
+        lines.append(f"| {small['dx'] * 100:g} | {small['vf']:g} | {v['small']['kind']}, "
+                     f"{v['small']['amplitude'] / DEGREE:.2f} deg | {v['high']['kind']}, "
+                     f"{v['high']['amplitude'] / DEGREE:.2f} deg | {v.get('verdict', '?')} | {band} | "
+                     f"{v['small']['growth']:.3g} / {v['high']['growth']:.3g} | {periods} | "
+                     f"{walls[0]:.1f} / {walls[1]:.1f} |")
+        if v["to_decide"]:
+            notes.append(f"- dx {small['dx'] * 100:g} cm, V_f {small['vf']:g}: to decide: {v['to_decide']}")
+    text = "\n".join(lines + [""] + notes) + "\n"
+    with open(os.path.join(a.out, "attractor.md"), "w") as f:
+        f.write(text)
+    print(text)
+
+
+def main():
+    a = parse_args()
+    rank, size = (int(v) for v in a.rank.split("/"))
+    env = dict(os.environ)
+    if a.threads > 0:
+        env["OMP_NUM_THREADS"] = str(a.threads)
+    if not a.report_only:
+        for i, run in enumerate(runs_of(a)):
+            if i % size == rank:
+                execute(a, run, env)
+    if not a.runs_only:
+        report(a)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,88 @@
+// The verdict of two starts together (analysis/attractor.hpp) on constructed records whose answer
+// is known by construction: one limit cycle approached from below and from above, a decay to zero
+// from both, growth from both, two starts still closing on one amplitude (not decided, with the
+// periods that would decide it), two starts that hold apart, a small start that decays below a
+// limit cycle that holds, and a stopped small start.
+#include "analysis/attractor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace {
+
+using namespace sloshwing::analysis;
+
+constexpr double period = 2 * M_PI / 3;  // of the constructed records' sin(3 t)
+
+QuantityResponse record(const std::function<double(double)>& envelope, double duration = 200) {
+  std::vector<double> t, y;
+  for (double s = 0; s < duration; s += 0.02) {
+    t.push_back(s);
+    y.push_back(envelope(s) * std::sin(3 * s));
+  }
+  return analyze_series("structure/alpha", t, y, ResponseOptions{});
+}
+
+TEST(Attractor, OneBandFromBothSidesIsALimitCycle) {
+  // From 0.005 and from 0.04 onto 0.02.
+  const auto small = record([](double t) { return 0.02 - 0.015 * std::exp(-t / 20); });
+  const auto high = record([](double t) { return 0.02 + 0.02 * std::exp(-t / 20); });
+  const auto v = classify_attractor(small, high, period);
+  EXPECT_EQ(v.kind, AttractorKind::limit_cycle) << v.evidence << " | " << v.to_decide;
+  EXPECT_NEAR(v.band_low, 0.02, 0.001);
+  EXPECT_NEAR(v.band_high, 0.02, 0.001);
+  EXPECT_NE(v.evidence.find("from above"), std::string::npos) << v.evidence;
+}
+
+TEST(Attractor, DecayFromBothStartsIsADecayToZero) {
+  const auto v = classify_attractor(record([](double t) { return 0.005 * std::exp(-0.02 * t); }),
+                                    record([](double t) { return 0.04 * std::exp(-0.02 * t); }), period);
+  EXPECT_EQ(v.kind, AttractorKind::decaying) << v.evidence;
+}
+
+TEST(Attractor, GrowthFromBothStartsIsGrowth) {
+  const auto v = classify_attractor(record([](double t) { return 0.005 * std::exp(0.01 * t); }),
+                                    record([](double t) { return 0.04 * std::exp(0.01 * t); }), period);
+  EXPECT_EQ(v.kind, AttractorKind::growing) << v.evidence;
+}
+
+TEST(Attractor, StartsStillClosingAreNotDecidedAndSayHowLongToRun) {
+  // The small start grows at 0.004 /s, the high one decays at 0.004 /s, still a factor 2.5 apart:
+  // ln 2.5 + ln 0.8 = 0.693 closes at 0.008 /s in about 87 s, 41 periods of 2.09 s.
+  const auto small = record([](double t) { return 0.01 * std::exp(0.004 * (t - 200)); });
+  const auto high = record([](double t) { return 0.025 * std::exp(-0.004 * (t - 200)); });
+  const auto v = classify_attractor(small, high, period);
+  EXPECT_EQ(v.kind, AttractorKind::not_decided) << v.evidence;
+  EXPECT_NEAR(v.periods_to_decide, std::log(2.5 * 0.8) / 0.008 / period, 10) << v.to_decide;
+  EXPECT_NE(v.to_decide.find("closing"), std::string::npos) << v.to_decide;
+}
+
+TEST(Attractor, StartsThatHoldApartAreNotDecided) {
+  const auto v = classify_attractor(record([](double t) { return 0.01 + 0.0 * t; }),
+                                    record([](double t) { return 0.03 + 0.0 * t; }), period);
+  EXPECT_EQ(v.kind, AttractorKind::not_decided) << v.evidence;
+  EXPECT_NE(v.to_decide.find("without closing"), std::string::npos) << v.to_decide;
+}
+
+TEST(Attractor, ASmallStartThatDecaysBelowAHeldCycleSaysTwoAttractors) {
+  const auto v = classify_attractor(record([](double t) { return 0.005 * std::exp(-0.02 * t); }),
+                                    record([](double t) { return 0.02 + 0.02 * std::exp(-t / 20); }), period);
+  EXPECT_EQ(v.kind, AttractorKind::not_decided) << v.evidence;
+  EXPECT_NE(v.to_decide.find("two attractors"), std::string::npos) << v.to_decide;
+}
+
+TEST(Attractor, AStoppedSmallStartIsStopped) {
+  std::vector<double> t, y;
+  for (double s = 0; s < 100; s += 0.02) {
+    t.push_back(s);
+    y.push_back(0.001 * std::exp(0.03 * s) * std::sin(3 * s));
+  }
+  QuantityResponse small = analyze_series("structure/alpha", t, y, ResponseOptions{});
+  mark_stopped(small, t, y, period);
+  const auto v = classify_attractor(small, record([](double s) { return 0.04 * std::exp(0.01 * s); }), period);
+  EXPECT_EQ(v.kind, AttractorKind::stopped) << v.evidence;
+}
+
+}  // namespace
