@@ -94,6 +94,7 @@ class AeroEuler final : public Aerodynamics {
     s.pseudo_time.coefficient_refresh = static_cast<int>(keys::coefficient_refresh.read(p));
     s.dissipation.kappa2 = keys::kappa2.read(p);
     s.dissipation.kappa4 = keys::kappa4.read(p);
+    s.dissipation.vacuum_fraction = keys::vacuum_fraction.read(p);
     s.inner = read_convergence(p, keys::inner_iterations, keys::inner_residual_drop);
     // A step whose inner iterations stop at their cap passes its loads on ("warn", counted in the
     // scalar inner_converged) or stops the run ("error", exit 3).
@@ -173,6 +174,8 @@ class AeroEuler final : public Aerodynamics {
     out.add("cm", k.cm);  // nose-up about the elastic axis, on the chord
     out.add("inner_iterations", flow_->report().iterations);
     out.add("inner_iterations_step", flow_->step_iterations());  // what the step cost
+    // Cell updates whose increment the positivity safeguard shortened in the step (0 in smooth flow).
+    out.add("positivity_limited", double(flow_->step_limited_updates()));
     out.add("inner_residual", flow_->report().final_residual);
     out.add("inner_converged", flow_->report().converged ? 1.0 : 0.0);
     out.add("entropy_error", entropy_error(flow_->metrics(), flow_->state()));  // rms of s / s_inf - 1

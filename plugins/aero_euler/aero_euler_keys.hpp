@@ -55,6 +55,9 @@ inline const NumberKey kappa2{
 inline const NumberKey kappa4{
     .name = "kappa4", .doc = "JST fourth-difference dissipation coefficient",
     .bounds = Bounds::closed(0, 0.1), .fallback = DissipationSettings{}.kappa4};
+inline const NumberKey vacuum_fraction{
+    .name = "vacuum_fraction", .doc = "below this fraction of the free stream's pressure or density, first-order dissipation is blended in (0: off)",
+    .bounds = Bounds::closed(0, 0.5), .fallback = DissipationSettings{}.vacuum_fraction};
 
 // ---- the dual-time inner iterations, per real step ---------------------------------------------
 inline const IntegerKey inner_iterations{
@@ -101,7 +104,7 @@ inline KeyList all_keys() {
   return {cells_around.info(),         cells_normal.info(),           far_field_radius_chords.info(),
           wall_spacing_chords.info(),  max_stretching.info(),         mode.info(),
           initial.info(),              cfl.info(),                    smoothing.info(),
-          coefficient_refresh.info(),  kappa2.info(),               kappa4.info(),                 inner_iterations.info(),
+          coefficient_refresh.info(),  kappa2.info(),               kappa4.info(),                 vacuum_fraction.info(),                 inner_iterations.info(),
           inner_residual_drop.info(),  on_unconverged.info(),         inner_start.info(),
           retrial_start.info(),        steady_iterations.info(),      steady_residual_drop.info(),
           multigrid_levels.info(),     inner_multigrid_levels.info(), multigrid_cycle.info(),

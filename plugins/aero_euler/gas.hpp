@@ -29,6 +29,13 @@ inline Conserved conserved(const Primitive& w) {
   return {w.rho, w.rho * w.u, w.rho * w.v, w.p / (gamma_gas - 1) + 0.5 * w.rho * (w.u * w.u + w.v * w.v)};
 }
 
+// A state with positive density and pressure, all of it finite.
+inline bool physical(const Conserved& U) {
+  if (!(U[0] > 0) || !std::isfinite(U[1]) || !std::isfinite(U[2]) || !std::isfinite(U[3])) return false;
+  const Primitive w = primitive(U);
+  return w.p > 0 && std::isfinite(U[0]);
+}
+
 inline double sound_speed(const Primitive& w) { return std::sqrt(gamma_gas * w.p / w.rho); }
 
 // The free stream at Mach number M, flowing in +x.

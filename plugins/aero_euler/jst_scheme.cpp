@@ -87,10 +87,20 @@ void JstScheme::update_spectral_radii() {
       const double q = cube_root((lj * lj) / (li * li));
       scaled_i_[c] = li * (1 + q);
       scaled_j_[c] = lj * (1 + 1 / q);
-      sensor_i_[c] = sensor(prim_[m_.cell(i - 1, j)].p, w.p, prim_[m_.cell(i + 1, j)].p);
+      // Near vacuum the first-order dissipation takes over whatever the pressure's curvature says.
+      const double vacuum = vacuum_sensor(w);
+      sensor_i_[c] = std::max(vacuum, sensor(prim_[m_.cell(i - 1, j)].p, w.p, prim_[m_.cell(i + 1, j)].p));
       // Next to the boundaries the ghost pressure is the linear extrapolation: no second difference.
-      sensor_j_[c] = (j == 0 || j == nj - 1) ? 0.0 : sensor(prim_[m_.cell(i, j - 1)].p, w.p, prim_[m_.cell(i, j + 1)].p);
+      sensor_j_[c] = std::max(vacuum, (j == 0 || j == nj - 1) ? 0.0
+                                                              : sensor(prim_[m_.cell(i, j - 1)].p, w.p, prim_[m_.cell(i, j + 1)].p));
     }
+}
+
+double JstScheme::vacuum_sensor(const Primitive& w) const {
+  if (!(d_.vacuum_fraction > 0)) return 0.0;
+  const double floor_p = d_.vacuum_fraction * inf_.p, floor_rho = d_.vacuum_fraction * inf_.rho;
+  const double depth = std::max((floor_p - w.p) / floor_p, (floor_rho - w.rho) / floor_rho);
+  return std::clamp(depth, 0.0, 1.0);
 }
 
 Conserved JstScheme::far_field_flux(const MovingFace& f, std::size_t interior) const {

@@ -6,7 +6,8 @@
 //   d = lambda [eps2 (U_R - U_L) - eps4 (U_RR - 3 U_R + 3 U_L - U_LL)],
 //   eps2 = kappa2 max(nu_L, nu_R),  eps4 = max(0, kappa4 - eps2),
 // with the pressure sensor nu = |p+ - 2p + p-| / (p+ + 2p + p-) along that direction, which switches
-// from fourth differences (background, smooth flow) to second differences at shocks. lambda is the
+// from fourth differences (background, smooth flow) to second differences at shocks, raised near
+// vacuum (DissipationSettings::vacuum_fraction). lambda is the
 // face mean of the cells' spectral radii (|u_rel . S| + c |S| of a direction's two faces) with the directional scaling of
 // Martinelli: lambda_i (1 + (lambda_j / lambda_i)^(2/3)), so that the long thin cells near the wall
 // are not over-damped along their length nor under-damped across it.
@@ -33,6 +34,13 @@ struct DissipationSettings {
   // >= 0: second differences only, eps2 fixed at this value, no sensor: the robust, first-order
   // dissipation of the coarse grids of multigrid, whose forcing keeps the fine grid's accuracy.
   double constant_eps2 = -1;
+  // Below this fraction of the free stream's pressure or density a cell's sensor rises linearly to
+  // 1 at vacuum, so that second differences of strength kappa2 damp it whatever the pressure's
+  // curvature: a central scheme in a strong expansion (an aerofoil pitched far beyond its stall,
+  // where the flow expands round a shock's foot) can otherwise drive a cell to negative pressure.
+  // Transonic flows over an aerofoil stay above it (M 0.825: p / p_inf >= 0.35 at Cp = -1.4), so
+  // it changes nothing there. 0: off.
+  double vacuum_fraction = 0.1;
 };
 
 // What closes the grid at j = 0. The aerofoil is a slip wall; a far-field condition there turns the
@@ -83,6 +91,8 @@ class JstScheme {
 
  private:
   Conserved far_field_flux(const MovingFace& f, std::size_t interior) const;
+  // 0 above DissipationSettings::vacuum_fraction of the free stream, rising to 1 at vacuum.
+  double vacuum_sensor(const Primitive& w) const;
   // Outward sum over the faces of cell (i, j): east - west + north - south.
   Conserved face_sum(const std::vector<Conserved>& fi, const std::vector<Conserved>& fj, int i, int j) const {
     const int ni = m_.ni;

@@ -6,6 +6,9 @@ namespace sloshwing::aero_euler {
 namespace {
 
 constexpr int stages = 5;
+// Halvings of a cell's increment that the positivity safeguard tries before it gives up (2^-30:
+// far below round-off of the increment).
+constexpr int max_positivity_halvings = 30;
 constexpr double stage_coefficient[stages] = {1.0 / 4, 1.0 / 6, 3.0 / 8, 1.0 / 2, 1.0};
 // Weight of a fresh dissipation evaluation at each stage (0: keep the previous blend).
 constexpr double dissipation_weight[stages] = {1.0, 0.0, 0.56, 0.0, 0.44};
@@ -18,6 +21,16 @@ void add_sources(Conserved& r, std::size_t c, double area, const std::vector<Con
     for (int k = 0; k < 4; ++k) r[k] += area * (term.a0 * at[c][k] + (*term.history)[c][k]);
   if (forcing)
     for (int k = 0; k < 4; ++k) r[k] += (*forcing)[c][k];
+}
+
+// A stage may take at most this fraction of a cell's density or pressure away: increments that
+// would take more are shortened (the positivity safeguard in step()), so that no cell reaches
+// vacuum within one stage, nor by halving its way towards it stage after stage.
+constexpr double largest_relative_drop = 0.5;
+
+bool kept_positive(const Conserved& start, const Primitive& now) {
+  const Primitive before = primitive(start);
+  return now.rho >= (1 - largest_relative_drop) * before.rho && now.p >= (1 - largest_relative_drop) * before.p;
 }
 
 }  // namespace
@@ -143,13 +156,30 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
     const double alpha = stage_coefficient[s];
     const long cells = static_cast<long>(n);
     long first_bad = cells;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
+    long limited = 0;
+#pragma omp parallel for schedule(static) reduction(min : first_bad) reduction(+ : limited)
     for (long c = 0; c < cells; ++c) {
       const double f = alpha / (1 + alpha * dtau_[c] * term.a0);
       Conserved& u = U[static_cast<std::size_t>(c)];
       for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - f * residual_[c][k];
-      if (!scheme_.set_primitive(static_cast<std::size_t>(c), u) && c < first_bad) first_bad = c;
+      if (scheme_.set_primitive(static_cast<std::size_t>(c), u) && kept_positive(start_[c], scheme_.primitives()[c]))
+        continue;
+      // Positivity: an increment that would leave the cell without density or pressure is halved
+      // until it does not, which is this cell's pseudo-time step shortened for this stage. The
+      // step's start is physical, so a short enough step always is; the converged solution,
+      // where the increments vanish, is not changed by it.
+      bool physical = false;
+      double share = 1;
+      for (int halving = 0; halving < max_positivity_halvings && !physical; ++halving) {
+        share *= 0.5;
+        for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - share * f * residual_[c][k];
+        physical = scheme_.set_primitive(static_cast<std::size_t>(c), u) &&
+                   kept_positive(start_[c], scheme_.primitives()[c]);
+      }
+      if (physical) ++limited;
+      else if (c < first_bad) first_bad = c;
     }
+    limited_updates_ += limited;
     if (first_bad < cells) throw FlowDiverged(first_bad, U[static_cast<std::size_t>(first_bad)]);
   }
   ++steps_taken_;

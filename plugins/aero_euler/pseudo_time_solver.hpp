@@ -116,6 +116,8 @@ class PseudoTimeSolver {
                 std::vector<Conserved>& out);
 
   JstScheme& scheme() { return scheme_; }
+  // Stage updates of a cell that the positivity safeguard shortened (step()), since construction.
+  long limited_updates() const { return limited_updates_; }
 
  private:
   void check(const std::vector<Conserved>& U);
@@ -135,6 +137,7 @@ class PseudoTimeSolver {
   // step() computes dtau and the smoothing factors afresh when steps_taken_ % refresh_every_ == 0.
   int refresh_every_ = 1;
   long steps_taken_ = 0;
+  long limited_updates_ = 0;
 };
 
 }  // namespace sloshwing::aero_euler

@@ -109,6 +109,7 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
   const double t_end = step.t + step.dt;
   // A trial that fails leaves no trial behind: the next one starts afresh.
   const bool same_step = has_trial_ && step.t == trial_t_;
+  const long limited_before = solver_->limited_updates();
   has_trial_ = false;
   place(section_pose(step.end, reference_, !settings_.steady_mode),
         settings_.steady_mode ? settings_.multigrid.levels : settings_.inner_grids);
@@ -132,8 +133,13 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
         c.reference = residual_of(trial_state_, term, t_end);
         const double w = trial_dt_ / levels_.previous_dt;
         const std::vector<Conserved>& previous = levels_.previous;
-        for (std::size_t k = 0; k < trial_state_.size(); ++k)
-          for (int q = 0; q < 4; ++q) trial_state_[k][q] += w * (trial_state_[k][q] - previous[k][q]);
+        for (std::size_t k = 0; k < trial_state_.size(); ++k) {
+          Conserved guess = trial_state_[k];
+          for (int q = 0; q < 4; ++q) guess[q] += w * (guess[q] - previous[k][q]);
+          // A shock that moved over the cell can extrapolate to no density or pressure: such a
+          // cell starts from U^n instead (only where the inner iterations start, not where they end).
+          if (physical(guess)) trial_state_[k] = guess;
+        }
       }
     }
     trial_.report = solve(trial_state_, term, c, t_end, settings_.inner_grids);
@@ -141,6 +147,7 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
   }
   trial_t_ = step.t;
   trial_.step_iterations = (same_step ? trial_.step_iterations : 0) + trial_.report.iterations;
+  trial_.step_limited = (same_step ? trial_.step_limited : 0) + solver_->limited_updates() - limited_before;
   trial_.motion = step.end;
   trial_.coefficients = section_coefficients(metrics_, trial_state_, placed_pose_, reference_.mach);
   has_trial_ = true;

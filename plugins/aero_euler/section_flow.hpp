@@ -63,6 +63,8 @@ class SectionFlow {
   const ForceCoefficients& coefficients() const { return committed_.coefficients; }
   const SolveReport& report() const { return committed_.report; }
   int step_iterations() const { return committed_.step_iterations; }
+  // Cell updates the positivity safeguard shortened in all of the step's trials (pseudo_time_solver.cpp).
+  long step_limited_updates() const { return committed_.step_limited; }
   const Motion& motion() const { return committed_.motion; }
   SectionPose pose() const { return section_pose(committed_.motion, reference_, !settings_.steady_mode); }
   // Residual of the last trial (for tests: free-stream preservation).
@@ -82,6 +84,7 @@ class SectionFlow {
     ForceCoefficients coefficients;
     SolveReport report;    // of the last trial
     int step_iterations = 0;  // pseudo-time iterations of all the step's trials
+    long step_limited = 0;    // cell updates the positivity safeguard shortened in them
   };
   // Places the grid, and the coarse grids too when the coming solve uses `grids` > 1 of them.
   void place(const SectionPose& pose, int grids);

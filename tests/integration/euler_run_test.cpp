@@ -116,6 +116,34 @@ TEST(EulerRun, RestartFromTheCommandLineReproducesTheRunBitForBit) {
   EXPECT_EQ(read_text(dir / "whole" / "aerodynamics_flow.pvd"), read_text(dir / "continued" / "aerodynamics_flow.pvd"));
 }
 
+TEST(EulerRun, FollowsAPitchOfTwentyDegreesAboutIsogaisAxisAtMach0825) {
+  // cases/isogai_forced_pitch.toml: +/- 20 deg about a = -2.0 at the fuelled limit cycles' reduced
+  // frequency, on their grid and time step, for one period. Before the positivity safeguards
+  // (an extrapolated start that would leave a cell without pressure starts it from U^n; a stage
+  // takes at most half a cell's density or pressure; first-order dissipation near vacuum) the
+  // flow diverged at 12 deg in the first quarter period. It must complete, and its lift follow
+  // the pitch: lift rises with nose-up pitch, so the two correlate strongly over the period.
+  const auto out = scratch_dir();
+  const auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_forced_pitch.toml") +
+                               " -q --no-progress --out " + quote(out.string()) +
+                               " --set simulation.periods=1 --set simulation.vtk_every=0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto theta = read_h5_column(out / "history.h5", "/history/motion", "theta");
+  const auto cl = read_h5_doubles(out / "history.h5", "/history/scalars/aerodynamics/cl");
+  ASSERT_EQ(theta.size(), 41u);
+  ASSERT_EQ(cl.size(), theta.size());
+  double largest = 0, st = 0, sc = 0, stc = 0;
+  for (std::size_t k = 0; k < cl.size(); ++k) {
+    ASSERT_TRUE(std::isfinite(cl[k])) << k;
+    largest = std::max(largest, std::abs(theta[k]));
+    st += theta[k] * theta[k];
+    sc += cl[k] * cl[k];
+    stc += theta[k] * cl[k];
+  }
+  EXPECT_NEAR(largest, 20 * M_PI / 180, 1e-6);
+  EXPECT_GT(stc / std::sqrt(st * sc), 0.8);
+}
+
 TEST(EulerRun, DivergingFlowStopsWithExitThreeAndKeepsWhatWasWritten) {
   // An impulsive start from the free stream with a pseudo-time CFL number four times what the
   // five-stage scheme takes without residual smoothing (about 3): the first step's flow blows up.

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -102,6 +103,39 @@ std::vector<double> read_h5_doubles(const std::filesystem::path& file, const std
   if (count && H5Dread(d.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     throw std::runtime_error("cannot read " + dataset);
   return values;
+}
+
+std::string read_h5_string_attribute(const std::filesystem::path& file, const std::string& object, const std::string& name) {
+  H5 f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (f.id < 0) throw std::runtime_error("cannot open " + file.string());
+  H5 o{H5Oopen(f.id, object.c_str(), H5P_DEFAULT), H5Oclose};
+  if (o.id < 0) throw std::runtime_error("no object " + object + " in " + file.string());
+  if (H5Aexists(o.id, name.c_str()) <= 0) throw std::runtime_error("no attribute " + name + " on " + object);
+  H5 a{H5Aopen(o.id, name.c_str(), H5P_DEFAULT), H5Aclose};
+  H5 type{H5Aget_type(a.id), H5Tclose};
+  if (H5Tis_variable_str(type.id) > 0) {
+    char* text = nullptr;
+    if (H5Aread(a.id, type.id, &text) < 0) throw std::runtime_error("cannot read attribute " + name);
+    std::string value = text ? text : "";
+    H5free_memory(text);
+    return value;
+  }
+  std::string value(H5Tget_size(type.id), '\0');
+  if (H5Aread(a.id, type.id, value.data()) < 0) throw std::runtime_error("cannot read attribute " + name);
+  return value.substr(0, value.find('\0'));
+}
+
+std::vector<double> read_h5_column(const std::filesystem::path& file, const std::string& dataset, const std::string& column) {
+  std::istringstream names(read_h5_string_attribute(file, dataset, "columns"));
+  std::vector<std::string> columns;
+  for (std::string n; names >> n;) columns.push_back(n);
+  const auto at = std::find(columns.begin(), columns.end(), column);
+  if (at == columns.end()) throw std::runtime_error(dataset + " has no column " + column);
+  const std::size_t width = columns.size(), index = std::size_t(at - columns.begin());
+  const std::vector<double> all = read_h5_doubles(file, dataset);
+  std::vector<double> out;
+  for (std::size_t k = index; k < all.size(); k += width) out.push_back(all[k]);
+  return out;
 }
 
 // A float64 attribute of an object ("/" or a group path), or NaN when it is not there.
