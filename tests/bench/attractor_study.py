@@ -11,7 +11,7 @@ spacings. The decisive experiment of the fuelled study:
 
 Every run is resumable: a run that was killed, or is asked for more periods than it has, goes on
 from its last restart file (written every 200 steps) instead of starting again; a finished or
-stopped run is kept. The table (OUT/attractor.md) gives, per spacing and speed index, what each
+stopped run is kept (--retry-stopped continues it from its last restart file). The table (OUT/attractor.md) gives, per spacing and speed index, what each
 start did, the verdict of both together with the amplitude band, the periods run and the wall time
 each run took.
 
@@ -52,6 +52,9 @@ def parse_args():
     p.add_argument("--set", action="append", default=[], dest="sets", help="extra override for every run")
     p.add_argument("--rank", default="0/1", help="R/N: run every N-th run from the R-th (shares without MPI)")
     p.add_argument("--threads", type=int, default=0, help="OMP_NUM_THREADS of each run (0: the machine's)")
+    p.add_argument("--retry-stopped", action="store_true",
+                   help="continue runs that stopped (a diverged flow, a pitch limit) from their last restart file, "
+                        "after a change that may let them pass")
     p.add_argument("--runs-only", action="store_true")
     p.add_argument("--report-only", action="store_true")
     return p.parse_args()
@@ -106,7 +109,7 @@ def execute(a, run, env):
     directory = os.path.join(a.out, run["name"])
     wanted = a.periods * STEPS_PER_PERIOD
     steps, stop = history_state(directory)
-    if stop or steps >= wanted:
+    if steps >= wanted or (stop and not a.retry_stopped):
         return
     command = [a.sloshwing, "run", a.case, "-q", "--no-progress", "--out", directory]
     restart = last_restart(directory) if steps > 0 else None

@@ -288,6 +288,36 @@ TEST_F(HistoryFileTest, AStopIsRecordedAndARestartThatContinuesClearsIt) {
   EXPECT_FALSE(stop_of().has_value());
 }
 
+TEST_F(HistoryFileTest, AResumedHistoryTakesAScalarTheEarlierRowsLacked) {
+  // A restart with a newer plugin that reports one more scalar: the history goes on, the new
+  // column NaN before the restart. A fresh history still refuses a name its first row lacked.
+  {
+    HistoryFile h = HistoryFile::create(path_, run_info());
+    for (long step = 0; step < 3; ++step) h.append(make_row(step));
+    HistoryRow extra = make_row(3);
+    extra.scalars["aerodynamics"]["positivity_limited"] = 1;
+    EXPECT_THROW(h.append(extra), std::runtime_error);
+  }
+  {
+    HistoryFile h = HistoryFile::resume(path_, 2);
+    HistoryRow row = make_row(2);
+    row.scalars["aerodynamics"]["positivity_limited"] = 7;
+    row.scalars["structure"]["alpha"] = 0.5;
+    h.append(row);
+    EXPECT_EQ(h.rows(), 3);
+  }
+  const hid_t f = open_read_only(path_);
+  ASSERT_GE(f, 0);
+  const Array added = read_array(f, "/history/scalars/aerodynamics/positivity_limited");
+  ASSERT_EQ(added.values.size(), 3u);
+  EXPECT_TRUE(std::isnan(added.values[0]));
+  EXPECT_TRUE(std::isnan(added.values[1]));
+  EXPECT_EQ(added.values[2], 7);
+  EXPECT_EQ(read_array(f, "/history/scalars/structure/alpha").values.size(), 3u);
+  EXPECT_EQ(read_array(f, "/history/scalars/aerodynamics/cl").values.size(), 3u);
+  H5Fclose(f);
+}
+
 TEST_F(HistoryFileTest, ResumeWithTooFewRowsThrows) {
   {
     HistoryFile h = HistoryFile::create(path_, run_info());

@@ -46,6 +46,7 @@ struct HistoryFile::Impl {
   Handle file;
   long rows = 0;
   bool columns_fixed = false;  // the /history datasets exist
+  bool resumed = false;        // opened by resume(): new scalar names get columns (add_new_scalars)
   Handle step, t, motion, iterations, residual, converged;
   std::vector<std::pair<std::string, Handle>> loads;  // role -> (N x 3) dataset
   std::vector<Scalar> scalars;
@@ -201,6 +202,27 @@ struct HistoryFile::Impl {
       }
   }
 
+  // A resumed history continues a file that an earlier version may have written: a scalar it did
+  // not report gets its column, NaN in the rows before (a restart across versions goes on).
+  void add_new_scalars(const HistoryRow& row) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& [role, names] : row.scalars)
+      for (const auto& [name, v] : names) {
+        const bool known = std::any_of(scalars.begin(), scalars.end(),
+                                       [&](const Scalar& c) { return c.role == role && c.name == name; });
+        if (known) continue;
+        check_name("scalar name", name, path);
+        Handle history = open_group(file.get(), "history");
+        Handle group = link_exists(history.get(), "scalars") ? open_group(history.get(), "scalars")
+                                                             : create_group(history.get(), "scalars");
+        Handle role_group = link_exists(group.get(), role) ? open_group(group.get(), role) : create_group(group.get(), role);
+        Handle d = create_extendible(role_group.get(), name, H5T_IEEE_F64LE);
+        const std::vector<double> before(static_cast<std::size_t>(rows), nan);
+        if (rows > 0) write_rows(d.get(), H5T_NATIVE_DOUBLE, 0, static_cast<hsize_t>(rows), before.data());
+        scalars.push_back({role, name, std::move(d)});
+      }
+  }
+
   // Throws if `row` has a load role or scalar name that is not a column.
   void check_known(const HistoryRow& row) const {
     for (const auto& [role, l] : row.loads) {
@@ -329,6 +351,7 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
   history.reset();
   if (link_exists(file, "profiles")) im->open_profiles(keep_rows);  // by their steps
   im->rows = static_cast<long>(wanted);
+  im->resumed = true;
   flush_file(file);
   return HistoryFile(std::move(im));
 }
@@ -338,6 +361,7 @@ void HistoryFile::append(const HistoryRow& row) {
   if (!im.columns_fixed) {
     im.create_columns(row);
   } else {
+    if (im.resumed) im.add_new_scalars(row);
     im.check_known(row);
   }
   const auto at = static_cast<hsize_t>(im.rows);

@@ -39,7 +39,9 @@
 //
 // The /history datasets are created by the first append(): the first row fixes the set of load
 // roles and scalar names. A later row that lacks one of them writes NaN there; a later row with
-// a role or name the first row did not have is an error. Every append() is flushed, so a killed
+// a role or name the first row did not have is an error, except for a scalar name in a history
+// continued by resume() (written by an earlier version of a plugin): its column is added, NaN in
+// the rows before. Every append() is flushed, so a killed
 // process leaves a file that holds every completed row and opens without h5clear (the file uses
 // the default, backwards-compatible format; no SWMR).
 //
