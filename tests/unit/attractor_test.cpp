@@ -1,8 +1,9 @@
 // The verdict of two starts together (analysis/attractor.hpp) on constructed records whose answer
 // is known by construction: one limit cycle approached from below and from above, a decay to zero
 // from both, growth from both, two starts still closing on one amplitude (not decided, with the
-// periods that would decide it), two starts that hold apart, a small start that decays below a
-// limit cycle that holds, and a stopped small start.
+// periods that would decide it), two starts that hold apart, two attractors (a small start that
+// decays below a limit cycle that holds; a limit cycle that holds the small start while the high
+// start grows), and a stopped small start.
 #include "analysis/attractor.hpp"
 
 #include <gtest/gtest.h>
@@ -66,11 +67,23 @@ TEST(Attractor, StartsThatHoldApartAreNotDecided) {
   EXPECT_NE(v.to_decide.find("without closing"), std::string::npos) << v.to_decide;
 }
 
-TEST(Attractor, ASmallStartThatDecaysBelowAHeldCycleSaysTwoAttractors) {
+TEST(Attractor, ASmallStartThatDecaysBelowAHeldCycleIsBistable) {
   const auto v = classify_attractor(record([](double t) { return 0.005 * std::exp(-0.02 * t); }),
                                     record([](double t) { return 0.02 + 0.02 * std::exp(-t / 20); }), period);
-  EXPECT_EQ(v.kind, AttractorKind::not_decided) << v.evidence;
-  EXPECT_NE(v.to_decide.find("two attractors"), std::string::npos) << v.to_decide;
+  EXPECT_EQ(v.kind, AttractorKind::bistable) << v.evidence;
+  EXPECT_NEAR(v.band_low, 0.02, 0.001);
+  EXPECT_NE(v.note.find("decays to rest"), std::string::npos) << v.note;
+}
+
+TEST(Attractor, ACycleThatHoldsTheSmallStartWhileTheHighStartGrowsIsBistable) {
+  // The 40 % tank at dx 4 cm, V_f 0.95 in miniature: the small start settles at 0.015, the one
+  // from 0.03 grows.
+  const auto small = record([](double t) { return 0.015 - 0.01 * std::exp(-t / 15); });
+  const auto high = record([](double t) { return 0.03 * std::exp(0.01 * t); });
+  const auto v = classify_attractor(small, high, period);
+  EXPECT_EQ(v.kind, AttractorKind::bistable) << v.evidence;
+  EXPECT_NEAR(v.band_low, 0.015, 0.001);
+  EXPECT_NE(v.note.find("unstable cycle"), std::string::npos) << v.note;
 }
 
 TEST(Attractor, AStoppedSmallStartIsStopped) {

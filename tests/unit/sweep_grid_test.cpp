@@ -3,12 +3,15 @@
 #include "sweep/boundary_search.hpp"
 #include "sweep/child_process.hpp"
 #include "sweep/sweep_grid.hpp"
+#include "io/history_file.hpp"
+#include "test_support.hpp"
 
 #include <sloshwing/errors.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 namespace {
 
@@ -136,6 +139,48 @@ TEST(BoundarySearch, ABoundaryOfDecayingAndGrowingRunsDoesNotRestOnStoppedOnes) 
   o.speed_high = 1.5;
   o.tolerance = 0.005;
   EXPECT_FALSE(search_boundaries([](double v) { return verdict(v, v - 1.0); }, o).rests_on_stopped);
+}
+
+// A history of structure/alpha = envelope(t) sin(3 t) over 200 s (reference period 2 pi / 3).
+std::filesystem::path constructed_history(const std::string& name, const std::function<double(double)>& envelope) {
+  const auto file = sloshwing::test::scratch_dir() / (name + ".h5");
+  sloshwing::io::RunInfo info;
+  info.reference_period = 2 * M_PI / 3;
+  auto h = sloshwing::io::HistoryFile::create(file, info);
+  for (long k = 0; k * 0.02 < 200; ++k) {
+    sloshwing::io::HistoryRow row;
+    row.step = k;
+    row.t = 0.02 * double(k);
+    row.scalars["structure"]["alpha"] = envelope(row.t) * std::sin(3 * row.t);
+    h.append(row);
+  }
+  return file;
+}
+
+TEST(BoundarySearch, TwoStartsThatCloseOnOneAmplitudeMakeALimitCycleWithItsBand) {
+  // The small start alone is bounded but at its start's amplitude (neutral, from 0.018 onto
+  // 0.02); with the start from 0.04 the two close on 0.02: a limit cycle.
+  const auto small = constructed_history("small", [](double t) { return 0.02 - 0.002 * std::exp(-t / 20); });
+  const auto high = constructed_history("high", [](double t) { return 0.02 + 0.02 * std::exp(-t / 20); });
+  const RunVerdict alone = verdict_of_run(0.95, small, "structure/alpha");
+  EXPECT_EQ(alone.kind, ResponseKind::neutral);
+  BoundaryOptions o;
+  o.high_start = "structure.initial_alpha_rate=0.06";
+  EXPECT_TRUE(needs_high_start(alone, o));
+  const RunVerdict both = verdict_of_two_starts(0.95, small, high, "structure/alpha");
+  EXPECT_EQ(both.kind, ResponseKind::limit_cycle);
+  EXPECT_EQ(both.both_starts, "limit-cycle");
+  EXPECT_NEAR(both.band_low, 0.02, 0.001);
+  EXPECT_NEAR(both.band_high, 0.02, 0.001);
+  // A decaying or fast-growing run needs no second start, nor does any without a high start.
+  RunVerdict decaying = alone;
+  decaying.kind = ResponseKind::decaying;
+  EXPECT_FALSE(needs_high_start(decaying, o));
+  RunVerdict fast = alone;
+  fast.kind = ResponseKind::growing;
+  fast.log_change = 2.0;
+  EXPECT_FALSE(needs_high_start(fast, o));
+  EXPECT_FALSE(needs_high_start(alone, BoundaryOptions{}));
 }
 
 TEST(BoundarySearch, ReportsWhenThereIsNoCrossing) {

@@ -29,6 +29,7 @@ const char* attractor_kind_name(AttractorKind k) {
   switch (k) {
     case AttractorKind::decaying: return "decaying";
     case AttractorKind::limit_cycle: return "limit-cycle";
+    case AttractorKind::bistable: return "bistable";
     case AttractorKind::growing: return "growing";
     case AttractorKind::stopped: return "stopped";
     case AttractorKind::not_decided: return "not-decided";
@@ -65,16 +66,35 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
     v.band_high = std::max(a, b);
     return v;
   }
-  // 5. What would decide it.
+  // 5. Two attractors.
+  char text[300];
+  if (low_bounded && (grows(high) || stopped(high))) {
+    v.kind = AttractorKind::bistable;
+    v.band_low = v.band_high = a;
+    std::snprintf(text, sizeof text,
+                  "a limit cycle of amplitude %.4g holds the small start, while the high start (%.4g at its start) "
+                  "leaves it: an unstable cycle lies between them",
+                  a, high.start_amplitude);
+    v.note = text;
+    return v;
+  }
+  if (decays(low) && high_bounded && high.kind == ResponseKind::limit_cycle) {
+    v.kind = AttractorKind::bistable;
+    v.band_low = v.band_high = b;
+    std::snprintf(text, sizeof text,
+                  "the small start decays to rest while the high start holds a limit cycle of amplitude %.4g", b);
+    v.note = text;
+    return v;
+  }
+  // 6. What would decide it.
   const bool periods = std::isfinite(period) && period > 0;
   const double unit = periods ? period : 1.0;
   const char* units = periods ? "periods" : "s";
-  char text[300];
-  if (decays(low) && !decays(high)) {
-    v.to_decide = stopped(high) ? "the small start decays and the high start grew until it stopped: the small amplitude is "
-                                  "stable, larger ones are not; no limit cycle between them is seen"
-                                : "the small start decays while the high start holds: two attractors (rest and a limit "
-                                  "cycle), unless the high start is still decaying slowly: run it longer";
+  if (decays(low)) {
+    v.to_decide = stopped(high) || grows(high)
+                      ? "the small start decays and the high start grows: rest is stable, larger amplitudes are not; "
+                        "no limit cycle between them is seen"
+                      : "the small start decays while the high start has not settled: run the high start longer";
     return v;
   }
   // The gap closes when the ratio of the amplitudes changed over the windows by more than the

@@ -7,46 +7,46 @@
 // band can.
 //
 // The rule (classify_attractor), on each record's classification (response_analysis.hpp):
-//   1. A record that stopped before its end: both stopped, or the small start stopped, is
-//      `stopped`; the small start decides the onset, so a high start that stopped is reported in
-//      the evidence while the small start's verdict stands under rules 2-5.
+//   1. The small start stopped before its end (a pitch limit, a flow that diverged): `stopped`.
 //   2. Both decay: `decaying` to zero.
-//   3. Both grow: `growing`.
+//   3. Both grow (or the high start stopped after growing): `growing`.
 //   4. Neither grows, neither decays to zero, and their end amplitudes lie within `band_tolerance`
 //      of each other (relative to the larger): `limit_cycle`, the band [smaller, larger] amplitude.
-//   5. Otherwise `not_decided`, with what would decide it: when the small start's amplitude lies
+//   5. Two attractors, `bistable`: the small start holds a limit cycle (or stays bounded) while the
+//      high start grows or stops, so that an unstable cycle between them divides the starts that
+//      return from those that leave; or the small start decays while the high start holds a limit
+//      cycle, which then surrounds a stable rest. The band is the one cycle seen.
+//   6. Otherwise `not_decided`, with what would decide it: when the small start's amplitude lies
 //      below the high start's and the gap closes (the log of their ratio fell by more than
 //      `closing_log_change` over the windows), the periods until the gap falls within
-//      band_tolerance at the present rates;
-//      when the gap does not close, the two settle onto two amplitudes (two attractors, or a
-//      slower approach than the records resolve); when the small start decays while the high start
-//      holds, the small amplitude is stable and a limit cycle surrounds it from above (two
-//      attractors: run the high start longer to see whether it holds).
+//      band_tolerance at the present rates; when it does not close, two amplitudes held apart (two
+//      attractors, or an approach slower than the records resolve).
 #include "analysis/response_analysis.hpp"
 
 #include <string>
 
 namespace sloshwing::analysis {
 
-enum class AttractorKind { decaying, limit_cycle, growing, stopped, not_decided };
+enum class AttractorKind { decaying, limit_cycle, bistable, growing, stopped, not_decided };
 const char* attractor_kind_name(AttractorKind k);
 
 struct AttractorOptions {
   double band_tolerance = 0.2;  // rule 4: the two end amplitudes within 20 % of the larger
-  // Rule 5: the gap closes when ln(high / small amplitude) fell by more than this over the windows
+  // Rule 6: the gap closes when ln(high / small amplitude) fell by more than this over the windows
   // (ResponseOptions::bounded_log_change: what one record tells from no change).
   double closing_log_change = 0.1;
 };
 
 struct AttractorVerdict {
   AttractorKind kind = AttractorKind::not_decided;
-  double band_low = 0, band_high = 0;  // the limit cycle's amplitude band (rule 4), else 0
-  double periods_to_decide = 0;        // rule 5, when the gap closes: more periods at today's rates
+  double band_low = 0, band_high = 0;  // the limit cycle's amplitude band (rules 4, 5), else 0
+  double periods_to_decide = 0;        // rule 6, when the gap closes: more periods at today's rates
   std::string evidence;                // one line: what each start did
-  std::string to_decide;               // rule 5: what would decide it
+  std::string note;                    // rule 5: which two attractors
+  std::string to_decide;               // rule 6: what would decide it
 };
 
-// `period` converts rates to periods for rule 5 (the reference period [s]; NaN: seconds instead).
+// `period` converts rates to periods for rule 6 (the reference period [s]; NaN: seconds instead).
 AttractorVerdict classify_attractor(const QuantityResponse& small_start, const QuantityResponse& high_start,
                                     double period, const AttractorOptions& options = {});
 

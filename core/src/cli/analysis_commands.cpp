@@ -35,7 +35,8 @@ struct AnalysisCommands::Options {
   std::string case_path, out_dir;
   std::vector<std::string> vary, overrides, plugin_path;
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
-  std::string machs, speeds, speed_key = "structure.speed_index", mach_key = "reference.mach";
+  std::string machs, speeds, speed_key = "structure.speed_index", mach_key = "reference.mach",
+              high_start_assignment;  // boundary --high-start
   double tolerance = 1e-3;
   int scan = 5, max_runs = 30;
 };
@@ -86,6 +87,15 @@ std::string rows_of_other_machs(const fs::path& file, const std::string& header,
   return kept;
 }
 
+// A free-text field of a CSV row: quoted when it holds a comma or a quote (RFC 4180), as the
+// diagnostics of stopped runs do.
+std::string csv_text(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 // boundary.csv: one row per Mach number; runs.csv: every run the searches made, classified.
 void write_boundary_tables(const fs::path& dir, const std::vector<sweep::BoundaryPoint>& points,
                            const std::string& speed_key) {
@@ -94,7 +104,9 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
   const fs::path csv = dir / "boundary.csv", runs_csv = dir / "runs.csv";
   const std::string header =
       "mach,found,speed_index,band_end,crossing,frequency,lco_amplitudes,evaluations,problem,rests_on_stopped";
-  const std::string runs_header = "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem";
+  const std::string runs_header =
+      "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem,both_starts,band_low,"
+      "band_high";
   std::vector<std::string> machs;
   for (const auto& p : points) machs.push_back(value(p.mach));
   const std::string earlier = rows_of_other_machs(csv, header, machs);
@@ -114,12 +126,13 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
     const char* crossing = !p.found ? "" : p.soft ? "soft" : "hard";
     out << value(p.mach) << "," << int(p.found) << "," << (p.found ? value(p.speed) : "") << ","
         << (p.found ? value(p.band_end) : "") << "," << crossing << "," << (p.found ? value(p.frequency) : "") << ","
-        << cycles << "," << p.evaluations << "," << p.problem << "," << int(p.rests_on_stopped) << "\n";
+        << cycles << "," << p.evaluations << "," << csv_text(p.problem) << "," << int(p.rests_on_stopped) << "\n";
     for (const auto* r : sorted)
       runs << value(p.mach) << "," << value(r->speed) << "," << analysis::response_kind_name(r->kind) << ","
            << analysis::cycle_shape_name(r->shape) << "," << value(r->growth) << "," << value(r->frequency) << ","
            << value(r->amplitude) << "," << value(r->peak) << "," << (r->envelope_period > 0 ? value(r->envelope_period) : "")
-           << "," << r->problem << "\n";
+           << "," << csv_text(r->problem) << "," << r->both_starts << "," << value(r->band_low) << "," << value(r->band_high)
+           << "\n";
     const std::string m = mach_name(p.mach);
     if (!p.found) {
       std::printf("Mach %-6s no boundary: %s\n", m.c_str(), p.problem.c_str());
@@ -156,6 +169,9 @@ int boundary(const AnalysisCommands::Options& o) {
   b.tolerance = o.tolerance;
   b.scan_points = o.scan;
   b.max_evaluations = o.max_runs;
+  if (!o.high_start_assignment.empty() && o.high_start_assignment.find('=') == std::string::npos)
+    throw InputError(SourceLocation{"--high-start " + o.high_start_assignment, 0}, "", "expected table.key=value");
+  b.high_start = o.high_start_assignment;
   fs::create_directories(run.out_dir);
   const auto points = sweep::find_boundary(run, b);
   write_boundary_tables(run.out_dir, points, b.speed_key);
@@ -257,8 +273,10 @@ void print_attractors(const analysis::ResponseSummary& small, const analysis::Re
   for (std::size_t i = 0; i < small.quantities.size() && i < high.quantities.size(); ++i) {
     const auto v = analysis::classify_attractor(small.quantities[i], high.quantities[i], small.reference_period);
     std::printf("%s from both starts: %s", small.quantities[i].name.c_str(), analysis::attractor_kind_name(v.kind));
-    if (v.kind == analysis::AttractorKind::limit_cycle) std::printf(", amplitude band %.4g to %.4g", v.band_low, v.band_high);
+    if (v.kind == analysis::AttractorKind::limit_cycle || v.kind == analysis::AttractorKind::bistable)
+      std::printf(", amplitude band %.4g to %.4g", v.band_low, v.band_high);
     std::printf("\n  (%s)\n", v.evidence.c_str());
+    if (!v.note.empty()) std::printf("  %s\n", v.note.c_str());
     if (!v.to_decide.empty()) std::printf("  to decide: %s\n", v.to_decide.c_str());
   }
 }
@@ -333,6 +351,9 @@ AnalysisCommands::AnalysisCommands(CLI::App& app, bool& quiet, bool& verbose) : 
       ->check(CLI::Range(2, 1000));
   o.boundary->add_option("--scan", o.scan, "runs of the coarse scan that brackets the boundary (default 5)")
       ->check(CLI::Range(2, 100));
+  o.boundary->add_option("--high-start", o.high_start_assignment,
+                         "table.key=value: run bounded or slowly growing points from this start too and classify both "
+                         "together (e.g. structure.initial_alpha_rate=0.06)");
   o.boundary->add_flag("--plot", o.plot, "plot the boundary with viz/plot_boundary.py");
 }
 

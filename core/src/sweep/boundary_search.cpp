@@ -1,5 +1,6 @@
 #include "sweep/boundary_search.hpp"
 
+#include "analysis/attractor.hpp"
 #include "sweep/sweep_grid.hpp"
 
 #include <algorithm>
@@ -16,12 +17,13 @@ std::string labelled(const char* prefix, double value) { return std::string(pref
 
 bool is_limit_cycle(const RunVerdict& r) { return r.kind == ResponseKind::limit_cycle; }
 // A run stopped before its end (a plugin's limit, a flow that diverged) left the small amplitudes
-// it started from: it is past the onset and beyond the band, but its growth rate is no point of
-// the smooth growth curve, so the bracket it ends is bisected, and the boundary says it rests on it.
+// it started from: it is past the onset and beyond the band, and the boundary says when it rests
+// on one. Its growth rate up to the stop still places it on the growth curve; without one (a
+// record too short to have a trend) it carries no distance to the crossing.
 bool is_stopped(const RunVerdict& r) { return r.kind == ResponseKind::stopped; }
 bool unbounded(const RunVerdict& r) { return r.kind == ResponseKind::growing || is_stopped(r); }
 // Ends of a bracket that carry no distance to the crossing: bisect rather than interpolate.
-bool off_the_growth_curve(const RunVerdict& r) { return is_limit_cycle(r) || is_stopped(r); }
+bool off_the_growth_curve(const RunVerdict& r) { return is_limit_cycle(r) || (is_stopped(r) && !std::isfinite(r.growth)); }
 bool usable(const RunVerdict& r) {
   return is_stopped(r) || (r.kind != ResponseKind::undetermined && std::isfinite(r.growth));
 }
@@ -134,22 +136,69 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
   return b;
 }
 
-RunVerdict verdict_of_run(double speed, const fs::path& history, const std::string& quantity) {
+namespace {
+
+struct JudgedRun {
+  RunVerdict verdict;
+  analysis::QuantityResponse response;
+  double period = NAN;
+};
+
+JudgedRun judge(double speed, const fs::path& history, const std::string& quantity) {
   analysis::ResponseOptions options;
   options.quantities = {quantity};
   const auto summary = analysis::analyze_history(history, options);
   const auto& q = summary.quantities.front();
-  RunVerdict r;
+  JudgedRun j;
+  j.response = q;
+  j.period = summary.reference_period;
+  RunVerdict& r = j.verdict;
   r.speed = speed;
   r.kind = q.kind;
   r.shape = q.shape;
   r.growth = q.rms_growth;
+  r.log_change = q.log_change;
   r.frequency = q.peaks.empty() ? q.fit.frequency : q.peaks.front().frequency;
   r.amplitude = q.amplitude;
   r.peak = q.peak;
   r.envelope_period = q.beating.beating ? q.beating.envelope_period : 0;
   r.problem = q.kind == ResponseKind::stopped ? analysis::describe_stop(q, summary) : q.problem;
+  return j;
+}
+
+}  // namespace
+
+RunVerdict verdict_of_run(double speed, const fs::path& history, const std::string& quantity) {
+  return judge(speed, history, quantity).verdict;
+}
+
+RunVerdict verdict_of_two_starts(double speed, const fs::path& small_history, const fs::path& high_history,
+                                 const std::string& quantity) {
+  using analysis::AttractorKind;
+  const JudgedRun small = judge(speed, small_history, quantity), high = judge(speed, high_history, quantity);
+  const auto both = analysis::classify_attractor(small.response, high.response, small.period);
+  RunVerdict r = small.verdict;
+  r.both_starts = analysis::attractor_kind_name(both.kind);
+  switch (both.kind) {
+    case AttractorKind::limit_cycle:
+    case AttractorKind::bistable:
+      if (r.kind != ResponseKind::decaying) r.kind = ResponseKind::limit_cycle;
+      r.band_low = both.band_low;
+      r.band_high = both.band_high;
+      if (!both.note.empty()) r.problem = both.note;
+      break;
+    case AttractorKind::decaying: r.kind = ResponseKind::decaying; break;
+    case AttractorKind::growing: r.kind = ResponseKind::growing; break;
+    case AttractorKind::stopped: r.kind = ResponseKind::stopped; break;
+    case AttractorKind::not_decided: r.problem = "not decided from both starts: " + both.to_decide; break;
+  }
   return r;
+}
+
+bool needs_high_start(const RunVerdict& r, const BoundaryOptions& o) {
+  if (o.high_start.empty()) return false;
+  return r.kind == ResponseKind::neutral || r.kind == ResponseKind::limit_cycle ||
+         (r.kind == ResponseKind::growing && r.log_change < o.slow_growth_log_change);
 }
 
 std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const BoundaryOptions& o) {
@@ -170,7 +219,20 @@ std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const Boundary
         failed.growth = NAN;
         return failed;
       }
-      return verdict_of_run(speed, dir / "history.h5", o.quantity);
+      const RunVerdict small = verdict_of_run(speed, dir / "history.h5", o.quantity);
+      if (!needs_high_start(small, o)) return small;
+      SweepPoint high = p;
+      const auto eq = o.high_start.find('=');
+      high.assignments.emplace_back(o.high_start.substr(0, eq), o.high_start.substr(eq + 1));
+      const fs::path high_dir = mach_dir / (labelled("speed_", speed) + "_high");
+      const int high_code = run_point_in(run, high, high_dir);
+      if (!(high_code == 0 || high_code == 3)) {
+        RunVerdict failed = small;
+        failed.problem = "the high start ended with exit code " + std::to_string(high_code) + "; see " +
+                         (high_dir / "console.log").string();
+        return failed;
+      }
+      return verdict_of_two_starts(speed, dir / "history.h5", high_dir / "history.h5", o.quantity);
     };
     BoundaryPoint b = search_boundaries(run_at, o);
     b.mach = mach;

@@ -18,6 +18,7 @@
 #include "analysis/response_analysis.hpp"
 #include "sweep/sweep_runner.hpp"
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -33,6 +34,11 @@ struct BoundaryOptions {
   double tolerance = 1e-3;                      // relative width of the final brackets
   int max_evaluations = 30;                     // per Mach number, both boundaries together
   std::string quantity = "structure/alpha";
+  // "table.key=value", e.g. structure.initial_alpha_rate=0.06: every run that is bounded or grows
+  // slowly (its log change over the window below slow_growth_log_change) is run again from this
+  // start, and the two are classified together (analysis/attractor.hpp). Empty: one start.
+  std::string high_start;
+  double slow_growth_log_change = 0.3;
 };
 
 // What one run at one speed did.
@@ -46,6 +52,11 @@ struct RunVerdict {
   double peak = 0;       // largest excursion after the transient
   double envelope_period = 0;  // when beating, else 0
   std::string problem;   // why undetermined; for a stopped run, where and why it stopped
+  double log_change = 0; // the growth over the record's window (growth x its duration)
+  // With a high start: the verdict of both starts ("limit-cycle", "bistable", ...; empty when the
+  // run needed no second start) and the limit cycle's amplitude band (NaN when none).
+  std::string both_starts;
+  double band_low = NAN, band_high = NAN;
 };
 
 struct BoundaryPoint {
@@ -69,6 +80,13 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& options
 
 // The verdict of one finished run from its history.h5.
 RunVerdict verdict_of_run(double speed, const std::filesystem::path& history, const std::string& quantity);
+// The verdict of a run from two starts: the small start's, replaced where both starts decide more
+// (limit_cycle or bistable: a limit cycle, with its band; decaying, growing, stopped as both say;
+// not decided: the small start's kind, with what would decide it in `problem`).
+RunVerdict verdict_of_two_starts(double speed, const std::filesystem::path& small_history,
+                                 const std::filesystem::path& high_history, const std::string& quantity);
+// Whether a run's verdict needs the high start: bounded, or growing slowly.
+bool needs_high_start(const RunVerdict& r, const BoundaryOptions& options);
 
 // Runs the search with real runs: points go to out_dir/mach_<M>/speed_<V>/ and are reused when a
 // search is repeated (resumable like a sweep).
