@@ -138,8 +138,9 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
       if (steps_taken_ % refresh_every_ == 0) {
         const std::vector<double>& li = scheme_.radius_i();
         const std::vector<double>& lj = scheme_.radius_j();
+        const double cfl = settings_.cfl * cfl_scale_;
 #pragma omp parallel for schedule(static)
-        for (std::size_t c = 0; c < n; ++c) dtau_[c] = settings_.cfl * m.area[c] / (li[c] + lj[c]);
+        for (std::size_t c = 0; c < n; ++c) dtau_[c] = cfl * m.area[c] / (li[c] + lj[c]);
         smoother_.set_coefficients(li, lj);
       }
     }

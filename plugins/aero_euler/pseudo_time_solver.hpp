@@ -116,6 +116,9 @@ class PseudoTimeSolver {
                 std::vector<Conserved>& out);
 
   JstScheme& scheme() { return scheme_; }
+  // Multiplies the configured CFL number from the next solve on (1: as configured), for a retry
+  // of a solve that diverged.
+  void set_cfl_scale(double scale) { cfl_scale_ = scale; }
   // Stage updates of a cell that the positivity safeguard shortened (step()), since construction.
   long limited_updates() const { return limited_updates_; }
 
@@ -138,6 +141,7 @@ class PseudoTimeSolver {
   int refresh_every_ = 1;
   long steps_taken_ = 0;
   long limited_updates_ = 0;
+  double cfl_scale_ = 1;
 };
 
 }  // namespace sloshwing::aero_euler

@@ -53,6 +53,31 @@ SolveReport SectionFlow::solve(std::vector<Conserved>& U, const UnsteadyTerm& te
   }
 }
 
+SolveReport SectionFlow::solve_retrying(std::vector<Conserved>& U, const UnsteadyTerm& term, ConvergenceControl c,
+                                        double t) {
+  // A real step whose inner iterations leave the physical range is tried again from U^n with half
+  // the pseudo-time CFL number and twice the iterations, twice at most: a path through pseudo time
+  // that a smaller step can avoid, which changes nothing where no step diverges.
+  constexpr int retries = 2;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      const SolveReport r =
+          multigrid_ ? multigrid_->solve(U, term, c, settings_.inner_grids) : solver_->solve(U, term, c);
+      solver_->set_cfl_scale(1);
+      return r;
+    } catch (const FlowDiverged& e) {
+      if (attempt == retries) {
+        solver_->set_cfl_scale(1);
+        diverged(e, t);
+      }
+      U = levels_.current;
+      solver_->set_cfl_scale(std::pow(0.5, attempt + 1));
+      c.max_iterations *= 2;
+      ++retried_solves_;
+    }
+  }
+}
+
 double SectionFlow::residual_of(const std::vector<Conserved>& U, const UnsteadyTerm& term, double t) {
   try {
     return solver_->residual_norm(U, term);
@@ -142,7 +167,7 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
         }
       }
     }
-    trial_.report = solve(trial_state_, term, c, t_end, settings_.inner_grids);
+    trial_.report = solve_retrying(trial_state_, term, c, t_end);
     if (!retrial) trial_reference_ = std::isnan(c.reference) ? trial_.report.first_residual : c.reference;
   }
   trial_t_ = step.t;

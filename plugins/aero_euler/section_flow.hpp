@@ -63,6 +63,8 @@ class SectionFlow {
   const ForceCoefficients& coefficients() const { return committed_.coefficients; }
   const SolveReport& report() const { return committed_.report; }
   int step_iterations() const { return committed_.step_iterations; }
+  // Inner solves retried with a smaller pseudo-time CFL after they diverged, since construction.
+  long retried_solves() const { return retried_solves_; }
   // Cell updates the positivity safeguard shortened in all of the step's trials (pseudo_time_solver.cpp).
   long step_limited_updates() const { return committed_.step_limited; }
   const Motion& motion() const { return committed_.motion; }
@@ -90,6 +92,8 @@ class SectionFlow {
   void place(const SectionPose& pose, int grids);
   SolveReport solve(std::vector<Conserved>& U, const UnsteadyTerm& term, const ConvergenceControl& c, double t,
                     int grids);
+  // solve() for a dual-time step, retried with smaller pseudo-time steps when it diverges.
+  SolveReport solve_retrying(std::vector<Conserved>& U, const UnsteadyTerm& term, ConvergenceControl c, double t);
   // The pseudo-time residual norm of U at the placed grid (U unchanged).
   double residual_of(const std::vector<Conserved>& U, const UnsteadyTerm& term, double t);
   [[noreturn]] void diverged(const FlowDiverged& e, double t) const;
@@ -115,6 +119,7 @@ class SectionFlow {
   std::vector<Conserved> trial_state_, history_;
   double trial_dt_ = 0;
   double trial_t_ = 0;           // the start of the step the last trial was for
+  long retried_solves_ = 0;
   double trial_reference_ = 0;  // the inner target's reference, set at the first trial of a step
   bool has_trial_ = false;
 };

@@ -58,6 +58,9 @@ import numpy as np  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# Responses that left the small amplitudes: growth to the end of the record, or a stop before it.
+UNBOUNDED = ("growing", "stopped")
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 # Keys of fuel_sph that fuel_frozen and fuel_pendulum do not take: removed from their case copies.
@@ -320,10 +323,12 @@ def fmt(v, digits=3):
 
 
 def bounded_and_growing(out, label, mach):
-    """The highest bounded run (limit cycle or neutral) below the lowest growing run, and that
-    growing run, each as (speed index, growth rate), from the search's runs.csv."""
+    """The highest bounded run (limit cycle or neutral) below the lowest growing or stopped run
+    (a run stopped at its pitch limit, by the flow or by the fuel: it left the small amplitudes),
+    and that run, each as (speed index, growth rate up to its end), from the search's runs.csv."""
     rows = [r for r in run_rows(out, label) if abs(float(r["mach"]) - mach) < 1e-9]
-    growing = sorted((float(r["speed_index"]), float(r["growth_rate"])) for r in rows if r["response"] == "growing")
+    growing = sorted((float(r["speed_index"]), float(r["growth_rate"] or "nan")) for r in rows
+                     if r["response"] in UNBOUNDED)
     top = growing[0][0] if growing else math.inf
     bounded = sorted((float(r["speed_index"]), float(r["growth_rate"])) for r in rows
                      if r["response"] in ("limit-cycle", "neutral") and float(r["speed_index"]) < top)
@@ -418,7 +423,8 @@ def plot_boundaries(out, figures, size):
 def plot_lco_amplitude(out, figures):
     """The paper's Fig. 24: the amplitude each bounded run (limit cycle or neutral) holds at the end
     of its record, against the speed index; growing runs as open markers at the amplitude where
-    their record ends (or where limit_alpha_deg stopped them), which is no limit cycle."""
+    their record ends, and stopped runs (limit_alpha_deg, a diverged flow) as crosses where they
+    stopped: neither is a limit cycle."""
     fig, ax = plt.subplots(figsize=(6, 4))
     for label, color in (("internal_40", "C0"), ("internal_67", "C1")):
         rows = [r for r in run_rows(out, label) if abs(float(r["mach"]) - PHASE_MACH) < 1e-9]
@@ -426,10 +432,13 @@ def plot_lco_amplitude(out, figures):
         bounded = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows
                          if r["response"] in ("limit-cycle", "neutral"))
         growing = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows if r["response"] == "growing")
+        stopped = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows if r["response"] == "stopped")
         if bounded:
             ax.plot(*zip(*bounded), "o-", color=color, label=name + ": bounded (LCO or neutral)")
         if growing:
             ax.plot(*zip(*growing), "o", mfc="none", color=color, label=name + ": growing (end of record)")
+        if stopped:
+            ax.plot(*zip(*stopped), "x", color=color, label=name + ": stopped (where it stopped)")
     ax.set_yscale("log")
     label_axes(ax, "speed index V_f", "amplitude of alpha [rad]",
                "amplitude against speed index, M %g (the paper's Fig. 24)" % PHASE_MACH)
@@ -471,7 +480,7 @@ def plot_phase(out, figures):
 
 
 def plot_beating(out, figures):
-    rows = [r for r in run_rows(out, "external_30") if r["response"] in ("limit-cycle", "neutral", "growing")]
+    rows = [r for r in run_rows(out, "external_30") if r["response"] in ("limit-cycle", "neutral") + UNBOUNDED]
     beating = [r for r in rows if r["shape"] == "beating"] or [r for r in rows if r["envelope_period"]]
     fig, ax = plt.subplots(figsize=(7, 3))
     chosen = (beating or rows or [None])[0]

@@ -145,12 +145,13 @@ TEST(EulerRun, FollowsAPitchOfTwentyDegreesAboutIsogaisAxisAtMach0825) {
 }
 
 TEST(EulerRun, DivergingFlowStopsWithExitThreeAndKeepsWhatWasWritten) {
-  // An impulsive start from the free stream with a pseudo-time CFL number four times what the
-  // five-stage scheme takes without residual smoothing (about 3): the first step's flow blows up.
+  // An impulsive start from the free stream with a pseudo-time CFL number more than six times what
+  // the five-stage scheme takes without residual smoothing (about 3), so that even the retries at a
+  // half and a quarter of it are unstable: the first step's flow blows up.
   const auto out = scratch_dir();
   const auto r = run_pitching(out,
                               " --set simulation.periods=0.5 --set simulation.vtk_every=2"
-                              " --set aerodynamics.initial='\"free_stream\"' --set aerodynamics.cfl=12"
+                              " --set aerodynamics.initial='\"free_stream\"' --set aerodynamics.cfl=19.9"
                               " --set aerodynamics.smoothing=1");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("the Euler flow diverged"), std::string::npos) << r.output;

@@ -205,7 +205,8 @@ TEST(EulerDualTime, ResultsDoNotDependOnTheNumberOfThreads) {
 
 TEST(EulerDualTime, DivergenceIsReportedAsUnstableWithTheCellAndTime) {
   FlowSettings s = settings();
-  s.pseudo_time.cfl = 15;                   // far beyond the scheme's stability limit
+  s.pseudo_time.cfl = 40;                   // far beyond the scheme's stability limit, even at the
+                                            // retries' quarter of it
   s.pseudo_time.smoothing.cfl_ratio = 0.0;  // and no smoothing to rescue it
   s.inner.max_iterations = 200;
   s.inner.drop_orders = 12;
