@@ -66,6 +66,13 @@ class AeroEuler final : public Aerodynamics {
     const double speed = r.require(r.speed, "speed", who);
     if (!(speed > 0)) throw InputError(who + " needs a free-stream [reference] speed (or mach) > 0");
     f.mach = speed / f.sound_speed;
+    // The solver is a compressible one, scaled by the speed of sound: below about Mach 0.05 its
+    // pseudo-time steps are set by sound waves a hundred times faster than the flow and it no
+    // longer converges (and at Mach 1e-308 its loads are not finite); above Mach 5 the far field
+    // and the JST dissipation are outside what it was built and tested for.
+    if (!(f.mach >= 0.05 && f.mach <= 5))
+      throw InputError(SourceLocation{r.source, 0}, "[reference] mach (or speed)",
+                       who + " needs a free-stream Mach number from 0.05 to 5, the case gives " + std::to_string(f.mach));
 
     GridParameters g;
     g.cells_around = static_cast<int>(keys::cells_around.read(p));

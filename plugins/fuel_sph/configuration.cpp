@@ -3,10 +3,10 @@
 //   the tank, its fill and the fuel's density as every fuel plugin reads them
 //                (sloshwing/toolkit/fuel_tank.hpp: [fuel.tank] kind = "rectangle" | "polygon" |
 //                "aerofoil" | "pod", baffles; fill | fill_volume | column; fuel_density | density_ratio)
+// and in [fuel.fuel_sph], the settings of this model only:
 //   initial_wave_amplitude  [m] first-mode tilt of a level fill: a cos(pi (x - x_min) / width)
 //   initial_surface = "level" | "tank"   a level fill's surface at t = 0: level under gravity at
 //                              the initial pose (same volume), or parallel to the tank's floor
-// and in [fuel.fuel_sph], the settings of this model only:
 //   dx [m] | particles_across = 40   lattice spacing, or particles across the tank's width
 //   h_factor = 2               h / dx
 //   viscosity = 1e-6           kinematic nu [m^2/s] in Morris's term

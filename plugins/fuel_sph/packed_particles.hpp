@@ -50,10 +50,10 @@ struct PackedParticles {
     fluid_before[0] = 0;
     for (std::size_t k = 0; k < n; ++k) fluid_before[k + 1] = fluid_before[k] + (order[k] < nf ? 1u : 0u);
   }
-  // Fluid particles among the candidates of (x, y) in `cells`.
-  std::uint32_t fluid_candidates(const CellList& cells, double x, double y) const {
+  // Fluid particles among the candidates of (px, py) in `cells`.
+  std::uint32_t fluid_candidates(const CellList& cells, double px, double py) const {
     std::uint32_t wet = 0;
-    cells.for_each_row(x, y, [&](std::uint32_t begin, std::uint32_t end) { wet += fluid_before[end] - fluid_before[begin]; });
+    cells.for_each_row(px, py, [&](std::uint32_t begin, std::uint32_t end) { wet += fluid_before[end] - fluid_before[begin]; });
     return wet;
   }
   std::size_t size() const { return index.size(); }

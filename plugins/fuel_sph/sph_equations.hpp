@@ -41,6 +41,7 @@
 #include "equation_of_state.hpp"
 #include "kernel.hpp"
 #include "packed_particles.hpp"
+#include "pair_terms.hpp"
 #include "particles.hpp"
 #include "thread_shares.hpp"
 #include "wall_pressure.hpp"
@@ -113,17 +114,25 @@ class SphEquations {
   PairCounts sum(Rates& out) {
     const std::size_t n = packed_.size();
     const TaitEquation& eos = physics_.eos;
-    const double m = physics_.particle_mass, nu = physics_.viscosity, g = physics_.gravity;
-    const double h = physics_.kernel.h(), eps = 0.001 * h * h, inv_h = physics_.kernel.inverse_h();
-    const double r2_max = physics_.kernel.support_squared(), gradient = physics_.kernel.gradient_constant();
+    const double g = physics_.gravity, h = physics_.kernel.h();
+    PairConstants c;
+    c.mass = physics_.particle_mass;
+    c.viscosity = physics_.viscosity;
+    c.regulariser = 0.001 * h * h;
+    c.inverse_h = physics_.kernel.inverse_h();
+    c.support_squared = physics_.kernel.support_squared();
+    c.gradient = physics_.kernel.gradient_constant();
+    c.hydrostatic_slope = eos.reference_density() * g / (eos.reference_sound_speed() * eos.reference_sound_speed());
+    c.diffuse = continuity && physics_.delta > 0;
     const double delta_factor = physics_.delta * h * eos.reference_sound_speed();
-    const double hydrostatic_slope = eos.reference_density() * g / (eos.reference_sound_speed() * eos.reference_sound_speed());
-    const bool diffuse = continuity && physics_.delta > 0;
     // Under the extrapolated model a wall's density is not a state: its continuity sum is unused.
     const bool wall_continuity = physics_.walls == WallModel::dynamic;
     const PackedParticles& p = packed_;
     const double *X = p.x.data(), *Y = p.y.data(), *U = p.u.data(), *V = p.v.data(), *RHO = p.rho.data();
     const double *IR = p.inv_rho.data(), *PT = p.pressure_term.data(), *FLUID = p.fluid.data();
+    auto particle = [&](std::size_t k) {
+      return PairParticle{X[k], Y[k], U[k], V[k], RHO[k], IR[k], momentum ? PT[k] : 0.0, FLUID[k] != 0.0};
+    };
     std::int64_t ff = 0, fw = 0;
 
     // Each thread takes one contiguous range of the packed particles, so that its core's cache
@@ -163,49 +172,21 @@ class SphEquations {
           if constexpr (continuity) packed_rates_.drho[k] = 0.0;
           continue;
         }
-        const double xi = X[k], yi = Y[k], ui = U[k], vi = V[k], rhoi = RHO[k], iri = IR[k];
-        const double Pi = momentum ? PT[k] : 0.0;
-        double ax = 0, ay = 0, drho = 0, diffusion = 0;
-        std::int64_t fluid_pairs = 0, wall_pairs = 0;
-        cells_.for_each_row(xi, yi, [&](std::uint32_t begin, std::uint32_t end) {
-          for (std::uint32_t j = begin; j < end; ++j) {
-            const double dx = xi - X[j], dy = yi - Y[j];
-            const double r2 = dx * dx + dy * dy;
-            // In the support, not the particle itself (r2 = 0), not a wall-wall pair.
-            const bool fluid_j = FLUID[j] != 0.0;
-            if (!(r2 < r2_max) || r2 == 0.0 || !(fluid_i || fluid_j)) continue;
-            const double t = 1.0 - 0.5 * std::sqrt(r2) * inv_h;
-            const double F = gradient * t * t * t;  // grad_i W = (dx, dy) F
-            const double du = ui - U[j], dv = vi - V[j];
-            if constexpr (momentum) {
-              const double pressure = -m * (Pi + PT[j]) * F;
-              const double visc = m * nu * (iri + IR[j]) * r2 * F / (r2 + eps);
-              ax += pressure * dx + visc * du;
-              ay += pressure * dy + visc * dv;
-            }
-            if constexpr (continuity) drho += m * (du * dx + dv * dy) * F;
-            if (fluid_j) {
-              ++fluid_pairs;
-              if (diffuse) {
-                // x_ji . grad_i W / r^2 = -F.
-                const double psi = 2.0 * ((RHO[j] - rhoi) - hydrostatic_slope * (yi - Y[j]));
-                diffusion -= psi * F * m * IR[j];
-              }
-            } else {
-              ++wall_pairs;
-            }
-          }
+        const PairParticle i = particle(k);
+        PairSums sums;
+        cells_.for_each_row(i.x, i.y, [&](std::uint32_t begin, std::uint32_t end) {
+          for (std::uint32_t j = begin; j < end; ++j) add_pair<momentum, continuity>(c, i, particle(j), sums);
         });
         if (fluid_i) {
-          ff += fluid_pairs;
-          fw += wall_pairs;
+          ff += sums.fluid_pairs;
+          fw += sums.wall_pairs;
         }
         if constexpr (momentum) {
-          packed_rates_.ax[k] = ax;
-          packed_rates_.ay[k] = fluid_i ? ay - g : ay;
+          packed_rates_.ax[k] = sums.ax;
+          packed_rates_.ay[k] = fluid_i ? sums.ay - g : sums.ay;
         }
         if constexpr (continuity)
-          packed_rates_.drho[k] = fluid_i ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
+          packed_rates_.drho[k] = fluid_i ? sums.drho + delta_factor * sums.diffusion : (wall_continuity ? sums.drho : 0.0);
       }
 #ifdef _OPENMP
       if (adapted) seconds_[static_cast<std::size_t>(thread)] = omp_get_wtime() - started;

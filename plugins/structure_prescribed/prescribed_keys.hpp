@@ -24,12 +24,12 @@ inline const NumberKey pitch_amplitude_deg{.name = "pitch_amplitude_deg", .unit 
                                            .bounds = Bounds::closed(0, 90), .fallback = 0.0};
 inline const NumberKey plunge_amplitude{.name = "plunge_amplitude", .unit = "m",
                                         .doc = "A_y of the pivot's plunge y_p(t) = A_y sin(w t + phase_y), y up",
-                                        .bounds = Bounds::non_negative(), .fallback = 0.0};
+                                        .bounds = Bounds::closed(0, 1e3), .fallback = 0.0};
 inline const NumberKey plunge_phase_deg{.name = "plunge_phase_deg", .unit = "deg", .doc = "phase_y of the plunge",
                                         .bounds = Bounds::any(), .fallback = 0.0};
 inline const NumberKey sway_amplitude{.name = "sway_amplitude", .unit = "m",
                                       .doc = "A_x of the pivot's sway x_p(t) = A_x sin(w t + phase_x), x downstream",
-                                      .bounds = Bounds::non_negative(), .fallback = 0.0};
+                                      .bounds = Bounds::closed(0, 1e3), .fallback = 0.0};
 inline const NumberKey sway_phase_deg{.name = "sway_phase_deg", .unit = "deg", .doc = "phase_x of the sway",
                                       .bounds = Bounds::any(), .fallback = 0.0};
 // [x, y]: its length is checked by the plugin, with a message of its own.

@@ -13,7 +13,7 @@ Every run is resumable: a run that was killed, or is asked for more periods than
 from its last restart file (written every 200 steps) instead of starting again; a finished or
 stopped run is kept (--retry-stopped continues it from its last restart file). The table (OUT/attractor.md) gives, per spacing and speed index, what each
 start did, the verdict of both together with the amplitude band, the periods run and the wall time
-each run took.
+each run took; OUT/attractor_envelopes.png draws each run's peak pitch per period.
 
 Starts: "small" is the case's own (initial_alpha_rate = 0.01 per unit tau, about 0.3 deg);
 "high" is initial_alpha_rate = --high-rate (0.06: about 1.8 deg, twice the amplitude at which the
@@ -30,9 +30,13 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
 import pyenv  # noqa: E402
 
-pyenv.require("h5py")
+pyenv.require("h5py", "matplotlib")
 
 import h5py  # noqa: E402
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 STEPS_PER_PERIOD = 40  # the fuelled cases' own
@@ -143,7 +147,8 @@ def analyze(a, small, high):
     text = r.stdout
     rows = re.findall(r"^structure/alpha\s+(\S+)\s+(from below|from above|-)\s+(\S+)\s+(\S+)\s+\S+\s+\S+\s+(\S+)",
                       text, re.M)
-    verdict = re.search(r"structure/alpha from both starts: (\S+)(?:, amplitude band (\S+) to (\S+))?", text)
+    verdict = re.search(r"structure/alpha from both starts: ([\w-]+)(?:, amplitude band (\S+) to ([^,\s]+))?"
+                        r"(?:, a second cycle at (\S+))?", text)
     decide = re.search(r"to decide: (.*)", text)
     out = {"text": text}
     if len(rows) >= 2:
@@ -154,13 +159,59 @@ def analyze(a, small, high):
         out["verdict"] = verdict.group(1)
         if verdict.group(2):
             out["band"] = (float(verdict.group(2)), float(verdict.group(3)))
+        if verdict.group(4):
+            out["second"] = float(verdict.group(4))
     out["to_decide"] = decide.group(1) if decide else ""
     return out
 
 
+def last_peaks(directory, periods=10):
+    """The smallest and largest of the per-period peaks of |alpha| [deg] over the last `periods`
+    whole periods of a run: the band its amplitude held at the end."""
+    with h5py.File(os.path.join(directory, "history.h5"), "r") as f:
+        alpha = f["history/scalars/structure/alpha"][:]
+    whole = (len(alpha) - 1) // STEPS_PER_PERIOD
+    peaks = [max(abs(v) for v in alpha[1 + k * STEPS_PER_PERIOD:1 + (k + 1) * STEPS_PER_PERIOD]) / DEGREE
+             for k in range(max(0, whole - periods), whole)]
+    return (min(peaks), max(peaks)) if peaks else (float("nan"), float("nan"))
+
+
+def period_peaks(directory):
+    """Per whole period, the peak of |alpha| [deg]."""
+    with h5py.File(os.path.join(directory, "history.h5"), "r") as f:
+        alpha = f["history/scalars/structure/alpha"][:]
+    whole = (len(alpha) - 1) // STEPS_PER_PERIOD
+    return [max(abs(v) for v in alpha[1 + k * STEPS_PER_PERIOD:1 + (k + 1) * STEPS_PER_PERIOD]) / DEGREE
+            for k in range(whole)]
+
+
+def plot_envelopes(a, runs, file):
+    """Each run's peak |alpha| per period: the small start solid, the high start dashed, one colour
+    per spacing and speed index."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for n, (small, high) in enumerate(zip(runs[0::2], runs[1::2])):
+        for run, style in ((small, "-"), (high, "--")):
+            d = os.path.join(a.out, run["name"])
+            if history_state(d)[0] < STEPS_PER_PERIOD:
+                continue
+            peaks = period_peaks(d)
+            ax.plot(range(1, len(peaks) + 1), peaks, style, color="C%d" % n,
+                    label=f"dx {run['dx'] * 100:g} cm, V_f {run['vf']:g}, {run['start']} start")
+    ax.set_yscale("log")
+    ax.set_xlabel("period (T_alpha)")
+    ax.set_ylabel("peak |alpha| in the period [deg]")
+    ax.set_title(f"40 % internal tank, M {a.mach:g}: both starts")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(file, dpi=90)
+    plt.close(fig)
+
+
 def report(a):
-    lines = ["| dx [cm] | V_f | small start | high start | both starts | band [deg] | growth small / high [1/s] "
-             "| periods | wall [min] small / high |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| dx [cm] | V_f | small start | high start | both starts | band [deg] | last 10 periods' peaks "
+             "small / high [deg] | growth small / high [1/s] | periods | wall [min] small / high |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     notes = []
     runs = runs_of(a)
     for small, high in zip(runs[0::2], runs[1::2]):
@@ -177,10 +228,13 @@ def report(a):
             notes.append(f"- dx {small['dx']}, V_f {small['vf']}: {v.get('error', 'no verdict')}")
             continue
         band = "%.2f-%.2f" % (v["band"][0] / DEGREE, v["band"][1] / DEGREE) if "band" in v else ""
+        if "second" in v:
+            band += " and %.2f" % (v["second"] / DEGREE)
         periods = "/".join("%.1f" % (s / STEPS_PER_PERIOD) for s in steps)
+        peaks = " / ".join("%.2f-%.2f" % last_peaks(d) for d in (ds, dh))
         lines.append(f"| {small['dx'] * 100:g} | {small['vf']:g} | {v['small']['kind']}, "
                      f"{v['small']['amplitude'] / DEGREE:.2f} deg | {v['high']['kind']}, "
-                     f"{v['high']['amplitude'] / DEGREE:.2f} deg | {v.get('verdict', '?')} | {band} | "
+                     f"{v['high']['amplitude'] / DEGREE:.2f} deg | {v.get('verdict', '?')} | {band} | {peaks} | "
                      f"{v['small']['growth']:.3g} / {v['high']['growth']:.3g} | {periods} | "
                      f"{walls[0]:.1f} / {walls[1]:.1f} |")
         if v["to_decide"]:
@@ -188,6 +242,7 @@ def report(a):
     text = "\n".join(lines + [""] + notes) + "\n"
     with open(os.path.join(a.out, "attractor.md"), "w") as f:
         f.write(text)
+    plot_envelopes(a, runs, os.path.join(a.out, "attractor_envelopes.png"))
     print(text)
 
 

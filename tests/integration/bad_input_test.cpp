@@ -76,9 +76,12 @@ std::vector<BadCase> bad_cases() {
       {"sph_spacing_far_too_fine",
        valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1.0\nheight = 1.0\n[fuel.fuel_sph]\ndx = 1e-7\n",
        "bad.toml:16: [fuel.fuel_sph] dx"},
-      {"sph_tank_a_million_metres_wide",
-       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1e6\nheight = 1.0\n[fuel.fuel_sph]\ndx = 0.01\n",
+      {"sph_tank_a_kilometre_wide_at_a_millimetre",
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1000\nheight = 1.0\n[fuel.fuel_sph]\ndx = 0.001\n",
        "bad.toml:16: [fuel.fuel_sph] dx"},
+      {"tank_a_million_metres_wide",
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1e6\nheight = 1.0\n[fuel.fuel_sph]\ndx = 0.01\n",
+       "bad.toml:13: [fuel.tank] width"},
   };
 }
 

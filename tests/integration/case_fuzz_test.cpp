@@ -127,7 +127,10 @@ std::vector<Mutant> known_extremes(const std::vector<std::string>& lines) {
   static const std::vector<std::pair<std::string, std::string>> extremes = {
       {"dx", "1e-7"},          {"width", "1e6"},       {"gravity", "1e308"},
       {"fuel_density", "1e308"}, {"semichord", "1e-308"}, {"speed", "1e-308"},
-      {"mach", "1e6"},         {"radius_of_gyration_sq", "1e308"}};
+      {"mach", "1e6"},         {"radius_of_gyration_sq", "1e308"},
+      // Once answered with "non-finite initial loads" (exit 3) rather than the key.
+      {"fuel_density", "1e-308"}, {"density_ratio", "1e-308"}, {"mach", "1e-308"},
+      {"sway_amplitude", "1e308"}, {"width", "1e308"}, {"width", "9.9e99"}};
   std::vector<Mutant> out;
   for (const auto& [key, value] : extremes)
     for (std::size_t i = 0; i < lines.size(); ++i) {

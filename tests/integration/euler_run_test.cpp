@@ -144,6 +144,25 @@ TEST(EulerRun, FollowsAPitchOfTwentyDegreesAboutIsogaisAxisAtMach0825) {
   EXPECT_GT(stc / std::sqrt(st * sc), 0.8);
 }
 
+TEST(EulerRun, ACoupledSectionKickedPastFifteenDegreesStaysPhysical) {
+  // The unfuelled Isogai section on the fuelled scenes' grid at M 0.825, V_f 1.0, kicked with a
+  // pitch rate of 0.7 per unit tau: the pitch passes 20 deg in the first period, then falls back
+  // towards the flow's own limit cycle of about 12 deg. The coupled run must pass 15 deg and
+  // complete, its loads finite.
+  const auto out = scratch_dir();
+  const auto r = run_sloshwing(
+      "run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_flutter_above.toml") + " -q --no-progress --out " +
+      quote(out.string()) +
+      " --set simulation.periods=1.25 --set simulation.vtk_every=0 --set structure.speed_index=1.0"
+      " --set structure.initial_alpha_rate=0.7 --set structure.limit_alpha_deg=40"
+      " --set aerodynamics.cells_around=128 --set aerodynamics.cells_normal=40");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  double largest = 0;
+  for (double a : read_h5_doubles(out / "history.h5", "/history/scalars/structure/alpha")) largest = std::max(largest, std::abs(a));
+  EXPECT_GT(largest, 15 * M_PI / 180);
+  for (double cl : read_h5_doubles(out / "history.h5", "/history/scalars/aerodynamics/cl")) ASSERT_TRUE(std::isfinite(cl));
+}
+
 TEST(EulerRun, DivergingFlowStopsWithExitThreeAndKeepsWhatWasWritten) {
   // An impulsive start from the free stream with a pseudo-time CFL number more than six times what
   // the five-stage scheme takes without residual smoothing (about 3), so that even the retries at a

@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(AtRestCase{"fuel_frozen", "", 1e-9}, AtRestCase{"fuel_pendulum", "", 1e-9},
                       AtRestCase{"fuel_sph", "--set fuel.fuel_sph.dx=0.01 --set fuel.fuel_sph.integrator='\"symplectic\"' --set fuel.fuel_sph.delta_sph=0.1",
                                  2e-3}),
-    [](const auto& info) { return std::string(info.param.plugin); });
+    [](const auto& test) { return std::string(test.param.plugin); });
 
 TEST(FuelledSection, HistoryHoldsTheGroupsThatDescribeTheScene) {
   const auto h = run(cases + "fuelled_section_at_rest.toml", "groups", "--set simulation.periods=0.1");

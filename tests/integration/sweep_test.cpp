@@ -36,9 +36,10 @@ TEST(Sweep, LocalSweepWritesOneRowPerPoint) {
   EXPECT_EQ(rows[1][1], "1");
   EXPECT_EQ(rows[4][1], "2.8");
   for (int i = 1; i <= 4; ++i) EXPECT_TRUE(fs::exists(out / ("point_0000" + std::to_string(i - 1)) / "history.h5"));
-  // Column 10 is the response: below the boundary it decays, above it grows (and the run stops).
+  // Column 10 is the response: below the boundary it decays; above it grows until the section's
+  // pitch limit stops the run, which the summary calls stopped, not growing.
   EXPECT_EQ(rows[1][10], "decaying");
-  EXPECT_EQ(rows[4][10], "growing");
+  EXPECT_EQ(rows[4][10], "stopped");
   EXPECT_EQ(rows[4][3], "unstable");
 }
 

@@ -5,6 +5,7 @@
 // decays below a limit cycle that holds; a limit cycle that holds the small start while the high
 // start grows), and a stopped small start.
 #include "analysis/attractor.hpp"
+#include "constructed_records.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,16 +15,13 @@
 namespace {
 
 using namespace sloshwing::analysis;
+using sloshwing::test::sampled;
 
 constexpr double period = 2 * M_PI / 3;  // of the constructed records' sin(3 t)
 
 QuantityResponse record(const std::function<double(double)>& envelope, double duration = 200) {
-  std::vector<double> t, y;
-  for (double s = 0; s < duration; s += 0.02) {
-    t.push_back(s);
-    y.push_back(envelope(s) * std::sin(3 * s));
-  }
-  return analyze_series("structure/alpha", t, y, ResponseOptions{});
+  const auto r = sampled([&](double t) { return envelope(t) * std::sin(3 * t); }, duration);
+  return analyze_series("structure/alpha", r.t, r.y, ResponseOptions{});
 }
 
 TEST(Attractor, OneBandFromBothSidesIsALimitCycle) {
@@ -86,14 +84,21 @@ TEST(Attractor, ACycleThatHoldsTheSmallStartWhileTheHighStartGrowsIsBistable) {
   EXPECT_NE(v.note.find("unstable cycle"), std::string::npos) << v.note;
 }
 
+TEST(Attractor, TwoStartsThatSettleOntoCyclesOfTheirOwnAreBistable) {
+  // From 0.005 onto 0.015 and from 0.1 onto 0.2: two limit cycles, each reached and held.
+  const auto small = record([](double t) { return 0.015 - 0.01 * std::exp(-t / 15); });
+  const auto high = record([](double t) { return 0.2 - 0.1 * std::exp(-t / 15); });
+  const auto v = classify_attractor(small, high, period);
+  EXPECT_EQ(v.kind, AttractorKind::bistable) << v.evidence;
+  EXPECT_NEAR(v.band_low, 0.015, 0.001);
+  EXPECT_NEAR(v.second_cycle, 0.2, 0.005);
+  EXPECT_NE(v.note.find("two limit cycles"), std::string::npos) << v.note;
+}
+
 TEST(Attractor, AStoppedSmallStartIsStopped) {
-  std::vector<double> t, y;
-  for (double s = 0; s < 100; s += 0.02) {
-    t.push_back(s);
-    y.push_back(0.001 * std::exp(0.03 * s) * std::sin(3 * s));
-  }
-  QuantityResponse small = analyze_series("structure/alpha", t, y, ResponseOptions{});
-  mark_stopped(small, t, y, period);
+  const auto r = sampled([](double t) { return 0.001 * std::exp(0.03 * t) * std::sin(3 * t); }, 100);
+  QuantityResponse small = analyze_series("structure/alpha", r.t, r.y, ResponseOptions{});
+  mark_stopped(small, r.t, r.y, period);
   const auto v = classify_attractor(small, record([](double s) { return 0.04 * std::exp(0.01 * s); }), period);
   EXPECT_EQ(v.kind, AttractorKind::stopped) << v.evidence;
 }

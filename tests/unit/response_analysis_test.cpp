@@ -5,6 +5,7 @@
 // that settles inside the window, a stopped run, a beating limit cycle (two close frequencies), an
 // irregular one (amplitude scattered from cycle to cycle), and a beating record too short to judge.
 #include "analysis/response_analysis.hpp"
+#include "constructed_records.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,12 +18,8 @@ namespace {
 using namespace sloshwing::analysis;
 
 QuantityResponse classify(const std::function<double(double)>& signal, double duration = 200, double dt = 0.02) {
-  std::vector<double> t, y;
-  for (double s = 0; s < duration; s += dt) {
-    t.push_back(s);
-    y.push_back(signal(s));
-  }
-  return analyze_series("x", t, y, ResponseOptions{});
+  const auto r = sloshwing::test::sampled(signal, duration, dt);
+  return analyze_series("x", r.t, r.y, ResponseOptions{});
 }
 
 TEST(ResponseAnalysis, DecayGrowthAndNeutral) {
@@ -89,21 +86,17 @@ TEST(ResponseAnalysis, GrowthThatSettlesInTheWindowIsALimitCycleFromBelow) {
 TEST(ResponseAnalysis, AStoppedRunIsStoppedNotGrowing) {
   // Growth cut off at 120 s by a pitch limit: the record grows, the run is stopped, and what it
   // reached is the last period's excursion.
-  std::vector<double> t, y;
-  for (double s = 0; s < 120; s += 0.02) {
-    t.push_back(s);
-    y.push_back(0.001 * std::exp(0.03 * s) * std::sin(3 * s));
-  }
-  QuantityResponse q = analyze_series("structure/alpha", t, y, ResponseOptions{});
+  const auto r = sloshwing::test::sampled([](double t) { return 0.001 * std::exp(0.03 * t) * std::sin(3 * t); }, 120);
+  QuantityResponse q = analyze_series("structure/alpha", r.t, r.y, ResponseOptions{});
   ASSERT_EQ(q.kind, ResponseKind::growing);
-  mark_stopped(q, t, y, 2 * M_PI / 3);
+  mark_stopped(q, r.t, r.y, 2 * M_PI / 3);
   EXPECT_EQ(q.kind, ResponseKind::stopped);
   EXPECT_EQ(q.before_stop, ResponseKind::growing);
   // Within the last period the envelope is at most 6 % below its value at the end.
   const double end_amplitude = 0.001 * std::exp(0.03 * 120);
   EXPECT_NEAR(q.last_amplitude, end_amplitude, 0.07 * end_amplitude);
   ResponseSummary s;
-  s.t_end = t.back();
+  s.t_end = r.t.back();
   s.reference_period = 2.0;
   s.stop = sloshwing::io::StopRecord{"structure", "the section left the range of the linear model", 120};
   // 0.0366 rad after 119.98 s of 2 s periods.

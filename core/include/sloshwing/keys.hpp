@@ -101,8 +101,10 @@ struct IntegerKey {
   InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
   KeyInfo info() const {
     const bool any_lo = lo == std::numeric_limits<std::int64_t>::min(), any_hi = hi == std::numeric_limits<std::int64_t>::max();
-    std::string range = any_lo && any_hi ? "" : "[" + (any_lo ? std::string("-inf") : std::to_string(lo)) + ", " +
-                                                    (any_hi ? std::string("inf") : std::to_string(hi)) + "]";
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + string.
+    std::string range;
+    if (!(any_lo && any_hi))
+      range.append("[").append(any_lo ? "-inf" : std::to_string(lo)).append(", ").append(any_hi ? "inf" : std::to_string(hi)).append("]");
     return {name, "integer", default_text ? default_text : fallback ? std::to_string(*fallback) : "", range, unit, doc};
   }
 };

@@ -86,6 +86,17 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
     v.note = text;
     return v;
   }
+  const double sign = a < b ? 1 : -1;
+  const double closed_over_window = sign * (low.log_change - high.log_change);
+  const bool closing = closed_over_window > options.closing_log_change;
+  if (low.kind == ResponseKind::limit_cycle && high.kind == ResponseKind::limit_cycle && !closing) {
+    v.kind = AttractorKind::bistable;
+    v.band_low = v.band_high = a;
+    v.second_cycle = b;
+    std::snprintf(text, sizeof text, "two limit cycles: %.4g from the small start, %.4g from the high start", a, b);
+    v.note = text;
+    return v;
+  }
   // 6. What would decide it.
   const bool periods = std::isfinite(period) && period > 0;
   const double unit = periods ? period : 1.0;
@@ -99,13 +110,11 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
   }
   // The gap closes when the ratio of the amplitudes changed over the windows by more than the
   // bounded threshold of one record (ResponseOptions::bounded_log_change).
-  const double sign = a < b ? 1 : -1;
-  const double closing = sign * (low.rms_growth - high.rms_growth);
-  const double closed_over_window = sign * (low.log_change - high.log_change);
-  if (gap > options.band_tolerance && closed_over_window > options.closing_log_change && std::isfinite(closing)) {
+  const double closing_rate = sign * (low.rms_growth - high.rms_growth);
+  if (gap > options.band_tolerance && closing && std::isfinite(closing_rate)) {
     // ln of the amplitude ratio falls at `closing` per second until it is within the tolerance.
     const double to_close = std::log(std::max(a, b) / std::min(a, b)) + std::log(1 - options.band_tolerance);
-    v.periods_to_decide = std::max(0.0, to_close / closing / unit);
+    v.periods_to_decide = std::max(0.0, to_close / closing_rate / unit);
     std::snprintf(text, sizeof text,
                   "the starts are %.0f %% apart and closing: about %.3g more %s at today's rates (extend both runs "
                   "from their restart files)",

@@ -15,7 +15,9 @@
 //   5. Two attractors, `bistable`: the small start holds a limit cycle (or stays bounded) while the
 //      high start grows or stops, so that an unstable cycle between them divides the starts that
 //      return from those that leave; or the small start decays while the high start holds a limit
-//      cycle, which then surrounds a stable rest. The band is the one cycle seen.
+//      cycle, which then surrounds a stable rest; or each start settles onto a limit cycle of its
+//      own (both settled, apart by more than band_tolerance and not closing): two cycles. The band
+//      is the small start's cycle (or the one cycle seen), `second_cycle` the high start's.
 //   6. Otherwise `not_decided`, with what would decide it: when the small start's amplitude lies
 //      below the high start's and the gap closes (the log of their ratio fell by more than
 //      `closing_log_change` over the windows), the periods until the gap falls within
@@ -40,6 +42,7 @@ struct AttractorOptions {
 struct AttractorVerdict {
   AttractorKind kind = AttractorKind::not_decided;
   double band_low = 0, band_high = 0;  // the limit cycle's amplitude band (rules 4, 5), else 0
+  double second_cycle = 0;             // rule 5, two cycles: the high start's amplitude
   double periods_to_decide = 0;        // rule 6, when the gap closes: more periods at today's rates
   std::string evidence;                // one line: what each start did
   std::string note;                    // rule 5: which two attractors

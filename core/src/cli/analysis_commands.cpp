@@ -275,6 +275,7 @@ void print_attractors(const analysis::ResponseSummary& small, const analysis::Re
     std::printf("%s from both starts: %s", small.quantities[i].name.c_str(), analysis::attractor_kind_name(v.kind));
     if (v.kind == analysis::AttractorKind::limit_cycle || v.kind == analysis::AttractorKind::bistable)
       std::printf(", amplitude band %.4g to %.4g", v.band_low, v.band_high);
+    if (v.second_cycle > 0) std::printf(", a second cycle at %.4g", v.second_cycle);
     std::printf("\n  (%s)\n", v.evidence.c_str());
     if (!v.note.empty()) std::printf("  %s\n", v.note.c_str());
     if (!v.to_decide.empty()) std::printf("  to decide: %s\n", v.to_decide.c_str());

@@ -1,8 +1,8 @@
 #pragma once
 // Finds plugins by name on a search path and makes their objects. A plugin is a shared library
-// libsloshwing_<name>.so exporting the three functions of SLOSHWING_PLUGIN; its handshake is
-// checked before any of its C++ code runs, and every object it makes holds the library loaded
-// until the object is gone.
+// libsloshwing_<name>.so exporting the four functions of SLOSHWING_PLUGIN (handshake, create,
+// destroy, keys); its handshake is checked before any of its C++ code runs, and every object it
+// makes holds the library loaded until the object is gone.
 #include <sloshwing/plugin.hpp>
 
 #include <sloshwing/keys.hpp>

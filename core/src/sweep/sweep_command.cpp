@@ -25,7 +25,7 @@ void validate_point(const SweepOptions& o, const SweepPoint& p) {
 
 std::string describe(const SweepPoint& p) {
   std::string s;
-  for (std::size_t i = 0; i < p.assignments.size(); ++i) s += (i ? " " : "") + p.set_argument(i);
+  for (std::size_t i = 0; i < p.assignments.size(); ++i) s.append(i ? " " : "").append(p.set_argument(i));
   return s;
 }
 

@@ -41,8 +41,10 @@ namespace tank_keys {
 inline const TableKey tank{.name = "tank", .doc = "the tank: kind and its shape's keys"};
 inline const ChoiceKey kind{.name = "kind", .doc = "the tank's shape",
                             .choices = {"rectangle", "polygon", "aerofoil", "pod"}, .fallback = "rectangle"};
-inline const NumberKey width{.name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::positive()};
-inline const NumberKey height{.name = "height", .unit = "m", .doc = "rectangle: inside height", .bounds = Bounds::positive()};
+// A tank from a tenth of a millimetre (a test's) to a kilometre (more than any vehicle's).
+inline const NumberKey width{.name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::closed(1e-4, 1e3)};
+inline const NumberKey height{.name = "height", .unit = "m", .doc = "rectangle: inside height",
+                              .bounds = Bounds::closed(1e-4, 1e3)};
 inline const VectorKey centre{.name = "centre", .unit = "m", .doc = "rectangle: centre in body coordinates", .size = 2,
                               .default_text = "[0, 0]"};
 inline const RowsKey points{.name = "points", .unit = "m", .doc = "polygon: outline [[x, y], ...], counter-clockwise",
@@ -65,10 +67,12 @@ inline const ChoiceKey placement{.name = "placement",
                                  .choices = {"free", "internal", "external"}, .fallback = "free"};
 inline const RowsKey baffles{.name = "baffles", .unit = "m", .doc = "thin walls [[x1, y1, x2, y2], ...] inside the tank",
                              .columns = 4, .default_text = "none"};
+// Liquids: from liquid hydrogen (71 kg/m^3) to mercury (13 534 kg/m^3), with room either side; a
+// density ratio to the air from 1 to a liquid's over a near vacuum.
 inline const NumberKey fuel_density{.name = "fuel_density", .unit = "kg/m^3", .doc = "the fuel's density",
-                                    .bounds = Bounds{0, 1e5, true, false}, .fallback = 800.0};
+                                    .bounds = Bounds::closed(1, 1e5), .fallback = 800.0};
 inline const NumberKey density_ratio{.name = "density_ratio", .doc = "the fuel's density over [reference] density",
-                                     .bounds = Bounds{0, 1e6, true, false}, .default_text = "or fuel_density"};
+                                     .bounds = Bounds::closed(1, 1e6), .default_text = "or fuel_density"};
 inline const NumberKey fill{.name = "fill", .doc = "liquid depth / tank height", .bounds = Bounds{0, 1, true, false},
                             .default_text = "one of fill, fill_volume, column"};
 inline const NumberKey fill_volume{.name = "fill_volume", .unit = "m^2", .doc = "liquid area per metre of span",
