@@ -96,8 +96,14 @@ class Spring : public Fuel {
   }
   void commit() override { record(calls_, "commit " + name_); }
   double stable_dt() const override { return stable_dt_; }
+  // With restless_state: an internal quantity that moves by one at every trial whatever the motion
+  // does (as a fuel's state can while its loads have settled).
+  std::vector<double> convergence_quantities() const override {
+    return restless_state ? std::vector<double>{double(steps.size())} : std::vector<double>{};
+  }
 
   std::vector<Step> steps;  // every trial's step, in order
+  bool restless_state = false;
   int nan_from_step = 0;    // >0: non-finite loads from this step (counted from 0) on
 
  private:
@@ -276,6 +282,28 @@ TEST(Scheduler, TheIterationCapWarnsOrStopsAsTheCaseSays) {
   Rig stop({30.0}, capped);
   EXPECT_THROW(stop.scheduler->step(0.05), Unstable);
   EXPECT_EQ(stop.scheduler->committed().step, 0);  // nothing committed
+}
+
+TEST(Scheduler, TheInterfaceMeasureComparesLoadsNotAModelsOwnQuantities) {
+  // The paper's measure follows the restless quantity and never converges; the interface measure
+  // compares the spring's loads, which converge with the motion.
+  for (const auto measure : {ConvergenceMeasureKind::paper, ConvergenceMeasureKind::interface}) {
+    CouplingSettings s;
+    s.tolerance = 1e-6;
+    s.max_iterations = 12;
+    s.measure = measure;
+    Rig rig({30.0}, s);
+    rig.springs[0]->restless_state = true;
+    rig.scheduler->initialize();  // again, with the quantity there from the start
+    const StepReport r = rig.scheduler->step(0.01);
+    if (measure == ConvergenceMeasureKind::paper) {
+      EXPECT_FALSE(r.converged);
+      EXPECT_EQ(r.iterations, 12);
+    } else {
+      EXPECT_TRUE(r.converged);
+      EXPECT_LT(r.iterations, 12);
+    }
+  }
 }
 
 TEST(Scheduler, NonFiniteLoadsStopTheStepNamingThePlugin) {

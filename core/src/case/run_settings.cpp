@@ -66,6 +66,8 @@ CouplingSettings read_coupling(const Params* table) {
                 : pred == "quadratic" ? Predictor::quadratic
                 : pred == "linear"    ? Predictor::linear
                                       : Predictor::constant;
+  s.measure = p.get_choice_or("measure", {"paper", "interface"}, "paper") == "interface" ? ConvergenceMeasureKind::interface
+                                                                                       : ConvergenceMeasureKind::paper;
   p.reject_unused("[coupling]");
   return s;
 }

@@ -37,6 +37,10 @@ struct SimulationSettings {
 
 enum class RelaxationKind { none, constant, aitken, iqn_ils };
 enum class Predictor { constant, linear, quadratic, structure };
+// What the convergence measure compares besides the motion: each load model's own quantities
+// (the paper's measure: the SPH densities), or its loads (the interface alone, which is what the
+// structure sees; a model's internal state may still be moving where its loads have settled).
+enum class ConvergenceMeasureKind { paper, interface };
 
 struct CouplingSettings {
   std::int64_t max_iterations = 50;
@@ -58,6 +62,7 @@ struct CouplingSettings {
   double fuel_dt_safety = 0.9;       // automatic substeps keep dt_sub <= safety * stable_dt
   bool fail_on_max_iterations = false;
   Predictor predictor = Predictor::quadratic;  // coupling/predictor.hpp says which to choose
+  ConvergenceMeasureKind measure = ConvergenceMeasureKind::paper;
 };
 
 struct RoleSelection {

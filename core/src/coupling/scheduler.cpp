@@ -67,7 +67,8 @@ Scheduler::Scheduler(std::shared_ptr<Structure> structure, std::string structure
   cost_.models.assign(models_.size(), 0.0);
   cost_.side_by_side = settings_.load_models_side_by_side && models_.size() > 1;
   std::vector<std::string> names;
-  for (const auto& m : models_) names.push_back(std::string(role_name(m.role)) + " " + m.name + " quantities");
+  const char* what = settings_.measure == ConvergenceMeasureKind::interface ? " loads" : " quantities";
+  for (const auto& m : models_) names.push_back(std::string(role_name(m.role)) + " " + m.name + what);
   convergence_.name_model_quantities(names);
 }
 
@@ -85,7 +86,7 @@ void Scheduler::initialize() {
       const Loads l = m.model->initialize(m0);
       if (!l.finite()) throw Unstable(m.who() + " gave non-finite initial loads: " + describe(l));
       committed_.model_loads.push_back(l);
-      committed_.model_quantities.push_back(m.model->convergence_quantities());
+      committed_.model_quantities.push_back(measured_quantities(m, l));
       total += l;
     }
     const Motion next = structure_->initialize(total);
@@ -104,8 +105,14 @@ void Scheduler::resume(const CommittedState& state) {
                      " load models, the case has " + std::to_string(models_.size()));
   committed_ = state;
   committed_.model_quantities.clear();
-  for (auto& m : models_) committed_.model_quantities.push_back(m.model->convergence_quantities());
+  for (std::size_t i = 0; i < models_.size(); ++i)
+    committed_.model_quantities.push_back(measured_quantities(models_[i], state.model_loads[i]));
   relaxation_.set_carried(state.relaxation);
+}
+
+std::vector<double> Scheduler::measured_quantities(const CoupledLoadModel& m, const Loads& loads) const {
+  if (settings_.measure == ConvergenceMeasureKind::interface) return {loads.fx, loads.fy, loads.mz};
+  return m.model->convergence_quantities();
 }
 
 Loads Scheduler::total_loads() const {
@@ -188,7 +195,7 @@ StepReport Scheduler::step(double dt) {
         throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
                        " (" + describe(loads[i]) + ")");
       total += loads[i];
-      auto q = m.model->convergence_quantities();
+      auto q = measured_quantities(m, loads[i]);
       quantity_changes.push_back(difference(q, previous_quantities[i], m.who()));
       previous_quantities[i] = std::move(q);
     }

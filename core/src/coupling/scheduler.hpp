@@ -78,6 +78,9 @@ class Scheduler {
   Loads total_loads() const;
   const std::vector<CoupledLoadModel>& models() const { return models_; }
   const Structure& structure() const { return *structure_; }
+  // What the convergence measure compares of load model m besides the motion ([coupling] measure):
+  // its own quantities, or its loads.
+  std::vector<double> measured_quantities(const CoupledLoadModel& m, const Loads& loads) const;
   long steps_not_converged() const { return not_converged_; }
   const CostBreakdown& cost() const { return cost_; }
   // Substeps a subcycled (fuel) model takes per step of size dt: [coupling] fuel_substeps, or
