@@ -24,6 +24,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figure_file  # noqa: E402
+import history_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy", "matplotlib")
@@ -34,32 +35,15 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-MOTION = ["x", "y", "theta", "vx", "vy", "omega", "ax", "ay", "alpha"]  # /history/motion columns
-LOADS = ["fx", "fy", "mz"]
-
-
 def available(h):
-    names = list(MOTION) + ["iterations", "residual"]
-    for role in h["history/loads"]:
-        names += [f"loads/{role}/{c}" for c in LOADS]
-    if "scalars" in h["history"]:
-        for role in h["history/scalars"]:
-            names += [f"{role}/{n}" for n in h["history/scalars"][role]]
-    return names
+    return history_file.quantities(h)
 
 
 def series(h, name):
-    g = h["history"]
-    if name in MOTION:
-        return g["motion"][:, MOTION.index(name)]
-    if name in ("iterations", "residual"):
-        return g[name][:]
-    parts = name.split("/")
-    if parts[0] == "loads" and len(parts) == 3 and parts[2] in LOADS and parts[1] in g["loads"]:
-        return g["loads"][parts[1]][:, LOADS.index(parts[2])]
-    if len(parts) == 2 and "scalars" in g and parts[0] in g["scalars"] and parts[1] in g["scalars"][parts[0]]:
-        return g["scalars"][parts[0]][parts[1]][:]
-    sys.exit(f"no quantity '{name}'; available: {', '.join(available(h))}")
+    try:
+        return history_file.series(h, name)
+    except KeyError as e:
+        sys.exit(str(e).strip("'\""))
 
 
 def main():

@@ -16,6 +16,7 @@ import tomllib
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figure_file  # noqa: E402
 import pyenv  # noqa: E402
+import history_file  # noqa: E402
 
 pyenv.require("h5py", "numpy", "matplotlib")
 
@@ -35,7 +36,7 @@ def last_period(path, periods):
             if periods is None:
                 sys.exit(f"{path}: the case gives no [simulation] periods; pass --periods")
         t = h["history/t"][:]
-        pitch = np.degrees(h["history/motion"][:, 2])
+        pitch = np.degrees(history_file.series(h, "theta"))
         try:
             cl = h["history/scalars/aerodynamics/cl"][:]
             cm = h["history/scalars/aerodynamics/cm"][:]

@@ -25,6 +25,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pyenv  # noqa: E402
+import history_file  # noqa: E402
 
 pyenv.require("h5py", "numpy")
 
@@ -68,7 +69,7 @@ def response(sloshwing, out):
 def moment_noise(out):
     with h5py.File(os.path.join(out, "history.h5"), "r") as f:
         t = f["history/t"][:]
-        mz = f["history/loads/fuel"][:, 2]
+        mz = history_file.series(f, "loads/fuel/mz")
         period = float(f.attrs["reference_period"])
     keep = t > period
     t, mz = t[keep], mz[keep] - mz[keep].mean()

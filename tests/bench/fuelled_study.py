@@ -48,6 +48,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
 import pyenv  # noqa: E402
+import history_file  # noqa: E402
 
 pyenv.require("h5py", "numpy", "matplotlib")
 
@@ -281,11 +282,12 @@ def search_seconds(out, label, mach):
 
 
 def history(path):
+    """Time, pitch angle and rate (the motion's theta and omega) and reference period of a run."""
     with h5py.File(path, "r") as f:
-        t = f["history/t"][:]
-        motion = f["history/motion"][:]
+        t = history_file.series(f, "t")
+        theta, omega = history_file.series(f, "theta"), history_file.series(f, "omega")
         period = float(f.attrs.get("reference_period", float("nan")))
-    return t, motion, period
+    return t, theta, omega, period
 
 
 def phase_run(out, name, speed):
@@ -468,10 +470,10 @@ def plot_phase(out, figures):
             ax = axes[i][j]
             path = phase_run(out, name, v)
             if path:
-                t, m, period = history(path)
+                t, theta, omega, period = history(path)
                 keep = t > 0.25 * t[-1]
                 omega_alpha = 2 * math.pi / period
-                ax.plot(m[keep, 2], m[keep, 5] / omega_alpha, lw=0.5)
+                ax.plot(theta[keep], omega[keep] / omega_alpha, lw=0.5)
             ax.set_title("%s, V_f %g" % (name.replace("_", " ") + " %", v), fontsize=8)
             ax.tick_params(labelsize=7)
             ax.set_xlabel("alpha [rad]", fontsize=7)
@@ -487,8 +489,8 @@ def plot_beating(out, figures):
     if chosen:
         path = os.path.join(out, "boundaries", "external_30", "mach_%g" % float(chosen["mach"]),
                             "speed_%s" % chosen["speed_index"], "history.h5")
-        t, m, period = history(path)
-        ax.plot(t / period, m[:, 2], lw=0.6)
+        t, theta, _, period = history(path)
+        ax.plot(t / period, theta, lw=0.6)
         ax.set_title("external 30 %%, M %s, V_f %s: %s %s" % (chosen["mach"], chosen["speed_index"], chosen["response"],
                                                            chosen["shape"]), fontsize=9)
     ax.set_xlabel("T / T_alpha")
@@ -528,7 +530,7 @@ def substep_table(out, size):
         if not os.path.exists(path):
             continue
         with h5py.File(path, "r") as f:
-            records[n] = (f["history/t"][:], f["history/motion"][:, 2], f["history/iterations"][:],
+            records[n] = (history_file.series(f, "t"), history_file.series(f, "theta"), history_file.series(f, "iterations"),
                           run_seconds(point))
     finest = max(records) if records else None
     for n, (t, alpha, iterations, seconds) in sorted(records.items()):

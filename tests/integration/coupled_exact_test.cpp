@@ -42,13 +42,13 @@ RunResult run_case(const std::string& sets, const std::string& tag) {
   const auto r = run_sloshwing("run " + quote(case_file) + " --no-progress -q --out " + quote(out.string()) + " " + sets);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto h5 = out / "history.h5";
-  const auto motion = read_h5_doubles(h5, "/history/motion");
+  const auto y = read_h5_column(h5, "/history/motion", "y");
   const auto t = read_h5_doubles(h5, "/history/t");
   const auto iterations = read_h5_doubles(h5, "/history/iterations");
   RunResult res;
   res.steps = t.size();
   EXPECT_NEAR(t.back(), t_end, 1e-9);
-  res.y1_end = motion[(t.size() - 1) * 9 + 1];  // column 1 is y
+  res.y1_end = y.back();
   res.total_iterations = std::accumulate(iterations.begin(), iterations.end(), 0.0);
   return res;
 }

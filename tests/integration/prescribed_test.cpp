@@ -21,6 +21,10 @@ TEST(Prescribed, HarmonicPitchAboutAPivotWithSway) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto t = read_h5_doubles(out / "history.h5", "/history/t");
   const auto m = read_h5_doubles(out / "history.h5", "/history/motion");
+  const auto x = read_h5_column(out / "history.h5", "/history/motion", "x");
+  const auto vx = read_h5_column(out / "history.h5", "/history/motion", "vx");
+  const auto theta = read_h5_column(out / "history.h5", "/history/motion", "theta");
+  const auto omega = read_h5_column(out / "history.h5", "/history/motion", "omega");
   const auto iterations = read_h5_doubles(out / "history.h5", "/history/iterations");
   ASSERT_EQ(t.size(), 3u * 64 + 1);
   const double w = 2 * std::numbers::pi * 2.0, deg = std::numbers::pi / 180;
@@ -42,8 +46,8 @@ TEST(Prescribed, HarmonicPitchAboutAPivotWithSway) {
   // Velocity is the derivative of position: central differences agree to O(dt^2).
   for (std::size_t i = 1; i + 1 < t.size(); ++i) {
     const double dt = t[i + 1] - t[i - 1];
-    EXPECT_NEAR((m[(i + 1) * 9 + 0] - m[(i - 1) * 9 + 0]) / dt, m[i * 9 + 3], 0.02 * 0.1 * w) << i;
-    EXPECT_NEAR((m[(i + 1) * 9 + 2] - m[(i - 1) * 9 + 2]) / dt, m[i * 9 + 5], 0.02 * 5 * deg * w) << i;
+    EXPECT_NEAR((x[i + 1] - x[i - 1]) / dt, vx[i], 0.02 * 0.1 * w) << i;
+    EXPECT_NEAR((theta[i + 1] - theta[i - 1]) / dt, omega[i], 0.02 * 5 * deg * w) << i;
   }
 }
 
