@@ -81,14 +81,9 @@ struct Run {
   double dt = 0;
 };
 
-// The case's coupling as the contract runs it. IQN-ILS columns kept from earlier steps
-// (iqn_reuse_steps) are not in restart files, so a restarted coupling would iterate differently
-// whatever the plugins do; the contract checks the plugins, so its runs keep none.
-CouplingSettings contract_coupling(const Scene& scene) {
-  CouplingSettings c = scene.settings.coupling;
-  c.iqn_reuse_steps = 0;
-  return c;
-}
+// The case's coupling as the contract runs it: the case's own (restart files carry the IQN-ILS
+// columns kept from earlier steps, so a restarted coupling iterates as the uninterrupted one).
+CouplingSettings contract_coupling(const Scene& scene) { return scene.settings.coupling; }
 
 // What a run does once its plugins hold their state at the start (after initialize, or after
 // load_state and resume): refuse a time step a plugin rules out, ask for the scene's parameters.
@@ -199,10 +194,6 @@ Reference run_reference(const ContractOptions& options, const Plan& plan) {
     Reference r;
     for (const auto& p : run.scene->plugins) r.plugins.push_back({role_name(p.role), p.name});
     r.dt = run.dt;
-    const CouplingSettings& coupling = run.scene->settings.coupling;
-    if (coupling.relaxation == RelaxationKind::iqn_ils && coupling.iqn_reuse_steps > 0)
-      r.notes.push_back("the runs keep no IQN-ILS columns from earlier steps (the case's iqn_reuse_steps = " +
-                        std::to_string(coupling.iqn_reuse_steps) + "): restart files do not carry them");
     r.saved.assign(r.plugins.size(), Verdict{});
     r.values.push_back(snapshot(run));
     for (long s = 1; s <= plan.steps; ++s) {

@@ -1,5 +1,7 @@
 #include "coupling/relaxation.hpp"
 
+#include <sloshwing/errors.hpp>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -113,6 +115,44 @@ Relaxation::Vector Relaxation::quasi_newton(const Vector& guess, const Vector& r
   Vector out = result;
   for (int i = 0; i < Motion::size; ++i) out[i] += std::isfinite(step(i)) ? step(i) : 0.0;
   return out;
+}
+
+std::vector<double> Relaxation::saved_columns() const {
+  if (columns_per_step_.empty()) return {};
+  std::vector<double> flat{double(columns_per_step_.size())};
+  for (int n : columns_per_step_) flat.push_back(n);
+  for (std::size_t k = 0; k < v_.size(); ++k) {
+    flat.insert(flat.end(), v_[k].begin(), v_[k].end());
+    flat.insert(flat.end(), w_[k].begin(), w_[k].end());
+  }
+  return flat;
+}
+
+void Relaxation::load_columns(const std::vector<double>& flat) {
+  v_.clear();
+  w_.clear();
+  columns_per_step_.clear();
+  columns_this_step_ = 0;
+  if (flat.empty()) return;
+  auto malformed = [] { throw InputError("the restart file's IQN-ILS columns (/relaxation_columns) are malformed"); };
+  const auto steps = static_cast<std::size_t>(flat[0]);
+  if (!(flat[0] >= 1) || flat.size() < 1 + steps) malformed();
+  std::size_t columns = 0;
+  for (std::size_t i = 0; i < steps; ++i) {
+    const int n = static_cast<int>(flat[1 + i]);
+    if (n < 1) malformed();
+    columns_per_step_.push_back(n);
+    columns += std::size_t(n);
+  }
+  if (flat.size() != 1 + steps + columns * 2 * Motion::size) malformed();
+  std::size_t at = 1 + steps;
+  for (std::size_t k = 0; k < columns; ++k) {
+    Vector v, w;
+    for (auto& x : v) x = flat[at++];
+    for (auto& x : w) x = flat[at++];
+    v_.push_back(v);
+    w_.push_back(w);
+  }
 }
 
 void Relaxation::end_step() {

@@ -37,6 +37,11 @@ class Relaxation {
   // The factor the next step starts from (0: the case's), for restart files.
   double carried() const { return carried_; }
   void set_carried(double omega) { carried_ = omega; }
+  // IQN-ILS's columns of the steps kept for the next ones, flattened for restart files:
+  // [steps, columns of each step (newest first)..., then per column its 9 V and 9 W values];
+  // empty without any. load_columns() restores them (InputError on a malformed vector).
+  std::vector<double> saved_columns() const;
+  void load_columns(const std::vector<double>& flat);
 
   // The next guess from the current guess and the structure's answer to it.
   Motion next(const Motion& guess, const Motion& result);

@@ -108,6 +108,7 @@ void Scheduler::resume(const CommittedState& state) {
   for (std::size_t i = 0; i < models_.size(); ++i)
     committed_.model_quantities.push_back(measured_quantities(models_[i], state.model_loads[i]));
   relaxation_.set_carried(state.relaxation);
+  relaxation_.load_columns(state.relaxation_columns);
 }
 
 std::vector<double> Scheduler::measured_quantities(const CoupledLoadModel& m, const Loads& loads) const {
@@ -237,6 +238,7 @@ StepReport Scheduler::step(double dt) {
   committed_.model_loads = loads;
   committed_.model_quantities = previous_quantities;
   committed_.relaxation = relaxation_.carried();
+  committed_.relaxation_columns = relaxation_.saved_columns();
   cost_.total += seconds_since(step_start);
   return report;
 }

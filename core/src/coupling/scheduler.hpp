@@ -50,6 +50,7 @@ struct CommittedState {
   std::vector<Loads> model_loads;  // one per load model, in order
   std::vector<std::vector<double>> model_quantities;
   double relaxation = 0;           // Aitken factor the next step starts from (0: the case's)
+  std::vector<double> relaxation_columns;  // IQN-ILS columns kept for the next steps (Relaxation::saved_columns)
   // The total loads of the step before the committed one, for the structure predictor (none at
   // the first step, nor after a restart from a file that lacks them).
   std::optional<Loads> previous_loads;

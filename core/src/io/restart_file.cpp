@@ -58,6 +58,7 @@ void write_contents(hid_t file, const RestartData& data, const std::filesystem::
   write_vector(file, "loads", loads_vector(data.loads));
   write_scalar(file, "relaxation", data.relaxation);
   if (data.previous_loads) write_vector(file, "previous_loads", loads_vector(*data.previous_loads));
+  if (!data.relaxation_columns.empty()) write_vector(file, "relaxation_columns", data.relaxation_columns);
   {
     Handle g = create_group(file, "role_loads");
     for (const auto& [role, l] : data.role_loads) {
@@ -148,6 +149,7 @@ RestartData read_restart_contents(const std::filesystem::path& path) {
   data.loads = read_loads(f, "loads", path);
   if (link_exists(f, "relaxation")) data.relaxation = read_double_scalar(f, "relaxation");
   if (link_exists(f, "previous_loads")) data.previous_loads = read_loads(f, "previous_loads", path);
+  if (link_exists(f, "relaxation_columns")) data.relaxation_columns = read_doubles(f, "relaxation_columns");
   {
     Handle g = open_group(f, "role_loads");
     for (const auto& role : child_names(g.get())) data.role_loads[role] = read_loads(g.get(), role, path);

@@ -10,6 +10,10 @@
 //   /loads                             float64 (3)   fx fy mz, committed total loads
 //   /previous_loads                    float64 (3)   total loads of the step before (absent at step 0)
 //   /role_loads/<role>                 float64 (3)   committed loads per load-model role
+//   /relaxation                        float64 scalar the carried Aitken factor (absent in older files)
+//   /relaxation_columns                float64 (n)   IQN-ILS columns kept for the next steps, as
+//                                                    Relaxation::saved_columns flattens them (absent
+//                                                    without any, and in older files)
 //   /plugins                           group; one string attribute per role = plugin name
 //   /states/<role>/reals/<name>        float64 (n)   StateStore::put arrays (n may be 0)
 //   /states/<role>/integers/<name>     int64   (n)   StateStore::put_integers arrays (n may be 0)
@@ -23,6 +27,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sloshwing::io {
 
@@ -38,6 +43,7 @@ struct RestartData {
   std::map<std::string, std::string> plugins;            // role -> plugin name (see check_restart_plugins)
   std::string case_text;
   double relaxation = 0;   // the coupling's carried Aitken factor (0: none; absent in older files)
+  std::vector<double> relaxation_columns;  // IQN-ILS columns kept (empty: none)
   // Total loads of the step before the committed one (the structure predictor's second point).
   std::optional<sloshwing::Loads> previous_loads;
 };

@@ -324,6 +324,7 @@ io::RestartData committed_restart_data(const Scheduler& scheduler) {
   data.t = c.t;
   data.motion = c.motion;
   data.relaxation = c.relaxation;
+  data.relaxation_columns = c.relaxation_columns;
   data.previous_loads = c.previous_loads;
   data.loads = scheduler.total_loads();
   const auto models = scheduler.models();
@@ -337,6 +338,7 @@ CommittedState committed_state(const io::RestartData& data, const Scheduler& sch
   state.t = data.t;
   state.motion = data.motion;
   state.relaxation = data.relaxation;
+  state.relaxation_columns = data.relaxation_columns;
   state.previous_loads = data.previous_loads;
   for (const auto& m : scheduler.models()) state.model_loads.push_back(data.role_loads.at(role_name(m.role)));
   return state;
