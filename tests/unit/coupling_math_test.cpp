@@ -3,6 +3,8 @@
 #include "coupling/convergence.hpp"
 #include "coupling/relaxation.hpp"
 
+#include <sloshwing/errors.hpp>
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -161,6 +163,31 @@ TEST(Relaxation, QuasiNewtonSolvesALinearMapAndReusesItsColumns) {
   fresh.end_step();
   fresh.restart();
   EXPECT_GT(distance_to_fixed_point(fresh.next(Motion{}, linear_map(Motion{}, -1.5))), 0.1);
+}
+
+TEST(Relaxation, SavedColumnsCarryTheReuseIntoAFreshCoupling) {
+  // What a restart file keeps: a fresh coupling that loads the saved columns makes the same next
+  // guess as the one that learnt them; a malformed vector is refused.
+  CouplingSettings s;
+  s.relaxation = RelaxationKind::iqn_ils;
+  s.iqn_reuse_steps = 1;
+  Relaxation learnt(s);
+  learnt.restart();
+  Motion y;
+  for (int it = 0; it < 4; ++it) y = learnt.next(y, linear_map(y, -1.5));
+  learnt.end_step();
+  const std::vector<double> saved = learnt.saved_columns();
+  ASSERT_FALSE(saved.empty());
+  Relaxation restarted(s);
+  restarted.load_columns(saved);
+  EXPECT_EQ(restarted.saved_columns(), saved);
+  learnt.restart();
+  restarted.restart();
+  EXPECT_EQ(learnt.next(Motion{}, linear_map(Motion{}, -1.5)).as_array(),
+            restarted.next(Motion{}, linear_map(Motion{}, -1.5)).as_array());
+  std::vector<double> cut = saved;
+  cut.pop_back();
+  EXPECT_THROW(restarted.load_columns(cut), sloshwing::InputError);
 }
 
 TEST(Relaxation, ConstantRelaxationConvergesAtItsContractionRate) {
