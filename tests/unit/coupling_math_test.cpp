@@ -140,48 +140,44 @@ TEST(Relaxation, GroupsThatContractAtDifferentRates) {
   EXPECT_LE(grouped_iterations(RelaxationKind::iqn_ils, false), 5);
 }
 
-TEST(Relaxation, QuasiNewtonSolvesALinearMapAndReusesItsColumns) {
-  // y -> c + k (y - c) in every component: one column is the whole inverse Jacobian.
-  EXPECT_LE(iterations_to_converge(RelaxationKind::iqn_ils, 0.5, 0.9), 3);
-  EXPECT_LE(iterations_to_converge(RelaxationKind::iqn_ils, 0.5, -1.5), 3);  // diverges unrelaxed
-  // Columns kept from the step before make the next step's first guess exact.
+// IQN-ILS after one step of four iterations on the map of rate -1.5, ready for the next step.
+Relaxation quasi_newton_after_one_step(int reuse_steps) {
   CouplingSettings s;
   s.relaxation = RelaxationKind::iqn_ils;
-  s.iqn_reuse_steps = 1;
+  s.iqn_reuse_steps = reuse_steps;
   Relaxation r(s);
   r.restart();
   Motion y;
   for (int it = 0; it < 4; ++it) y = r.next(y, linear_map(y, -1.5));
   r.end_step();
   r.restart();
+  return r;
+}
+
+TEST(Relaxation, QuasiNewtonSolvesALinearMapAndReusesItsColumns) {
+  // y -> c + k (y - c) in every component: one column is the whole inverse Jacobian.
+  EXPECT_LE(iterations_to_converge(RelaxationKind::iqn_ils, 0.5, 0.9), 3);
+  EXPECT_LE(iterations_to_converge(RelaxationKind::iqn_ils, 0.5, -1.5), 3);  // diverges unrelaxed
+  // Columns kept from the step before make the next step's first guess exact.
+  Relaxation r = quasi_newton_after_one_step(1);
   EXPECT_NEAR(distance_to_fixed_point(r.next(Motion{}, linear_map(Motion{}, -1.5))), 0.0, 1e-9);
   // Without reuse the next step starts with a constant relaxation step.
-  s.iqn_reuse_steps = 0;
-  Relaxation fresh(s);
-  fresh.restart();
-  for (int it = 0; it < 4; ++it) y = fresh.next(y, linear_map(y, -1.5));
-  fresh.end_step();
-  fresh.restart();
+  Relaxation fresh = quasi_newton_after_one_step(0);
   EXPECT_GT(distance_to_fixed_point(fresh.next(Motion{}, linear_map(Motion{}, -1.5))), 0.1);
 }
 
 TEST(Relaxation, SavedColumnsCarryTheReuseIntoAFreshCoupling) {
   // What a restart file keeps: a fresh coupling that loads the saved columns makes the same next
   // guess as the one that learnt them; a malformed vector is refused.
+  Relaxation learnt = quasi_newton_after_one_step(1);
+  const std::vector<double> saved = learnt.saved_columns();
+  ASSERT_FALSE(saved.empty());
   CouplingSettings s;
   s.relaxation = RelaxationKind::iqn_ils;
   s.iqn_reuse_steps = 1;
-  Relaxation learnt(s);
-  learnt.restart();
-  Motion y;
-  for (int it = 0; it < 4; ++it) y = learnt.next(y, linear_map(y, -1.5));
-  learnt.end_step();
-  const std::vector<double> saved = learnt.saved_columns();
-  ASSERT_FALSE(saved.empty());
   Relaxation restarted(s);
   restarted.load_columns(saved);
   EXPECT_EQ(restarted.saved_columns(), saved);
-  learnt.restart();
   restarted.restart();
   EXPECT_EQ(learnt.next(Motion{}, linear_map(Motion{}, -1.5)).as_array(),
             restarted.next(Motion{}, linear_map(Motion{}, -1.5)).as_array());
