@@ -14,6 +14,8 @@
 //   walls = "dynamic" | "extrapolated"   wall-particle pressure from their own density, or from the fluid
 //   integrator = "newmark" | "symplectic";  newmark_tolerance = 1e-8, newmark_max_iterations = 20
 //   courant = 0.25             the substep's Courant number (acoustic and force criteria)
+//   loads = "last_substep" | "step_average"   the loads a coupled step hands on: the last substep's
+//                              (the paper's) or the mean over the step's substeps
 //   on_unconverged = "warn" | "error"   a Newmark substep at newmark_max_iterations: warn (counted in
 //                                       the scalar unconverged_substeps) or stop the run (exit 3)
 //   delta_sph = 0              density diffusion coefficient (0.1 is usual)
@@ -132,6 +134,7 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // Monaghan's 0.25 by default, validated with both integrators; the dam break on the accuracy
   // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
   cfg.settings.courant = key::courant.read(m);
+  cfg.settings.step_average_loads = key::loads.read(m) == "step_average";
   cfg.settings.newmark_tolerance = key::newmark_tolerance.read(m);
   cfg.settings.newmark_max_iterations = static_cast<int>(key::newmark_max_iterations.read(m));
 

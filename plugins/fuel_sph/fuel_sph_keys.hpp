@@ -39,6 +39,9 @@ inline const ChoiceKey integrator{.name = "integrator",
 inline const NumberKey courant{.name = "courant",
                                .doc = "substep dt = courant min(h / (c + |v|max), sqrt(h / |a|max))",
                                .bounds = Bounds{0, 1, false, true}, .fallback = 0.25};
+inline const ChoiceKey loads{.name = "loads",
+                             .doc = "the loads a coupled step hands on: the last substep's (the paper's), or the mean over the step's substeps",
+                             .choices = {"last_substep", "step_average"}, .fallback = "last_substep"};
 inline const NumberKey newmark_tolerance{.name = "newmark_tolerance", .doc = "change per pass, relative to dx and rho0",
                                          .bounds = Bounds{0, 1e-2, true, false}, .fallback = 1e-8};
 inline const IntegerKey newmark_max_iterations{.name = "newmark_max_iterations", .doc = "fixed-point passes per substep",
@@ -64,7 +67,7 @@ inline KeyList all() {
   KeyList list = tank_keys::all();
   return append(list, in_table(model, {dx.info(), particles_across.info(), h_factor.info(), initial_wave_amplitude.info(),
                                        initial_surface.info(), max_speed.info(), sound_speed.info(), viscosity.info(),
-                                       delta_sph.info(), walls.info(), integrator.info(), courant.info(), newmark_tolerance.info(),
+                                       delta_sph.info(), walls.info(), integrator.info(), courant.info(), loads.info(), newmark_tolerance.info(),
                                        newmark_max_iterations.info(), on_unconverged.info(), density_min_ratio.info(),
                                        density_max_ratio.info(), sloshing_speed.info(), pressure_probes.info(),
                                        level_probes.info()}));

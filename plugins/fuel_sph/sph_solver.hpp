@@ -36,6 +36,10 @@ struct SolverSettings {
   int wall_layers = 4;            // ceil(2h / dx): the kernel support
   Scheme scheme = Scheme::newmark;
   double courant = 0.25;          // the acoustic and force criteria's constant (stable_dt)
+  // The loads a coupled step returns: the wall loads after its last substep (the paper's), or
+  // their mean over the ends of its substeps, which does not alias the short spikes of a slam
+  // onto whichever substep ends the step.
+  bool step_average_loads = false;
   double newmark_tolerance = 1e-8;  // see configuration.cpp
   int newmark_max_iterations = 20;
   double density_min_ratio = 0.5, density_max_ratio = 2.0;
@@ -122,6 +126,7 @@ class SphSolver {
     trial_summary_ = StepSummary{};
     const double dt = step.substep_dt();
     Motion pose = step.begin;
+    Loads sum;  // of the substeps' wall loads, for step_average_loads
     for (int k = 1; k <= step.substeps; ++k) {
       const Box domain = domain_at(step.motion_after_substep(k));
       // Renumbered once per trial: within one coupled step the fluid moves a small part of a cell,
@@ -142,9 +147,11 @@ class SphSolver {
       trial_summary_.most_iterations = std::max(trial_summary_.most_iterations, r.iterations);
       if (!r.converged) ++trial_summary_.unconverged_substeps;
       check_state(trial_, limits_, pose, step.t + k * dt);
+      if (settings_.step_average_loads) sum += wall_loads(trial_, pose);
     }
     trial_motion_ = pose;
-    trial_loads_ = wall_loads(trial_, pose);
+    const double n = step.substeps;
+    trial_loads_ = settings_.step_average_loads ? Loads{sum.fx / n, sum.fy / n, sum.mz / n} : wall_loads(trial_, pose);
     return trial_loads_;
   }
 

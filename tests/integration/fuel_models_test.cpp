@@ -358,6 +358,35 @@ TEST(FuelPlugins, EveryFuelCaseRunsUnderEveryFuelPluginByItsPluginLine) {
   EXPECT_NE(r.output.find("[fuel] fuel_sphh: unknown key"), std::string::npos) << r.output;
 }
 
+TEST(SphFuel, StepAverageLoadsAreTheMeanOverTheStepsSubsteps) {
+  // cases/forced_sway.toml: the tank's motion is prescribed, so both runs hold the same fuel
+  // motion and differ only in the loads they hand on. About 20 substeps per coupled step follow
+  // a force that varies smoothly over it, so their mean is close to the mean of the step's two
+  // end values (within 2 % of the load's rms here, measured 0.8 %), while the last substep's load
+  // is the end value itself: a distinct series, off the mean by half a step's change.
+  const std::string sway = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/forced_sway.toml");
+  const std::string sets = " -q --no-progress --set simulation.periods=2 --set simulation.vtk_every=0"
+                           " --set fuel.fuel_sph.dx=0.025";
+  const auto out = scratch_dir();
+  for (const char* loads : {"last_substep", "step_average"}) {
+    const auto r = run_sloshwing("run " + sway + " --out " + quote((out / loads).string()) + sets +
+                                 " --set 'fuel.fuel_sph.loads=\"" + loads + "\"'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const auto last = read_h5_column(out / "last_substep" / "history.h5", "/history/loads/fuel", "fx");
+  const auto mean = read_h5_column(out / "step_average" / "history.h5", "/history/loads/fuel", "fx");
+  ASSERT_EQ(last.size(), mean.size());
+  double rms = 0, off_midpoint = 0, off_end = 0;
+  for (double v : last) rms += v * v;
+  rms = std::sqrt(rms / double(last.size()));
+  for (std::size_t k = 1; k < last.size(); ++k) {
+    off_midpoint = std::max(off_midpoint, std::abs(mean[k] - 0.5 * (last[k - 1] + last[k])));
+    off_end = std::max(off_end, std::abs(mean[k] - last[k]));
+  }
+  EXPECT_LT(off_midpoint, 0.02 * rms);
+  EXPECT_GT(off_end, 3 * off_midpoint);
+}
+
 TEST(SphFuel, UnconvergedNewmarkSubstepsAreCountedOrStopTheRun) {
   // One fixed-point pass cannot meet a tolerance of 1e-14: every Newmark substep stops at the cap.
   const std::string box = std::string(SLOSHWING_SOURCE_DIR) + "/cases/slosh_box.toml";
