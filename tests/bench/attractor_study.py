@@ -39,7 +39,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-STEPS_PER_PERIOD = 40  # the fuelled cases' own
 DEGREE = 3.141592653589793 / 180
 
 
@@ -52,6 +51,7 @@ def parse_args():
     p.add_argument("--speeds", default="0.95", help="speed indices, comma-separated")
     p.add_argument("--spacings", default="0.04,0.08", help="SPH dx [m], comma-separated")
     p.add_argument("--periods", type=int, default=50)
+    p.add_argument("--steps-per-period", type=int, default=40, help="coupled steps per period (the fuelled cases' 40)")
     p.add_argument("--high-rate", type=float, default=0.06, help="initial_alpha_rate of the high start")
     p.add_argument("--set", action="append", default=[], dest="sets", help="extra override for every run")
     p.add_argument("--rank", default="0/1", help="R/N: run every N-th run from the R-th (shares without MPI)")
@@ -76,7 +76,8 @@ def runs_of(a):
         for vf in [float(v) for v in a.speeds.split(",")]:
             for start in ("small", "high"):
                 sets = [f"reference.mach={a.mach}", f"structure.speed_index={vf}", f"fuel.fuel_sph.dx={dx}",
-                        f"simulation.periods={a.periods}"] + COMMON_SETS + a.sets
+                        f"simulation.periods={a.periods}", f"simulation.steps_per_period={a.steps_per_period}"
+                        ] + COMMON_SETS + a.sets
                 if start == "high":
                     sets.append(f"structure.initial_alpha_rate={a.high_rate}")
                 name = f"dx{dx:g}_vf{vf:g}_{start}"
@@ -111,7 +112,7 @@ def last_restart(directory):
 
 def execute(a, run, env):
     directory = os.path.join(a.out, run["name"])
-    wanted = a.periods * STEPS_PER_PERIOD
+    wanted = a.periods * a.steps_per_period
     steps, stop = history_state(directory)
     if steps >= wanted or (stop and not a.retry_stopped):
         return
@@ -165,24 +166,20 @@ def analyze(a, small, high):
     return out
 
 
-def last_peaks(directory, periods=10):
-    """The smallest and largest of the per-period peaks of |alpha| [deg] over the last `periods`
-    whole periods of a run: the band its amplitude held at the end."""
-    with h5py.File(os.path.join(directory, "history.h5"), "r") as f:
-        alpha = f["history/scalars/structure/alpha"][:]
-    whole = (len(alpha) - 1) // STEPS_PER_PERIOD
-    peaks = [max(abs(v) for v in alpha[1 + k * STEPS_PER_PERIOD:1 + (k + 1) * STEPS_PER_PERIOD]) / DEGREE
-             for k in range(max(0, whole - periods), whole)]
-    return (min(peaks), max(peaks)) if peaks else (float("nan"), float("nan"))
-
-
-def period_peaks(directory):
+def period_peaks(directory, steps_per_period):
     """Per whole period, the peak of |alpha| [deg]."""
     with h5py.File(os.path.join(directory, "history.h5"), "r") as f:
         alpha = f["history/scalars/structure/alpha"][:]
-    whole = (len(alpha) - 1) // STEPS_PER_PERIOD
-    return [max(abs(v) for v in alpha[1 + k * STEPS_PER_PERIOD:1 + (k + 1) * STEPS_PER_PERIOD]) / DEGREE
+    whole = (len(alpha) - 1) // steps_per_period
+    return [max(abs(v) for v in alpha[1 + k * steps_per_period:1 + (k + 1) * steps_per_period]) / DEGREE
             for k in range(whole)]
+
+
+def last_peaks(directory, steps_per_period, periods=10):
+    """The smallest and largest of the per-period peaks of |alpha| [deg] over the last `periods`
+    whole periods of a run: the band its amplitude held at the end."""
+    peaks = period_peaks(directory, steps_per_period)[-periods:]
+    return (min(peaks), max(peaks)) if peaks else (float("nan"), float("nan"))
 
 
 def plot_envelopes(a, runs, file):
@@ -192,9 +189,9 @@ def plot_envelopes(a, runs, file):
     for n, (small, high) in enumerate(zip(runs[0::2], runs[1::2])):
         for run, style in ((small, "-"), (high, "--")):
             d = os.path.join(a.out, run["name"])
-            if history_state(d)[0] < STEPS_PER_PERIOD:
+            if history_state(d)[0] < a.steps_per_period:
                 continue
-            peaks = period_peaks(d)
+            peaks = period_peaks(d, a.steps_per_period)
             ax.plot(range(1, len(peaks) + 1), peaks, style, color="C%d" % n,
                     label=f"dx {run['dx'] * 100:g} cm, V_f {run['vf']:g}, {run['start']} start")
     ax.set_yscale("log")
@@ -230,8 +227,8 @@ def report(a):
         band = "%.2f-%.2f" % (v["band"][0] / DEGREE, v["band"][1] / DEGREE) if "band" in v else ""
         if "second" in v:
             band += " and %.2f" % (v["second"] / DEGREE)
-        periods = "/".join("%.1f" % (s / STEPS_PER_PERIOD) for s in steps)
-        peaks = " / ".join("%.2f-%.2f" % last_peaks(d) for d in (ds, dh))
+        periods = "/".join("%.1f" % (s / a.steps_per_period) for s in steps)
+        peaks = " / ".join("%.2f-%.2f" % last_peaks(d, a.steps_per_period) for d in (ds, dh))
         lines.append(f"| {small['dx'] * 100:g} | {small['vf']:g} | {v['small']['kind']}, "
                      f"{v['small']['amplitude'] / DEGREE:.2f} deg | {v['high']['kind']}, "
                      f"{v['high']['amplitude'] / DEGREE:.2f} deg | {v.get('verdict', '?')} | {band} | {peaks} | "
