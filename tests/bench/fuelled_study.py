@@ -114,6 +114,7 @@ PHASE_SPEEDS = [0.8, 0.95, 1.1]
 # ---- running ------------------------------------------------------------------------------------
 
 RANK = None  # (rank, ranks) from --rank, else from Open MPI's environment
+HIGH_START = None  # --high-start: the searches' second start, "table.key=value"
 
 
 def mpi_rank():
@@ -183,6 +184,8 @@ def boundary_task(exe, out, size, name, mach, extra=(), label=None):
     args = [exe, "boundary", case_file(name, out), "--out", folder, "--vf", "%g,%g" % s["speeds"], "--scan",
             str(s["scan"]), "--tolerance", str(s["tolerance"]), "--max-runs", str(s["max_runs"]), "--mach",
             "%g" % mach, "-q"] + set_arguments(sets_for(name, size, extra))
+    if HIGH_START:
+        args += ["--high-start", HIGH_START]
     return ("boundary %s M %g" % (label, mach), args, os.path.join(folder, "mach_%g" % mach, "search.log"))
 
 
@@ -608,12 +611,16 @@ def main():
     ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per run (default: all)")
     ap.add_argument("--rank", type=parse_rank, metavar="R/N",
                     help="take task share R of N without MPI (e.g. two processes 0/2 and 1/2 on one machine)")
+    ap.add_argument("--high-start", metavar="TABLE.KEY=VALUE",
+                    help="run the searches' bounded or slowly growing points from this start too, e.g. "
+                         "structure.initial_alpha_rate=0.06 (sloshwing boundary --high-start)")
     what = ap.add_mutually_exclusive_group()
     what.add_argument("--tasks-only", action="store_true", help="run this rank's tasks, write no report")
     what.add_argument("--report-only", action="store_true", help="write the report from the runs in OUT")
     args = ap.parse_args()
-    global RANK
+    global RANK, HIGH_START
     RANK = args.rank
+    HIGH_START = args.high_start
     out = os.path.abspath(args.out)
     if not args.report_only:
         run_tasks(args.sloshwing, out, args.size, args.threads)
