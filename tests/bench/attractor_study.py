@@ -21,6 +21,7 @@ Starts: "small" is the case's own (initial_alpha_rate = 0.01 per unit tau, about
 """
 import argparse
 import json
+import math
 import os
 import re
 import subprocess
@@ -139,9 +140,11 @@ def execute(a, run, env):
 
 
 def analyze(a, small, high):
-    """The verdict lines of `sloshwing analyze SMALL --high-start HIGH` for structure/alpha."""
-    command = [a.sloshwing, "analyze", os.path.join(small, "history.h5"), "-Q", "structure/alpha",
-               "--high-start", os.path.join(high, "history.h5")]
+    """The verdict lines of `sloshwing analyze SMALL --high-start HIGH` for structure/alpha (HIGH
+    None: the small start alone)."""
+    command = [a.sloshwing, "analyze", os.path.join(small, "history.h5"), "-Q", "structure/alpha"]
+    if high:
+        command += ["--high-start", os.path.join(high, "history.h5")]
     r = subprocess.run(command, capture_output=True, text=True)
     if r.returncode != 0:
         return {"error": (r.stdout + r.stderr).strip().splitlines()[-1]}
@@ -152,7 +155,7 @@ def analyze(a, small, high):
                         r"(?:, a second cycle at (\S+))?", text)
     decide = re.search(r"to decide: (.*)", text)
     out = {"text": text}
-    if len(rows) >= 2:
+    if rows:
         for label, row in zip(("small", "high"), rows[:2]):
             out[label] = {"kind": row[0] + ("" if row[1] == "-" else " " + row[1]), "growth": float(row[3]),
                           "amplitude": float(row[4])}
@@ -214,10 +217,15 @@ def report(a):
     for small, high in zip(runs[0::2], runs[1::2]):
         ds, dh = os.path.join(a.out, small["name"]), os.path.join(a.out, high["name"])
         steps = [history_state(d)[0] for d in (ds, dh)]
-        if min(steps) < 1:
+        if steps[0] < 1:
             continue
+        if steps[1] < 1:  # the high start has not run yet: the small start's row alone
+            dh = None
         walls = []
         for d in (ds, dh):
+            if d is None:
+                walls.append(float("nan"))
+                continue
             f = os.path.join(d, "wall.json")
             walls.append(json.load(open(f))["wall_seconds"] / 60 if os.path.exists(f) else float("nan"))
         v = analyze(a, ds, dh)
@@ -227,13 +235,18 @@ def report(a):
         band = "%.2f-%.2f" % (v["band"][0] / DEGREE, v["band"][1] / DEGREE) if "band" in v else ""
         if "second" in v:
             band += " and %.2f" % (v["second"] / DEGREE)
-        periods = "/".join("%.1f" % (s / a.steps_per_period) for s in steps)
-        peaks = " / ".join("%.2f-%.2f" % last_peaks(d, a.steps_per_period) for d in (ds, dh))
-        lines.append(f"| {small['dx'] * 100:g} | {small['vf']:g} | {v['small']['kind']}, "
-                     f"{v['small']['amplitude'] / DEGREE:.2f} deg | {v['high']['kind']}, "
-                     f"{v['high']['amplitude'] / DEGREE:.2f} deg | {v.get('verdict', '?')} | {band} | {peaks} | "
-                     f"{v['small']['growth']:.3g} / {v['high']['growth']:.3g} | {periods} | "
-                     f"{walls[0]:.1f} / {walls[1]:.1f} |")
+        periods = "/".join("%.1f" % (s / a.steps_per_period) if s > 0 else "-" for s in steps)
+        peaks = " / ".join("%.2f-%.2f" % last_peaks(d, a.steps_per_period) if d else "-" for d in (ds, dh))
+        v.setdefault("high", {"kind": "not run", "amplitude": float("nan"), "growth": float("nan")})
+        def start(label):
+            r = v[label]
+            return "not run" if r["kind"] == "not run" else f"{r['kind']}, {r['amplitude'] / DEGREE:.2f} deg"
+
+        growth = " / ".join("-" if math.isnan(v[k]["growth"]) else "%.3g" % v[k]["growth"] for k in ("small", "high"))
+        wall = " / ".join("-" if math.isnan(w) else "%.1f" % w for w in walls)
+        both = v.get("verdict", "-" if dh is None else "?")
+        lines.append(f"| {small['dx'] * 100:g} | {small['vf']:g} | {start('small')} | {start('high')} | {both} | "
+                     f"{band} | {peaks} | {growth} | {periods} | {wall} |")
         if v["to_decide"]:
             notes.append(f"- dx {small['dx'] * 100:g} cm, V_f {small['vf']:g}: to decide: {v['to_decide']}")
     text = "\n".join(lines + [""] + notes) + "\n"
