@@ -28,6 +28,10 @@ endif()
 # ../plugins next to the executable, so a build runs without installing.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(SLOSHWING_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+# The one Python that the viz/ scripts, --plot and the tests that run scripts use: Debian's, which
+# has the python3-h5py, -numpy and -matplotlib packages (the python3 first on PATH may not). At run
+# time the environment variable SLOSHWING_PYTHON overrides it.
+set(SLOSHWING_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with h5py, numpy and matplotlib for viz/ and the tests")
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/core/cmake)

@@ -7,6 +7,8 @@ BUILD ?= build
 JOBS  ?= 2
 CASE  ?= cases/slosh_box.toml
 OUT   ?= output/$(basename $(notdir $(CASE)))
+# The Python of the scripts (SLOSHWING_PYTHON, as the build and the sloshwing command take it).
+PYTHON ?= $(or $(SLOSHWING_PYTHON),/usr/bin/python3)
 # Default suite: everything but the runs labelled "slow" (those run with `make validation`).
 CTEST_ARGS ?= -LE slow
 
@@ -40,9 +42,9 @@ sanitize: deps
 bench: build
 	cmake --build $(BUILD) --target benchmarks -j $(JOBS)
 	for b in $(BUILD)/bin/*_bench; do echo "== $$b"; $$b; done
-	echo "== tests/bench/sharing.py"; /usr/bin/python3 tests/bench/sharing.py --sloshwing $(BUILD)/bin/sloshwing
-	echo "== tests/bench/dam_break_race.py"; /usr/bin/python3 tests/bench/dam_break_race.py --sloshwing $(BUILD)/bin/sloshwing
-	echo "== tests/bench/time_to_answer.py"; /usr/bin/python3 tests/bench/time_to_answer.py --sloshwing $(BUILD)/bin/sloshwing
+	echo "== tests/bench/sharing.py"; $(PYTHON) tests/bench/sharing.py --sloshwing $(BUILD)/bin/sloshwing
+	echo "== tests/bench/dam_break_race.py"; $(PYTHON) tests/bench/dam_break_race.py --sloshwing $(BUILD)/bin/sloshwing
+	echo "== tests/bench/time_to_answer.py"; $(PYTHON) tests/bench/time_to_answer.py --sloshwing $(BUILD)/bin/sloshwing
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -69,7 +69,8 @@ add_library(sloshwing_tools STATIC
   src/cli/plugin_keys_command.cpp)
 target_link_libraries(sloshwing_tools PUBLIC sloshwing_kernel PRIVATE Boost::headers Boost::filesystem CLI11::CLI11 OpenMP::OpenMP_CXX)
 # The source tree is where `--plot` finds viz/ when run from a build; installs use share/sloshwing/viz.
-target_compile_definitions(sloshwing_tools PRIVATE SLOSHWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(sloshwing_tools PRIVATE SLOSHWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SLOSHWING_PYTHON="${SLOSHWING_PYTHON}")
 # Sweeps share their points out over MPI ranks when MPI is there; without it they run on local
 # worker processes only.
 if(TARGET MPI::MPI_C)

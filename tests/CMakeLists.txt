@@ -11,6 +11,7 @@ target_link_libraries(sloshwing_test_support PUBLIC sloshwing_core GTest::gtest 
 target_compile_definitions(sloshwing_test_support PUBLIC
   SLOSHWING_EXE="$<TARGET_FILE:sloshwing>"
   SLOSHWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SLOSHWING_PYTHON="${SLOSHWING_PYTHON}"
   SLOSHWING_BINARY_DIR="${PROJECT_BINARY_DIR}"
   SLOSHWING_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test-plugins")
 

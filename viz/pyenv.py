@@ -2,13 +2,14 @@
 
 The `python3` first on PATH is not always Debian's interpreter, and Debian's python3-h5py,
 python3-matplotlib and python3-numpy are installed for /usr/bin/python3 only. A script calls
-require() before importing them; if they are missing it re-runs itself under /usr/bin/python3.
+require() before importing them; if they are missing it re-runs itself under that interpreter, or
+under the one the environment variable SLOSHWING_PYTHON names (as the sloshwing command does).
 """
 import importlib.util
 import os
 import sys
 
-DEBIAN_PYTHON = "/usr/bin/python3"
+DEBIAN_PYTHON = os.environ.get("SLOSHWING_PYTHON") or "/usr/bin/python3"
 
 
 def require(*modules):

@@ -27,7 +27,7 @@ TEST(PluginKeys, EveryPluginDeclaresItsKeysAndThePluginsCommandPrintsThem) {
 }
 
 TEST(PluginKeys, TheReadmeTablesAreThePluginsDeclarations) {
-  const auto r = run_shell("/usr/bin/python3 " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/core/scripts/readme_keys.py") +
+  const auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/core/scripts/readme_keys.py") +
                            " --check --sloshwing " + quote(SLOSHWING_EXE));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("key blocks match"), std::string::npos) << r.output;

@@ -184,11 +184,11 @@ TEST(LiveHistory, ReadWhileTheRunGoesAndOneRunPerDirectory) {
       "for i in $(seq 1200); do c=$(cat " + quote(marker.string()) +
       " 2>/dev/null); [ \"${c:-0}\" -ge 10 ] 2>/dev/null && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; ";
   const std::string read_rows =
-      "/usr/bin/python3 -c 'import h5py, sys; f = h5py.File(sys.argv[1], \"r\"); print(\"rows\", len(f[\"history/t\"]))' " +
+      std::string(SLOSHWING_PYTHON) + " -c 'import h5py, sys; f = h5py.File(sys.argv[1], \"r\"); print(\"rows\", len(f[\"history/t\"]))' " +
       quote((out / "history.h5").string()) + "; ";
   const std::string second = exe + run_command("probe.toml", out) + " > " + quote((dir / "second.txt").string()) +
                              " 2>&1; echo second exit $?; ";
-  const std::string follow = "/usr/bin/python3 " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_history.py") + " " +
+  const std::string follow = std::string(SLOSHWING_PYTHON) + " " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_history.py") + " " +
                              quote((out / "history.h5").string()) + " --follow 0.3 -o " +
                              quote((dir / "live.png").string()) + " | wc -l | sed 's/^/redraws /'; ";
   const auto r = run_shell(exe +

@@ -94,7 +94,7 @@ void expect_paraview() {
 
 TEST(SceneRender, FlowAerofoilTankAndFuelInOneFrame) {
   ASSERT_NO_FATAL_FAILURE(expect_paraview());
-  ASSERT_TRUE(fs::exists("/usr/bin/python3")) << "/usr/bin/python3 not found: install python3 and python3-matplotlib";
+  ASSERT_TRUE(fs::exists(SLOSHWING_PYTHON)) << SLOSHWING_PYTHON << " not found: install python3 and python3-matplotlib";
   const auto out = scratch_dir();
   ASSERT_NO_FATAL_FAILURE(run_scene(out));
 
@@ -145,7 +145,7 @@ TEST(SceneRender, OpenScriptLoadsEverySeriesInPvbatch) {
   ASSERT_EQ(series, 6);
 
   // open_scene.py needs the standard library alone.
-  auto r = run_shell("/usr/bin/python3 " + quote(source_dir + "/viz/open_scene.py") + " " + quote(out.string()));
+  auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(source_dir + "/viz/open_scene.py") + " " + quote(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto script = out / "open_in_paraview.py";
   ASSERT_TRUE(fs::exists(script)) << r.output;
@@ -166,7 +166,7 @@ TEST(SceneRender, OpenScriptLoadsEverySeriesInPvbatch) {
   // A directory without series: exit code 2 and no script.
   const auto empty = scratch_dir() / "empty";
   fs::create_directories(empty);
-  r = run_shell("/usr/bin/python3 " + quote(source_dir + "/viz/open_scene.py") + " " + quote(empty.string()));
+  r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(source_dir + "/viz/open_scene.py") + " " + quote(empty.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(fs::exists(empty / "open_in_paraview.py"));
 }

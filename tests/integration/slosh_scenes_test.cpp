@@ -110,7 +110,7 @@ TEST(SloshBox, RendersAFrameHeadless) {
                                             "(sudo apt-get install paraview python3-paraview, or core/scripts/install-deps.sh)";
   ASSERT_EQ(tool_missing("xvfb-run"), "") << "xvfb-run not found: install xvfb (sudo apt-get install xvfb, or "
                                              "core/scripts/install-deps.sh)";
-  ASSERT_TRUE(fs::exists("/usr/bin/python3")) << "/usr/bin/python3 not found: install python3 and python3-matplotlib";
+  ASSERT_TRUE(fs::exists(SLOSHWING_PYTHON)) << SLOSHWING_PYTHON << " not found: install python3 and python3-matplotlib";
 
   const auto out = scratch_dir();
   auto r = run_sloshwing("run " + quote(source_dir + "/cases/slosh_box.toml") +

@@ -1,5 +1,6 @@
 // The plotting script in viz/ on a real history file: it must find an interpreter with h5py and
-// matplotlib (re-running itself under /usr/bin/python3 if needed) and write a non-empty PNG.
+// matplotlib (re-running itself under SLOSHWING_PYTHON, Debian's /usr/bin/python3, if needed) and
+// write a non-empty PNG; `--plot` runs its scripts under the Python the environment names.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -26,6 +27,20 @@ TEST(Viz, PlotHistoryWritesAPng) {
                 quote((out / "history.h5").string()) + " -q structure/alfa");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("structure/alpha"), std::string::npos) << r.output;
+}
+
+TEST(Viz, PlotRunsUnderThePythonTheEnvironmentNames) {
+  const auto out = scratch_dir();
+  auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_free_vibration.toml") +
+                         " -q --no-progress --set simulation.periods=2 --set simulation.vtk_every=0 --out " +
+                         quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // A Python that is not there: the analysis is printed, the plot is a warning naming it.
+  r = run_shell("SLOSHWING_PYTHON=/nonexistent/python3 " + quote(SLOSHWING_EXE) + " analyze " +
+                quote((out / "history.h5").string()) + " --plot");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/python3 not found"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "history.png"));
 }
 
 }  // namespace

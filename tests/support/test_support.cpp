@@ -196,7 +196,7 @@ ImageStatistics image_statistics(const std::filesystem::path& png) {
                                  "q = (a * 255).round().astype(int).reshape(-1, 3)\n"
                                  "print(a.shape[1], a.shape[0], a.std(), len(np.unique(q, axis=0)), "
                                  "(a.min(axis=2) < 0.9).mean(), ((a.max(axis=2) - a.min(axis=2)) > 0.3).mean())\n");
-  const auto r = run_shell("/usr/bin/python3 " + quote(script.string()) + " " + quote(png.string()));
+  const auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(script.string()) + " " + quote(png.string()));
   ImageStatistics s;
   if (r.exit_code != 0) {
     ADD_FAILURE() << "decoding " << png << " needs python3-matplotlib: " << r.output;

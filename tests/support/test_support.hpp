@@ -43,7 +43,7 @@ double read_h5_double_attribute(const std::filesystem::path& file, const std::st
 // within 10 % of w0.
 double fitted_period(const std::vector<double>& t, const std::vector<double>& y, double w0);
 
-// What a rendered PNG holds, decoded by matplotlib (/usr/bin/python3): its size, the spread of the
+// What a rendered PNG holds, decoded by matplotlib (SLOSHWING_PYTHON): its size, the spread of the
 // pixel values, the number of distinct colours, the share of pixels that are not background white
 // and of strongly coloured ones. A blank or single-colour image has spread 0, 1 colour, 0 and 0.
 struct ImageStatistics {

@@ -185,8 +185,8 @@ TEST(PkFlutter, CommandReportsTheReferenceCase) {
                     quote((out / "run").string()));
   EXPECT_EQ(r.exit_code, 0) << r.output;
 
-  ASSERT_EQ(run_shell("/usr/bin/python3 -c 'import numpy, matplotlib'").exit_code, 0)
-      << "--plot needs numpy and matplotlib for /usr/bin/python3: run core/scripts/install-deps.sh";
+  ASSERT_EQ(run_shell(std::string(SLOSHWING_PYTHON) + " -c 'import numpy, matplotlib'").exit_code, 0)
+      << "--plot needs numpy and matplotlib for " << SLOSHWING_PYTHON << ": run core/scripts/install-deps.sh";
   r = run_sloshwing("flutter " + quote(case_file) + " --plot --csv " + quote((out / "plotted.csv").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string png = read_text(out / "plotted.png");
