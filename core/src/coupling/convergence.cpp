@@ -1,15 +1,12 @@
 #include "coupling/convergence.hpp"
 
+#include "coupling/motion_groups.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace sloshwing {
 namespace {
-double norm(std::initializer_list<double> v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return std::sqrt(s);
-}
 double norm(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x * x;
@@ -24,9 +21,12 @@ void ConvergenceMeasure::restart() {
 
 void ConvergenceMeasure::record(const Motion& g, const Motion& r,
                                 const std::vector<std::vector<double>>& quantity_changes) {
-  std::vector<double> changes{norm({r.x - g.x, r.y - g.y}), std::abs(r.theta - g.theta),
-                              norm({r.vx - g.vx, r.vy - g.vy}), std::abs(r.omega - g.omega)};
-  names_ = {"displacement", "rotation", "velocity", "angular velocity"};
+  std::array<double, Motion::size> change{};
+  const auto a = r.as_array(), b = g.as_array();
+  for (int i = 0; i < Motion::size; ++i) change[i] = a[i] - b[i];
+  const auto groups = motion_group_norms(change);
+  std::vector<double> changes(groups.begin(), groups.begin() + converged_motion_groups);
+  names_.assign(motion_group_names.begin(), motion_group_names.begin() + converged_motion_groups);
   for (std::size_t i = 0; i < quantity_changes.size(); ++i) {
     changes.push_back(norm(quantity_changes[i]));
     names_.push_back(i < model_names_.size() ? model_names_[i] : "load model " + std::to_string(i + 1) + " quantities");

@@ -1,5 +1,7 @@
 #include "coupling/relaxation.hpp"
 
+#include "coupling/motion_groups.hpp"
+
 #include <sloshwing/errors.hpp>
 
 #include <Eigen/Dense>
@@ -9,10 +11,6 @@
 
 namespace sloshwing {
 namespace {
-
-// The motion's components in groups of one kind: x y | theta | vx vy | omega | ax ay | alpha.
-constexpr std::array<int, Motion::size> group_of{0, 0, 1, 2, 2, 3, 4, 4, 5};
-constexpr int group_count = 6;
 
 double dot(const Relaxation::Vector& a, const Relaxation::Vector& b) {
   double s = 0;
@@ -49,10 +47,9 @@ Motion Relaxation::next(const Motion& guess, const Motion& result) {
   for (int i = 0; i < Motion::size; ++i) residual[i] = r[i] - g[i];
   if (!have_previous_) {
     // The step's first residual fixes each group's scale.
-    std::array<double, group_count> norm2{};
-    for (int i = 0; i < Motion::size; ++i) norm2[group_of[i]] += residual[i] * residual[i];
+    const auto norms = motion_group_norms(residual);
     for (int i = 0; i < Motion::size; ++i) {
-      const double n = std::sqrt(norm2[group_of[i]]);
+      const double n = norms[motion_group_of[i]];
       scale_[i] = scaled_ && n > 0 && std::isfinite(1 / n) ? 1 / n : 1.0;
     }
   }
