@@ -14,6 +14,9 @@ add_library(sloshwing_kernel STATIC
   src/case/run_settings.cpp
   src/plugins/plugin_loader.cpp
   src/plugins/plugin_exceptions.cpp
+  src/coupling/acceleration.cpp
+  src/coupling/aitken.cpp
+  src/coupling/iqn_ils.cpp
   src/coupling/relaxation.cpp
   src/coupling/convergence.cpp
   src/coupling/predictor.cpp
