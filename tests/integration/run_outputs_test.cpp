@@ -139,6 +139,23 @@ TEST(Analyze, RefusesAHistoryThatIsDamagedOrNotSloshwingsNamingIt) {
   }
 }
 
+TEST(Analyze, TwoStartsOfALinearSectionBelowItsBoundaryBothDecay) {
+  // The linear Isogai section below its flutter speed from a small and a ten times larger pitch
+  // rate: both decay, and analyze --high-start says so for the two together.
+  const auto dir = scratch_dir();
+  const std::string linear = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_linear_flutter.toml");
+  const std::string sets = " -q --no-progress --set simulation.periods=20 --set simulation.vtk_every=0"
+                           " --set structure.speed_index=1.0";
+  ASSERT_EQ(run_sloshwing("run " + linear + " --out " + quote((dir / "small").string()) + sets +
+                          " --set structure.initial_alpha_rate=0.01").exit_code, 0);
+  ASSERT_EQ(run_sloshwing("run " + linear + " --out " + quote((dir / "high").string()) + sets +
+                          " --set structure.initial_alpha_rate=0.1").exit_code, 0);
+  const auto r = run_sloshwing("analyze " + quote((dir / "small" / "history.h5").string()) + " -Q structure/alpha --high-start " +
+                               quote((dir / "high" / "history.h5").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("structure/alpha from both starts: decaying"), std::string::npos) << r.output;
+}
+
 TEST(Kill, HistoryAfterSigkillOpensAndHoldsEveryCompletedStep) {
   const auto dir = scratch_dir();
   const auto marker = dir / "committed";
