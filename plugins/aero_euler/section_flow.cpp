@@ -58,18 +58,18 @@ SolveReport SectionFlow::solve_retrying(std::vector<Conserved>& U, const Unstead
   // A real step whose inner iterations leave the physical range is tried again from U^n with half
   // the pseudo-time CFL number and twice the iterations, twice at most: a path through pseudo time
   // that a smaller step can avoid, which changes nothing where no step diverges.
+  // The smaller CFL reaches the finest grid's steps; coarse multigrid levels (inner_multigrid_levels
+  // > 1) keep theirs.
   constexpr int retries = 2;
+  struct ScaleReset {
+    PseudoTimeSolver& solver;
+    ~ScaleReset() { solver.set_cfl_scale(1); }  // on every way out, an exception's too
+  } reset{*solver_};
   for (int attempt = 0;; ++attempt) {
     try {
-      const SolveReport r =
-          multigrid_ ? multigrid_->solve(U, term, c, settings_.inner_grids) : solver_->solve(U, term, c);
-      solver_->set_cfl_scale(1);
-      return r;
+      return multigrid_ ? multigrid_->solve(U, term, c, settings_.inner_grids) : solver_->solve(U, term, c);
     } catch (const FlowDiverged& e) {
-      if (attempt == retries) {
-        solver_->set_cfl_scale(1);
-        diverged(e, t);
-      }
+      if (attempt == retries) diverged(e, t);
       U = levels_.current;
       solver_->set_cfl_scale(std::pow(0.5, attempt + 1));
       c.max_iterations *= 2;

@@ -184,6 +184,11 @@ TEST(Relaxation, SavedColumnsCarryTheReuseIntoAFreshCoupling) {
   std::vector<double> cut = saved;
   cut.pop_back();
   EXPECT_THROW(restarted.load_columns(cut), sloshwing::InputError);
+  for (double bad_count : {std::nan(""), -3.0, 1.5, 1e300}) {
+    std::vector<double> counted = saved;
+    counted[0] = bad_count;
+    EXPECT_THROW(restarted.load_columns(counted), sloshwing::InputError) << bad_count;
+  }
 }
 
 TEST(Relaxation, ConstantRelaxationConvergesAtItsContractionRate) {

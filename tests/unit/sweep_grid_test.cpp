@@ -133,6 +133,27 @@ TEST(BoundarySearch, StoppedRunsEndTheBandAndTheBoundarySaysItRestsOnThem) {
   for (const auto& r : b.runs) EXPECT_NE(r.kind, ResponseKind::growing) << r.speed;
 }
 
+TEST(BoundarySearch, AStoppedRunIsPastTheOnsetWhateverItsTrendBeforeTheStop) {
+  // Above 1.0 every run stops (its trend before the stop read as a slow decay, -0.05 /s): it left
+  // the small amplitudes, so the onset lies below it, never above.
+  BoundaryOptions o;
+  o.speed_low = 0.5;
+  o.speed_high = 1.5;
+  o.tolerance = 0.005;
+  auto run = [](double v) {
+    if (v < 1.0) return verdict(v, -0.1);
+    RunVerdict r;
+    r.kind = ResponseKind::stopped;
+    r.growth = -0.05;
+    return r;
+  };
+  const auto b = search_boundaries(run, o);
+  ASSERT_TRUE(b.found) << b.problem;
+  EXPECT_LE(b.speed, 1.0 + 0.005);
+  EXPECT_GE(b.speed, 0.75);
+  EXPECT_TRUE(b.rests_on_stopped);
+}
+
 TEST(BoundarySearch, ABoundaryOfDecayingAndGrowingRunsDoesNotRestOnStoppedOnes) {
   BoundaryOptions o;
   o.speed_low = 0.5;

@@ -10,6 +10,9 @@ namespace {
 bool decays(const QuantityResponse& q) { return q.kind == ResponseKind::decaying; }
 bool grows(const QuantityResponse& q) { return q.kind == ResponseKind::growing; }
 bool stopped(const QuantityResponse& q) { return q.kind == ResponseKind::stopped; }
+// Grew until it stopped (a pitch limit, a flow or fuel that gave way at large amplitude).
+bool grew_until_stopped(const QuantityResponse& q) { return stopped(q) && q.before_stop == ResponseKind::growing; }
+bool undetermined(const QuantityResponse& q) { return q.kind == ResponseKind::undetermined; }
 
 std::string one_start(const char* label, const QuantityResponse& q) {
   char text[200];
@@ -51,7 +54,11 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
     v.kind = AttractorKind::decaying;
     return v;
   }
-  if (grows(low) && (grows(high) || stopped(high))) {
+  if (undetermined(low) || undetermined(high)) {
+    v.to_decide = "a start could not be judged on its own (" + (undetermined(low) ? low.problem : high.problem) + ")";
+    return v;
+  }
+  if (grows(low) && (grows(high) || grew_until_stopped(high))) {
     v.kind = AttractorKind::growing;
     return v;
   }
@@ -59,7 +66,7 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
   const double a = low.amplitude, b = high.amplitude;
   const bool high_bounded = !grows(high) && !stopped(high) && !decays(high);
   const bool low_bounded = !grows(low) && !decays(low);
-  const double gap = std::abs(b - a) / std::max(a, b);
+  const double gap = std::max(a, b) > 0 ? std::abs(b - a) / std::max(a, b) : 0.0;
   if (low_bounded && high_bounded && gap <= options.band_tolerance) {
     v.kind = AttractorKind::limit_cycle;
     v.band_low = std::min(a, b);
@@ -68,7 +75,7 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
   }
   // 5. Two attractors.
   char text[300];
-  if (low_bounded && (grows(high) || stopped(high))) {
+  if (low_bounded && (grows(high) || grew_until_stopped(high))) {
     v.kind = AttractorKind::bistable;
     v.band_low = v.band_high = a;
     std::snprintf(text, sizeof text,

@@ -8,12 +8,13 @@
 //
 // The rule (classify_attractor), on each record's classification (response_analysis.hpp):
 //   1. The small start stopped before its end (a pitch limit, a flow that diverged): `stopped`.
+//      A start that could not be judged on its own (undetermined): `not_decided`, saying why.
 //   2. Both decay: `decaying` to zero.
-//   3. Both grow (or the high start stopped after growing): `growing`.
+//   3. Both grow (the high start possibly until it stopped): `growing`.
 //   4. Neither grows, neither decays to zero, and their end amplitudes lie within `band_tolerance`
 //      of each other (relative to the larger): `limit_cycle`, the band [smaller, larger] amplitude.
 //   5. Two attractors, `bistable`: the small start holds a limit cycle (or stays bounded) while the
-//      high start grows or stops, so that an unstable cycle between them divides the starts that
+//      high start grows (possibly until it stopped), so that an unstable cycle between them divides the starts that
 //      return from those that leave; or the small start decays while the high start holds a limit
 //      cycle, which then surrounds a stable rest; or each start settles onto a limit cycle of its
 //      own (both settled, apart by more than band_tolerance and not closing): two cycles. The band

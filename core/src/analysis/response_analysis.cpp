@@ -133,6 +133,7 @@ QuantityResponse analyze_series(const std::string& name, const std::vector<doubl
   r.name = name;
   if (t.size() != y.size()) throw std::invalid_argument("analyze_series: t and y differ in length");
   if (t.size() < 6) {
+    r.rms_growth = NAN;  // no trend: a search must not take it for a point of the growth curve
     r.problem = "fewer than 6 samples";
     return r;
   }

@@ -25,7 +25,7 @@
 //      (the largest excursion in the record's first period) by more than a factor
 //      `limit_cycle_ratio`: it grew and then stopped growing, which a linear system cannot do; or if
 //      its start exceeds its amplitude by that factor while the amplitude stays above zero_fraction
-//      of the start: it settled from above. Otherwise it is neutral.
+//      of the record's largest excursion: it settled from above. Otherwise it is neutral.
 //   5. A limit cycle is beating (step 1), irregular when its cycles' amplitudes scatter (the
 //      extrema's magnitudes have a coefficient of variation above `irregular_spread`), or steady.
 //   6. A run that stopped before its end (the history's stop record: a plugin's limit, a flow

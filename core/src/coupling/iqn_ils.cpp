@@ -93,12 +93,16 @@ void IqnIls::set_carried_columns(const std::vector<double>& flat) {
   columns_this_step_ = 0;
   if (flat.empty()) return;
   auto malformed = [] { throw InputError("the restart file's IQN-ILS columns (/relaxation_columns) are malformed"); };
-  const auto steps = static_cast<std::size_t>(flat[0]);
-  if (!(flat[0] >= 1) || flat.size() < 1 + steps) malformed();
+  // A count is a whole number from 1 to what the vector can hold, checked before it is cast.
+  auto count = [&](double v) {
+    if (!(v >= 1 && v <= double(flat.size())) || v != std::floor(v)) malformed();
+    return static_cast<std::size_t>(v);
+  };
+  const std::size_t steps = count(flat[0]);
+  if (flat.size() < 1 + steps) malformed();
   std::size_t columns = 0;
   for (std::size_t i = 0; i < steps; ++i) {
-    const int n = static_cast<int>(flat[1 + i]);
-    if (n < 1) malformed();
+    const int n = static_cast<int>(count(flat[1 + i]));
     columns_per_step_.push_back(n);
     columns += std::size_t(n);
   }

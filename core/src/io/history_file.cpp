@@ -211,6 +211,7 @@ struct HistoryFile::Impl {
         const bool known = std::any_of(scalars.begin(), scalars.end(),
                                        [&](const Scalar& c) { return c.role == role && c.name == name; });
         if (known) continue;
+        check_name("scalar role", role, path);
         check_name("scalar name", name, path);
         Handle history = open_group(file.get(), "history");
         Handle group = link_exists(history.get(), "scalars") ? open_group(history.get(), "scalars")
@@ -331,9 +332,6 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
     throw InputError(where + " starts at step " + std::to_string(first_step) + ", after the step " +
                      std::to_string(keep_rows - 1) + " the restart continues from");
   const auto wanted = static_cast<hsize_t>(keep_rows - first_step);
-  // The run goes on: a stop recorded by the run that wrote the file no longer describes it.
-  for (const char* a : {stopped_by_attribute, stop_reason_attribute, stop_time_attribute})
-    delete_attribute(history.get(), a);
   if (link_exists(history.get(), "step")) {
     im->open_columns(history.get());
     const auto ids = im->all_datasets();
@@ -348,6 +346,10 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
     throw InputError(where + " has 0 rows, fewer than the " + std::to_string(wanted) +
                      " rows the restart needs to keep");
   }
+  // The run goes on: a stop recorded by the run that wrote the file no longer describes it (removed
+  // only now that the file is known to be continued).
+  for (const char* a : {stopped_by_attribute, stop_reason_attribute, stop_time_attribute})
+    delete_attribute(history.get(), a);
   history.reset();
   if (link_exists(file, "profiles")) im->open_profiles(keep_rows);  // by their steps
   im->rows = static_cast<long>(wanted);

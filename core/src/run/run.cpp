@@ -285,7 +285,12 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
     // Keep the last good state for inspection; the history already holds every completed step.
     const CommittedState& c = scheduler.committed();
     const auto* attributed = dynamic_cast<const RunStopped*>(&e);
-    outputs.mark_stopped(io::StopRecord{attributed ? attributed->by() : "coupling", e.what(), c.t + grid.dt});
+    try {
+      outputs.mark_stopped(io::StopRecord{attributed ? attributed->by() : "coupling", e.what(), c.t + grid.dt});
+    } catch (const std::exception& failed) {
+      // The diagnostic of the stop is what the user needs; the history's record of it is a help.
+      spdlog::error("the history could not record the stop: {}", failed.what());
+    }
     if (sim.vtk_every > 0) outputs.write_output_step();
     // What the steps that did complete cost, as a finished run reports it.
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

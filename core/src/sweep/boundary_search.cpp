@@ -18,17 +18,18 @@ std::string labelled(const char* prefix, double value) { return std::string(pref
 bool is_limit_cycle(const RunVerdict& r) { return r.kind == ResponseKind::limit_cycle; }
 // A run stopped before its end (a plugin's limit, a flow that diverged) left the small amplitudes
 // it started from: it is past the onset and beyond the band, and the boundary says when it rests
-// on one. Its growth rate up to the stop still places it on the growth curve; without one (a
-// record too short to have a trend) it carries no distance to the crossing.
+// on one. Its growth rate up to the stop still places it on the growth curve where it is one of a
+// run past the onset (zero or above); without one (a record too short to have a trend), or with a
+// negative one (a trend the stop cut short), it carries no distance to the crossing.
 bool is_stopped(const RunVerdict& r) { return r.kind == ResponseKind::stopped; }
 bool unbounded(const RunVerdict& r) { return r.kind == ResponseKind::growing || is_stopped(r); }
 // Ends of a bracket that carry no distance to the crossing: bisect rather than interpolate.
-bool off_the_growth_curve(const RunVerdict& r) { return is_limit_cycle(r) || (is_stopped(r) && !std::isfinite(r.growth)); }
+bool off_the_growth_curve(const RunVerdict& r) { return is_limit_cycle(r) || (is_stopped(r) && !(r.growth >= 0)); }
 bool usable(const RunVerdict& r) {
   return is_stopped(r) || (r.kind != ResponseKind::undetermined && std::isfinite(r.growth));
 }
 // Past the onset: a limit cycle, a stopped run, or a point of the smooth growth curve at or above zero.
-bool past_onset(const RunVerdict& r) { return off_the_growth_curve(r) || r.growth >= 0; }
+bool past_onset(const RunVerdict& r) { return is_stopped(r) || off_the_growth_curve(r) || r.growth >= 0; }
 bool narrow(double lo, double hi, double tolerance) { return hi - lo <= tolerance * std::abs(hi); }
 
 // Zero of the line through (lo, g_lo) and (hi, g_hi).
