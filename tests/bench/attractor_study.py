@@ -219,7 +219,9 @@ def report(a):
         steps = [history_state(d)[0] for d in (ds, dh)]
         if steps[0] < 1:
             continue
-        if steps[1] < 1:  # the high start has not run yet: the small start's row alone
+        # A high start that has not run, or has run fewer than 20 periods so far: the small
+        # start's row alone (a record that short is not yet one to classify with it).
+        if steps[1] < 20 * a.steps_per_period and not history_state(dh)[1]:
             dh = None
         walls = []
         for d in (ds, dh):
@@ -235,7 +237,15 @@ def report(a):
         band = "%.2f-%.2f" % (v["band"][0] / DEGREE, v["band"][1] / DEGREE) if "band" in v else ""
         if "second" in v:
             band += " and %.2f" % (v["second"] / DEGREE)
-        periods = "/".join("%.1f" % (s / a.steps_per_period) if s > 0 else "-" for s in steps)
+        wanted = a.periods * a.steps_per_period
+
+        def record_length(directory, n):
+            if directory is None or n <= 0:
+                return "-"
+            running = n < wanted and not history_state(directory)[1]
+            return "%.1f%s" % (n / a.steps_per_period, " (running)" if running else "")
+
+        periods = " / ".join(record_length(d, n) for d, n in zip((ds, dh), steps))
         peaks = " / ".join("%.2f-%.2f" % last_peaks(d, a.steps_per_period) if d else "-" for d in (ds, dh))
         v.setdefault("high", {"kind": "not run", "amplitude": float("nan"), "growth": float("nan")})
         def start(label):
