@@ -9,12 +9,18 @@ namespace {
 
 using namespace sloshwing::test;
 
+// Two periods of the wind-off section into `out`: a small history to plot.
+void run_free_vibration(const std::filesystem::path& out) {
+  const auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_free_vibration.toml") +
+                               " -q --no-progress --set simulation.periods=2 --set simulation.vtk_every=0 --out " +
+                               quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+}
+
 TEST(Viz, PlotHistoryWritesAPng) {
   const auto out = scratch_dir();
-  auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_free_vibration.toml") +
-                         " -q --no-progress --set simulation.periods=2 --set simulation.vtk_every=0 --out " +
-                         quote(out.string()));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_free_vibration(out));
+  CommandResult r;
   const auto png = out / "plot.png";
   r = run_shell("python3 " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_history.py") + " " +
                 quote((out / "history.h5").string()) + " -q structure/h -q structure/alpha -o " + quote(png.string()));
@@ -31,10 +37,8 @@ TEST(Viz, PlotHistoryWritesAPng) {
 
 TEST(Viz, PlotRunsUnderThePythonTheEnvironmentNames) {
   const auto out = scratch_dir();
-  auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_free_vibration.toml") +
-                         " -q --no-progress --set simulation.periods=2 --set simulation.vtk_every=0 --out " +
-                         quote(out.string()));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_free_vibration(out));
+  CommandResult r;
   // A Python that is not there: the analysis is printed, the plot is a warning naming it.
   r = run_shell("SLOSHWING_PYTHON=/nonexistent/python3 " + quote(SLOSHWING_EXE) + " analyze " +
                 quote((out / "history.h5").string()) + " --plot");

@@ -62,6 +62,15 @@ RunVerdict verdict(double v, double growth, double lco_from = INFINITY, double l
   return r;
 }
 
+// A run stopped before its end, with the growth rate its record had up to the stop (NaN: none).
+RunVerdict stopped_run(double growth) {
+  RunVerdict r;
+  r.kind = ResponseKind::stopped;
+  r.growth = growth;
+  r.problem = "stopped at 8 deg after 12 periods";
+  return r;
+}
+
 TEST(BoundarySearch, FindsTheCrossingOfASmoothGrowthCurve) {
   BoundaryOptions o;
   o.speed_low = 0.5;
@@ -117,14 +126,7 @@ TEST(BoundarySearch, StoppedRunsEndTheBandAndTheBoundarySaysItRestsOnThem) {
   o.speed_low = 0.5;
   o.speed_high = 1.5;
   o.tolerance = 0.005;
-  auto run = [](double v) {
-    if (v < 1.05) return verdict(v, -0.1, 0.8, 1.05);
-    RunVerdict r;
-    r.kind = ResponseKind::stopped;
-    r.growth = NAN;
-    r.problem = "stopped at 8 deg after 12 periods";
-    return r;
-  };
+  auto run = [](double v) { return v < 1.05 ? verdict(v, -0.1, 0.8, 1.05) : stopped_run(NAN); };
   const auto b = search_boundaries(run, o);
   ASSERT_TRUE(b.found) << b.problem;
   EXPECT_TRUE(b.soft);
@@ -140,13 +142,7 @@ TEST(BoundarySearch, AStoppedRunIsPastTheOnsetWhateverItsTrendBeforeTheStop) {
   o.speed_low = 0.5;
   o.speed_high = 1.5;
   o.tolerance = 0.005;
-  auto run = [](double v) {
-    if (v < 1.0) return verdict(v, -0.1);
-    RunVerdict r;
-    r.kind = ResponseKind::stopped;
-    r.growth = -0.05;
-    return r;
-  };
+  auto run = [](double v) { return v < 1.0 ? verdict(v, -0.1) : stopped_run(-0.05); };
   const auto b = search_boundaries(run, o);
   ASSERT_TRUE(b.found) << b.problem;
   EXPECT_LE(b.speed, 1.0 + 0.005);

@@ -202,15 +202,6 @@ void print_tank_acceleration(const std::string& history, double skip) {
     std::printf(" (the fuel stays pressed to the floor)\n");
 }
 
-// The reference period the history stores (2 pi / omega_alpha for pitch_plunge), NaN if none.
-double reference_period_of(const std::string& history) {
-  return io::read_history_file(history, [&] {
-    const io::Handle f = io::open_file(history, false);
-    return io::attribute_exists(f.get(), "reference_period") ? io::read_double_attribute(f.get(), "reference_period")
-                                                               : NAN;
-  });
-}
-
 // The step of the history's first row: 0, or later for a partial history (a run restarted into a
 // directory without the history of the steps before; attribute first_step of /history).
 long first_step_of(const std::string& history) {
@@ -223,7 +214,8 @@ long first_step_of(const std::string& history) {
   });
 }
 
-void print_lyapunov(const AnalysisCommands::Options& o, const analysis::QuantityResponse& q) {
+// `period`: the history's reference period (NaN when it has none).
+void print_lyapunov(const AnalysisCommands::Options& o, const analysis::QuantityResponse& q, double period) {
   // On the response after the transient, with the history's own (uniform) step.
   analysis::LyapunovOptions l;
   l.embedding_dimension = o.embedding;
@@ -240,7 +232,6 @@ void print_lyapunov(const AnalysisCommands::Options& o, const analysis::Quantity
   }
   // The paper's unit of time is tau = omega_alpha t (its figures' time axis), so per unit tau the
   // exponent is the one per second over omega_alpha = 2 pi / reference period.
-  const double period = reference_period_of(o.history);
   std::printf("%.6g 1/s", e.exponent);
   if (std::isfinite(period)) std::printf(" = %.4g per unit tau = omega_alpha t", e.exponent * period / (2 * std::numbers::pi));
   std::printf("; %s\n", e.verdict.c_str());
@@ -297,7 +288,7 @@ int analyze(const AnalysisCommands::Options& o) {
   if (!o.high_start.empty()) print_attractors(summary, analysis::analyze_history(o.high_start, r));
   for (const auto& q : summary.quantities) print_spectrum(q);
   print_tank_acceleration(o.history, o.skip);
-  if (o.lyapunov) print_lyapunov(o, summary.quantities.front());
+  if (o.lyapunov) print_lyapunov(o, summary.quantities.front(), summary.reference_period);
   if (o.plot) {
     run_viz_script("plot_history.py", {o.history}, "analyze --plot");
     run_viz_script("plot_phase.py", {o.history, "--skip", sweep::format_value(o.skip)}, "analyze --plot");
