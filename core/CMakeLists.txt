@@ -19,6 +19,7 @@ add_library(sloshwing_kernel STATIC
   src/coupling/iqn_ils.cpp
   src/coupling/relaxation.cpp
   src/coupling/convergence.cpp
+  src/coupling/fuel_between_passes.cpp
   src/coupling/predictor.cpp
   src/coupling/scheduler.cpp
   src/io/hdf5_handle.cpp

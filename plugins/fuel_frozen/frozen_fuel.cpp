@@ -1,10 +1,11 @@
 // Fuel plugin "fuel_frozen": the fuel at rest in its tank (any shape the tank reader knows: the
-// liquid below the level, or a column), moving rigidly with the body (rigid_fuel.hpp). It has no state of its own: its load follows from the body's motion,
-// including the acceleration, so in a coupled run it acts as added mass, static imbalance and
-// inertia of the section, plus the fuel's weight.
+// liquid below the level, or a column), moving rigidly with the body (toolkit/rigid_fuel_loads.hpp).
+// It has no state of its own: its load follows from the body's motion, including the
+// acceleration, so in a coupled run it acts as added mass, static imbalance and inertia of the
+// section, plus the fuel's weight.
 //
 // Keys: the tank and its fill as every fuel plugin reads them (sloshwing/toolkit/fuel_tank.hpp).
-#include "rigid_fuel.hpp"
+#include <sloshwing/toolkit/rigid_fuel_loads.hpp>
 
 #include <sloshwing/sloshwing.hpp>
 #include <sloshwing/toolkit/fuel_tank.hpp>

@@ -1,8 +1,11 @@
-// A fuelled scene restarted from a restart file continues bit for bit with the quasi-Newton
-// coupling that keeps the columns of earlier steps (cases/isogai_fuel_internal_40.toml keeps 4):
-// the columns are in the restart file (/relaxation_columns), so the restarted coupling iterates
-// as the uninterrupted one. The scene is coarsened to keep the test short: SPH dx 12 cm, a
-// 64 x 24 Euler grid (wall spacing 0.01, far field at 8 chords) started from the free stream, 20 steps, the restart at step 10.
+// A fuelled scene restarted from a restart file continues bit for bit with what the coupling
+// carries from step to step: the quasi-Newton columns of earlier steps
+// (cases/isogai_fuel_internal_40.toml keeps 4; /relaxation_columns) and, with
+// [coupling] fuel_in_iterations = "rigid_inertia", the fuel's estimate between passes (its fitted
+// response and the last committed step it extrapolates from; /fuel_estimates), so the restarted
+// coupling iterates as the uninterrupted one. The scene is coarsened to keep the test short: SPH
+// dx 12 cm, a 64 x 24 Euler grid (wall spacing 0.01, far field at 8 chords) started from the free
+// stream, 20 steps, the restart at step 10.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -14,14 +17,14 @@ namespace {
 using namespace sloshwing::test;
 namespace fs = std::filesystem;
 
-TEST(FuelledRestart, ContinuesBitForBitWithTheQuasiNewtonColumnsOfEarlierSteps) {
+void expect_restart_continues_bit_for_bit(const std::string& extra_sets) {
   const auto out = scratch_dir();
   const fs::path whole = out / "whole", resumed = out / "resumed";
   const std::string sets =
       " -q --no-progress --set simulation.periods=0.5 --set simulation.restart_every=10 --set simulation.vtk_every=0"
       " --set reference.mach=0.825 --set fuel.fuel_sph.dx=0.12 --set aerodynamics.cells_around=64"
       " --set aerodynamics.cells_normal=24 --set aerodynamics.far_field_radius_chords=8"
-      " --set aerodynamics.wall_spacing_chords=0.01 --set 'aerodynamics.initial=\"free_stream\"'";
+      " --set aerodynamics.wall_spacing_chords=0.01 --set 'aerodynamics.initial=\"free_stream\"'" + extra_sets;
   const std::string case_file = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_fuel_internal_40.toml");
   const auto first = run_sloshwing("run " + case_file + " --out " + quote(whole.string()) + sets);
   ASSERT_EQ(first.exit_code, 0) << first.output;
@@ -36,6 +39,14 @@ TEST(FuelledRestart, ContinuesBitForBitWithTheQuasiNewtonColumnsOfEarlierSteps) 
   for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << "motion value " << k;
   EXPECT_EQ(read_h5_doubles(whole / "history.h5", "/history/iterations"),
             read_h5_doubles(resumed / "history.h5", "/history/iterations"));
+}
+
+TEST(FuelledRestart, ContinuesBitForBitWithTheQuasiNewtonColumnsOfEarlierSteps) {
+  expect_restart_continues_bit_for_bit("");
+}
+
+TEST(FuelledRestart, ContinuesBitForBitWithTheFuelEstimatedBetweenPasses) {
+  expect_restart_continues_bit_for_bit(" --set 'coupling.fuel_in_iterations=\"rigid_inertia\"'");
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // a rectangular tank against linear sloshing theory and against an independent finite-difference
 // solution, the frozen fuel's rigid-body properties and loads against the SDK's kinematics, and
 // the sloshing tank's loads when the liquid follows the tank quasi-statically.
-#include "fuel_frozen/rigid_fuel.hpp"
+#include <sloshwing/toolkit/rigid_fuel_loads.hpp>
 #include "fuel_pendulum/rectangular_tank_modes.hpp"
 #include "fuel_pendulum/sloshing_tank.hpp"
 
@@ -19,7 +19,6 @@
 namespace {
 
 namespace fp = sloshwing::fuel_pendulum;
-namespace ff = sloshwing::fuel_frozen;
 constexpr double g = 9.80665, pi = std::numbers::pi;
 
 // ---- equivalent mechanical model --------------------------------------------------------------
@@ -159,7 +158,7 @@ TEST(FrozenFuel, TheLiquidIsARectangleOnTheTankFloor) {
 
 TEST(FrozenFuel, AtRestTheLoadIsTheWeightAtTheCentreOfMass) {
   const auto f = frozen_fuel_of_the_tank();
-  const auto l = ff::rigid_fuel_loads(f, sloshwing::Motion{}, g);
+  const auto l = sloshwing::rigid_fuel_loads(f, sloshwing::Motion{}, g);
   EXPECT_EQ(l.fx, 0.0);
   EXPECT_DOUBLE_EQ(l.fy, -f.mass * g);
   EXPECT_DOUBLE_EQ(l.mz, f.mass * g * f.x);  // nose-up positive: weight behind the reference point (x > 0)
@@ -201,7 +200,7 @@ TEST(FrozenFuel, LoadsAreMinusTheRateOfChangeOfMomentumPlusTheWeight) {
   // M = (torque of the weight about the origin - dH/dt) - (moment of F about the origin at r_ref).
   const double Fx = -dPx, Fy = -f.mass * g - dPy;
   const double Mz = sloshwing::moment_about(cg.x, cg.y, 0.0, -f.mass * g) - dH - sloshwing::moment_about(m.x, m.y, Fx, Fy);
-  const auto l = ff::rigid_fuel_loads(f, m, g);
+  const auto l = sloshwing::rigid_fuel_loads(f, m, g);
   EXPECT_NEAR(l.fx, Fx, 1e-6 * std::abs(Fx));
   EXPECT_NEAR(l.fy, Fy, 1e-6 * std::abs(Fy));
   EXPECT_NEAR(l.mz, Mz, 1e-6 * std::abs(Mz));

@@ -68,6 +68,10 @@ CouplingSettings read_coupling(const Params* table) {
                                       : Predictor::constant;
   s.measure = p.get_choice_or("measure", {"paper", "interface"}, "paper") == "interface" ? ConvergenceMeasureKind::interface
                                                                                        : ConvergenceMeasureKind::paper;
+  if (p.get_choice_or("fuel_in_iterations", {"full", "rigid_inertia"}, "full") == "rigid_inertia") {
+    s.fuel_in_iterations = FuelInIterations::rigid_inertia;
+    s.fuel_in_iterations_where = p.where("fuel_in_iterations");
+  }
   p.reject_unused("[coupling]");
   return s;
 }

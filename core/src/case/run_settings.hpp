@@ -41,6 +41,10 @@ enum class Predictor { constant, linear, quadratic, structure };
 // (the paper's measure: the SPH densities), or its loads (the interface alone, which is what the
 // structure sees; a model's internal state may still be moving where its loads have settled).
 enum class ConvergenceMeasureKind { paper, interface };
+// What a fuel's load is in the coupling iterations after a step's first (coupling/fuel_between_passes.hpp):
+// its solver's pass every time, or held from its last pass and moved by the rigid fuel's change,
+// with a pass again to confirm once the iterations converge.
+enum class FuelInIterations { full, rigid_inertia };
 
 struct CouplingSettings {
   std::int64_t max_iterations = 50;
@@ -63,6 +67,8 @@ struct CouplingSettings {
   bool fail_on_max_iterations = false;
   Predictor predictor = Predictor::quadratic;  // coupling/predictor.hpp says which to choose
   ConvergenceMeasureKind measure = ConvergenceMeasureKind::paper;
+  FuelInIterations fuel_in_iterations = FuelInIterations::full;
+  SourceLocation fuel_in_iterations_where;  // the key's line, for a fuel that cannot do without passes
 };
 
 struct RoleSelection {

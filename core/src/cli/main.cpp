@@ -94,11 +94,17 @@ void print_trial_steps(Scheduler& scheduler, const TimeGrid& grid, long trial_st
   const long n = std::min(trial_steps, grid.steps);
   if (n < 1) return;  // a case of no steps has no run time to estimate
   const auto start = std::chrono::steady_clock::now();
-  long iterations = 0;
-  for (long k = 0; k < n; ++k) iterations += scheduler.step(grid.dt).iterations;
+  long iterations = 0, fuel_passes = 0;
+  for (long k = 0; k < n; ++k) {
+    const StepReport r = scheduler.step(grid.dt);
+    iterations += r.iterations;
+    fuel_passes += r.fuel_passes;
+  }
   const double each = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / double(n);
-  std::printf("  %ld trial steps: %.3g s each, %.2f coupling iterations per step\n", n, each,
+  std::printf("  %ld trial steps: %.3g s each, %.2f coupling iterations per step", n, each,
               double(iterations) / double(n));
+  if (fuel_passes > 0) std::printf(", %.2f fuel passes per step", double(fuel_passes) / double(n));
+  std::printf("\n");
   std::printf("  rough run time %s (initialisation %s and %ld steps at that rate; the coupling iterations per step "
               "change as the motion grows, outputs not counted)\n",
               format_duration(initialisation + each * double(grid.steps)).c_str(), format_duration(initialisation).c_str(),

@@ -25,6 +25,11 @@ class Acceleration {
   // group scales (relaxation.hpp) and whether this is the step's first iteration.
   virtual MotionVector next(const MotionVector& g, const MotionVector& r, const MotionVector& residual,
                             const MotionVector& scale, bool first) = 0;
+  // The fixed-point function has changed by an offset since the last call (a fuel's pass moved
+  // the estimate its load had between passes): the next call takes no difference with the one
+  // before it, while what was learnt of the function's slope (IQN-ILS's columns, Aitken's
+  // factor) stands.
+  virtual void forget_previous() {}
   // The step has converged (or reached its cap) and is committed.
   virtual void end_step() {}
   // The relaxation factor of the last iteration (1 where there is none).

@@ -13,6 +13,7 @@ class Aitken : public Acceleration {
   void restart() override;
   MotionVector next(const MotionVector& g, const MotionVector& r, const MotionVector& residual, const MotionVector& scale,
                     bool first) override;
+  void forget_previous() override { have_previous_ = false; }
   void end_step() override;
   double omega() const override { return omega_; }
   double carried_factor() const override { return carried_; }

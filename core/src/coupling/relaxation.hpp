@@ -30,6 +30,8 @@ class Relaxation {
 
   // Call at the start of each time step.
   void restart();
+  // The function changed by an offset since the last next() (see Acceleration::forget_previous).
+  void forget_previous() { acceleration_->forget_previous(); }
   // Call when a step has converged: what the acceleration learnt carries over to the next steps.
   void end_step() { acceleration_->end_step(); }
   // The factor the next step starts from (0: the case's), for restart files.

@@ -32,9 +32,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads) {
+void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads,
+                                    const std::vector<bool>& passes) {
   const auto phase = std::chrono::steady_clock::now();
   auto advance = [&](std::size_t i) {
+    if (!passes[i]) return;
     const auto start = std::chrono::steady_clock::now();
     loads[i] = attributed_to(role_name(models_[i].role), [&] { return models_[i].model->advance(steps[i]); });
     cost_.models[i] += seconds_since(start);
@@ -68,7 +70,20 @@ Scheduler::Scheduler(std::shared_ptr<Structure> structure, std::string structure
   cost_.side_by_side = settings_.load_models_side_by_side && models_.size() > 1;
   std::vector<std::string> names;
   const char* what = settings_.measure == ConvergenceMeasureKind::interface ? " loads" : " quantities";
-  for (const auto& m : models_) names.push_back(std::string(role_name(m.role)) + " " + m.name + what);
+  between_passes_.reserve(models_.size());
+  for (const auto& m : models_) {
+    std::optional<FuelBetweenPasses> between;
+    if (settings_.fuel_in_iterations == FuelInIterations::rigid_inertia && m.subcycled()) {
+      if (!m.at_rest.known())
+        throw InputError(settings_.fuel_in_iterations_where, "[coupling] fuel_in_iterations",
+                         "\"rigid_inertia\" needs the fuel's mass at rest, which " + m.who() +
+                             " does not report (Fuel::mass_at_rest); use \"full\"");
+      between.emplace(m.at_rest, m.gravity);
+    }
+    const bool loads_measured = between || settings_.measure == ConvergenceMeasureKind::interface;
+    names.push_back(std::string(role_name(m.role)) + " " + m.name + (loads_measured ? " loads" : what));
+    between_passes_.push_back(std::move(between));
+  }
   convergence_.name_model_quantities(names);
 }
 
@@ -82,11 +97,12 @@ void Scheduler::initialize() {
   for (int round = 1; round <= rounds; ++round) {
     Loads total;
     committed_ = CommittedState{};
-    for (auto& m : models_) {
+    for (std::size_t i = 0; i < models_.size(); ++i) {
+      auto& m = models_[i];
       const Loads l = m.model->initialize(m0);
       if (!l.finite()) throw Unstable(m.who() + " gave non-finite initial loads: " + describe(l));
       committed_.model_loads.push_back(l);
-      committed_.model_quantities.push_back(measured_quantities(m, l));
+      committed_.model_quantities.push_back(measured_quantities(i, l));
       total += l;
     }
     const Motion next = structure_->initialize(total);
@@ -106,14 +122,30 @@ void Scheduler::resume(const CommittedState& state) {
   committed_ = state;
   committed_.model_quantities.clear();
   for (std::size_t i = 0; i < models_.size(); ++i)
-    committed_.model_quantities.push_back(measured_quantities(models_[i], state.model_loads[i]));
+    committed_.model_quantities.push_back(measured_quantities(i, state.model_loads[i]));
   relaxation_.set_carried(state.relaxation);
   relaxation_.load_columns(state.relaxation_columns);
+  // A restart file without the estimates (written by a run of fuel_in_iterations = "full")
+  // starts them afresh: a pass at each of the next two steps' first iterations.
+  if (state.fuel_estimates.empty()) return;
+  std::size_t at = 0;
+  for (auto& b : between_passes_) {
+    if (!b) continue;
+    const std::size_t n = FuelBetweenPasses::kStateSize;
+    if (at + n > state.fuel_estimates.size() ||
+        !b->set_state(std::vector<double>(state.fuel_estimates.begin() + long(at), state.fuel_estimates.begin() + long(at + n))))
+      throw InputError("the restart file's fuel estimates (/fuel_estimates) do not fit the case's fuels");
+    at += n;
+  }
+  if (at != state.fuel_estimates.size())
+    throw InputError("the restart file's fuel estimates (/fuel_estimates) do not fit the case's fuels");
 }
 
-std::vector<double> Scheduler::measured_quantities(const CoupledLoadModel& m, const Loads& loads) const {
-  if (settings_.measure == ConvergenceMeasureKind::interface) return {loads.fx, loads.fy, loads.mz};
-  return m.model->convergence_quantities();
+std::vector<double> Scheduler::measured_quantities(std::size_t i, const Loads& loads) const {
+  // A fuel estimated between its passes is measured by its loads: what a pass must confirm is the
+  // estimate the structure moved under (its own quantities do not change between passes).
+  if (between_passes_[i] || settings_.measure == ConvergenceMeasureKind::interface) return {loads.fx, loads.fy, loads.mz};
+  return models_[i].model->convergence_quantities();
 }
 
 Loads Scheduler::total_loads() const {
@@ -184,22 +216,44 @@ StepReport Scheduler::step(double dt) {
   std::vector<Loads> loads(models_.size());
   std::vector<std::vector<double>> previous_quantities = committed_.model_quantities;
 
+  // With fuel_in_iterations = "rigid_inertia" a fuel passes in the step's first iteration and then
+  // only to confirm what the others converged on (fuel_between_passes.hpp); every other model, and
+  // every model otherwise, passes in every iteration.
+  bool confirming = false;
+  for (std::size_t i = 0; i < models_.size(); ++i)
+    if (between_passes_[i]) between_passes_[i]->start_step(committed_.motion, committed_.model_loads[i]);
   for (int k = 1;; ++k) {
+    const bool confirm = confirming;
+    confirming = false;
     Loads total;
     std::vector<std::vector<double>> quantity_changes;
     std::vector<Step> steps;
-    for (const auto& m : models_) steps.push_back(Step{t, dt, committed_.motion, guess, m.subcycled() ? report.fuel_substeps : 1});
-    advance_load_models(steps, loads);
+    std::vector<bool> passes(models_.size());
+    bool all_passed = true;
+    for (std::size_t i = 0; i < models_.size(); ++i) {
+      passes[i] = confirm || !between_passes_[i] || (k == 1 && !between_passes_[i]->estimates_before_pass());
+      all_passed = all_passed && passes[i];
+      steps.push_back(Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
+    }
+    advance_load_models(steps, loads, passes);
+    bool fuel_passed = false;
     for (std::size_t i = 0; i < models_.size(); ++i) {
       auto& m = models_[i];
+      if (!passes[i]) {
+        loads[i] = between_passes_[i]->loads(guess);
+      } else {
+        fuel_passed = fuel_passed || m.subcycled();
+        if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
+      }
       if (!loads[i].finite())
         throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
                        " (" + describe(loads[i]) + ")");
       total += loads[i];
-      auto q = measured_quantities(m, loads[i]);
+      auto q = measured_quantities(i, loads[i]);
       quantity_changes.push_back(difference(q, previous_quantities[i], m.who()));
       previous_quantities[i] = std::move(q);
     }
+    if (fuel_passed) ++report.fuel_passes;
     const auto structure_start = std::chrono::steady_clock::now();
     result = attributed_to("structure", [&] { return structure_->advance(t, dt, total); });
     cost_.structure += seconds_since(structure_start);
@@ -212,9 +266,17 @@ StepReport Scheduler::step(double dt) {
     convergence_.record(guess, result, quantity_changes);
     report.residual = convergence_.residual();
     log_.debug("step " + std::to_string(committed_.step + 1) + " iteration " + std::to_string(k) +
-               ": residual " + std::to_string(report.residual) + " (" + convergence_.worst_group() + ")");
-    if (convergence_.converged()) break;
-    if (k >= settings_.max_iterations) {
+               (all_passed ? "" : " (fuel estimated)") + ": residual " + std::to_string(report.residual) + " (" +
+               convergence_.worst_group() + ")");
+    // A step ends on an iteration in which every model passed, so that what is committed is the
+    // plugins' own answer to the last guess: converging on the estimate calls for a pass at the
+    // same guess; so does reaching the iteration cap on it.
+    if (convergence_.converged() || k >= settings_.max_iterations) {
+      if (!all_passed) {
+        confirming = true;
+        continue;
+      }
+      if (convergence_.converged()) break;
       report.converged = false;
       ++not_converged_;
       std::ostringstream s;
@@ -225,6 +287,8 @@ StepReport Scheduler::step(double dt) {
       log_.warn(s.str());
       break;
     }
+    // A pass that did not confirm the estimate moved it: the iterations go on from here.
+    if (confirm) relaxation_.forget_previous();
     guess = relaxation_.next(guess, result);
   }
 
@@ -239,6 +303,12 @@ StepReport Scheduler::step(double dt) {
   committed_.model_quantities = previous_quantities;
   committed_.relaxation = relaxation_.carried();
   committed_.relaxation_columns = relaxation_.saved_columns();
+  committed_.fuel_estimates.clear();
+  for (const auto& b : between_passes_)
+    if (b) {
+      const auto v = b->state();
+      committed_.fuel_estimates.insert(committed_.fuel_estimates.end(), v.begin(), v.end());
+    }
   cost_.total += seconds_since(step_start);
   return report;
 }

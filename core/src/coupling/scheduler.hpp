@@ -5,6 +5,7 @@
 // measure the change, relax — until the change has converged; then commit every plugin.
 #include "case/run_settings.hpp"
 #include "coupling/convergence.hpp"
+#include "coupling/fuel_between_passes.hpp"
 #include "coupling/relaxation.hpp"
 
 #include <sloshwing/plugin.hpp>
@@ -20,6 +21,10 @@ struct CoupledLoadModel {
   Role role;         // aerodynamics or fuel
   std::string name;  // the plugin's name
   std::shared_ptr<LoadModel> model;
+  // A fuel's fuel at rest (Fuel::mass_at_rest; NaN mass when not reported) and gravity, for its
+  // load between passes ([coupling] fuel_in_iterations = "rigid_inertia").
+  MassProperties at_rest{NAN, 0, 0, 0, 0};
+  double gravity = 0;
   // A Fuel takes substeps ([coupling] fuel_substeps or from its stable_dt); other load models one.
   bool subcycled() const { return role == Role::fuel; }
   // "fuel plugin 'fuel_sph'", for messages.
@@ -31,6 +36,7 @@ struct StepReport {
   double residual = 0;
   bool converged = true;
   int fuel_substeps = 1;
+  int fuel_passes = 0;  // advance calls of the fuel (the first fuel's) in this step
 };
 
 // Wall time spent in each part of the coupled steps so far [s].
@@ -51,6 +57,9 @@ struct CommittedState {
   std::vector<std::vector<double>> model_quantities;
   double relaxation = 0;           // Aitken factor the next step starts from (0: the case's)
   std::vector<double> relaxation_columns;  // IQN-ILS columns kept for the next steps (Relaxation::saved_columns)
+  // What each fuel's estimate between passes carries (FuelBetweenPasses::state, concatenated in
+  // the models' order; empty without fuel_in_iterations = "rigid_inertia").
+  std::vector<double> fuel_estimates;
   // The total loads of the step before the committed one, for the structure predictor (none at
   // the first step, nor after a restart from a file that lacks them).
   std::optional<Loads> previous_loads;
@@ -79,9 +88,9 @@ class Scheduler {
   Loads total_loads() const;
   const std::vector<CoupledLoadModel>& models() const { return models_; }
   const Structure& structure() const { return *structure_; }
-  // What the convergence measure compares of load model m besides the motion ([coupling] measure):
-  // its own quantities, or its loads.
-  std::vector<double> measured_quantities(const CoupledLoadModel& m, const Loads& loads) const;
+  // What the convergence measure compares of load model i besides the motion ([coupling] measure):
+  // its own quantities, or its loads (always its loads when it is estimated between passes).
+  std::vector<double> measured_quantities(std::size_t i, const Loads& loads) const;
   long steps_not_converged() const { return not_converged_; }
   const CostBreakdown& cost() const { return cost_; }
   // Substeps a subcycled (fuel) model takes per step of size dt: [coupling] fuel_substeps, or
@@ -91,8 +100,8 @@ class Scheduler {
  private:
   Motion predict(double dt);
   // Every load model's trial step under `guess`, in turn or side by side; loads[i] and the time
-  // each took.
-  void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads);
+  // each took. Models with passes[i] false are not advanced (their load is estimated instead).
+  void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads, const std::vector<bool>& passes);
 
   std::shared_ptr<Structure> structure_;
   std::string structure_name_;
@@ -104,6 +113,9 @@ class Scheduler {
   CommittedState committed_;
   long not_converged_ = 0;
   CostBreakdown cost_;
+  // Per load model: how its load is estimated between its passes, for the fuels when [coupling]
+  // fuel_in_iterations = "rigid_inertia" (empty: it passes in every iteration).
+  std::vector<std::optional<FuelBetweenPasses>> between_passes_;
 };
 
 }  // namespace sloshwing

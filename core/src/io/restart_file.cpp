@@ -59,6 +59,7 @@ void write_contents(hid_t file, const RestartData& data, const std::filesystem::
   write_scalar(file, "relaxation", data.relaxation);
   if (data.previous_loads) write_vector(file, "previous_loads", loads_vector(*data.previous_loads));
   if (!data.relaxation_columns.empty()) write_vector(file, "relaxation_columns", data.relaxation_columns);
+  if (!data.fuel_estimates.empty()) write_vector(file, "fuel_estimates", data.fuel_estimates);
   {
     Handle g = create_group(file, "role_loads");
     for (const auto& [role, l] : data.role_loads) {
@@ -150,6 +151,7 @@ RestartData read_restart_contents(const std::filesystem::path& path) {
   if (link_exists(f, "relaxation")) data.relaxation = read_double_scalar(f, "relaxation");
   if (link_exists(f, "previous_loads")) data.previous_loads = read_loads(f, "previous_loads", path);
   if (link_exists(f, "relaxation_columns")) data.relaxation_columns = read_doubles(f, "relaxation_columns");
+  if (link_exists(f, "fuel_estimates")) data.fuel_estimates = read_doubles(f, "fuel_estimates");
   {
     Handle g = open_group(f, "role_loads");
     for (const auto& role : child_names(g.get())) data.role_loads[role] = read_loads(g.get(), role, path);

@@ -14,6 +14,9 @@
 //   /relaxation_columns                float64 (n)   IQN-ILS columns kept for the next steps, as
 //                                                    Relaxation::saved_columns flattens them (absent
 //                                                    without any, and in older files)
+//   /fuel_estimates                    float64 (n)   the fuels' estimates between passes
+//                                                    ([coupling] fuel_in_iterations =
+//                                                    "rigid_inertia"; absent otherwise)
 //   /plugins                           group; one string attribute per role = plugin name
 //   /states/<role>/reals/<name>        float64 (n)   StateStore::put arrays (n may be 0)
 //   /states/<role>/integers/<name>     int64   (n)   StateStore::put_integers arrays (n may be 0)
@@ -44,6 +47,7 @@ struct RestartData {
   std::string case_text;
   double relaxation = 0;   // the coupling's carried Aitken factor (0: none; absent in older files)
   std::vector<double> relaxation_columns;  // IQN-ILS columns kept (empty: none)
+  std::vector<double> fuel_estimates;      // the fuels' estimates between passes (empty: none)
   // Total loads of the step before the committed one (the structure predictor's second point).
   std::optional<sloshwing::Loads> previous_loads;
 };

@@ -85,6 +85,9 @@ class RunOutputs {
       p.object->scalars(sink);
     }
     row.scalars["coupling"]["fuel_substeps"] = report.fuel_substeps;
+    // How often the fuel's solver ran in the step ([coupling] fuel_in_iterations), for fuelled scenes.
+    for (const auto& m : models)
+      if (m.subcycled()) row.scalars["coupling"]["fuel_passes"] = report.fuel_passes;
     history_->append(row);
   }
 
@@ -330,6 +333,7 @@ io::RestartData committed_restart_data(const Scheduler& scheduler) {
   data.motion = c.motion;
   data.relaxation = c.relaxation;
   data.relaxation_columns = c.relaxation_columns;
+  data.fuel_estimates = c.fuel_estimates;
   data.previous_loads = c.previous_loads;
   data.loads = scheduler.total_loads();
   const auto models = scheduler.models();
@@ -344,6 +348,7 @@ CommittedState committed_state(const io::RestartData& data, const Scheduler& sch
   state.motion = data.motion;
   state.relaxation = data.relaxation;
   state.relaxation_columns = data.relaxation_columns;
+  state.fuel_estimates = data.fuel_estimates;
   state.previous_loads = data.previous_loads;
   for (const auto& m : scheduler.models()) state.model_loads.push_back(data.role_loads.at(role_name(m.role)));
   return state;

@@ -15,9 +15,13 @@ std::shared_ptr<Structure> Scene::structure() const {
 
 std::vector<CoupledLoadModel> Scene::load_models() const {
   std::vector<CoupledLoadModel> models;
+  std::size_t fuels = 0;
   for (const auto& p : plugins) {
     if (p.role == Role::structure) continue;
-    models.push_back({p.role, p.name, std::dynamic_pointer_cast<LoadModel>(p.object)});
+    CoupledLoadModel m{p.role, p.name, std::dynamic_pointer_cast<LoadModel>(p.object)};
+    if (p.role == Role::fuel && fuels < fuel_at_rest.size()) m.at_rest = fuel_at_rest[fuels++];
+    m.gravity = settings.reference.gravity;
+    models.push_back(std::move(m));
   }
   return models;
 }

@@ -1,13 +1,15 @@
 #pragma once
-// Fuel that moves as one rigid body with the tank, and the load it puts on the structure: minus
-// the rate of change of its momentum and angular momentum, plus its weight,
+// Toolkit (not part of the versioned interface): fuel that moves as one rigid body with the tank,
+// and the load it puts on the structure (the fuel_frozen plugin's model, and the core's estimate of
+// how a fuel's load follows the motion between two of its passes in a coupled step): minus the
+// rate of change of its momentum and angular momentum, plus its weight,
 //   F = m (g_vec - a_cg),   M = r_cg x F - I_cg alpha   (about the body's reference point),
 // with a_cg = a_ref + alpha x r_cg - omega^2 r_cg for the rotated arm r_cg. Exact rigid-body
 // kinematics: no small-angle approximation.
 #include <sloshwing/mass.hpp>
 #include <sloshwing/motion.hpp>
 
-namespace sloshwing::fuel_frozen {
+namespace sloshwing {
 
 // The load of the rigid fuel `f` (its mass properties in body coordinates) on the structure at
 // motion m, gravity g acting in -y.
@@ -21,4 +23,4 @@ inline Loads rigid_fuel_loads(const MassProperties& f, const Motion& m, double g
   return l;
 }
 
-}  // namespace sloshwing::fuel_frozen
+}  // namespace sloshwing

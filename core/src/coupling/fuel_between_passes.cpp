@@ -1,0 +1,134 @@
+#include "coupling/fuel_between_passes.hpp"
+
+#include <sloshwing/toolkit/rigid_fuel_loads.hpp>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sloshwing {
+namespace {
+// The fit's sums are multiplied by this before each new pair of passes is added: the response
+// changes with the slosh, so the fit follows the last ten or so pairs.
+constexpr double kForget = 0.9;
+// Weight of the rigid response in the fit, against pairs scaled to unit weight.
+constexpr double kRidge = 1e-9;
+
+std::array<double, 3> components(const Loads& l) { return {l.fx, l.fy, l.mz}; }
+}  // namespace
+
+void FuelBetweenPasses::start_step(const Motion& committed, const Loads& committed_loads) {
+  // The step's load is that of its last pass, made at the last guess of the end motion, which the
+  // committed motion differs from by up to the coupling tolerance: the pair extrapolated is that
+  // guess and its load.
+  committed_motion_[1] = committed_motion_[0];
+  committed_loads_[1] = committed_loads_[0];
+  committed_motion_[0] = passes_this_step_ > 0 ? pass_end_ : committed;
+  committed_loads_[0] = committed_loads;
+  passes_this_step_ = 0;
+  committed_seen_ = std::min(committed_seen_ + 1, 2);
+  if (!estimates_before_pass()) return;
+  const auto m0 = committed_motion_[0].as_array(), m1 = committed_motion_[1].as_array();
+  std::array<double, Motion::size> m{};
+  for (int i = 0; i < Motion::size; ++i) m[i] = 2 * m0[i] - m1[i];
+  const auto f0 = components(committed_loads_[0]), f1 = components(committed_loads_[1]);
+  pass_loads_ = {2 * f0[0] - f1[0], 2 * f0[1] - f1[1], 2 * f0[2] - f1[2]};
+  pass_rigid_ = rigid_fuel_loads(fuel_, Motion::from_array(m), gravity_);
+}
+
+void FuelBetweenPasses::passed(const Motion& end, const Loads& loads) {
+  const Loads rigid = rigid_fuel_loads(fuel_, end, gravity_);
+  if (passes_this_step_ > 0) {
+    const auto f = components(loads), f0 = components(pass_loads_), r = components(rigid), r0 = components(pass_rigid_);
+    std::array<double, 3> df{}, dr{};
+    bool finite = true;
+    for (int c = 0; c < 3; ++c) {
+      df[c] = f[c] - f0[c];
+      dr[c] = r[c] - r0[c];
+      finite = finite && std::isfinite(df[c]) && std::isfinite(dr[c]);
+    }
+    if (finite) {
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          fitted_cross_[a][b] = kForget * fitted_cross_[a][b] + df[a] * dr[b];
+          fitted_square_[a][b] = kForget * fitted_square_[a][b] + dr[a] * dr[b];
+        }
+      fit();
+    }
+  }
+  ++passes_this_step_;
+  pass_loads_ = loads;
+  pass_rigid_ = rigid;
+  pass_end_ = end;
+}
+
+void FuelBetweenPasses::fit() {
+  // B = C A^-1 over the features scaled to unit weight, with a small ridge towards the rigid
+  // response (B = I) where the pairs carry no information (a component the motion never changed).
+  Eigen::Matrix3d a, c;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      a(i, j) = fitted_square_[i][j];
+      c(i, j) = fitted_cross_[i][j];
+    }
+  Eigen::Vector3d scale;
+  for (int i = 0; i < 3; ++i) scale(i) = a(i, i) > 0 ? 1 / std::sqrt(a(i, i)) : 1.0;
+  const Eigen::Matrix3d as = scale.asDiagonal() * a * scale.asDiagonal() + kRidge * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d cs = c * scale.asDiagonal() + kRidge * Eigen::Matrix3d(scale.cwiseInverse().asDiagonal());
+  const Eigen::Matrix3d b = cs * as.inverse() * scale.asDiagonal();
+  if (!b.allFinite()) return;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) response_[i][j] = b(i, j);
+}
+
+std::array<double, 3> FuelBetweenPasses::response_to(const std::array<double, 3>& rigid_change) const {
+  std::array<double, 3> out{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out[i] += response_[i][j] * rigid_change[j];
+  return out;
+}
+
+Loads FuelBetweenPasses::loads(const Motion& end) const {
+  const auto rigid = components(rigid_fuel_loads(fuel_, end, gravity_)), rigid0 = components(pass_rigid_);
+  const auto change = response_to({rigid[0] - rigid0[0], rigid[1] - rigid0[1], rigid[2] - rigid0[2]});
+  return {pass_loads_.fx + change[0], pass_loads_.fy + change[1], pass_loads_.mz + change[2]};
+}
+
+std::vector<double> FuelBetweenPasses::state() const {
+  std::vector<double> v{double(committed_seen_), double(passes_this_step_ > 0 ? 1 : 0)};
+  for (const Motion& m : {committed_motion_[0], pass_end_}) {
+    const auto a = m.as_array();
+    v.insert(v.end(), a.begin(), a.end());
+  }
+  const auto f = components(committed_loads_[0]);
+  v.insert(v.end(), f.begin(), f.end());
+  for (const auto& row : fitted_cross_) v.insert(v.end(), row.begin(), row.end());
+  for (const auto& row : fitted_square_) v.insert(v.end(), row.begin(), row.end());
+  return v;
+}
+
+bool FuelBetweenPasses::set_state(const std::vector<double>& v) {
+  if (v.size() != kStateSize || !(v[0] == 0 || v[0] == 1 || v[0] == 2) || !(v[1] == 0 || v[1] == 1)) return false;
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  committed_seen_ = static_cast<int>(v[0]);
+  passes_this_step_ = static_cast<int>(v[1]);
+  std::size_t at = 2;
+  for (Motion* m : {&committed_motion_[0], &pass_end_}) {
+    std::array<double, Motion::size> a{};
+    std::copy(v.begin() + long(at), v.begin() + long(at + Motion::size), a.begin());
+    *m = Motion::from_array(a);
+    at += Motion::size;
+  }
+  committed_loads_[0] = {v[at], v[at + 1], v[at + 2]};
+  at += 3;
+  for (auto& row : fitted_cross_)
+    for (auto& x : row) x = v[at++];
+  for (auto& row : fitted_square_)
+    for (auto& x : row) x = v[at++];
+  fit();
+  return true;
+}
+
+}  // namespace sloshwing

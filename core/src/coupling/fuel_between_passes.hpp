@@ -1,0 +1,73 @@
+#pragma once
+// The fuel's loads between two of its passes in a coupled step ([coupling] fuel_in_iterations =
+// "rigid_inertia"). A fuel solver's pass over a step (its substeps from the committed state) is
+// most of a fuelled step's cost, and the coupling iterations call it again for every new guess of
+// the end motion although the guesses after the first differ little. What such a change does to
+// the fuel's load follows the change of the rigid fuel's load R (its inertia and weight moving as
+// one body with the tank, toolkit/rigid_fuel_loads.hpp), but only in part: the tank's motion over
+// the step is interpolated linearly from the committed motion, so a change of the end motion
+// reaches the fuel gradually over the substeps and its pressure answers with an acoustic lag:
+// on the 40 % tank the lift and moment change by about 27 % of the rigid change, and each
+// component of the load answers to the others' rigid change too. So between two passes the load
+// is estimated as
+//     F(m) = F_pass + B (R(m) - R(m_pass))
+// with F_pass the last pass's load (fx, fy, mz) at its end motion m_pass, and B a 3 x 3 response
+// fitted by least squares to the pairs of passes of the steps so far (weighted towards the recent
+// ones, and towards B = I, the rigid response, where they say nothing). The scheduler passes
+// again once the iterations converge on the estimate and accepts the step only when the pass
+// confirms it.
+//
+// Before a step's first pass, the estimate starts from the loads and motion of the two steps
+// committed last, extrapolated linearly in time to the step's end (F_pass and m_pass above are
+// then 2 F_n - F_n-1 and 2 m_n - m_n-1): the iterations converge on that first, so that the
+// step's first pass is made at a motion close to the step's answer, and often confirms it.
+#include <sloshwing/mass.hpp>
+#include <sloshwing/motion.hpp>
+
+#include <array>
+#include <vector>
+
+namespace sloshwing {
+
+class FuelBetweenPasses {
+ public:
+  // `fuel`: the fuel at rest (Fuel::mass_at_rest); gravity [m/s^2] acting in -y.
+  FuelBetweenPasses(const MassProperties& fuel, double gravity) : fuel_(fuel), gravity_(gravity) {}
+
+  // A new coupled step from the committed end motion and fuel load of the last step: its first
+  // pass comes next.
+  void start_step(const Motion& committed, const Loads& committed_loads);
+  // Whether an estimate is known before the step's first pass (two committed steps seen).
+  bool estimates_before_pass() const { return committed_seen_ >= 2; }
+  // A pass of the fuel solver over the step ending at `end` gave `loads`; a second pass in the
+  // same step also teaches the fitted response.
+  void passed(const Motion& end, const Loads& loads);
+  // The estimate for the step ending at `end`.
+  Loads loads(const Motion& end) const;
+  // The fitted response to a change of the rigid load.
+  std::array<double, 3> response_to(const std::array<double, 3>& rigid_change) const;
+
+  // Everything the estimate carries from step to step (the fit and the last committed step), for
+  // restart files: kStateSize numbers. set_state() restores it (false when the vector does not fit).
+  static constexpr std::size_t kStateSize = 2 + 2 * Motion::size + 3 + 18;
+  std::vector<double> state() const;
+  bool set_state(const std::vector<double>& v);
+
+ private:
+  MassProperties fuel_;
+  double gravity_;
+  Loads pass_loads_, pass_rigid_;
+  Motion pass_end_;
+  int passes_this_step_ = 0;
+  // The last two committed steps' end motion and load, the newest first.
+  Motion committed_motion_[2];
+  Loads committed_loads_[2];
+  int committed_seen_ = 0;
+  // Weighted sums over the pairs of passes, sum dF dR^T and sum dR dR^T, and the response B.
+  std::array<std::array<double, 3>, 3> fitted_cross_{}, fitted_square_{};
+  std::array<std::array<double, 3>, 3> response_{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+
+  void fit();
+};
+
+}  // namespace sloshwing

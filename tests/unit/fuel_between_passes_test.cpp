@@ -1,0 +1,258 @@
+// [coupling] fuel_in_iterations = "rigid_inertia" (coupling/fuel_between_passes.hpp): the fuel's
+// load between two of its passes is the last pass's moved by a fitted response to the rigid
+// fuel's change, and the scheduler passes again to confirm what the iterations converged on.
+// Checked on fuels whose answer is known: one whose load answers linearly to the rigid load (the
+// fit must find that response exactly, and the estimate must then be exact), and a lagging added
+// mass on a spring-mass structure, whose converged steps must be the monolithic ones with at most
+// two passes a step once the fit has its pairs, against more with a pass in every iteration.
+#include "coupling/fuel_between_passes.hpp"
+#include "coupling/scheduler.hpp"
+
+#include <sloshwing/toolkit/newmark.hpp>
+#include <sloshwing/toolkit/rigid_fuel_loads.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+
+namespace {
+
+using namespace sloshwing;
+
+const MassProperties kFuel{400.0, 0.3, -0.1, 60.0, 800.0};
+constexpr double kGravity = 9.81;
+
+Motion motion(double y, double theta, double ay, double alpha) {
+  Motion m;
+  m.y = y;
+  m.theta = theta;
+  m.ay = ay;
+  m.alpha = alpha;
+  m.vy = 0.1 * y;
+  m.omega = 0.2 * theta;
+  return m;
+}
+
+// A fuel whose load is a constant plus B times the rigid fuel's load.
+Loads linear_fuel(const Motion& m) {
+  const Loads r = rigid_fuel_loads(kFuel, m, kGravity);
+  const double b[3][3] = {{0.1, 0.0, 0.0}, {0.02, 0.27, 0.01}, {0.0, -0.05, 0.3}};
+  const double x[3] = {r.fx, r.fy, r.mz};
+  double f[3] = {5, -7, 11};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) f[i] += b[i][j] * x[j];
+  return {f[0], f[1], f[2]};
+}
+
+void expect_loads_near(const Loads& a, const Loads& b, double tolerance) {
+  EXPECT_NEAR(a.fx, b.fx, tolerance);
+  EXPECT_NEAR(a.fy, b.fy, tolerance);
+  EXPECT_NEAR(a.mz, b.mz, tolerance);
+}
+
+TEST(FuelBetweenPasses, BeforeAnyPairTheLoadMovesAsTheRigidFuelsWould) {
+  FuelBetweenPasses estimate(kFuel, kGravity);
+  estimate.start_step(Motion{}, Loads{});
+  const Motion a = motion(0.01, 0.02, 1.0, -2.0), b = motion(0.012, 0.018, 1.5, -1.0);
+  estimate.passed(a, linear_fuel(a));
+  const Loads ra = rigid_fuel_loads(kFuel, a, kGravity), rb = rigid_fuel_loads(kFuel, b, kGravity);
+  const Loads fa = linear_fuel(a);
+  expect_loads_near(estimate.loads(b), Loads{fa.fx + rb.fx - ra.fx, fa.fy + rb.fy - ra.fy, fa.mz + rb.mz - ra.mz}, 1e-9);
+}
+
+TEST(FuelBetweenPasses, PairsOfPassesTeachTheFuelsOwnResponse) {
+  // Three steps of two passes each along independent motion changes fix the 3 x 3 response; then
+  // the estimate at a new motion is the fuel's own load.
+  FuelBetweenPasses estimate(kFuel, kGravity);
+  const std::array<Motion, 6> passes = {motion(0.01, 0.02, 1.0, -2.0), motion(0.011, 0.02, 1.4, -2.0),
+                                        motion(0.02, 0.01, -1.0, 3.0), motion(0.02, 0.013, -1.0, 2.2),
+                                        motion(0.03, -0.01, 0.5, 0.5), motion(0.031, -0.012, 0.2, 0.9)};
+  for (std::size_t k = 0; k < passes.size(); k += 2) {
+    estimate.start_step(Motion{}, Loads{});
+    estimate.passed(passes[k], linear_fuel(passes[k]));
+    estimate.passed(passes[k + 1], linear_fuel(passes[k + 1]));
+  }
+  const Motion probe = motion(0.035, -0.02, 0.9, 1.7);
+  const Loads f = linear_fuel(probe);
+  const Loads e = estimate.loads(probe);
+  // The ridge towards the rigid response (1e-6 of the pairs' weight) is all that separates them.
+  expect_loads_near(e, f, 1e-4 * (std::abs(f.fx) + std::abs(f.fy) + std::abs(f.mz)));
+}
+
+TEST(FuelBetweenPasses, BeforeTheFirstPassTheLastTwoStepsAreExtrapolated) {
+  FuelBetweenPasses estimate(kFuel, kGravity);
+  const Motion m1 = motion(0.01, 0.01, 0.5, 0.5), m2 = motion(0.02, 0.015, 0.7, 0.4);
+  estimate.start_step(m1, Loads{1, 2, 3});
+  EXPECT_FALSE(estimate.estimates_before_pass());
+  estimate.start_step(m2, Loads{2, 4, 7});
+  ASSERT_TRUE(estimate.estimates_before_pass());
+  // At the extrapolated motion itself the estimate is the extrapolated load.
+  auto m = m2.as_array();
+  const auto a = m1.as_array();
+  for (int i = 0; i < Motion::size; ++i) m[i] = 2 * m[i] - a[i];
+  expect_loads_near(estimate.loads(Motion::from_array(m)), Loads{3, 6, 11}, 1e-9);
+}
+
+TEST(FuelBetweenPasses, ItsStateRoundTripsAndAMalformedOneIsRefused) {
+  FuelBetweenPasses estimate(kFuel, kGravity), copy(kFuel, kGravity);
+  estimate.start_step(motion(0.01, 0.0, 0.1, 0.2), Loads{1, 2, 3});
+  estimate.passed(motion(0.01, 0.02, 1.0, -2.0), Loads{4, 5, 6});
+  estimate.passed(motion(0.012, 0.021, 1.2, -2.5), Loads{4.5, 5.2, 6.1});
+  const auto state = estimate.state();
+  ASSERT_EQ(state.size(), FuelBetweenPasses::kStateSize);
+  ASSERT_TRUE(copy.set_state(state));
+  EXPECT_EQ(copy.state(), state);
+  for (auto* e : {&estimate, &copy}) e->start_step(motion(0.02, 0.01, 0.3, 0.1), Loads{2, 3, 4});
+  const Motion probe = motion(0.03, 0.02, 0.5, 0.5);
+  const Loads a = estimate.loads(probe), b = copy.loads(probe);
+  EXPECT_EQ(a.fx, b.fx);
+  EXPECT_EQ(a.fy, b.fy);
+  EXPECT_EQ(a.mz, b.mz);
+  EXPECT_FALSE(copy.set_state(std::vector<double>(state.begin(), state.end() - 1)));
+  auto bad = state;
+  bad[0] = 3;  // more committed steps seen than it keeps
+  EXPECT_FALSE(copy.set_state(bad));
+  bad = state;
+  bad[7] = NAN;
+  EXPECT_FALSE(copy.set_state(bad));
+}
+
+// The coupled problem: a spring-mass structure, m y'' + k y = fy, carrying a fuel whose load is
+// minus a lagging share of its rigid inertia and a spring, fy = -c m_f ay - k_f y (an added mass
+// c m_f, with c = 0.27 as on the 40 % tank), plus the fuel's weight, which the structure balances.
+class LaggingFuel : public Fuel {
+ public:
+  explicit LaggingFuel(double share) : share_(share) {}
+  void configure(const Params&, const Context&) override {}
+  MassProperties mass_at_rest() const override { return {kMass, 0, 0, 0, 800}; }
+  Loads initialize(const Motion& m0) override { return load(m0); }
+  Loads advance(const Step& step) override {
+    ++passes;
+    return load(step.end);
+  }
+  void commit() override {}
+  static constexpr double kMass = 1.5, kStiffness = 10.0;
+  int passes = 0;
+
+ private:
+  Loads load(const Motion& m) const { return {0, -share_ * kMass * m.ay - kStiffness * m.y - kMass * kGravity, 0}; }
+  double share_;
+};
+
+class Column : public Structure {
+ public:
+  explicit Column(double y0) { committed_.q(0) = y0; }
+  void configure(const Params&, const Context&) override {}
+  Motion initial_motion() const override { return to_motion(committed_); }
+  Motion initialize(const Loads& loads0) override {
+    committed_.a = newmark_.acceleration(committed_.q, committed_.v, Vector1(loads0.fy + weight_balance()));
+    trial_ = committed_;
+    return to_motion(committed_);
+  }
+  Motion advance(double, double dt, const Loads& loads_end) override {
+    trial_ = newmark_.step(committed_, dt, Vector1(loads_end.fy + weight_balance()));
+    return to_motion(trial_);
+  }
+  void commit() override { committed_ = trial_; }
+
+ private:
+  using Vector1 = NewmarkLinear<1>::Vector;
+  static double weight_balance() { return LaggingFuel::kMass * kGravity; }
+  static Motion to_motion(const NewmarkLinear<1>::State& s) {
+    Motion m;
+    m.y = s.q(0);
+    m.vy = s.v(0);
+    m.ay = s.a(0);
+    return m;
+  }
+  NewmarkLinear<1> newmark_{NewmarkLinear<1>::Matrix(2.0), NewmarkLinear<1>::Matrix(0.0), NewmarkLinear<1>::Matrix(50.0)};
+  NewmarkLinear<1>::State committed_, trial_;
+};
+
+class QuietLog : public Log {
+ public:
+  void debug(const std::string&) const override {}
+  void info(const std::string&) const override {}
+  void warn(const std::string&) const override {}
+};
+
+struct Outcome {
+  std::vector<double> y;
+  double passes_per_step_after_warmup = 0;
+};
+
+Outcome run(FuelInIterations mode, int steps, double dt) {
+  QuietLog log;
+  auto structure = std::make_shared<Column>(0.1);
+  auto fuel = std::make_shared<LaggingFuel>(0.27);
+  CoupledLoadModel model{Role::fuel, "lagging", fuel};
+  model.at_rest = fuel->mass_at_rest();
+  model.gravity = kGravity;
+  CouplingSettings s;
+  s.tolerance = 1e-6;
+  s.absolute_tolerance = 1e-14;
+  s.relaxation = RelaxationKind::iqn_ils;
+  s.fuel_in_iterations = mode;
+  Scheduler scheduler(structure, "column", {model}, s, log);
+  scheduler.initialize();
+  Outcome out;
+  int passes_after_warmup = 0;
+  for (int k = 0; k < steps; ++k) {
+    const int before = fuel->passes;
+    const StepReport r = scheduler.step(dt);
+    EXPECT_TRUE(r.converged) << "step " << k;
+    EXPECT_EQ(r.fuel_passes, fuel->passes - before) << "step " << k;
+    if (k >= 5) passes_after_warmup += r.fuel_passes;
+    out.y.push_back(scheduler.committed().motion.y);
+  }
+  out.passes_per_step_after_warmup = double(passes_after_warmup) / double(steps - 5);
+  return out;
+}
+
+TEST(FuelBetweenPasses, ConvergedStepsAreTheMonolithicOnesWithTwoPassesAStep) {
+  const double dt = 0.05;
+  const int steps = 40;
+  // The monolithic step: (m + c m_f) y'' + (k + k_f) y = 0.
+  NewmarkLinear<1> n(NewmarkLinear<1>::Matrix(2.0 + 0.27 * LaggingFuel::kMass), NewmarkLinear<1>::Matrix(0.0),
+                     NewmarkLinear<1>::Matrix(50.0 + LaggingFuel::kStiffness));
+  NewmarkLinear<1>::State exact;
+  exact.q(0) = 0.1;
+  exact.a = n.acceleration(exact.q, exact.v, NewmarkLinear<1>::Vector(0.0));
+  const Outcome estimated = run(FuelInIterations::rigid_inertia, steps, dt);
+  const Outcome full = run(FuelInIterations::full, steps, dt);
+  for (int k = 0; k < steps; ++k) {
+    exact = n.step(exact, dt, NewmarkLinear<1>::Vector(0.0));
+    EXPECT_NEAR(estimated.y[std::size_t(k)], exact.q(0), 1e-8) << "step " << k;
+    EXPECT_NEAR(full.y[std::size_t(k)], exact.q(0), 1e-8) << "step " << k;
+  }
+  EXPECT_LE(estimated.passes_per_step_after_warmup, 2.0);
+  EXPECT_GT(full.passes_per_step_after_warmup, estimated.passes_per_step_after_warmup);
+}
+
+TEST(FuelBetweenPasses, AFuelThatDoesNotReportItsMassIsRefusedNamingTheKey) {
+  class Anonymous : public Fuel {
+   public:
+    void configure(const Params&, const Context&) override {}
+    Loads initialize(const Motion&) override { return {}; }
+    Loads advance(const Step&) override { return {}; }
+    void commit() override {}
+  };
+  QuietLog log;
+  CouplingSettings s;
+  s.fuel_in_iterations = FuelInIterations::rigid_inertia;
+  s.fuel_in_iterations_where = SourceLocation{"case.toml", 12};
+  try {
+    Scheduler scheduler(std::make_shared<Column>(0.1), "column",
+                        {CoupledLoadModel{Role::fuel, "anonymous", std::make_shared<Anonymous>()}}, s, log);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("case.toml:12"), std::string::npos) << what;
+    EXPECT_NE(what.find("fuel_in_iterations"), std::string::npos) << what;
+    EXPECT_NE(what.find("anonymous"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
