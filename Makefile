@@ -45,6 +45,7 @@ bench: build
 	echo "== tests/bench/sharing.py"; $(PYTHON) tests/bench/sharing.py --sloshwing $(BUILD)/bin/sloshwing
 	echo "== tests/bench/dam_break_race.py"; $(PYTHON) tests/bench/dam_break_race.py --sloshwing $(BUILD)/bin/sloshwing
 	echo "== tests/bench/time_to_answer.py"; $(PYTHON) tests/bench/time_to_answer.py --sloshwing $(BUILD)/bin/sloshwing
+	echo "== tests/bench/speed_goals.py"; $(PYTHON) tests/bench/speed_goals.py --sloshwing $(BUILD)/bin/sloshwing --sph-bench $(BUILD)/bin/sph_bench
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -37,7 +37,6 @@ steps' time between the plugins.
 import argparse
 import os
 import re
-import resource
 import shutil
 import subprocess
 import sys
@@ -49,7 +48,7 @@ import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy")
 
-from sloshwing_runs import run_case  # noqa: E402
+from sloshwing_runs import OtherLoad, run_case  # noqa: E402
 
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
@@ -96,19 +95,6 @@ def scenes(periods):
     }
 
 
-def busy_cpu_seconds():
-    """CPU seconds the whole machine has spent busy since boot (/proc/stat's first line: user,
-    nice, system, irq, softirq, steal; idle and iowait left out)."""
-    with open("/proc/stat") as f:
-        ticks = [float(x) for x in f.readline().split()[1:9]]
-    return (sum(ticks) - ticks[3] - ticks[4]) / os.sysconf("SC_CLK_TCK")
-
-
-def children_cpu_seconds():
-    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return usage.ru_utime + usage.ru_stime
-
-
 def run(sloshwing, case, out, sets):
     """One run; returns its wall seconds and the CPUs other processes kept busy meanwhile, on
     average: the machine's busy CPU time less the run's own, over the wall time. A run beside
@@ -116,10 +102,9 @@ def run(sloshwing, case, out, sets):
     so a figure well above 0 means its time is not a fair one.
     run_case runs it with -q, which quiets the console only: the run's own run.log in `out` keeps
     every info line, which log_figures reads."""
-    machine_before, own_before = busy_cpu_seconds(), children_cpu_seconds()
-    _, wall = run_case(sloshwing, os.path.join(ROOT, "cases", case + ".toml"), out, sets, "time_to_answer")
-    others = (busy_cpu_seconds() - machine_before) - (children_cpu_seconds() - own_before)
-    return wall, max(others, 0.0) / wall
+    with OtherLoad() as other:
+        _, wall = run_case(sloshwing, os.path.join(ROOT, "cases", case + ".toml"), out, sets, "time_to_answer")
+    return wall, other.cpus
 
 
 def mean_after_first(values, step):

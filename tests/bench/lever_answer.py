@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Does a speed lever change the answer? The 40 % internal tank at M 0.825, V_f 0.95 (the case as
+shipped otherwise: SPH dx 4 cm) run with the reference settings and with each lever's, for
+--periods (30) periods, and compared as the speed issue's tolerances ask:
+
+- the growth rate over the first 10 periods, before the slams, within 1 % of the reference's:
+  the slope of a least-squares line through log(peak |pitch|) of periods 1 to 10;
+- after the slams, where two runs part at round-off, the statistics of the amplitude envelope
+  within 5 %: the mean and the largest peak |pitch| per period over periods 10 to 30.
+
+Also the cost: coupling iterations and fuel passes per step (the history's coupling.fuel_passes)
+and the wall time of each run. Runs go side by side (--jobs, default 2) on one thread each, so
+that two runs share the machine fairly; their wall times are comparable with each other, not with
+runs on an idle machine. Every run's directory under --out is kept; a run whose history already
+has its steps is not run again, so the table can be made again or extended with a lever.
+
+    /usr/bin/python3 tests/bench/lever_answer.py                      # reference and rigid_inertia
+    /usr/bin/python3 tests/bench/lever_answer.py --dx 0.08 --periods 30
+
+Prints a Markdown table and writes it to OUT/levers.md.
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pyenv  # noqa: E402
+
+pyenv.require("h5py", "numpy")
+
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+
+import history_file  # noqa: E402
+from sloshwing_runs import run_case  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+# The settings every run shares: the decisive experiment's (docs/study/attractor.md), whose levers
+# Courant 0.45 and IQN-ILS reuse 2 were measured against the case as shipped (README, "Time to an
+# answer").
+COMMON = ["reference.mach=0.825", "structure.speed_index=0.95", "fuel.fuel_sph.courant=0.45",
+          "coupling.iqn_reuse_steps=2", "simulation.vtk_every=0", "structure.limit_alpha_deg=25"]
+LEVERS = {
+    "reference": [],
+    "rigid_inertia": ['coupling.fuel_in_iterations="rigid_inertia"'],
+}
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--sloshwing", default=os.path.join(ROOT, "build", "bin", "sloshwing"))
+    p.add_argument("--case", default=os.path.join(ROOT, "cases", "isogai_fuel_internal_40.toml"))
+    p.add_argument("--out", default=os.path.join(ROOT, "output", "lever_answer"))
+    p.add_argument("--dx", type=float, default=0.04, help="SPH spacing [m]")
+    p.add_argument("--periods", type=int, default=30)
+    p.add_argument("--levers", default=",".join(LEVERS), help="comma-separated: " + ", ".join(LEVERS))
+    p.add_argument("--jobs", type=int, default=2)
+    return p.parse_args()
+
+
+def peaks_per_period(h):
+    """Largest |pitch| [deg] in each whole reference period of the record."""
+    t = history_file.series(h, "t")
+    pitch = np.degrees(np.abs(history_file.series(h, "theta")))
+    period = float(h.attrs["reference_period"])
+    whole = int(t[-1] / period + 1e-9)
+    return np.array([pitch[(t > k * period) & (t <= (k + 1) * period)].max() for k in range(whole)])
+
+
+def figures(directory):
+    with h5py.File(os.path.join(directory, "history.h5"), "r") as h:
+        peaks = peaks_per_period(h)
+        steps = len(history_file.series(h, "t")) - 1
+        iterations = history_file.series(h, "iterations")[1:]
+        try:
+            passes = history_file.series(h, "coupling/fuel_passes")[1:]
+        except KeyError:
+            passes = iterations  # a run from before the column: the fuel passed in every iteration
+    growth = np.polyfit(np.arange(1, 11), np.log(peaks[:10]), 1)[0] if len(peaks) >= 10 else float("nan")
+    late = peaks[10:30]
+    wall = json.load(open(os.path.join(directory, "wall.json")))["wall_seconds"]
+    return {"growth": growth, "mean": late.mean() if len(late) else float("nan"),
+            "largest": late.max() if len(late) else float("nan"), "periods": len(peaks), "steps": steps,
+            "iterations": float(np.mean(iterations)), "passes": float(np.nanmean(passes)), "wall": wall}
+
+
+def run(a, lever):
+    directory = os.path.join(a.out, f"dx{a.dx:g}_{lever}")
+    history = os.path.join(directory, "history.h5")
+    if os.path.exists(history) and os.path.exists(os.path.join(directory, "wall.json")):
+        with h5py.File(history, "r") as h:
+            if len(peaks_per_period(h)) >= a.periods:
+                return directory
+    sets = COMMON + [f"fuel.fuel_sph.dx={a.dx}", f"simulation.periods={a.periods}"] + LEVERS[lever]
+    _, wall = run_case(a.sloshwing, a.case, directory, sets, who=f"lever_answer {lever}")
+    os.makedirs(directory, exist_ok=True)
+    json.dump({"wall_seconds": wall, "threads": 1}, open(os.path.join(directory, "wall.json"), "w"))
+    return directory
+
+
+def relative(x, reference):
+    return (x - reference) / abs(reference) if reference else float("nan")
+
+
+def table(a, results):
+    ref = results["reference"]
+    lines = [f"40 % tank, M 0.825, V_f 0.95, dx {a.dx * 100:g} cm, {a.periods} periods, one thread per run, "
+             f"{a.jobs} runs at a time ({time.strftime('%Y-%m-%d')})", "",
+             "| settings | growth, periods 1-10 [1/period] | vs reference (goal 1 %) | mean peak 10-30 [deg] | "
+             "vs ref. (5 %) | largest peak 10-30 [deg] | vs ref. (5 %) | iterations / step | fuel passes / step | "
+             "wall [min] | wall vs ref. |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for lever, r in results.items():
+        lines.append(f"| {lever} | {r['growth']:.5f} | {100 * relative(r['growth'], ref['growth']):+.2f} % | "
+                     f"{r['mean']:.3f} | {100 * relative(r['mean'], ref['mean']):+.1f} % | {r['largest']:.3f} | "
+                     f"{100 * relative(r['largest'], ref['largest']):+.1f} % | {r['iterations']:.2f} | "
+                     f"{r['passes']:.2f} | {r['wall'] / 60:.1f} | {r['wall'] / ref['wall']:.2f} |")
+    return "\n".join(lines)
+
+
+def main():
+    a = parse_args()
+    levers = ["reference"] + [v for v in a.levers.split(",") if v != "reference"]
+    unknown = [v for v in levers if v not in LEVERS]
+    if unknown:
+        raise SystemExit(f"unknown lever(s) {', '.join(unknown)}; known: {', '.join(LEVERS)}")
+    os.environ["OMP_NUM_THREADS"] = "1"  # every run on one thread, --jobs of them side by side
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        directories = dict(zip(levers, pool.map(lambda lever: run(a, lever), levers)))
+    results = {lever: figures(d) for lever, d in directories.items()}
+    text = table(a, results)
+    os.makedirs(a.out, exist_ok=True)
+    open(os.path.join(a.out, "levers.md"), "w").write(text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""The fuelled step's speed goals, each beside today's settings, from one run of this script:
+
+1. the 40 % scene (M 0.825, V_f 0.95, the case as shipped otherwise: SPH dx 4 cm) at most 0.09 s
+   per coupled step on 2 cores (50 periods in 3 minutes); at dx 2 cm, 50 periods in 15 minutes
+   (0.45 s per step);
+2. at most 2 fuel passes (SPH solver runs over the step) per coupled step on that scene;
+3. the 4 cm fuelled step on 2 threads at least 1.8 times its 1-thread speed;
+4. at least 1.5e8 distinct SPH pairs per second per core on the standing-wave benchmark
+   (sph_bench, BM_Rates on one thread).
+
+Each setting is timed by `sloshwing check --trial-steps N` (the steps after the initialisation,
+from the case's small start, without outputs), one after the other, so that their ratios are
+measured on one machine at one time. The settings: "shipped" (the case as it is); "levers" (SPH
+Courant 0.45 and IQN-ILS reuse 2, the levers of README "Time to an answer"); "levers +
+rigid_inertia" ([coupling] fuel_in_iterations = "rigid_inertia": the fuel solver about twice per
+step). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
+times are not fair ones (README "Sharing the machine").
+
+    /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
+    /usr/bin/python3 tests/bench/speed_goals.py --steps 10 --no-2cm
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sloshwing_runs import OtherLoad  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+SCENE = ["reference.mach=0.825", "structure.speed_index=0.95"]
+LEVERS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2"]
+RIGID = LEVERS + ['coupling.fuel_in_iterations="rigid_inertia"']
+STEPS_50_PERIODS = 2000  # 40 steps per period
+GOAL_STEP_4CM = 0.09     # s per coupled step, 2 cores
+GOAL_50_PERIODS_2CM = 15 * 60.0
+GOAL_PASSES = 2.0
+GOAL_THREAD_SPEED_UP = 1.8
+GOAL_PAIR_RATE = 1.5e8
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--sloshwing", default=os.path.join(ROOT, "build", "bin", "sloshwing"))
+    p.add_argument("--sph-bench", default=os.path.join(ROOT, "build", "bin", "sph_bench"))
+    p.add_argument("--case", default=os.path.join(ROOT, "cases", "isogai_fuel_internal_40.toml"))
+    p.add_argument("--steps", type=int, default=30, help="trial steps at dx 4 cm")
+    p.add_argument("--steps-2cm", type=int, default=6)
+    p.add_argument("--no-2cm", action="store_true", help="leave out the dx 2 cm trial (about a minute)")
+    return p.parse_args()
+
+
+def trial(a, sets, threads, steps):
+    """(s per step, coupling iterations per step, fuel passes per step, other CPUs busy)."""
+    command = [a.sloshwing, "check", a.case, "--trial-steps", str(steps)]
+    for s in SCENE + sets:
+        command += ["--set", s]
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    with OtherLoad() as other:
+        r = subprocess.run(command, capture_output=True, text=True, env=env)
+    m = re.search(r"trial steps: (\S+) s each, (\S+) coupling iterations per step(?:, (\S+) fuel passes per step)?",
+                  r.stdout)
+    if r.returncode != 0 or not m:
+        raise SystemExit(f"speed_goals: {' '.join(command)} failed ({r.returncode}):\n{r.stdout}{r.stderr}")
+    iterations = float(m.group(2))
+    return float(m.group(1)), iterations, float(m.group(3)) if m.group(3) else iterations, other.cpus
+
+
+def pair_rate(a):
+    """Distinct pairs per second on one thread, from sph_bench's summary."""
+    if not os.path.exists(a.sph_bench):
+        return float("nan"), f"{a.sph_bench} not built (cmake --build build --target benchmarks)"
+    r = subprocess.run([a.sph_bench, "--benchmark_filter=BM_Rates/"], capture_output=True, text=True,
+                       env=dict(os.environ, OMP_NUM_THREADS="2"))
+    m = re.search(r"pair terms per second per core\s+\S+\s+\((\S+) distinct pairs per second\)", r.stdout)
+    return (float(m.group(1)), "") if m else (float("nan"), "sph_bench printed no pair rate:\n" + r.stdout[-2000:])
+
+
+def mark(met):
+    return "met" if met else "not met"
+
+
+def main():
+    a = parse_args()
+    with open("/proc/loadavg") as f:
+        print(f"machine: nproc {os.cpu_count()}, /proc/loadavg {f.read().strip()}, {time.strftime('%Y-%m-%d %H:%M')}")
+    runs = [("shipped, 2 threads", [], 2, a.steps), ("levers, 2 threads", LEVERS, 2, a.steps),
+            ("levers, 1 thread", LEVERS, 1, a.steps), ("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
+            ("levers + rigid_inertia, 1 thread", RIGID, 1, a.steps)]
+    if not a.no_2cm:
+        runs += [("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm),
+                 ("levers + rigid_inertia, dx 2 cm, 2 threads", RIGID + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm)]
+    results = {}
+    print("\n| settings (40 % tank, M 0.825, V_f 0.95) | s / step | coupling iterations / step | fuel passes / step | "
+          "50 periods [min] | other CPUs busy |")
+    print("|---|---|---|---|---|---|")
+    for name, sets, threads, steps in runs:
+        results[name] = trial(a, sets, threads, steps)
+        each, iterations, passes, other = results[name]
+        print(f"| {name} | {each:.3f} | {iterations:.2f} | {passes:.2f} | {each * STEPS_50_PERIODS / 60:.1f} | "
+              f"{other:.2f} |", flush=True)
+    rate, why = pair_rate(a)
+    best = results["levers + rigid_inertia, 2 threads"]
+    speed_up = results["levers + rigid_inertia, 1 thread"][0] / best[0]
+    speed_up_levers = results["levers, 1 thread"][0] / results["levers, 2 threads"][0]
+    print("\n| goal | today's settings (levers) | with rigid_inertia | goal | |")
+    print("|---|---|---|---|---|")
+    print(f"| 1. s per step at 4 cm, 2 cores | {results['levers, 2 threads'][0]:.3f} | {best[0]:.3f} | "
+          f"<= {GOAL_STEP_4CM} | {mark(best[0] <= GOAL_STEP_4CM)} |")
+    if not a.no_2cm:
+        two = results["levers + rigid_inertia, dx 2 cm, 2 threads"][0] * STEPS_50_PERIODS
+        print(f"| 1. 50 periods at 2 cm [min] | "
+              f"{results['levers, dx 2 cm, 2 threads'][0] * STEPS_50_PERIODS / 60:.1f} | {two / 60:.1f} | "
+              f"<= {GOAL_50_PERIODS_2CM / 60:.0f} | {mark(two <= GOAL_50_PERIODS_2CM)} |")
+    print(f"| 2. fuel passes per step | {results['levers, 2 threads'][2]:.2f} | {best[2]:.2f} | <= {GOAL_PASSES:g} | "
+          f"{mark(best[2] <= GOAL_PASSES)} |")
+    print(f"| 3. 2-thread speed-up of the 4 cm step | {speed_up_levers:.2f} | {speed_up:.2f} | "
+          f">= {GOAL_THREAD_SPEED_UP} | {mark(speed_up >= GOAL_THREAD_SPEED_UP)} |")
+    print(f"| 4. distinct pairs per second per core | {rate:.3g} | (the same SPH) | >= {GOAL_PAIR_RATE:.2g} | "
+          f"{mark(rate >= GOAL_PAIR_RATE)} |")
+    if why:
+        print(why)
+    busy = [n for n, r in results.items() if r[3] > 0.1]
+    if busy:
+        print(f"\nwarning: other processes kept CPUs busy during {', '.join(busy)}: those times are not fair ones")
+
+
+if __name__ == "__main__":
+    main()
