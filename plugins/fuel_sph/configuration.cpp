@@ -135,6 +135,10 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
   cfg.settings.courant = key::courant.read(m);
   cfg.settings.step_average_loads = key::loads.read(m) == "step_average";
+  // The kept pairs (pair_list.hpp) leave the cell lists of the extrapolated walls' search stale.
+  cfg.settings.physics.skin = key::neighbour_skin.read(m) * cfg.settings.physics.kernel.h();
+  if (cfg.settings.physics.skin > 0 && cfg.settings.physics.walls == WallModel::extrapolated)
+    throw key::neighbour_skin.error(m, "kept pairs need walls = \"dynamic\"; give neighbour_skin = 0 with extrapolated walls");
   cfg.settings.newmark_tolerance = key::newmark_tolerance.read(m);
   cfg.settings.newmark_max_iterations = static_cast<int>(key::newmark_max_iterations.read(m));
 

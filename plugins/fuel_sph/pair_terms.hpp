@@ -34,34 +34,58 @@ struct PairSums {
   std::int64_t fluid_pairs = 0, wall_pairs = 0;
 };
 
-// Adds neighbour j's terms to i's sums: pressure and viscosity (momentum), the velocity
-// divergence (continuity) and, between fluid particles, density diffusion. Pairs outside the
-// support, of a particle with itself and of two walls add nothing.
+// The terms of one pair (i, j): what j adds to i's sums. What i adds to j's follows from the
+// pair terms' symmetry: minus the momentum terms (a_ji = -a_ij, one mass for all particles), the
+// same continuity term (u_ji . grad_j W = u_ij . grad_i W), and its own diffusion term.
+struct PairTerm {
+  double ax = 0, ay = 0, drho = 0;
+  double diffusion_i = 0, diffusion_j = 0;  // density diffusion into i and into j
+};
+
+// The pair's terms, or false when it adds nothing: outside the support, a particle with itself,
+// two walls. Pressure and viscosity (momentum), the velocity divergence (continuity) and, between
+// fluid particles, density diffusion.
 template <bool momentum, bool continuity>
-inline void add_pair(const PairConstants& c, const PairParticle& i, const PairParticle& j, PairSums& s) {
+inline bool pair_term(const PairConstants& c, const PairParticle& i, const PairParticle& j, PairTerm& out) {
   const double dx = i.x - j.x, dy = i.y - j.y;
   const double r2 = dx * dx + dy * dy;
-  if (!(r2 < c.support_squared) || r2 == 0.0 || !(i.fluid || j.fluid)) return;
+  if (!(r2 < c.support_squared) || r2 == 0.0 || !(i.fluid || j.fluid)) return false;
   const double t = 1.0 - 0.5 * std::sqrt(r2) * c.inverse_h;
   const double F = c.gradient * t * t * t;  // grad_i W = (dx, dy) F
   const double du = i.u - j.u, dv = i.v - j.v;
   if constexpr (momentum) {
     const double pressure = -c.mass * (i.pressure_term + j.pressure_term) * F;
     const double visc = c.mass * c.viscosity * (i.inv_rho + j.inv_rho) * r2 * F / (r2 + c.regulariser);
-    s.ax += pressure * dx + visc * du;
-    s.ay += pressure * dy + visc * dv;
+    out.ax = pressure * dx + visc * du;
+    out.ay = pressure * dy + visc * dv;
   }
-  if constexpr (continuity) s.drho += c.mass * (du * dx + dv * dy) * F;
-  if (j.fluid) {
+  if constexpr (continuity) out.drho = c.mass * (du * dx + dv * dy) * F;
+  if (continuity && c.diffuse && i.fluid && j.fluid) {
+    // x_ji . grad_i W / r^2 = -F; psi_ji = -psi_ij.
+    const double psi = 2.0 * ((j.rho - i.rho) - c.hydrostatic_slope * (i.y - j.y));
+    out.diffusion_i = -psi * F * c.mass * j.inv_rho;
+    out.diffusion_j = psi * F * c.mass * i.inv_rho;
+  }
+  return true;
+}
+
+// Adds neighbour j's terms to i's sums.
+template <bool momentum, bool continuity>
+inline void add_pair(const PairConstants& c, const PairParticle& i, const PairParticle& j, PairSums& s) {
+  PairTerm t;
+  if (!pair_term<momentum, continuity>(c, i, j, t)) return;
+  if constexpr (momentum) {
+    s.ax += t.ax;
+    s.ay += t.ay;
+  }
+  if constexpr (continuity) {
+    s.drho += t.drho;
+    s.diffusion += t.diffusion_i;
+  }
+  if (j.fluid)
     ++s.fluid_pairs;
-    if (continuity && c.diffuse) {
-      // x_ji . grad_i W / r^2 = -F.
-      const double psi = 2.0 * ((j.rho - i.rho) - c.hydrostatic_slope * (i.y - j.y));
-      s.diffusion -= psi * F * c.mass * j.inv_rho;
-    }
-  } else {
+  else
     ++s.wall_pairs;
-  }
 }
 
 }  // namespace sloshwing::fuel_sph

@@ -41,6 +41,7 @@
 #include "equation_of_state.hpp"
 #include "kernel.hpp"
 #include "packed_particles.hpp"
+#include "pair_list.hpp"
 #include "pair_terms.hpp"
 #include "particles.hpp"
 #include "thread_shares.hpp"
@@ -71,6 +72,10 @@ struct SphPhysics {
   double gravity = 9.80665;   // along -y of the inertial frame
   double delta = 0;           // density diffusion coefficient (0: off)
   WallModel walls = WallModel::dynamic;  // see wall_pressure.hpp
+  // > 0: the pairs within the support plus this skin [m] are kept over evaluations and summed once
+  // per pair (pair_list.hpp; dynamic walls only); 0: every evaluation gathers each particle's
+  // neighbours from a new cell list, below.
+  double skin = 0;
 };
 
 struct PairCounts {
@@ -91,6 +96,7 @@ class SphEquations {
   // `domain` must contain the particles (points outside are still handled, see CellList).
   PairCounts evaluate(const Particles& s, const Box& domain, Rates& out, Terms terms = Terms::all) {
     out.resize(s.size());
+    if (physics_.skin > 0) return evaluate_by_pairs(s, domain, out, terms);
     cells_.build(s.x.data(), s.y.data(), s.size(), physics_.kernel.h(), domain, 2);
     const bool momentum = terms != Terms::continuity;
     packed_.pack(s, cells_, physics_.eos, momentum);
@@ -109,22 +115,17 @@ class SphEquations {
   // momentum: what a wall particle's density is under that model (for output).
   const std::vector<double>& extrapolated_wall_densities() const { return wall_density_; }
 
+  // The particles were renumbered or replaced: the next evaluation finds its pairs afresh.
+  void forget_pairs() { pairs_valid_ = false; }
+  // Pair lists built so far (neighbour_skin > 0), for the benchmarks.
+  long pair_list_builds() const { return pair_list_builds_; }
+
  private:
   template <bool momentum, bool continuity>
   PairCounts sum(Rates& out) {
-    const std::size_t n = packed_.size();
-    const TaitEquation& eos = physics_.eos;
-    const double g = physics_.gravity, h = physics_.kernel.h();
-    PairConstants c;
-    c.mass = physics_.particle_mass;
-    c.viscosity = physics_.viscosity;
-    c.regulariser = 0.001 * h * h;
-    c.inverse_h = physics_.kernel.inverse_h();
-    c.support_squared = physics_.kernel.support_squared();
-    c.gradient = physics_.kernel.gradient_constant();
-    c.hydrostatic_slope = eos.reference_density() * g / (eos.reference_sound_speed() * eos.reference_sound_speed());
-    c.diffuse = continuity && physics_.delta > 0;
-    const double delta_factor = physics_.delta * h * eos.reference_sound_speed();
+    const double g = physics_.gravity;
+    const PairConstants c = pair_constants(continuity);
+    const double delta_factor = physics_.delta * physics_.kernel.h() * physics_.eos.reference_sound_speed();
     // Under the extrapolated model a wall's density is not a state: its continuity sum is unused.
     const bool wall_continuity = physics_.walls == WallModel::dynamic;
     const PackedParticles& p = packed_;
@@ -193,8 +194,33 @@ class SphEquations {
 #endif
     }
     shares.record(seconds_);
-    // Back into particle order, each thread writing its own contiguous slice of `out`.
-    const std::uint32_t* slot = p.slot.data();
+    unpack<momentum, continuity>(out);
+    // Each fluid-fluid pair was seen from both ends.
+    return {ff / 2, fw};
+  }
+
+  // The constants of every pair term (pair_terms.hpp).
+  PairConstants pair_constants(bool continuity) const {
+    const TaitEquation& eos = physics_.eos;
+    const double h = physics_.kernel.h();
+    PairConstants c;
+    c.mass = physics_.particle_mass;
+    c.viscosity = physics_.viscosity;
+    c.regulariser = 0.001 * h * h;
+    c.inverse_h = physics_.kernel.inverse_h();
+    c.support_squared = physics_.kernel.support_squared();
+    c.gradient = physics_.kernel.gradient_constant();
+    c.hydrostatic_slope =
+        eos.reference_density() * physics_.gravity / (eos.reference_sound_speed() * eos.reference_sound_speed());
+    c.diffuse = continuity && physics_.delta > 0;
+    return c;
+  }
+
+  // The packed rates back into particle order, each thread writing its own contiguous slice of `out`.
+  template <bool momentum, bool continuity>
+  void unpack(Rates& out) const {
+    const std::size_t n = packed_.size();
+    const std::uint32_t* slot = packed_.slot.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t k = slot[i];
@@ -204,8 +230,117 @@ class SphEquations {
       }
       if constexpr (continuity) out.drho[i] = packed_rates_.drho[k];
     }
-    // Each fluid-fluid pair was seen from both ends.
-    return {ff / 2, fw};
+  }
+
+  // evaluate() with the pairs kept over evaluations (physics_.skin > 0, pair_list.hpp): the list
+  // is found again when the particles were renumbered or have moved too far for it; otherwise the
+  // particles are packed in the list's order and its pairs summed.
+  PairCounts evaluate_by_pairs(const Particles& s, const Box& domain, Rates& out, Terms terms) {
+    const bool momentum = terms != Terms::continuity;
+    const double reach = physics_.kernel.support() + physics_.skin;
+    bool rebuild = !pairs_valid_ || packed_.size() != s.size();
+    if (!rebuild) {
+      packed_.pack(s, cells_, physics_.eos, momentum);
+      rebuild = pair_list_.moved_too_far(packed_, physics_.skin);
+    }
+    if (rebuild) {
+      cells_.build(s.x.data(), s.y.data(), s.size(), 0.5 * reach, domain, 2);
+      packed_.pack(s, cells_, physics_.eos, momentum);
+      pair_list_.build(packed_, cells_, reach);
+      pairs_valid_ = true;
+      ++pair_list_builds_;
+    }
+    packed_rates_.resize(s.size());
+    switch (terms) {
+      case Terms::all: return sum_pairs<true, true>(out);
+      case Terms::momentum: return sum_pairs<true, false>(out);
+      case Terms::continuity: return sum_pairs<false, true>(out);
+    }
+    return {};
+  }
+
+  // Each pair's terms once: its first particle takes its share at once, its partner's waits in
+  // the pair's slot, and a second pass adds each particle's waiting shares in a fixed order.
+  template <bool momentum, bool continuity>
+  PairCounts sum_pairs(Rates& out) {
+    const std::size_t n = packed_.size();
+    const double g = physics_.gravity;
+    const PairConstants c = pair_constants(continuity);
+    const double delta_factor = physics_.delta * physics_.kernel.h() * physics_.eos.reference_sound_speed();
+    const bool wall_continuity = physics_.walls == WallModel::dynamic;
+    const PackedParticles& p = packed_;
+    const double *X = p.x.data(), *Y = p.y.data(), *U = p.u.data(), *V = p.v.data(), *RHO = p.rho.data();
+    const double *IR = p.inv_rho.data(), *PT = p.pressure_term.data(), *FLUID = p.fluid.data();
+    auto particle = [&](std::size_t k) {
+      return PairParticle{X[k], Y[k], U[k], V[k], RHO[k], IR[k], momentum ? PT[k] : 0.0, FLUID[k] != 0.0};
+    };
+    const std::uint32_t *first = pair_list_.first().data(), *partner = pair_list_.partner().data();
+    const std::size_t pairs = pair_list_.pairs();
+    for (std::vector<double>* a : {&share_ax_, &share_ay_, &share_drho_, &own_diffusion_}) a->resize(n);
+    slot_ax_.resize(pairs);
+    slot_ay_.resize(pairs);
+    slot_drho_.resize(pairs);
+    slot_diffusion_.resize(pairs);
+    std::int64_t ff = 0, fw = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : ff, fw)
+    for (std::size_t k = 0; k < n; ++k) {
+      const PairParticle i = particle(k);
+      double ax = 0, ay = 0, drho = 0, diffusion = 0;
+      for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
+        const std::uint32_t j = partner[e];
+        const PairParticle pj = particle(j);
+        PairTerm t;
+        if (!pair_term<momentum, continuity>(c, i, pj, t)) {
+          slot_ax_[e] = slot_ay_[e] = slot_drho_[e] = slot_diffusion_[e] = 0.0;
+          continue;
+        }
+        if (i.fluid && pj.fluid)
+          ++ff;
+        else
+          ++fw;
+        if constexpr (momentum) {
+          ax += t.ax;
+          ay += t.ay;
+          slot_ax_[e] = -t.ax;
+          slot_ay_[e] = -t.ay;
+        }
+        if constexpr (continuity) {
+          drho += t.drho;
+          diffusion += t.diffusion_i;
+          slot_drho_[e] = t.drho;
+          slot_diffusion_[e] = t.diffusion_j;
+        }
+      }
+      share_ax_[k] = ax;
+      share_ay_[k] = ay;
+      share_drho_[k] = drho;
+      own_diffusion_[k] = diffusion;
+    }
+    const std::uint32_t *in_first = pair_list_.incoming_first().data(), *incoming = pair_list_.incoming().data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      double ax = share_ax_[k], ay = share_ay_[k], drho = share_drho_[k], diffusion = own_diffusion_[k];
+      for (std::uint32_t q = in_first[k]; q < in_first[k + 1]; ++q) {
+        const std::uint32_t e = incoming[q];
+        if constexpr (momentum) {
+          ax += slot_ax_[e];
+          ay += slot_ay_[e];
+        }
+        if constexpr (continuity) {
+          drho += slot_drho_[e];
+          diffusion += slot_diffusion_[e];
+        }
+      }
+      const bool fluid = FLUID[k] != 0.0;
+      if constexpr (momentum) {
+        packed_rates_.ax[k] = ax;
+        packed_rates_.ay[k] = fluid ? ay - g : ay;
+      }
+      if constexpr (continuity)
+        packed_rates_.drho[k] = fluid ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
+    }
+    unpack<momentum, continuity>(out);
+    return {ff, fw};
   }
 
   // The running work estimate over the packed particles: each particle costs its candidates (the
@@ -247,6 +382,12 @@ class SphEquations {
   std::array<ThreadShares, 3> shares_;
   std::vector<double> seconds_;
   PackedParticles packed_;
+  // The kept pairs (skin > 0), each pair's share for its partner, and each particle's own sums.
+  PairList pair_list_;
+  bool pairs_valid_ = false;
+  long pair_list_builds_ = 0;
+  std::vector<double> slot_ax_, slot_ay_, slot_drho_, slot_diffusion_;
+  std::vector<double> share_ax_, share_ay_, share_drho_, own_diffusion_;
   // The sums are written in packed order and copied back: written straight into particle order,
   // two threads would keep writing into the same cache lines (a particle's neighbours in the
   // packed order are scattered in the particle order), and the line ping-pong between the cores

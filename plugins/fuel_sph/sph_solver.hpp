@@ -109,6 +109,7 @@ class SphSolver {
     place_walls(s, m0);
     initial_wall_densities(s);
     const Box domain = domain_at(m0);
+    equations_.forget_pairs();
     committed_summary_.pairs = equations_.evaluate(s, domain, s.rates);
     take_wall_densities(s);
     committed_loads_ = wall_loads(s, m0);
@@ -134,6 +135,7 @@ class SphSolver {
       if (k == 1) {
         sorter_.build(trial_.x.data(), trial_.y.data(), trial_.fluid_count, settings_.physics.kernel.support(), domain);
         trial_.reorder_fluid(sorter_.order());
+        equations_.forget_pairs();
       }
       const Motion before = pose;
       pose = step.motion_after_substep(k);
@@ -204,6 +206,7 @@ class SphSolver {
                                   std::to_string(s.size() - s.fluid_count) + " wall particles; the case makes " +
                                   std::to_string(fluid_count()) + " and " + std::to_string(wall_count()));
     committed_ = trial_ = s;
+    equations_.forget_pairs();
     committed_motion_ = trial_motion_ = motion;
     committed_loads_ = trial_loads_ = loads;
     initial_energies_ = initial;

@@ -14,7 +14,7 @@ that two runs share the machine fairly; their wall times are comparable with eac
 runs on an idle machine. Every run's directory under --out is kept; a run whose history already
 has its steps is not run again, so the table can be made again or extended with a lever.
 
-    /usr/bin/python3 tests/bench/lever_answer.py                      # reference and rigid_inertia
+    /usr/bin/python3 tests/bench/lever_answer.py                      # the reference and every lever
     /usr/bin/python3 tests/bench/lever_answer.py --dx 0.08 --periods 30
 
 Prints a Markdown table and writes it to OUT/levers.md.
@@ -47,6 +47,8 @@ COMMON = ["reference.mach=0.825", "structure.speed_index=0.95", "fuel.fuel_sph.c
 LEVERS = {
     "reference": [],
     "rigid_inertia": ['coupling.fuel_in_iterations="rigid_inertia"'],
+    "kept_pairs": ["fuel.fuel_sph.neighbour_skin=0.1"],
+    "rigid_inertia+kept_pairs": ['coupling.fuel_in_iterations="rigid_inertia"', "fuel.fuel_sph.neighbour_skin=0.1"],
 }
 
 

@@ -34,6 +34,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 SCENE = ["reference.mach=0.825", "structure.speed_index=0.95"]
 LEVERS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2"]
 RIGID = LEVERS + ['coupling.fuel_in_iterations="rigid_inertia"']
+KEPT = RIGID + ["fuel.fuel_sph.neighbour_skin=0.1"]
 STEPS_50_PERIODS = 2000  # 40 steps per period
 GOAL_STEP_4CM = 0.09     # s per coupled step, 2 cores
 GOAL_50_PERIODS_2CM = 15 * 60.0

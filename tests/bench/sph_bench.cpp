@@ -37,9 +37,13 @@ using namespace sloshwing::fuel_sph;
 
 constexpr double g = 9.80665;
 
-std::unique_ptr<SphSolver> standing_wave(Scheme scheme, double dx = 0.01) {
+// The kept pairs' skin of the benchmarks that keep them ([fuel.fuel_sph] neighbour_skin, in h).
+constexpr double kSkin = 0.1;
+
+std::unique_ptr<SphSolver> standing_wave(Scheme scheme, double dx = 0.01, bool kept_pairs = false) {
   SolverSettings s = make_settings(dx, 2.0, 800.0, 10 * std::sqrt(2 * g * 1.0), 1e-6, g);
   s.scheme = scheme;
+  if (kept_pairs) s.physics.skin = kSkin * s.physics.kernel.h();
   FillSpec fill;
   fill.level = 0.0;  // 0.5 m deep in a tank 1 m high centred on the reference point
   fill.wave_amplitude = 0.02;
@@ -59,9 +63,10 @@ Step coupled_step(const SphSolver& solver, double t) {
   return step;
 }
 
-// Both right-hand sides at one state of the standing wave at spacing dx, on the threads set.
-void BM_Rates_body(benchmark::State& state, double dx = 0.01) {
-  auto solver = standing_wave(Scheme::symplectic, dx);
+// Both right-hand sides at one state of the standing wave at spacing dx, on the threads set; with
+// kept_pairs, by the pairs kept over evaluations (pair_list.hpp), found in the untimed first one.
+void BM_Rates_body(benchmark::State& state, double dx = 0.01, bool kept_pairs = false) {
+  auto solver = standing_wave(Scheme::symplectic, dx, kept_pairs);
   SphEquations equations(solver->settings().physics);
   const Particles particles = solver->committed();
   const Box domain = solver->tank().bounding_box().expanded(0.2);
@@ -82,12 +87,13 @@ void BM_Rates_body(benchmark::State& state, double dx = 0.01) {
                                                      benchmark::Counter::kIsRate);
 }
 
-// state.range(0): threads, wherever the system runs them.
+// state.range(0): threads, wherever the system runs them; range(1): 1 to keep the pairs.
 void BM_Rates(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  BM_Rates_body(state);
+  BM_Rates_body(state, 0.01, state.range(1) != 0);
 }
-BENCHMARK(BM_Rates)->Arg(1)->Arg(2)->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rates)->ArgNames({"threads", "kept_pairs"})->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})
+    ->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
 
 // The right-hand sides on one thread pinned to CPU state.range(0) (pinned_cpu.hpp): two threads
 // can at best add the two CPUs' speeds, which these runs measure one by one.
@@ -116,7 +122,7 @@ BENCHMARK(BM_RatesScaling)->DenseRange(0, 2)->UseRealTime()->Repetitions(3)->Uni
 void BM_Substep(benchmark::State& state) {
   const Scheme scheme = state.range(0) == 0 ? Scheme::symplectic : Scheme::newmark;
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  auto solver = standing_wave(scheme);
+  auto solver = standing_wave(scheme, 0.01, state.range(2) != 0);
   double t = 0;
   for (auto _ : state) {
     const Step step = coupled_step(*solver, t);
@@ -127,7 +133,8 @@ void BM_Substep(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(solver->fluid_count() + solver->wall_count());
   state.counters["newmark_passes"] = solver->committed_summary().most_iterations;
 }
-BENCHMARK(BM_Substep)->ArgNames({"newmark", "threads"})->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})
+BENCHMARK(BM_Substep)->ArgNames({"newmark", "threads", "kept_pairs"})->Args({0, 1, 0})->Args({0, 2, 0})
+    ->Args({1, 1, 0})->Args({1, 2, 0})->Args({0, 1, 1})->Args({0, 2, 1})
     ->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
 
 // Keeps the fastest of each benchmark's repetitions (its real time per iteration and counters)
@@ -191,14 +198,23 @@ int main(int argc, char** argv) {
     const auto it = collector.counters.find(name);
     return it == collector.counters.end() ? NAN : it->second[c];
   };
-  const std::string rates1 = "BM_Rates/1/real_time", rates2 = "BM_Rates/2/real_time";
-  const std::string symp1 = "BM_Substep/newmark:0/threads:1/real_time", symp2 = "BM_Substep/newmark:0/threads:2/real_time";
-  const std::string newm1 = "BM_Substep/newmark:1/threads:1/real_time";
+  const std::string rates1 = "BM_Rates/threads:1/kept_pairs:0/real_time", rates2 = "BM_Rates/threads:2/kept_pairs:0/real_time";
+  const std::string kept1 = "BM_Rates/threads:1/kept_pairs:1/real_time", kept2 = "BM_Rates/threads:2/kept_pairs:1/real_time";
+  const std::string symp1 = "BM_Substep/newmark:0/threads:1/kept_pairs:0/real_time";
+  const std::string symp2 = "BM_Substep/newmark:0/threads:2/kept_pairs:0/real_time";
+  const std::string symk1 = "BM_Substep/newmark:0/threads:1/kept_pairs:1/real_time";
+  const std::string symk2 = "BM_Substep/newmark:0/threads:2/kept_pairs:1/real_time";
+  const std::string newm1 = "BM_Substep/newmark:1/threads:1/kept_pairs:0/real_time";
   std::printf("\nfuel_sph, standing-wave tank at dx = 1 cm (%.0f particles):\n", counter(symp1, "particles"));
   std::printf("  pair terms per second per core   %.3g  (%.3g distinct pairs per second)\n",
               counter(rates1, "terms_per_s"), counter(rates1, "pairs_per_s"));
   std::printf("  2-thread speed-up                %.2f (coupled step), %.2f (right-hand sides)\n", time(symp1) / time(symp2),
               time(rates1) / time(rates2));
+  std::printf("  with kept pairs (neighbour_skin %.2g): %.3g distinct pairs per second per core (%.2fx the gather's); "
+              "coupled step %.2fx the gather's on 1 thread, 2-thread speed-up %.2f (coupled step), %.2f (right-hand "
+              "sides)\n",
+              kSkin, counter(kept1, "pairs_per_s"), time(rates1) / time(kept1), time(symp1) / time(symk1),
+              time(symk1) / time(symk2), time(kept1) / time(kept2));
   // Two threads at best add the speeds of the two CPUs: the efficiency is their 2-thread speed over
   // that sum, whatever the CPUs' difference.
   const double cpu0 = time("BM_RatesOnCpu/0/real_time"), cpu1 = time("BM_RatesOnCpu/1/real_time");
