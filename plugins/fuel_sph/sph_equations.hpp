@@ -271,9 +271,14 @@ class SphEquations {
     const PackedParticles& p = packed_;
     const double *X = p.x.data(), *Y = p.y.data(), *U = p.u.data(), *V = p.v.data(), *RHO = p.rho.data();
     const double *IR = p.inv_rho.data(), *PT = p.pressure_term.data(), *FLUID = p.fluid.data();
-    auto particle = [&](std::size_t k) {
-      return PairParticle{X[k], Y[k], U[k], V[k], RHO[k], IR[k], momentum ? PT[k] : 0.0, FLUID[k] != 0.0};
-    };
+    // The pairs are read through the list, one partner here and one there: each particle's numbers
+    // side by side in one 64-byte record are one cache line a partner, against eight in the packed
+    // arrays.
+    records_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k)
+      records_[k] = PairParticle{X[k], Y[k], U[k], V[k], RHO[k], IR[k], momentum ? PT[k] : 0.0, FLUID[k] != 0.0};
+    const PairParticle* record = records_.data();
     const std::uint32_t *first = pair_list_.first().data(), *partner = pair_list_.partner().data();
     const std::size_t pairs = pair_list_.pairs();
     for (std::vector<double>* a : {&share_ax_, &share_ay_, &share_drho_, &own_diffusion_}) a->resize(n);
@@ -284,11 +289,10 @@ class SphEquations {
     std::int64_t ff = 0, fw = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : ff, fw)
     for (std::size_t k = 0; k < n; ++k) {
-      const PairParticle i = particle(k);
+      const PairParticle i = record[k];
       double ax = 0, ay = 0, drho = 0, diffusion = 0;
       for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
-        const std::uint32_t j = partner[e];
-        const PairParticle pj = particle(j);
+        const PairParticle& pj = record[partner[e]];
         PairTerm t;
         if (!pair_term<momentum, continuity>(c, i, pj, t)) {
           slot_ax_[e] = slot_ay_[e] = slot_drho_[e] = slot_diffusion_[e] = 0.0;
@@ -388,6 +392,7 @@ class SphEquations {
   long pair_list_builds_ = 0;
   std::vector<double> slot_ax_, slot_ay_, slot_drho_, slot_diffusion_;
   std::vector<double> share_ax_, share_ay_, share_drho_, own_diffusion_;
+  std::vector<PairParticle> records_;
   // The sums are written in packed order and copied back: written straight into particle order,
   // two threads would keep writing into the same cache lines (a particle's neighbours in the
   // packed order are scattered in the particle order), and the line ping-pong between the cores

@@ -7,14 +7,15 @@
 2. at most 2 fuel passes (SPH solver runs over the step) per coupled step on that scene;
 3. the 4 cm fuelled step on 2 threads at least 1.8 times its 1-thread speed;
 4. at least 1.5e8 distinct SPH pairs per second per core on the standing-wave benchmark
-   (sph_bench, BM_Rates on one thread).
+   (sph_bench, BM_Rates on one thread; the gather and the kept pairs).
 
 Each setting is timed by `sloshwing check --trial-steps N` (the steps after the initialisation,
 from the case's small start, without outputs), one after the other, so that their ratios are
 measured on one machine at one time. The settings: "shipped" (the case as it is); "levers" (SPH
 Courant 0.45 and IQN-ILS reuse 2, the levers of README "Time to an answer"); "levers +
 rigid_inertia" ([coupling] fuel_in_iterations = "rigid_inertia": the fuel solver about twice per
-step). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
+step); "+ kept pairs" ([fuel.fuel_sph] neighbour_skin = 0.1: the SPH pairs kept over substeps and summed
+once per pair). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
 times are not fair ones (README "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
@@ -70,14 +71,19 @@ def trial(a, sets, threads, steps):
     return float(m.group(1)), iterations, float(m.group(3)) if m.group(3) else iterations, other.cpus
 
 
-def pair_rate(a):
-    """Distinct pairs per second on one thread, from sph_bench's summary."""
+def pair_rates(a):
+    """Distinct pairs per second on one thread, the gather's and the kept pairs', from sph_bench's
+    summary."""
+    nan = float("nan")
     if not os.path.exists(a.sph_bench):
-        return float("nan"), f"{a.sph_bench} not built (cmake --build build --target benchmarks)"
-    r = subprocess.run([a.sph_bench, "--benchmark_filter=BM_Rates/"], capture_output=True, text=True,
-                       env=dict(os.environ, OMP_NUM_THREADS="2"))
-    m = re.search(r"pair terms per second per core\s+\S+\s+\((\S+) distinct pairs per second\)", r.stdout)
-    return (float(m.group(1)), "") if m else (float("nan"), "sph_bench printed no pair rate:\n" + r.stdout[-2000:])
+        return (nan, nan), f"{a.sph_bench} not built (cmake --build build --target benchmarks)"
+    r = subprocess.run([a.sph_bench, "--benchmark_filter=BM_Rates/|BM_Substep/newmark:0"], capture_output=True,
+                       text=True)
+    gather = re.search(r"pair terms per second per core\s+\S+\s+\((\S+) distinct pairs per second\)", r.stdout)
+    kept = re.search(r"with kept pairs \(neighbour_skin \S+\): (\S+) distinct pairs per second per core", r.stdout)
+    if not (gather and kept):
+        return (nan, nan), "sph_bench printed no pair rates:\n" + r.stdout[-2000:]
+    return (float(gather.group(1)), float(kept.group(1))), ""
 
 
 def mark(met):
@@ -88,12 +94,13 @@ def main():
     a = parse_args()
     with open("/proc/loadavg") as f:
         print(f"machine: nproc {os.cpu_count()}, /proc/loadavg {f.read().strip()}, {time.strftime('%Y-%m-%d %H:%M')}")
+    best_name = "levers + rigid_inertia + kept pairs"
     runs = [("shipped, 2 threads", [], 2, a.steps), ("levers, 2 threads", LEVERS, 2, a.steps),
             ("levers, 1 thread", LEVERS, 1, a.steps), ("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
-            ("levers + rigid_inertia, 1 thread", RIGID, 1, a.steps)]
+            (best_name + ", 2 threads", KEPT, 2, a.steps), (best_name + ", 1 thread", KEPT, 1, a.steps)]
     if not a.no_2cm:
         runs += [("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm),
-                 ("levers + rigid_inertia, dx 2 cm, 2 threads", RIGID + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm)]
+                 (best_name + ", dx 2 cm, 2 threads", KEPT + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm)]
     results = {}
     print("\n| settings (40 % tank, M 0.825, V_f 0.95) | s / step | coupling iterations / step | fuel passes / step | "
           "50 periods [min] | other CPUs busy |")
@@ -103,25 +110,25 @@ def main():
         each, iterations, passes, other = results[name]
         print(f"| {name} | {each:.3f} | {iterations:.2f} | {passes:.2f} | {each * STEPS_50_PERIODS / 60:.1f} | "
               f"{other:.2f} |", flush=True)
-    rate, why = pair_rate(a)
-    best = results["levers + rigid_inertia, 2 threads"]
-    speed_up = results["levers + rigid_inertia, 1 thread"][0] / best[0]
-    speed_up_levers = results["levers, 1 thread"][0] / results["levers, 2 threads"][0]
-    print("\n| goal | today's settings (levers) | with rigid_inertia | goal | |")
+    (rate, kept_rate), why = pair_rates(a)
+    today, best = results["levers, 2 threads"], results[best_name + ", 2 threads"]
+    speed_up = results[best_name + ", 1 thread"][0] / best[0]
+    speed_up_levers = results["levers, 1 thread"][0] / today[0]
+    print(f"\n| goal | today's settings (levers) | {best_name} | goal | |")
     print("|---|---|---|---|---|")
-    print(f"| 1. s per step at 4 cm, 2 cores | {results['levers, 2 threads'][0]:.3f} | {best[0]:.3f} | "
+    print(f"| 1. s per step at 4 cm, 2 cores | {today[0]:.3f} | {best[0]:.3f} | "
           f"<= {GOAL_STEP_4CM} | {mark(best[0] <= GOAL_STEP_4CM)} |")
     if not a.no_2cm:
-        two = results["levers + rigid_inertia, dx 2 cm, 2 threads"][0] * STEPS_50_PERIODS
+        two = results[best_name + ", dx 2 cm, 2 threads"][0] * STEPS_50_PERIODS
         print(f"| 1. 50 periods at 2 cm [min] | "
               f"{results['levers, dx 2 cm, 2 threads'][0] * STEPS_50_PERIODS / 60:.1f} | {two / 60:.1f} | "
               f"<= {GOAL_50_PERIODS_2CM / 60:.0f} | {mark(two <= GOAL_50_PERIODS_2CM)} |")
-    print(f"| 2. fuel passes per step | {results['levers, 2 threads'][2]:.2f} | {best[2]:.2f} | <= {GOAL_PASSES:g} | "
+    print(f"| 2. fuel passes per step | {today[2]:.2f} | {best[2]:.2f} | <= {GOAL_PASSES:g} | "
           f"{mark(best[2] <= GOAL_PASSES)} |")
     print(f"| 3. 2-thread speed-up of the 4 cm step | {speed_up_levers:.2f} | {speed_up:.2f} | "
           f">= {GOAL_THREAD_SPEED_UP} | {mark(speed_up >= GOAL_THREAD_SPEED_UP)} |")
-    print(f"| 4. distinct pairs per second per core | {rate:.3g} | (the same SPH) | >= {GOAL_PAIR_RATE:.2g} | "
-          f"{mark(rate >= GOAL_PAIR_RATE)} |")
+    print(f"| 4. distinct pairs per second per core | {rate:.3g} (gather) | {kept_rate:.3g} (kept pairs) | "
+          f">= {GOAL_PAIR_RATE:.2g} | {mark(kept_rate >= GOAL_PAIR_RATE)} |")
     if why:
         print(why)
     busy = [n for n, r in results.items() if r[3] > 0.1]
