@@ -135,6 +135,8 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
   cfg.settings.courant = key::courant.read(m);
   cfg.settings.step_average_loads = key::loads.read(m) == "step_average";
+  cfg.load_scale = key::load_scale.read(m);
+  cfg.scale_sloshing_only = key::load_scale_part.read(m) == "sloshing";
   // The kept pairs (pair_list.hpp) leave the cell lists of the extrapolated walls' search stale.
   cfg.settings.physics.skin = key::neighbour_skin.read(m) * cfg.settings.physics.kernel.h();
   if (cfg.settings.physics.skin > 0 && cfg.settings.physics.walls == WallModel::extrapolated)

@@ -22,6 +22,9 @@ struct SphConfiguration {
   std::vector<Point> pressure_probes;  // body frame, inside the tank
   std::vector<double> level_probes;    // body-frame abscissae within the tank's width
   std::vector<std::string> warnings;   // for the run log
+  // The loads handed on are the solver's times load_scale, whole or their sloshing part only.
+  double load_scale = 1;
+  bool scale_sloshing_only = false;
 };
 
 // Throws InputError (via Params::error) naming the key for anything missing, out of range or

@@ -17,6 +17,7 @@
 #include "sph_solver.hpp"
 
 #include <sloshwing/sloshwing.hpp>
+#include <sloshwing/toolkit/rigid_fuel_loads.hpp>
 
 #include <array>
 #include <memory>
@@ -48,6 +49,8 @@ class FuelSph final : public Fuel {
     stop_on_unconverged_ = key::on_unconverged.read(p.model_table(key::model)) == "error";
     fill_ = cfg.fill_fraction;
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
+    load_scale_ = cfg.load_scale;
+    scale_sloshing_only_ = cfg.scale_sloshing_only;
     pressure_probes_ = cfg.pressure_probes;
     level_probes_ = cfg.level_probes;
     if (solver_->fluid_count() < 1) throw p.error("fill", "no particle lies in the filled part of the tank");
@@ -60,6 +63,10 @@ class FuelSph final : public Fuel {
       << " kg/m, integrator " << (s.scheme == Scheme::newmark ? "newmark" : "symplectic") << ", walls "
       << (s.physics.walls == WallModel::extrapolated ? "extrapolated" : "dynamic");
     log_->info(m.str());
+    if (load_scale_ != 1)
+      log_->warn("the loads handed on are " + std::string(scale_sloshing_only_ ? "the rigid fuel's plus " : "") +
+                 std::to_string(load_scale_) + " times the " + (scale_sloshing_only_ ? "sloshing part" : "SPH loads") +
+                 " ([fuel.fuel_sph] load_scale): not the physical coupling");
   }
 
   // The particles as laid out, at rest in the body's reference pose: point masses, so the inertia
@@ -89,8 +96,8 @@ class FuelSph final : public Fuel {
     out.add("sound_speed", s.physics.eos.reference_sound_speed());
   }
 
-  Loads initialize(const Motion& m0) override { return solver_->initialize(m0); }
-  Loads advance(const Step& step) override { return solver_->advance(step); }
+  Loads initialize(const Motion& m0) override { return handed_on(solver_->initialize(m0), m0); }
+  Loads advance(const Step& step) override { return handed_on(solver_->advance(step), step.end); }
 
   void commit() override {
     solver_->commit();
@@ -118,6 +125,17 @@ class FuelSph final : public Fuel {
   }
 
   void fields(FieldSink& sink) const override { write_snapshots(*solver_, sink); }
+
+  // The solver's loads at the end motion `end` as the coupling receives them ([fuel.fuel_sph]
+  // load_scale): as they are, scaled, or the rigid fuel's (toolkit/rigid_fuel_loads.hpp) plus the
+  // rest scaled, so that the paper's printed slosh index (README, About S_f) can be tried with or
+  // without the fuel's inertia and weight scaled alike.
+  Loads handed_on(const Loads& l, const Motion& end) const {
+    if (load_scale_ == 1) return l;
+    if (!scale_sloshing_only_) return {load_scale_ * l.fx, load_scale_ * l.fy, load_scale_ * l.mz};
+    const Loads r = rigid_fuel_loads(mass_at_rest(), end, solver_->settings().physics.gravity);
+    return {r.fx + load_scale_ * (l.fx - r.fx), r.fy + load_scale_ * (l.fy - r.fy), r.mz + load_scale_ * (l.mz - r.mz)};
+  }
 
   void scalars(ScalarSink& out) const override {
     const SolverSettings& st = solver_->settings();
@@ -188,6 +206,8 @@ class FuelSph final : public Fuel {
  private:
   const Log* log_ = nullptr;
   std::unique_ptr<SphSolver> solver_;
+  double load_scale_ = 1;
+  bool scale_sloshing_only_ = false;
   std::vector<Point> pressure_probes_;
   std::vector<double> level_probes_;
   double fill_ = 0;

@@ -42,6 +42,12 @@ inline const NumberKey courant{.name = "courant",
 inline const ChoiceKey loads{.name = "loads",
                              .doc = "the loads a coupled step hands on: the last substep's (the paper's), or the mean over the step's substeps",
                              .choices = {"last_substep", "step_average"}, .fallback = "last_substep"};
+inline const NumberKey load_scale{.name = "load_scale",
+                                  .doc = "the loads handed on, times this: 1 is physical; mu (60 for Isogai's section) is the scaling of the paper's printed S_f (README, About S_f)",
+                                  .bounds = Bounds::closed(0, 1000), .fallback = 1.0};
+inline const ChoiceKey load_scale_part{.name = "load_scale_part",
+                                       .doc = "what load_scale multiplies: the whole load, or its sloshing part (the load less the rigid fuel's)",
+                                       .choices = {"whole", "sloshing"}, .fallback = "whole"};
 inline const NumberKey neighbour_skin{.name = "neighbour_skin",
                                       .doc = "> 0: the pairs within 2h + neighbour_skin h kept over substeps and summed once per pair (dynamic walls); 0: a new neighbour search every evaluation",
                                       .bounds = Bounds::closed(0, 1), .fallback = 0.0};
@@ -70,7 +76,7 @@ inline KeyList all() {
   KeyList list = tank_keys::all();
   return append(list, in_table(model, {dx.info(), particles_across.info(), h_factor.info(), initial_wave_amplitude.info(),
                                        initial_surface.info(), max_speed.info(), sound_speed.info(), viscosity.info(),
-                                       delta_sph.info(), walls.info(), integrator.info(), courant.info(), loads.info(), neighbour_skin.info(), newmark_tolerance.info(),
+                                       delta_sph.info(), walls.info(), integrator.info(), courant.info(), loads.info(), load_scale.info(), load_scale_part.info(), neighbour_skin.info(), newmark_tolerance.info(),
                                        newmark_max_iterations.info(), on_unconverged.info(), density_min_ratio.info(),
                                        density_max_ratio.info(), sloshing_speed.info(), pressure_probes.info(),
                                        level_probes.info()}));

@@ -387,6 +387,41 @@ TEST(SphFuel, StepAverageLoadsAreTheMeanOverTheStepsSubsteps) {
   EXPECT_GT(off_end, 3 * off_midpoint);
 }
 
+TEST(SphFuel, LoadScaleMultipliesTheWholeLoadOrItsSloshingPart) {
+  // cases/forced_sway.toml sways the tank sideways (no pitch): the rigid fuel's horizontal load is
+  // -m ax, so the sloshing part of fx is fx + m ax. With load_scale = 3 the load handed on is 3 fx
+  // ("whole"), or -m ax + 3 (fx + m ax) ("sloshing"); the fuel's motion, prescribed, is the same.
+  const std::string sway = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/forced_sway.toml");
+  const std::string sets = " -q --no-progress --set simulation.periods=0.5 --set simulation.vtk_every=0"
+                           " --set fuel.fuel_sph.dx=0.025";
+  const auto out = scratch_dir();
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"physical", ""},
+      {"whole", " --set fuel.fuel_sph.load_scale=3"},
+      {"sloshing", " --set fuel.fuel_sph.load_scale=3 --set 'fuel.fuel_sph.load_scale_part=\"sloshing\"'"}};
+  for (const auto& [name, extra] : runs) {
+    const auto r = run_sloshwing("run " + sway + " --out " + quote((out / name).string()) + sets + extra);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    if (!extra.empty()) {
+      EXPECT_NE(r.output.find("not the physical coupling"), std::string::npos) << r.output;
+    }
+  }
+  const auto fx = read_h5_column(out / "physical" / "history.h5", "/history/loads/fuel", "fx");
+  const auto whole = read_h5_column(out / "whole" / "history.h5", "/history/loads/fuel", "fx");
+  const auto sloshing = read_h5_column(out / "sloshing" / "history.h5", "/history/loads/fuel", "fx");
+  const auto ax = read_h5_column(out / "physical" / "history.h5", "/history/motion", "ax");
+  const double mass = read_h5_double_attribute(out / "physical" / "history.h5", "/parameters", "fuel.fuel_mass");
+  ASSERT_GT(mass, 0);
+  ASSERT_EQ(fx.size(), whole.size());
+  ASSERT_EQ(fx.size(), sloshing.size());
+  double largest = 0;
+  for (double v : fx) largest = std::max(largest, std::abs(v));
+  for (std::size_t k = 0; k < fx.size(); ++k) {
+    EXPECT_NEAR(whole[k], 3 * fx[k], 1e-12 * largest) << "row " << k;
+    EXPECT_NEAR(sloshing[k], -mass * ax[k] + 3 * (fx[k] + mass * ax[k]), 1e-9 * largest) << "row " << k;
+  }
+}
+
 TEST(SphFuel, UnconvergedNewmarkSubstepsAreCountedOrStopTheRun) {
   // One fixed-point pass cannot meet a tolerance of 1e-14: every Newmark substep stops at the cap.
   const std::string box = std::string(SLOSHWING_SOURCE_DIR) + "/cases/slosh_box.toml";
