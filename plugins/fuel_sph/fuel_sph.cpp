@@ -64,9 +64,9 @@ class FuelSph final : public Fuel {
       << (s.physics.walls == WallModel::extrapolated ? "extrapolated" : "dynamic");
     log_->info(m.str());
     if (load_scale_ != 1)
-      log_->warn("the loads handed on are " + std::string(scale_sloshing_only_ ? "the rigid fuel's plus " : "") +
-                 std::to_string(load_scale_) + " times the " + (scale_sloshing_only_ ? "sloshing part" : "SPH loads") +
-                 " ([fuel.fuel_sph] load_scale): not the physical coupling");
+      log_->warn("the loads handed on are the " + std::string(scale_sloshing_only_ ? "rigid fuel's" : "fuel's weight") +
+                 " plus " + std::to_string(load_scale_) + " times the rest of the SPH loads ([fuel.fuel_sph] "
+                 "load_scale): not the physical coupling");
   }
 
   // The particles as laid out, at rest in the body's reference pose: point masses, so the inertia
@@ -127,14 +127,20 @@ class FuelSph final : public Fuel {
   void fields(FieldSink& sink) const override { write_snapshots(*solver_, sink); }
 
   // The solver's loads at the end motion `end` as the coupling receives them ([fuel.fuel_sph]
-  // load_scale): as they are, scaled, or the rigid fuel's (toolkit/rigid_fuel_loads.hpp) plus the
-  // rest scaled, so that the paper's printed slosh index (README, About S_f) can be tried with or
-  // without the fuel's inertia and weight scaled alike.
+  // load_scale): as they are, or a part of them scaled, so that the paper's printed slosh index
+  // (README, About S_f) can be tried. The part: the load less the fuel's weight at the pose (the
+  // rigid fuel's load without motion, toolkit/rigid_fuel_loads.hpp), since a structure balances
+  // the physical weight and a scaled one would only tip the section over; or the load less the
+  // whole rigid fuel's load, its sloshing.
   Loads handed_on(const Loads& l, const Motion& end) const {
     if (load_scale_ == 1) return l;
-    if (!scale_sloshing_only_) return {load_scale_ * l.fx, load_scale_ * l.fy, load_scale_ * l.mz};
-    const Loads r = rigid_fuel_loads(mass_at_rest(), end, solver_->settings().physics.gravity);
-    return {r.fx + load_scale_ * (l.fx - r.fx), r.fy + load_scale_ * (l.fy - r.fy), r.mz + load_scale_ * (l.mz - r.mz)};
+    Motion pose;
+    pose.x = end.x;
+    pose.y = end.y;
+    pose.theta = end.theta;
+    const Loads kept = rigid_fuel_loads(mass_at_rest(), scale_sloshing_only_ ? end : pose, solver_->settings().physics.gravity);
+    return {kept.fx + load_scale_ * (l.fx - kept.fx), kept.fy + load_scale_ * (l.fy - kept.fy),
+            kept.mz + load_scale_ * (l.mz - kept.mz)};
   }
 
   void scalars(ScalarSink& out) const override {

@@ -46,8 +46,8 @@ inline const NumberKey load_scale{.name = "load_scale",
                                   .doc = "the loads handed on, times this: 1 is physical; mu (60 for Isogai's section) is the scaling of the paper's printed S_f (README, About S_f)",
                                   .bounds = Bounds::closed(0, 1000), .fallback = 1.0};
 inline const ChoiceKey load_scale_part{.name = "load_scale_part",
-                                       .doc = "what load_scale multiplies: the whole load, or its sloshing part (the load less the rigid fuel's)",
-                                       .choices = {"whole", "sloshing"}, .fallback = "whole"};
+                                       .doc = "what load_scale multiplies: the load less the fuel's weight (which the structure balances), or its sloshing part (the load less the rigid fuel's)",
+                                       .choices = {"dynamic", "sloshing"}, .fallback = "dynamic"};
 inline const NumberKey neighbour_skin{.name = "neighbour_skin",
                                       .doc = "> 0: the pairs within 2h + neighbour_skin h kept over substeps and summed once per pair (dynamic walls); 0: a new neighbour search every evaluation",
                                       .bounds = Bounds::closed(0, 1), .fallback = 0.0};

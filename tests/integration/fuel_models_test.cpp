@@ -387,17 +387,19 @@ TEST(SphFuel, StepAverageLoadsAreTheMeanOverTheStepsSubsteps) {
   EXPECT_GT(off_end, 3 * off_midpoint);
 }
 
-TEST(SphFuel, LoadScaleMultipliesTheWholeLoadOrItsSloshingPart) {
-  // cases/forced_sway.toml sways the tank sideways (no pitch): the rigid fuel's horizontal load is
-  // -m ax, so the sloshing part of fx is fx + m ax. With load_scale = 3 the load handed on is 3 fx
-  // ("whole"), or -m ax + 3 (fx + m ax) ("sloshing"); the fuel's motion, prescribed, is the same.
+TEST(SphFuel, LoadScaleMultipliesTheLoadLessTheWeightOrItsSloshingPart) {
+  // cases/forced_sway.toml sways the tank sideways (no pitch): the fuel's weight has no horizontal
+  // part and the rigid fuel's horizontal load is -m ax, so the sloshing part of fx is fx + m ax.
+  // With load_scale = 3 the load handed on is 3 fx ("dynamic"), or -m ax + 3 (fx + m ax)
+  // ("sloshing"); the fuel's motion, prescribed, is the same. Vertically the weight -m g stays
+  // as it is: fy = -m g + 3 (fy + m g).
   const std::string sway = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/forced_sway.toml");
   const std::string sets = " -q --no-progress --set simulation.periods=0.5 --set simulation.vtk_every=0"
                            " --set fuel.fuel_sph.dx=0.025";
   const auto out = scratch_dir();
   const std::vector<std::pair<std::string, std::string>> runs = {
       {"physical", ""},
-      {"whole", " --set fuel.fuel_sph.load_scale=3"},
+      {"dynamic", " --set fuel.fuel_sph.load_scale=3"},
       {"sloshing", " --set fuel.fuel_sph.load_scale=3 --set 'fuel.fuel_sph.load_scale_part=\"sloshing\"'"}};
   for (const auto& [name, extra] : runs) {
     const auto r = run_sloshwing("run " + sway + " --out " + quote((out / name).string()) + sets + extra);
@@ -407,17 +409,21 @@ TEST(SphFuel, LoadScaleMultipliesTheWholeLoadOrItsSloshingPart) {
     }
   }
   const auto fx = read_h5_column(out / "physical" / "history.h5", "/history/loads/fuel", "fx");
-  const auto whole = read_h5_column(out / "whole" / "history.h5", "/history/loads/fuel", "fx");
+  const auto dynamic = read_h5_column(out / "dynamic" / "history.h5", "/history/loads/fuel", "fx");
+  const auto fy = read_h5_column(out / "physical" / "history.h5", "/history/loads/fuel", "fy");
+  const auto fy_dynamic = read_h5_column(out / "dynamic" / "history.h5", "/history/loads/fuel", "fy");
+  const double gravity = read_h5_double_attribute(out / "physical" / "history.h5", "/parameters", "reference.gravity");
   const auto sloshing = read_h5_column(out / "sloshing" / "history.h5", "/history/loads/fuel", "fx");
   const auto ax = read_h5_column(out / "physical" / "history.h5", "/history/motion", "ax");
   const double mass = read_h5_double_attribute(out / "physical" / "history.h5", "/parameters", "fuel.fuel_mass");
   ASSERT_GT(mass, 0);
-  ASSERT_EQ(fx.size(), whole.size());
+  ASSERT_EQ(fx.size(), dynamic.size());
   ASSERT_EQ(fx.size(), sloshing.size());
   double largest = 0;
   for (double v : fx) largest = std::max(largest, std::abs(v));
   for (std::size_t k = 0; k < fx.size(); ++k) {
-    EXPECT_NEAR(whole[k], 3 * fx[k], 1e-12 * largest) << "row " << k;
+    EXPECT_NEAR(dynamic[k], 3 * fx[k], 1e-12 * largest) << "row " << k;
+    EXPECT_NEAR(fy_dynamic[k], -mass * gravity + 3 * (fy[k] + mass * gravity), 1e-9 * mass * gravity) << "row " << k;
     EXPECT_NEAR(sloshing[k], -mass * ax[k] + 3 * (fx[k] + mass * ax[k]), 1e-9 * largest) << "row " << k;
   }
 }
