@@ -2,6 +2,7 @@
 #   make run    installs what is missing, builds, runs the default case
 #   make test   installs what is missing, builds, runs the default test suite
 #   make sanitize   the default suite built with AddressSanitizer and UBSan (in build-asan)
+#   make format     rewrites the C++ files to .clang-format (the test Format.TreeFollowsClangFormat checks)
 # Everything here is also reachable with cmake/ctest directly.
 BUILD ?= build
 JOBS  ?= 2
@@ -12,7 +13,7 @@ PYTHON ?= $(or $(SLOSHWING_PYTHON),/usr/bin/python3)
 # Default suite: everything but the runs labelled "slow" (those run with `make validation`).
 CTEST_ARGS ?= -LE slow
 
-.PHONY: all deps configure build run test validation sanitize bench install clean
+.PHONY: all deps configure build run test validation sanitize bench format install clean
 
 all: build
 
@@ -46,6 +47,9 @@ bench: build
 	echo "== tests/bench/dam_break_race.py"; $(PYTHON) tests/bench/dam_break_race.py --sloshwing $(BUILD)/bin/sloshwing
 	echo "== tests/bench/time_to_answer.py"; $(PYTHON) tests/bench/time_to_answer.py --sloshwing $(BUILD)/bin/sloshwing
 	echo "== tests/bench/speed_goals.py"; $(PYTHON) tests/bench/speed_goals.py --sloshwing $(BUILD)/bin/sloshwing --sph-bench $(BUILD)/bin/sph_bench
+
+format: deps
+	bash core/scripts/format.sh
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  clang-format                        # the C++ style the Format test checks (.clang-format)
   libeigen3-dev                       # dense linear algebra (structure, p-k solver)
   libboost-dev libboost-filesystem-dev # Boost.DLL plugin loading, filesystem paths
   libhdf5-dev                         # time-history output

@@ -12,8 +12,8 @@
 #include "aero_euler_keys.hpp"
 #include "entropy_error.hpp"
 #include "flow_output.hpp"
-#include "grid_transfer.hpp"
 #include "grid_cache.hpp"
+#include "grid_transfer.hpp"
 #include "section_flow.hpp"
 
 #include <sloshwing/sloshwing.hpp>
@@ -71,8 +71,9 @@ class AeroEuler final : public Aerodynamics {
     // longer converges (and at Mach 1e-308 its loads are not finite); above Mach 5 the far field
     // and the JST dissipation are outside what it was built and tested for.
     if (!(f.mach >= 0.05 && f.mach <= 5))
-      throw InputError(SourceLocation{r.source, 0}, "[reference] mach (or speed)",
-                       who + " needs a free-stream Mach number from 0.05 to 5, the case gives " + std::to_string(f.mach));
+      throw InputError(
+          SourceLocation{r.source, 0}, "[reference] mach (or speed)",
+          who + " needs a free-stream Mach number from 0.05 to 5, the case gives " + std::to_string(f.mach));
 
     GridParameters g;
     g.cells_around = static_cast<int>(keys::cells_around.read(p));
@@ -152,8 +153,8 @@ class AeroEuler final : public Aerodynamics {
     const SolveReport& r = flow_->trial_report();
     if (log_ && !r.converged && unconverged_warnings_ < 5) {
       std::ostringstream s;
-      s << "t = " << step.t + step.dt << " s: the inner iterations stopped at " << r.iterations << " with the residual down "
-        << std::log10(r.first_residual / r.final_residual) << " orders"
+      s << "t = " << step.t + step.dt << " s: the inner iterations stopped at " << r.iterations
+        << " with the residual down " << std::log10(r.first_residual / r.final_residual) << " orders"
         << (++unconverged_warnings_ == 5 ? " (no more of these warnings)" : "");
       log_->warn(s.str());
     }
@@ -164,8 +165,9 @@ class AeroEuler final : public Aerodynamics {
     flow_->commit();
     const SolveReport& r = flow_->report();
     if (!r.converged && stop_on_unconverged_)
-      throw Unstable("aerodynamics plugin 'aero_euler': the inner iterations stopped at " + std::to_string(r.iterations) +
-                     " with the residual down " + std::to_string(std::log10(r.first_residual / r.final_residual)) +
+      throw Unstable("aerodynamics plugin 'aero_euler': the inner iterations stopped at " +
+                     std::to_string(r.iterations) + " with the residual down " +
+                     std::to_string(std::log10(r.first_residual / r.final_residual)) +
                      " orders ([aerodynamics] on_unconverged = \"error\")");
   }
 

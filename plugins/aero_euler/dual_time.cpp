@@ -19,8 +19,7 @@ double TimeLevels::history(double dt, std::vector<Conserved>& out) const {
   const BdfCoefficients b = bdf_coefficients(dt, previous_dt, has_previous);
   out.resize(current.size());
   for (std::size_t c = 0; c < current.size(); ++c)
-    for (int k = 0; k < 4; ++k)
-      out[c][k] = (b.a1 * current[c][k] + (has_previous ? b.a2 * previous[c][k] : 0.0)) / dt;
+    for (int k = 0; k < 4; ++k) out[c][k] = (b.a1 * current[c][k] + (has_previous ? b.a2 * previous[c][k] : 0.0)) / dt;
   return b.a0 / dt;
 }
 

@@ -24,7 +24,7 @@ struct TimeLevels {
   std::vector<Conserved> current;   // U^n, committed
   std::vector<Conserved> previous;  // U^{n-1}, when has_previous
   bool has_previous = false;
-  double previous_dt = 0;           // spacing of current and previous [solver time]
+  double previous_dt = 0;  // spacing of current and previous [solver time]
 
   // Starts the history from one state (no earlier level: the next step is backward Euler).
   void reset(const std::vector<Conserved>& U);

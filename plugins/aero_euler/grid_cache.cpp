@@ -126,9 +126,7 @@ GridSource load_or_generate_grid(const GridParameters& p, const SymmetricAerofoi
   if (!cache_dir.empty()) {
     try {
       write_cached_grid(s.file, description, s.grid);
-    } catch (const std::exception& e) {
-      s.problem = e.what();
-    }
+    } catch (const std::exception& e) { s.problem = e.what(); }
   }
   return s;
 }

@@ -29,7 +29,7 @@ struct FaceGeometry {
 
 struct BodyMetrics {
   int ni = 0, nj = 0;
-  std::vector<double> node_x, node_y;       // body frame, relative to the elastic axis [chords]
+  std::vector<double> node_x, node_y;  // body frame, relative to the elastic axis [chords]
   std::vector<double> area, centre_x, centre_y;
   std::vector<FaceGeometry> i_faces, j_faces;
   // Wall pressure from the two cells next to it, linear in the wall distance of their centres:
@@ -41,8 +41,10 @@ struct BodyMetrics {
   // a row, so one wrap by comparison does (no integer division in the flux loops); anything
   // farther takes the general remainder.
   std::size_t cell(int i, int j) const {
-    if (i < 0) i += ni;
-    else if (i >= ni) i -= ni;
+    if (i < 0)
+      i += ni;
+    else if (i >= ni)
+      i -= ni;
     if (i < 0 || i >= ni) i = ((i % ni) + ni) % ni;
     return static_cast<std::size_t>(i + ni * j);
   }

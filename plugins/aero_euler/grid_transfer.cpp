@@ -92,8 +92,7 @@ void add_prolonged(const BodyMetrics& coarse, const std::vector<Conserved>& corr
       const Conserved& sj = correction[coarse.cell(I, inside_j ? side_j : J)];
       const Conserved& d = correction[coarse.cell(side_i, inside_j ? side_j : J)];
       Conserved& u = U[fine.cell(i, j)];
-      for (int k = 0; k < 4; ++k)
-        u[k] += wj * (0.75 * p[k] + 0.25 * si[k]) + (1 - wj) * (0.75 * sj[k] + 0.25 * d[k]);
+      for (int k = 0; k < 4; ++k) u[k] += wj * (0.75 * p[k] + 0.25 * si[k]) + (1 - wj) * (0.75 * sj[k] + 0.25 * d[k]);
     }
 }
 

@@ -91,8 +91,8 @@ void JstScheme::update_spectral_radii() {
       const double vacuum = vacuum_sensor(w);
       sensor_i_[c] = std::max(vacuum, sensor(prim_[m_.cell(i - 1, j)].p, w.p, prim_[m_.cell(i + 1, j)].p));
       // Next to the boundaries the ghost pressure is the linear extrapolation: no second difference.
-      sensor_j_[c] = std::max(vacuum, (j == 0 || j == nj - 1) ? 0.0
-                                                              : sensor(prim_[m_.cell(i, j - 1)].p, w.p, prim_[m_.cell(i, j + 1)].p));
+      sensor_j_[c] = std::max(
+          vacuum, (j == 0 || j == nj - 1) ? 0.0 : sensor(prim_[m_.cell(i, j - 1)].p, w.p, prim_[m_.cell(i, j + 1)].p));
     }
 }
 

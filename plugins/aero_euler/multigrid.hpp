@@ -23,8 +23,8 @@
 namespace sloshwing::aero_euler {
 
 struct MultigridSettings {
-  int levels = 1;  // grids built, the fine one included; 1 is the single grid
-  int gamma = 1;   // coarse cycles per cycle: 1 (V) or 2 (W)
+  int levels = 1;            // grids built, the fine one included; 1 is the single grid
+  int gamma = 1;             // coarse cycles per cycle: 1 (V) or 2 (W)
   double coarse_eps2 = 0.5;  // the coarse grids' second-difference dissipation (< 0: the fine JST)
 };
 

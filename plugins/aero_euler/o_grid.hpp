@@ -60,10 +60,10 @@ StructuredGrid generate_o_grid(const GridParameters& p, const SymmetricAerofoil&
 
 // Quality figures of a grid, for the log and the tests.
 struct GridQuality {
-  double min_cell_area = 0;          // [chords^2]; > 0 for a valid grid
-  double max_wall_skew_deg = 0;      // largest departure from orthogonality of the first grid line
+  double min_cell_area = 0;                  // [chords^2]; > 0 for a valid grid
+  double max_wall_skew_deg = 0;              // largest departure from orthogonality of the first grid line
   double max_wall_skew_deg_ahead_of_te = 0;  // the same over x < 0.95 (away from the sharp edge)
-  double stretching = 0;             // the geometric ratio used
+  double stretching = 0;                     // the geometric ratio used
 };
 GridQuality grid_quality(const StructuredGrid& g, const GridParameters& p);
 

@@ -47,8 +47,7 @@ bool ConvergenceMonitor::done(double residual) {
 }
 
 PseudoTimeSolver::PseudoTimeSolver(JstScheme& scheme, PseudoTimeSettings settings)
-    : scheme_(scheme), settings_(settings),
-      smoother_(scheme.metrics().ni, scheme.metrics().nj, settings.smoothing) {
+    : scheme_(scheme), settings_(settings), smoother_(scheme.metrics().ni, scheme.metrics().nj, settings.smoothing) {
   const std::size_t n = scheme.metrics().cell_count();
   for (auto* v : {&start_, &unscaled_, &blended_, &residual_}) v->resize(n);
   dtau_.resize(n);
@@ -174,11 +173,13 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
       for (int halving = 0; halving < max_positivity_halvings && !physical; ++halving) {
         share *= 0.5;
         for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - share * f * residual_[c][k];
-        physical = scheme_.set_primitive(static_cast<std::size_t>(c), u) &&
-                   kept_positive(start_[c], scheme_.primitives()[c]);
+        physical =
+            scheme_.set_primitive(static_cast<std::size_t>(c), u) && kept_positive(start_[c], scheme_.primitives()[c]);
       }
-      if (physical) ++limited;
-      else if (c < first_bad) first_bad = c;
+      if (physical)
+        ++limited;
+      else if (c < first_bad)
+        first_bad = c;
     }
     limited_updates_ += limited;
     if (first_bad < cells) throw FlowDiverged(first_bad, U[static_cast<std::size_t>(first_bad)]);
@@ -196,8 +197,7 @@ SolveReport PseudoTimeSolver::solve(std::vector<Conserved>& U, const UnsteadyTer
                                     const ConvergenceControl& control) {
   ConvergenceMonitor monitor(control);
   begin_solve(term);
-  while (step(U, term, nullptr, [&](double r) { return monitor.done(r); })) {
-  }
+  while (step(U, term, nullptr, [&](double r) { return monitor.done(r); })) {}
   return monitor.report();
 }
 

@@ -41,7 +41,7 @@ namespace sloshwing::aero_euler {
 
 struct PseudoTimeSettings {
   double cfl = 6.0;
-  int coefficient_refresh = 4;  // dual time: steps between new local time steps and smoothing factors
+  int coefficient_refresh = 4;      // dual time: steps between new local time steps and smoothing factors
   SmoothingCoefficients smoothing;  // cfl_ratio = cfl / 3: cfl over the unsmoothed limit (about 3)
 };
 
@@ -54,15 +54,15 @@ struct UnsteadyTerm {
 
 struct ConvergenceControl {
   int max_iterations = 100;
-  double drop_orders = 3;  // stop when the residual is 10^-drop of the reference
+  double drop_orders = 3;                                       // stop when the residual is 10^-drop of the reference
   double reference = std::numeric_limits<double>::quiet_NaN();  // NaN: the first residual
-  double floor = 1e-12;    // stop below this whatever the reference (round-off level)
+  double floor = 1e-12;  // stop below this whatever the reference (round-off level)
 };
 
 struct SolveReport {
-  int iterations = 0;          // pseudo-time steps taken
-  double first_residual = 0;   // of the starting state
-  double final_residual = 0;   // of the returned state
+  int iterations = 0;         // pseudo-time steps taken
+  double first_residual = 0;  // of the starting state
+  double final_residual = 0;  // of the returned state
   bool converged = false;
 };
 
@@ -84,8 +84,7 @@ class ConvergenceMonitor {
 // The state left the physical range: cell index and its conserved variables.
 class FlowDiverged : public std::runtime_error {
  public:
-  FlowDiverged(long cell, const Conserved& state)
-      : std::runtime_error("flow diverged"), cell_(cell), state_(state) {}
+  FlowDiverged(long cell, const Conserved& state) : std::runtime_error("flow diverged"), cell_(cell), state_(state) {}
   long cell() const { return cell_; }
   const Conserved& state() const { return state_; }
 

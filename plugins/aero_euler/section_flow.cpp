@@ -48,9 +48,7 @@ SolveReport SectionFlow::solve(std::vector<Conserved>& U, const UnsteadyTerm& te
                                double t, int grids) {
   try {
     return multigrid_ ? multigrid_->solve(U, term, c, grids) : solver_->solve(U, term, c);
-  } catch (const FlowDiverged& e) {
-    diverged(e, t);
-  }
+  } catch (const FlowDiverged& e) { diverged(e, t); }
 }
 
 SolveReport SectionFlow::solve_retrying(std::vector<Conserved>& U, const UnsteadyTerm& term, ConvergenceControl c,
@@ -81,9 +79,7 @@ SolveReport SectionFlow::solve_retrying(std::vector<Conserved>& U, const Unstead
 double SectionFlow::residual_of(const std::vector<Conserved>& U, const UnsteadyTerm& term, double t) {
   try {
     return solver_->residual_norm(U, term);
-  } catch (const FlowDiverged& e) {
-    diverged(e, t);
-  }
+  } catch (const FlowDiverged& e) { diverged(e, t); }
 }
 
 void SectionFlow::diverged(const FlowDiverged& e, double t) const {
@@ -181,8 +177,10 @@ ForceCoefficients SectionFlow::trial(const Step& step) {
 
 void SectionFlow::commit() {
   if (!has_trial_) return;
-  if (settings_.steady_mode) levels_.reset(trial_state_);
-  else levels_.advance(trial_state_, trial_dt_);
+  if (settings_.steady_mode)
+    levels_.reset(trial_state_);
+  else
+    levels_.advance(trial_state_, trial_dt_);
   committed_ = trial_;
   has_trial_ = false;
 }
@@ -195,8 +193,8 @@ void SectionFlow::save(StateStore& out) const {
   const ForceCoefficients& k = committed_.coefficients;
   const SolveReport& r = committed_.report;
   out.put("reals", {levels_.previous_dt, steady_reference_, k.cl, k.cd, k.cm, r.first_residual, r.final_residual});
-  out.put_integers("integers", {metrics_.ni, metrics_.nj, levels_.has_previous ? 1 : 0, r.iterations,
-                                r.converged ? 1 : 0});
+  out.put_integers("integers",
+                   {metrics_.ni, metrics_.nj, levels_.has_previous ? 1 : 0, r.iterations, r.converged ? 1 : 0});
 }
 
 void SectionFlow::load(const StateStore& in) {

@@ -84,7 +84,7 @@ class SectionFlow {
   struct Level {
     Motion motion;
     ForceCoefficients coefficients;
-    SolveReport report;    // of the last trial
+    SolveReport report;       // of the last trial
     int step_iterations = 0;  // pseudo-time iterations of all the step's trials
     long step_limited = 0;    // cell updates the positivity safeguard shortened in them
   };
@@ -118,7 +118,7 @@ class SectionFlow {
   Level trial_;
   std::vector<Conserved> trial_state_, history_;
   double trial_dt_ = 0;
-  double trial_t_ = 0;           // the start of the step the last trial was for
+  double trial_t_ = 0;  // the start of the step the last trial was for
   long retried_solves_ = 0;
   double trial_reference_ = 0;  // the inner target's reference, set at the first trial of a step
   bool has_trial_ = false;

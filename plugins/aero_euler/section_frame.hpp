@@ -25,11 +25,11 @@
 namespace sloshwing::aero_euler {
 
 struct ReferenceFlow {
-  double density = 1.225;   // [kg/m^3]
-  double sound_speed = 340; // [m/s]
-  double semichord = 1;     // b [m]
-  double mach = 0.5;        // U / a
-  double elastic_axis = 0;  // a [semichords aft of mid-chord]
+  double density = 1.225;    // [kg/m^3]
+  double sound_speed = 340;  // [m/s]
+  double semichord = 1;      // b [m]
+  double mach = 0.5;         // U / a
+  double elastic_axis = 0;   // a [semichords aft of mid-chord]
 
   double chord() const { return 2 * semichord; }
   // Chordwise position of the elastic axis, from the leading edge, in chords.

@@ -28,8 +28,8 @@ SurfaceForces integrate_wall_pressure(const BodyMetrics& m, const MovingGeometry
   return f;
 }
 
-ForceCoefficients section_coefficients(const BodyMetrics& m, const std::vector<Conserved>& U,
-                                       const SectionPose& pose, double mach) {
+ForceCoefficients section_coefficients(const BodyMetrics& m, const std::vector<Conserved>& U, const SectionPose& pose,
+                                       double mach) {
   MovingGeometry placed;
   place_grid(m, pose, placed);
   const SurfaceForces f = integrate_wall_pressure(m, placed, wall_pressures(m, U), pose);

@@ -14,16 +14,16 @@ namespace sloshwing::aero_euler {
 std::vector<double> wall_pressures(const BodyMetrics& m, const std::vector<Conserved>& U);
 
 struct SurfaceForces {
-  double fx = 0, fy = 0;   // on the body, inertial axes [solver units]
-  double moment_ccw = 0;   // about the elastic axis, counter-clockwise [solver units]
+  double fx = 0, fy = 0;  // on the body, inertial axes [solver units]
+  double moment_ccw = 0;  // about the elastic axis, counter-clockwise [solver units]
 };
 
 SurfaceForces integrate_wall_pressure(const BodyMetrics& m, const MovingGeometry& placed,
                                       const std::vector<double>& p_wall, const SectionPose& pose);
 
 // Coefficients of the state U on the grid placed at `pose`.
-ForceCoefficients section_coefficients(const BodyMetrics& m, const std::vector<Conserved>& U,
-                                       const SectionPose& pose, double mach);
+ForceCoefficients section_coefficients(const BodyMetrics& m, const std::vector<Conserved>& U, const SectionPose& pose,
+                                       double mach);
 
 // (p - p_inf) / (rho a^2 M^2 / 2) for pressures p in solver units.
 double pressure_coefficient(double p, double mach);

@@ -30,7 +30,7 @@ namespace sloshwing::aero_linear {
 
 struct FlowScales {
   double semichord = 1, speed = 1, density = 1, elastic_axis = 0;  // b, U, rho, a
-  double beta = 1;  // sqrt(1 - M^2); 1 when incompressible
+  double beta = 1;                                                 // sqrt(1 - M^2); 1 when incompressible
 };
 
 // R.T. Jones's (1940) two-exponential fit of Wagner's function, the toolkit's, whose frequency
@@ -94,7 +94,8 @@ class IndicialLift {
     const double q_eff = effective_downwash(downwash(k), z) / f_.beta;
     SectionLoads l;
     l.lift = pi * rho * b * b * (k.h_ddot + U * k.alpha_dot - b * a * k.alpha_ddot) + 2 * pi * rho * U * b * q_eff;
-    l.moment = pi * rho * b * b * (b * a * k.h_ddot - U * b * (0.5 - a) * k.alpha_dot - b * b * (0.125 + a * a) * k.alpha_ddot) +
+    l.moment = pi * rho * b * b *
+                   (b * a * k.h_ddot - U * b * (0.5 - a) * k.alpha_dot - b * b * (0.125 + a * a) * k.alpha_ddot) +
                2 * pi * rho * U * b * b * (a + 0.5) * q_eff;
     return l;
   }

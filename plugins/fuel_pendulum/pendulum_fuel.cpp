@@ -35,29 +35,33 @@ namespace key {
 const char* const model = "fuel_pendulum";
 // Mode masses fall like (2n - 1)^-3: mode 50 carries 1e-6 of mode 1's mass, on a wave 1 % of
 // the tank wide. More modes add nothing but cost.
-const IntegerKey modes{.name = "modes", .doc = "lateral slosh modes, one spring-mass each", .lo = 1, .hi = 50, .fallback = 3};
+const IntegerKey modes{
+    .name = "modes", .doc = "lateral slosh modes, one spring-mass each", .lo = 1, .hi = 50, .fallback = 3};
 // Viscous damping of sloshing in a smooth-walled tank is of order 1e-3 (boundary-layer theory,
 // Abramson, NASA SP-106, ch. 4); ribs and baffles of wing tanks raise it by about an order of
 // magnitude. 0.01 lies between and lets start-up transients die out; set it for a given tank.
-const NumberKey damping_ratio{.name = "damping_ratio", .doc = "linear damping ratio of every mode",
-                              .bounds = Bounds::closed(0, 1), .fallback = 0.01};
-const NumberKey initial_displacement{.name = "initial_displacement", .unit = "m", .doc = "mode 1's displacement at t = 0",
-                                     .fallback = 0.0};
+const NumberKey damping_ratio{.name = "damping_ratio",
+                              .doc = "linear damping ratio of every mode",
+                              .bounds = Bounds::closed(0, 1),
+                              .fallback = 0.01};
+const NumberKey initial_displacement{
+    .name = "initial_displacement", .unit = "m", .doc = "mode 1's displacement at t = 0", .fallback = 0.0};
 }  // namespace key
 
 class PendulumFuel final : public Fuel {
  public:
   static KeyList keys() {
     KeyList list = tank_keys::all();
-    return append(list, in_table(key::model, {key::modes.info(), key::damping_ratio.info(),
-                                               key::initial_displacement.info()}));
+    return append(
+        list, in_table(key::model, {key::modes.info(), key::damping_ratio.info(), key::initial_displacement.info()}));
   }
 
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;
     fuel_tank_ = read_fuel_tank(p, ctx);
     if (fuel_tank_.column)
-      throw tank_keys::column.error(p, "a dam-break column is not a small slosh about rest: fuel_pendulum models level fills only");
+      throw tank_keys::column.error(
+          p, "a dam-break column is not a small slosh about rest: fuel_pendulum models level fills only");
     if (fuel_tank_.full())
       throw p.error(tank_keys::fill.given(p) ? tank_keys::fill.name : tank_keys::fill_volume.name,
                     "a full tank has no free surface to slosh; fuel_frozen is exact for it");
@@ -65,7 +69,8 @@ class PendulumFuel final : public Fuel {
     const Params& model = p.model_table(key::model);
     if (fuel_tank_.kind != "rectangle") {
       std::ostringstream s;
-      s << "the " << fuel_tank_.kind << " tank is modelled by its equivalent rectangle: " << tank.width << " m wide (the "
+      s << "the " << fuel_tank_.kind << " tank is modelled by its equivalent rectangle: " << tank.width
+        << " m wide (the "
         << "free surface), " << tank.depth << " m deep, centred at x = " << tank.center_x << " m";
       ctx.log->info(s.str());
     }
@@ -82,8 +87,8 @@ class PendulumFuel final : public Fuel {
     // The linear model holds while the surface stays off the floor and the lid: mode 1 displaced
     // by u raises the wall by 4 tanh(pi h / L) u / pi.
     initial_displacement_ = key::initial_displacement.read(model);
-    const double wall_rise = 4 * std::tanh(std::numbers::pi * tank.depth / tank.width) / std::numbers::pi *
-                             std::abs(initial_displacement_);
+    const double wall_rise =
+        4 * std::tanh(std::numbers::pi * tank.depth / tank.width) / std::numbers::pi * std::abs(initial_displacement_);
     if (wall_rise >= std::min(tank.depth, tank.height - tank.depth)) {
       std::ostringstream s;
       s << "value " << initial_displacement_ << " m moves the free surface by " << wall_rise

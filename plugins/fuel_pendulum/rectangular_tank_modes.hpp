@@ -36,15 +36,15 @@
 namespace sloshwing::fuel_pendulum {
 
 struct SloshMode {
-  int n = 1;                // 1, 2, ...: the (2n - 1)-th half wave across the tank
-  double wavenumber = 0;    // k_n [1/m]
-  double omega = 0;         // natural frequency [rad/s]
-  double mass = 0;          // m_n [kg/m]
-  double height = 0;        // H_n: height of the mode mass above the free surface [m] (negative)
+  int n = 1;              // 1, 2, ...: the (2n - 1)-th half wave across the tank
+  double wavenumber = 0;  // k_n [1/m]
+  double omega = 0;       // natural frequency [rad/s]
+  double mass = 0;        // m_n [kg/m]
+  double height = 0;      // H_n: height of the mode mass above the free surface [m] (negative)
 };
 
 struct EquivalentModel {
-  double liquid_mass = 0;    // m_f = rho L h [kg/m]
+  double liquid_mass = 0;  // m_f = rho L h [kg/m]
   std::vector<SloshMode> modes;
   double fixed_mass = 0;     // m_0 [kg/m]
   double fixed_height = 0;   // H_0: above the free surface [m]
@@ -91,8 +91,7 @@ inline constexpr int series_terms = 200000;
 }  // namespace detail
 
 // The model with the first `mode_count` modes. Requires width, depth, density > 0, mode_count >= 1.
-inline EquivalentModel equivalent_model(double width, double depth, double density, double gravity,
-                                        int mode_count) {
+inline EquivalentModel equivalent_model(double width, double depth, double density, double gravity, int mode_count) {
   const double L = width, h = depth, rho = density;
   EquivalentModel e;
   e.liquid_mass = rho * L * h;

@@ -14,10 +14,10 @@
 // the force it passes along t is exactly its spring and damper force; the fixed mass also has its
 // inertia I_0. Linear in the slosh (products of u_n with the body's rates are left out, as in the
 // theory the model comes from); exact in the body's motion.
-#include "mass_loads.hpp"
-#include "rectangular_tank_modes.hpp"
 #include <sloshwing/toolkit/fuel_tank.hpp>
 #include <sloshwing/toolkit/newmark.hpp>
+#include "mass_loads.hpp"
+#include "rectangular_tank_modes.hpp"
 
 #include <sloshwing/sloshwing.hpp>
 

@@ -71,17 +71,19 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   const double lattice_nodes = (width / dx + 12) * (height / dx + 12);
   const double bytes = 400.0 * lattice_nodes, limit = toolkit::memory_limit_bytes();
   if (lattice_nodes > 5e7 || bytes > limit)
-    throw m.error(dx_key, "dx = " + str(dx) + " m would lay about " + str(lattice_nodes) + " lattice nodes in a tank of " +
-                              str(width) + " x " + str(height) + " m, about " + toolkit::gigabytes(bytes) +
-                              " (the limit is 5e7 nodes and " + toolkit::gigabytes(limit) +
+    throw m.error(dx_key, "dx = " + str(dx) + " m would lay about " + str(lattice_nodes) +
+                              " lattice nodes in a tank of " + str(width) + " x " + str(height) + " m, about " +
+                              toolkit::gigabytes(bytes) + " (the limit is 5e7 nodes and " + toolkit::gigabytes(limit) +
                               ", the memory limit: --memory-limit raises it)");
   if (width < 3 * dx || height < 3 * dx)
-    throw m.error(dx_key, "dx = " + str(dx) + " m is too coarse for a tank of " + str(width) + " x " + str(height) + " m");
+    throw m.error(dx_key,
+                  "dx = " + str(dx) + " m is too coarse for a tank of " + str(width) + " x " + str(height) + " m");
 
   // Fluid at t = 0.
   const double depth = fuel.column ? fuel.column_height : fuel.level - box.y_min;
   if (fuel.column) {
-    if (fuel.column_width < 3 * dx) throw m.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the column");
+    if (fuel.column_width < 3 * dx)
+      throw m.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the column");
     cfg.fill.kind = FillSpec::Kind::column;
     cfg.fill.column_width = fuel.column_width;
     cfg.fill.column_height = fuel.column_height;
@@ -97,10 +99,12 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
     const std::string surface = key::initial_surface.read(m);
     cfg.fill.level_at_initial_pose = surface == "level";
     if (a != 0 && key::initial_surface.given(m))
-      throw key::initial_surface.error(m, "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
+      throw key::initial_surface.error(m,
+                                       "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
   }
   if (depth < 3 * dx)
-    throw m.error(dx_key, "dx = " + str(dx) + " m gives fewer than 3 particles across the fill depth of " + str(depth) + " m");
+    throw m.error(dx_key,
+                  "dx = " + str(dx) + " m gives fewer than 3 particles across the fill depth of " + str(depth) + " m");
 
   // Sound speed: ten times the largest expected speed (Monaghan 1994), which by default is that of
   // free fall over the tank's height, sqrt(2 g H), plus any speed the motion adds (max_speed).
@@ -123,11 +127,9 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   cfg.settings.physics.delta = key::delta_sph.read(m);
   // Dynamic by default: it conserves energy exactly; wall_pressure.hpp says what it costs in
   // accuracy and what the extrapolated walls cost in energy.
-  cfg.settings.physics.walls = key::walls.read(m) == "dynamic"
-                                   ? WallModel::dynamic : WallModel::extrapolated;
+  cfg.settings.physics.walls = key::walls.read(m) == "dynamic" ? WallModel::dynamic : WallModel::extrapolated;
 
-  cfg.settings.scheme = key::integrator.read(m) == "newmark"
-                            ? Scheme::newmark : Scheme::symplectic;
+  cfg.settings.scheme = key::integrator.read(m) == "newmark" ? Scheme::newmark : Scheme::symplectic;
   // The paper states no tolerance. 1e-8 (of dx, and of rho0, per fixed-point pass) takes 3-4
   // passes per substep at the time step used here; in a tank 1 m wide and 0.3 m deep at rest,
   // 1e-6 (2 passes) let the total energy rise by 3e-5 J/m in a second, 1e-8 kept it falling.
@@ -140,7 +142,8 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // The kept pairs (pair_list.hpp) leave the cell lists of the extrapolated walls' search stale.
   cfg.settings.physics.skin = key::neighbour_skin.read(m) * cfg.settings.physics.kernel.h();
   if (cfg.settings.physics.skin > 0 && cfg.settings.physics.walls == WallModel::extrapolated)
-    throw key::neighbour_skin.error(m, "kept pairs need walls = \"dynamic\"; give neighbour_skin = 0 with extrapolated walls");
+    throw key::neighbour_skin.error(
+        m, "kept pairs need walls = \"dynamic\"; give neighbour_skin = 0 with extrapolated walls");
   cfg.settings.newmark_tolerance = key::newmark_tolerance.read(m);
   cfg.settings.newmark_max_iterations = static_cast<int>(key::newmark_max_iterations.read(m));
 
@@ -152,13 +155,15 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   if (key::pressure_probes.given(m)) {
     for (const auto& row : key::pressure_probes.read(m)) {
       const Point q{row[0], row[1]};
-      if (!cfg.tank.contains(q)) throw key::pressure_probes.error(m, "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
+      if (!cfg.tank.contains(q))
+        throw key::pressure_probes.error(m, "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
       cfg.pressure_probes.push_back(q);
     }
   }
   if (key::level_probes.given(m)) {
     // Bounded by the tank, known only here.
-    for (double x : m.get_vector(key::level_probes.name, Bounds::closed(box.x_min, box.x_max))) cfg.level_probes.push_back(x);
+    for (double x : m.get_vector(key::level_probes.name, Bounds::closed(box.x_min, box.x_max)))
+      cfg.level_probes.push_back(x);
   }
   return cfg;
 }

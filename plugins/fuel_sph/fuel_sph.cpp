@@ -32,8 +32,13 @@ namespace {
 template <class P>
 auto restart_arrays(P& s) {
   using Array = std::conditional_t<std::is_const_v<P>, const std::vector<double>, std::vector<double>>;
-  return std::array<std::pair<const char*, Array*>, 8>{{{"x", &s.x}, {"y", &s.y}, {"vx", &s.vx}, {"vy", &s.vy},
-                                                        {"rho", &s.rho}, {"ax", &s.rates.ax}, {"ay", &s.rates.ay},
+  return std::array<std::pair<const char*, Array*>, 8>{{{"x", &s.x},
+                                                        {"y", &s.y},
+                                                        {"vx", &s.vx},
+                                                        {"vy", &s.vy},
+                                                        {"rho", &s.rho},
+                                                        {"ax", &s.rates.ax},
+                                                        {"ay", &s.rates.ay},
                                                         {"drho", &s.rates.drho}}};
 }
 
@@ -58,14 +63,16 @@ class FuelSph final : public Fuel {
     const SolverSettings& s = solver_->settings();
     std::ostringstream m;
     m << solver_->fluid_count() << " fluid and " << solver_->wall_count() << " wall particles (" << s.wall_layers
-      << " layers), dx = " << s.dx << " m, h = " << s.physics.kernel.h() << " m, c0 = "
-      << s.physics.eos.reference_sound_speed() << " m/s, fuel mass " << solver_->fluid_count() * s.physics.particle_mass
-      << " kg/m, integrator " << (s.scheme == Scheme::newmark ? "newmark" : "symplectic") << ", walls "
+      << " layers), dx = " << s.dx << " m, h = " << s.physics.kernel.h()
+      << " m, c0 = " << s.physics.eos.reference_sound_speed() << " m/s, fuel mass "
+      << solver_->fluid_count() * s.physics.particle_mass << " kg/m, integrator "
+      << (s.scheme == Scheme::newmark ? "newmark" : "symplectic") << ", walls "
       << (s.physics.walls == WallModel::extrapolated ? "extrapolated" : "dynamic");
     log_->info(m.str());
     if (load_scale_ != 1)
       log_->warn("the loads handed on are the " + std::string(scale_sloshing_only_ ? "rigid fuel's" : "fuel's weight") +
-                 " plus " + std::to_string(load_scale_) + " times the rest of the SPH loads ([fuel.fuel_sph] "
+                 " plus " + std::to_string(load_scale_) +
+                 " times the rest of the SPH loads ([fuel.fuel_sph] "
                  "load_scale): not the physical coupling");
   }
 
@@ -103,10 +110,13 @@ class FuelSph final : public Fuel {
     solver_->commit();
     const int missed = solver_->committed_summary().unconverged_substeps;
     if (missed > 0 && stop_on_unconverged_)
-      throw Unstable("fuel plugin 'fuel_sph': " + std::to_string(missed) + " Newmark substeps of the step reached "
-                     "newmark_max_iterations without meeting newmark_tolerance ([fuel.fuel_sph] on_unconverged = \"error\")");
+      throw Unstable(
+          "fuel plugin 'fuel_sph': " + std::to_string(missed) +
+          " Newmark substeps of the step reached "
+          "newmark_max_iterations without meeting newmark_tolerance ([fuel.fuel_sph] on_unconverged = \"error\")");
     if (missed > 0 && !warned_) {
-      log_->warn(std::to_string(missed) + " Newmark substeps reached newmark_max_iterations without meeting "
+      log_->warn(std::to_string(missed) +
+                 " Newmark substeps reached newmark_max_iterations without meeting "
                  "newmark_tolerance (reported once; the scalar unconverged_substeps counts them each step, "
                  "on_unconverged = \"error\" stops the run instead)");
       warned_ = true;
@@ -138,7 +148,8 @@ class FuelSph final : public Fuel {
     pose.x = end.x;
     pose.y = end.y;
     pose.theta = end.theta;
-    const Loads kept = rigid_fuel_loads(mass_at_rest(), scale_sloshing_only_ ? end : pose, solver_->settings().physics.gravity);
+    const Loads kept =
+        rigid_fuel_loads(mass_at_rest(), scale_sloshing_only_ ? end : pose, solver_->settings().physics.gravity);
     return {kept.fx + load_scale_ * (l.fx - kept.fx), kept.fy + load_scale_ * (l.fy - kept.fy),
             kept.mz + load_scale_ * (l.mz - kept.mz)};
   }
@@ -153,7 +164,8 @@ class FuelSph final : public Fuel {
     out.add("potential_energy", e.potential - e0.potential);
     out.add("elastic_energy", e.elastic - e0.elastic);
     out.add("total_energy", e.total() - e0.total());
-    out.add("sloshing_mass", sloshing_mass(s, st.physics.particle_mass, solver_->committed_motion(), st.sloshing_speed));
+    out.add("sloshing_mass",
+            sloshing_mass(s, st.physics.particle_mass, solver_->committed_motion(), st.sloshing_speed));
     out.add("wall_load", std::hypot(l.fx, l.fy));
     out.add("max_density_ratio", largest_fluid_density(s) / st.physics.eos.reference_density());
     out.add("neighbour_pairs", static_cast<double>(solver_->committed_summary().pairs.total()));
@@ -170,10 +182,11 @@ class FuelSph final : public Fuel {
     out.add("fluid_y_max", extent.y_max);
     const WendlandKernel& w = st.physics.kernel;
     for (std::size_t k = 0; k < pressure_probes_.size(); ++k)
-      out.add("pressure_probe_" + std::to_string(k + 1), probe_pressure(s, w, st.physics.eos, st.physics.particle_mass, pose, pressure_probes_[k]));
+      out.add("pressure_probe_" + std::to_string(k + 1),
+              probe_pressure(s, w, st.physics.eos, st.physics.particle_mass, pose, pressure_probes_[k]));
     for (std::size_t k = 0; k < level_probes_.size(); ++k)
-      out.add("level_probe_" + std::to_string(k + 1),
-              probe_level(s, w, st.physics.particle_mass, st.dx, pose, level_probes_[k], solver_->tank().bounding_box()));
+      out.add("level_probe_" + std::to_string(k + 1), probe_level(s, w, st.physics.particle_mass, st.dx, pose,
+                                                                  level_probes_[k], solver_->tank().bounding_box()));
   }
 
   void save_state(StateStore& store) const override {
@@ -181,7 +194,10 @@ class FuelSph final : public Fuel {
     store.put_integers("fluid_count", {static_cast<std::int64_t>(s.fluid_count)});
     store.put_integers("id", std::vector<std::int64_t>(s.id.begin(), s.id.end()));
     for (const auto& [name, array] : restart_arrays(s)) store.put(name, *array);
-    store.put("motion", [&] { const auto a = solver_->committed_motion().as_array(); return std::vector<double>(a.begin(), a.end()); }());
+    store.put("motion", [&] {
+      const auto a = solver_->committed_motion().as_array();
+      return std::vector<double>(a.begin(), a.end());
+    }());
     const Loads& l = solver_->committed_loads();
     store.put("loads", {l.fx, l.fy, l.mz});
     const Energies& e = solver_->initial_energies();
@@ -204,9 +220,7 @@ class FuelSph final : public Fuel {
     const auto& e = store.get("initial_energies", 3);
     try {
       solver_->restore(s, Motion::from_array(motion), Loads{l[0], l[1], l[2]}, Energies{e[0], e[1], e[2]});
-    } catch (const std::invalid_argument& err) {
-      throw InputError(err.what());
-    }
+    } catch (const std::invalid_argument& err) { throw InputError(err.what()); }
   }
 
  private:

@@ -13,9 +13,9 @@ namespace sloshwing::fuel_sph {
 
 struct PackedParticles {
   std::vector<double> x, y, u, v, rho, inv_rho, pressure, pressure_term;
-  std::vector<double> fluid;          // 1 for a fluid particle, 0 for a wall particle (a mask)
-  std::vector<std::uint32_t> index;   // position in Particles
-  std::vector<std::uint32_t> slot;    // the inverse: slot[index[k]] = k
+  std::vector<double> fluid;         // 1 for a fluid particle, 0 for a wall particle (a mask)
+  std::vector<std::uint32_t> index;  // position in Particles
+  std::vector<std::uint32_t> slot;   // the inverse: slot[index[k]] = k
   // fluid_before[k]: fluid particles among packed [0, k), so that a range of candidates says at
   // once whether it holds any fluid (a wall particle with none has nothing to sum).
   std::vector<std::uint32_t> fluid_before;
@@ -53,7 +53,8 @@ struct PackedParticles {
   // Fluid particles among the candidates of (px, py) in `cells`.
   std::uint32_t fluid_candidates(const CellList& cells, double px, double py) const {
     std::uint32_t wet = 0;
-    cells.for_each_row(px, py, [&](std::uint32_t begin, std::uint32_t end) { wet += fluid_before[end] - fluid_before[begin]; });
+    cells.for_each_row(px, py,
+                       [&](std::uint32_t begin, std::uint32_t end) { wet += fluid_before[end] - fluid_before[begin]; });
     return wet;
   }
   std::size_t size() const { return index.size(); }

@@ -15,8 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <utility>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace sloshwing::fuel_sph {
@@ -48,10 +48,10 @@ struct FillSpec {
 };
 
 struct ParticleLayout {
-  std::vector<Point> fluid;            // body frame
-  std::vector<double> fluid_depth;     // below the initial free surface [m]
-  std::vector<Point> walls;            // body frame
-  std::vector<Point> dry;              // lattice nodes inside the tank that hold no fluid (body frame)
+  std::vector<Point> fluid;         // body frame
+  std::vector<double> fluid_depth;  // below the initial free surface [m]
+  std::vector<Point> walls;         // body frame
+  std::vector<Point> dry;           // lattice nodes inside the tank that hold no fluid (body frame)
 
   // Refills the tank with the same number of fluid particles (the same volume), now the lowest
   // lattice nodes under gravity along -y of the frame that `height_of` maps body points into:

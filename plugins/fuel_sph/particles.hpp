@@ -25,11 +25,11 @@ struct Rates {
 };
 
 struct Particles {
-  std::size_t fluid_count = 0;        // fluid particles are [0, fluid_count), walls the rest
-  std::vector<double> x, y, vx, vy;   // inertial frame [m, m/s]
-  std::vector<double> rho;            // density [kg/m^3]
-  Rates rates;                        // at (x, v, rho)
-  std::vector<std::int32_t> id;       // the particle's number at creation, kept through reordering
+  std::size_t fluid_count = 0;       // fluid particles are [0, fluid_count), walls the rest
+  std::vector<double> x, y, vx, vy;  // inertial frame [m, m/s]
+  std::vector<double> rho;           // density [kg/m^3]
+  Rates rates;                       // at (x, v, rho)
+  std::vector<std::int32_t> id;      // the particle's number at creation, kept through reordering
   // Acceleration of each wall particle with the tank's rigid motion (wall k is particle
   // fluid_count + k), set with the walls' positions: the extrapolated wall pressure needs it.
   std::vector<double> wall_ax, wall_ay;
@@ -52,7 +52,8 @@ struct Particles {
   // permutation of [0, fluid_count)). Walls keep their places: their order is fixed in the body.
   void reorder_fluid(const std::vector<std::uint32_t>& order) {
     std::vector<double> scratch(fluid_count);
-    for (std::vector<double>* a : {&x, &y, &vx, &vy, &rho, &rates.ax, &rates.ay, &rates.drho}) permute(*a, order, scratch);
+    for (std::vector<double>* a : {&x, &y, &vx, &vy, &rho, &rates.ax, &rates.ay, &rates.drho})
+      permute(*a, order, scratch);
     std::vector<std::int32_t> ids(fluid_count);
     for (std::size_t k = 0; k < fluid_count; ++k) ids[k] = id[order[k]];
     std::copy(ids.begin(), ids.end(), id.begin());

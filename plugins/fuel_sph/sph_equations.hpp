@@ -67,10 +67,10 @@ enum class WallModel { dynamic, extrapolated };
 struct SphPhysics {
   WendlandKernel kernel;
   TaitEquation eos;
-  double particle_mass = 0;   // rho0 dx^2 (per unit span) for every particle
-  double viscosity = 0;       // kinematic nu [m^2/s]
-  double gravity = 9.80665;   // along -y of the inertial frame
-  double delta = 0;           // density diffusion coefficient (0: off)
+  double particle_mass = 0;              // rho0 dx^2 (per unit span) for every particle
+  double viscosity = 0;                  // kinematic nu [m^2/s]
+  double gravity = 9.80665;              // along -y of the inertial frame
+  double delta = 0;                      // density diffusion coefficient (0: off)
   WallModel walls = WallModel::dynamic;  // see wall_pressure.hpp
   // > 0: the pairs within the support plus this skin [m] are kept over evaluations and summed once
   // per pair (pair_list.hpp; dynamic walls only); 0: every evaluation gathers each particle's
@@ -187,7 +187,8 @@ class SphEquations {
           packed_rates_.ay[k] = fluid_i ? sums.ay - g : sums.ay;
         }
         if constexpr (continuity)
-          packed_rates_.drho[k] = fluid_i ? sums.drho + delta_factor * sums.diffusion : (wall_continuity ? sums.drho : 0.0);
+          packed_rates_.drho[k] =
+              fluid_i ? sums.drho + delta_factor * sums.diffusion : (wall_continuity ? sums.drho : 0.0);
       }
 #ifdef _OPENMP
       if (adapted) seconds_[static_cast<std::size_t>(thread)] = omp_get_wtime() - started;
@@ -374,8 +375,10 @@ class SphEquations {
   // First packed particle of thread t's range: where the running work reaches t / threads of it.
   std::size_t range_start(int t, int threads) const {
     if (t >= threads) return packed_.size();
-    const std::uint64_t target = work_before_.back() * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
-    return static_cast<std::size_t>(std::lower_bound(work_before_.begin(), work_before_.end(), target) - work_before_.begin());
+    const std::uint64_t target =
+        work_before_.back() * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
+    return static_cast<std::size_t>(std::lower_bound(work_before_.begin(), work_before_.end(), target) -
+                                    work_before_.begin());
   }
 
   SphPhysics physics_;

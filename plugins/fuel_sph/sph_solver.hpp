@@ -32,10 +32,10 @@ enum class Scheme { newmark, symplectic };
 
 struct SolverSettings {
   SphPhysics physics;
-  double dx = 0.01;               // lattice spacing of the initial particles [m]
-  int wall_layers = 4;            // ceil(2h / dx): the kernel support
+  double dx = 0.01;     // lattice spacing of the initial particles [m]
+  int wall_layers = 4;  // ceil(2h / dx): the kernel support
   Scheme scheme = Scheme::newmark;
-  double courant = 0.25;          // the acoustic and force criteria's constant (stable_dt)
+  double courant = 0.25;  // the acoustic and force criteria's constant (stable_dt)
   // The loads a coupled step returns: the wall loads after its last substep (the paper's), or
   // their mean over the ends of its substeps, which does not alias the short spikes of a slam
   // onto whichever substep ends the step.
@@ -43,7 +43,7 @@ struct SolverSettings {
   double newmark_tolerance = 1e-8;  // see configuration.cpp
   int newmark_max_iterations = 20;
   double density_min_ratio = 0.5, density_max_ratio = 2.0;
-  double sloshing_speed = 0.01;   // threshold of the sloshing mass [m/s]
+  double sloshing_speed = 0.01;  // threshold of the sloshing mass [m/s]
 };
 
 // Settings from the primary choices: spacing, h / dx, reference density, sound speed, viscosity,
@@ -61,15 +61,17 @@ inline SolverSettings make_settings(double dx, double h_factor, double rho0, dou
 }
 
 struct StepSummary {
-  PairCounts pairs;               // at the last substep
-  int most_iterations = 1;        // of any substep (Newmark fixed-point passes)
-  int unconverged_substeps = 0;   // Newmark substeps that hit the iteration limit
+  PairCounts pairs;              // at the last substep
+  int most_iterations = 1;       // of any substep (Newmark fixed-point passes)
+  int unconverged_substeps = 0;  // Newmark substeps that hit the iteration limit
 };
 
 class SphSolver {
  public:
   SphSolver(SolverSettings settings, TankGeometry tank, const FillSpec& fill)
-      : settings_(settings), tank_(std::move(tank)), equations_(settings.physics),
+      : settings_(settings),
+        tank_(std::move(tank)),
+        equations_(settings.physics),
         layout_(make_layout(tank_, settings.dx, settings.wall_layers, fill)),
         level_at_initial_pose_(fill.kind == FillSpec::Kind::level && fill.wave_amplitude == 0 &&
                                fill.level_at_initial_pose) {
@@ -243,7 +245,8 @@ class SphSolver {
   void initial_wall_densities(Particles& s) {
     const TaitEquation& eos = settings_.physics.eos;
     const double support2 = settings_.physics.kernel.support_squared();
-    sorter_.build(s.x.data(), s.y.data(), s.fluid_count, settings_.physics.kernel.support(), domain_at(committed_motion_));
+    sorter_.build(s.x.data(), s.y.data(), s.fluid_count, settings_.physics.kernel.support(),
+                  domain_at(committed_motion_));
     const std::size_t nf = s.fluid_count;
     for (std::size_t k = 0; k < wall_count(); ++k) {
       const std::size_t i = nf + k;
@@ -252,8 +255,7 @@ class SphSolver {
       double depth = -1;
       sorter_.for_each_candidate(s.x[i], s.y[i], [&](std::uint32_t j) {
         const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
-        if (dx * dx + dy * dy < support2)
-          depth = std::max(depth, layout_.fluid_depth[j] + (s.y[j] - s.y[i]));
+        if (dx * dx + dy * dy < support2) depth = std::max(depth, layout_.fluid_depth[j] + (s.y[j] - s.y[i]));
       });
       s.rho[i] = depth > 0 ? eos.hydrostatic_density(depth, settings_.physics.gravity) : eos.reference_density();
       s.id[i] = static_cast<std::int32_t>(i);
@@ -263,9 +265,11 @@ class SphSolver {
   // The grid box for the cell lists at a pose: the tank's bounding box with its wall layers and
   // the 2h a particle may stray, rotated with the body.
   Box domain_at(const Motion& pose) const {
-    const Box b = tank_.bounding_box().expanded((settings_.wall_layers + 1) * settings_.dx + 2 * settings_.physics.kernel.support());
+    const Box b = tank_.bounding_box().expanded((settings_.wall_layers + 1) * settings_.dx +
+                                                2 * settings_.physics.kernel.support());
     Box out{INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (const Point& c : {Point{b.x_min, b.y_min}, Point{b.x_max, b.y_min}, Point{b.x_max, b.y_max}, Point{b.x_min, b.y_max}}) {
+    for (const Point& c :
+         {Point{b.x_min, b.y_min}, Point{b.x_max, b.y_min}, Point{b.x_max, b.y_max}, Point{b.x_min, b.y_max}}) {
       const PointKinematics p = body_point(pose, c.x, c.y);
       out.x_min = std::min(out.x_min, p.x);
       out.x_max = std::max(out.x_max, p.x);

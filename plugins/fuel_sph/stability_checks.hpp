@@ -17,8 +17,8 @@ namespace sloshwing::fuel_sph {
 struct StateLimits {
   double rho0 = 1000;
   double density_min_ratio = 0.5, density_max_ratio = 2.0;
-  Box tank_box;        // body frame
-  double margin = 0;   // a fluid particle may leave tank_box by this much (2h)
+  Box tank_box;       // body frame
+  double margin = 0;  // a fluid particle may leave tank_box by this much (2h)
 };
 
 namespace detail {

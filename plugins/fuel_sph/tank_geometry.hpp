@@ -3,8 +3,8 @@
 #include <sloshwing/toolkit/tank_geometry.hpp>
 
 namespace sloshwing::fuel_sph {
+using sloshwing::distance_to_segment;
 using sloshwing::Point;
 using sloshwing::Segment;
 using sloshwing::TankGeometry;
-using sloshwing::distance_to_segment;
 }  // namespace sloshwing::fuel_sph

@@ -28,8 +28,8 @@ class ThreadShares {
     const std::size_t n = work_before.size() - 1;
     if (t <= 0) return 0;
     if (t >= static_cast<int>(share_.size())) return n;
-    const auto target = static_cast<std::uint64_t>(cumulative_[static_cast<std::size_t>(t)] *
-                                                   static_cast<double>(work_before.back()));
+    const auto target =
+        static_cast<std::uint64_t>(cumulative_[static_cast<std::size_t>(t)] * static_cast<double>(work_before.back()));
     return static_cast<std::size_t>(std::lower_bound(work_before.begin(), work_before.end(), target) -
                                     work_before.begin());
   }

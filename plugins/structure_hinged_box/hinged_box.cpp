@@ -53,7 +53,8 @@ class HingedBoxPlugin final : public Structure {
     std::ostringstream m;
     m << "inertia about the hinge " << b.inertia_about_hinge << " kg m^2/m, CG " << box_.cg_distance()
       << " m from the hinge, hanging at " << box_.equilibrium_angle() / degree << " deg";
-    if (box_.weight_moment_scale() > 0) m << ", dry small-oscillation period " << box_.small_oscillation_period() << " s";
+    if (box_.weight_moment_scale() > 0)
+      m << ", dry small-oscillation period " << box_.small_oscillation_period() << " s";
     ctx.log->info(m.str());
   }
 
@@ -69,8 +70,9 @@ class HingedBoxPlugin final : public Structure {
   Motion advance(double t, double dt, const Loads& loads_end) override {
     if (!(dt < box_.largest_step())) {
       std::ostringstream s;
-      s << "[simulation] dt = " << dt << " s is too long for structure plugin 'hinged_box': it needs dt < T_dry / pi = "
-        << box_.largest_step() << " s";
+      s << "[simulation] dt = " << dt
+        << " s is too long for structure plugin 'hinged_box': it needs dt < T_dry / pi = " << box_.largest_step()
+        << " s";
       throw InputError(s.str());
     }
     trial_ = box_.step(committed_, dt, loads_end.mz);
@@ -98,18 +100,20 @@ class HingedBoxPlugin final : public Structure {
 
   double reference_period() const override {
     if (!(box_.weight_moment_scale() > 0))
-      throw NotProvided("hinged_box: with the CG on the hinge (or no gravity) the box has no period; give [simulation] dt and end_time");
+      throw NotProvided(
+          "hinged_box: with the CG on the hinge (or no gravity) the box has no period; give [simulation] dt and "
+          "end_time");
     return box_.small_oscillation_period();
   }
 
   void scalars(ScalarSink& out) const override {
     out.add("angle_deg", committed_.theta / degree);
     out.add("rate", committed_.omega);
-    out.add("energy", box_.energy(committed_));        // dry box: kinetic + weight, 0 hanging at rest [J/m]
-    out.add("friction_work", friction_work_);          // dissipated by Coulomb friction since t = 0 [J/m]
-    out.add("viscous_work", viscous_work_);            // dissipated by viscous bearing damping [J/m]
-    out.add("load_work", load_work_);                  // done on the box by the other models' moment [J/m]
-    out.add("friction_moment", committed_.friction);   // Coulomb moment now, nose-up [N m/m]
+    out.add("energy", box_.energy(committed_));       // dry box: kinetic + weight, 0 hanging at rest [J/m]
+    out.add("friction_work", friction_work_);         // dissipated by Coulomb friction since t = 0 [J/m]
+    out.add("viscous_work", viscous_work_);           // dissipated by viscous bearing damping [J/m]
+    out.add("load_work", load_work_);                 // done on the box by the other models' moment [J/m]
+    out.add("friction_moment", committed_.friction);  // Coulomb moment now, nose-up [N m/m]
   }
 
   // The arm from the hinge to the dry CG, with the hinge as a vertex.

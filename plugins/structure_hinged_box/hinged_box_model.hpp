@@ -160,7 +160,8 @@ class HingedBox {
   }
   double residual_slope(const Predictor& pr, double a) const {
     const double theta = pr.theta + beta * pr.dt * pr.dt * a;
-    return p_.inertia_about_hinge + gamma * pr.dt * p_.viscous_damping - beta * pr.dt * pr.dt * gravity_moment_slope(theta);
+    return p_.inertia_about_hinge + gamma * pr.dt * p_.viscous_damping -
+           beta * pr.dt * pr.dt * gravity_moment_slope(theta);
   }
 
   // Solves f(a) = friction for a, the friction moment constant over the step.
@@ -170,7 +171,8 @@ class HingedBox {
     const double centre = (friction + mz - p_.viscous_damping * pr.omega) / lead, spread = weight_moment_scale() / lead;
     double lo = centre - spread, hi = centre + spread;
     double a = std::clamp(guess, lo, hi);
-    const double scale = std::abs(mz) + std::abs(friction) + weight_moment_scale() + p_.inertia_about_hinge * std::abs(a);
+    const double scale =
+        std::abs(mz) + std::abs(friction) + weight_moment_scale() + p_.inertia_about_hinge * std::abs(a);
     for (int k = 0; k < 200 && hi - lo > 1e-15 * (std::abs(lo) + std::abs(hi)); ++k) {
       const double r = residual(pr, a, mz) - friction;
       if (std::abs(r) <= 1e-15 * scale) break;

@@ -52,7 +52,8 @@ class PitchPlunge final : public Structure {
     const Bounds& omega_alpha_range = key::omega_alpha.bounds;
     const bool has_speed_index = key::speed_index.given(p), has_omega = key::omega_alpha.given(p);
     if (has_speed_index == has_omega)
-      throw key::speed_index.error(p, "give exactly one of speed_index (V_f, with [reference] speed) and omega_alpha [rad/s]");
+      throw key::speed_index.error(
+          p, "give exactly one of speed_index (V_f, with [reference] speed) and omega_alpha [rad/s]");
     if (has_speed_index) {
       speed_index_ = key::speed_index.read(p);
       const double U = ctx.reference.require(ctx.reference.speed, "speed", who + " with speed_index");
@@ -70,7 +71,8 @@ class PitchPlunge final : public Structure {
       speed_index_ = U / (b_ * omega_alpha_ * std::sqrt(params_.mass_ratio));
     }
     total_mass_ = params_.mass_ratio * std::numbers::pi * rho_ * b_ * b_;
-    if (!with_fuel_) section_ = Section(params_, SectionScales{b_, omega_alpha_, total_mass_ / params_.fuel_mass_factor});
+    if (!with_fuel_)
+      section_ = Section(params_, SectionScales{b_, omega_alpha_, total_mass_ / params_.fuel_mass_factor});
     fuel_mass_factor_ = params_.fuel_mass_factor;
 
     initial_.q = Section::Vector(key::initial_h.read(p), key::initial_alpha_deg.read(p) * degree);
@@ -93,10 +95,11 @@ class PitchPlunge final : public Structure {
       const bool needed = with_fuel_ || (loaded_ && gravity_ != 0);
       if (!f.known()) {
         if (needed)
-          throw InputError(section_where_, std::string("[structure] ") + pitch_plunge_keys::section_properties.name,
-                           "a fuel plugin of this case does not report its mass at rest (Fuel::mass_at_rest), which " +
-                               std::string(with_fuel_ ? "section_properties = \"with_fuel\"" : "equilibrium = \"loaded\"") +
-                               " needs");
+          throw InputError(
+              section_where_, std::string("[structure] ") + pitch_plunge_keys::section_properties.name,
+              "a fuel plugin of this case does not report its mass at rest (Fuel::mass_at_rest), which " +
+                  std::string(with_fuel_ ? "section_properties = \"with_fuel\"" : "equilibrium = \"loaded\"") +
+                  " needs");
         continue;
       }
       mass += f.mass;
@@ -119,7 +122,8 @@ class PitchPlunge final : public Structure {
     if (!(f.matrices.r_alpha_sq > f.matrices.x_alpha * f.matrices.x_alpha)) {
       std::ostringstream s;
       s << "the dry section left after taking out the fuel (" << mass << " kg/m at x = " << moment_x / mass
-        << " m) has r_alpha^2 = " << f.matrices.r_alpha_sq << " <= x_alpha^2 = " << f.matrices.x_alpha * f.matrices.x_alpha
+        << " m) has r_alpha^2 = " << f.matrices.r_alpha_sq
+        << " <= x_alpha^2 = " << f.matrices.x_alpha * f.matrices.x_alpha
         << ": no positive-definite mass matrix; less fuel, or a tank nearer the elastic axis";
       throw InputError(section_where_, std::string("[structure] ") + section_keys::radius_of_gyration_sq.name, s.str());
     }
@@ -128,9 +132,9 @@ class PitchPlunge final : public Structure {
     dry_ = f.matrices;
     std::ostringstream s;
     s << "totals with fuel at rest: mu = " << params_.mass_ratio << ", x_alpha = " << params_.static_imbalance
-      << ", r_alpha^2 = " << params_.radius_of_gyration_sq << "; fuel " << mass << " kg/m ("
-      << 100 * mass / total_mass_ << " % of the total); dry section: x_alpha = " << dry_.x_alpha
-      << ", r_alpha^2 = " << dry_.r_alpha_sq << " (of the dry mass " << f.dry_mass << " kg/m), f_s = " << fuel_mass_factor_;
+      << ", r_alpha^2 = " << params_.radius_of_gyration_sq << "; fuel " << mass << " kg/m (" << 100 * mass / total_mass_
+      << " % of the total); dry section: x_alpha = " << dry_.x_alpha << ", r_alpha^2 = " << dry_.r_alpha_sq
+      << " (of the dry mass " << f.dry_mass << " kg/m), f_s = " << fuel_mass_factor_;
     log_->info(s.str());
   }
 
@@ -169,10 +173,9 @@ class PitchPlunge final : public Structure {
     // above the boundary grows without bound): stop with a diagnostic rather than write garbage.
     if (!(std::abs(trial_.q(1)) <= limit_alpha_) || !(std::abs(trial_.q(0)) <= limit_h_)) {
       std::ostringstream s;
-      s << "the section left the range of the linear model at t = " << t + dt << " s: alpha = "
-        << trial_.q(1) / degree << " deg, h = " << trial_.q(0) << " semichords (limits "
-        << pitch_plunge_keys::limit_alpha_deg.name << " = " << limit_alpha_ / degree << ", "
-        << pitch_plunge_keys::limit_h.name << " = " << limit_h_ << ")";
+      s << "the section left the range of the linear model at t = " << t + dt << " s: alpha = " << trial_.q(1) / degree
+        << " deg, h = " << trial_.q(0) << " semichords (limits " << pitch_plunge_keys::limit_alpha_deg.name << " = "
+        << limit_alpha_ / degree << ", " << pitch_plunge_keys::limit_h.name << " = " << limit_h_ << ")";
       throw Unstable(s.str());
     }
     return section_.to_motion(trial_);
@@ -193,8 +196,8 @@ class PitchPlunge final : public Structure {
   void scalars(ScalarSink& out) const override {
     out.add("h", committed_.q(0));
     out.add("alpha", committed_.q(1));
-    out.add("h_rate", committed_.v(0));      // dh/dtau
-    out.add("alpha_rate", committed_.v(1));  // dalpha/dtau
+    out.add("h_rate", committed_.v(0));              // dh/dtau
+    out.add("alpha_rate", committed_.v(1));          // dalpha/dtau
     out.add("energy", section_.energy(committed_));  // non-dimensional, in units of m_d b^2 w_a^2
   }
 
@@ -218,7 +221,10 @@ class PitchPlunge final : public Structure {
     s.put("a", {committed_.a(0), committed_.a(1)});
   }
   void load_state(const StateStore& s) override {
-    auto read = [&](const char* name) { const auto& v = s.get(name, 2); return Section::Vector(v[0], v[1]); };
+    auto read = [&](const char* name) {
+      const auto& v = s.get(name, 2);
+      return Section::Vector(v[0], v[1]);
+    };
     committed_.q = read("q");
     committed_.v = read("v");
     committed_.a = read("a");
@@ -233,8 +239,8 @@ class PitchPlunge final : public Structure {
   double b_ = 0, rho_ = 0, gravity_ = 0, omega_alpha_ = 0, total_mass_ = 0;
   double fuel_mass_ = 0, fuel_mass_factor_ = 1;
   double fuel_density_ = std::numeric_limits<double>::quiet_NaN();  // for S_f: the fuel's, or fuel_density
-  SectionMatrices dry_;      // with_fuel: the dry section derived from the totals
-  Loads preload_;            // the springs' preload that balances the fuel's weight at rest
+  SectionMatrices dry_;  // with_fuel: the dry section derived from the totals
+  Loads preload_;        // the springs' preload that balances the fuel's weight at rest
   Section section_;
   Section::State initial_, committed_, trial_;
   double speed_index_ = 0, elastic_axis_ = 0;

@@ -9,16 +9,22 @@
 namespace sloshwing::pitch_plunge_keys {
 
 // Exactly one of speed_index and omega_alpha.
-inline const NumberKey speed_index{.name = "speed_index", .doc = "V_f = U / (b omega_alpha sqrt(mu)), with [reference] speed",
-                                   .bounds = Bounds::closed(1e-3, 1e3), .default_text = "or omega_alpha"};
+inline const NumberKey speed_index{.name = "speed_index",
+                                   .doc = "V_f = U / (b omega_alpha sqrt(mu)), with [reference] speed",
+                                   .bounds = Bounds::closed(1e-3, 1e3),
+                                   .default_text = "or omega_alpha"};
 // Torsional frequencies a section can have, from a slow model to a stiff rotor blade; an
 // omega_alpha derived from speed_index must lie in the same range.
-inline const NumberKey omega_alpha{.name = "omega_alpha", .unit = "rad/s", .doc = "omega_alpha, the uncoupled pitch frequency",
-                                   .bounds = Bounds::closed(1e-3, 1e5), .default_text = "or speed_index"};
+inline const NumberKey omega_alpha{.name = "omega_alpha",
+                                   .unit = "rad/s",
+                                   .doc = "omega_alpha, the uncoupled pitch frequency",
+                                   .bounds = Bounds::closed(1e-3, 1e5),
+                                   .default_text = "or speed_index"};
 inline const ChoiceKey section_properties{
     .name = "section_properties",
-    .doc = "dry: x_alpha, r_alpha^2 of the structure alone, f_s by hand; with_fuel: mu, x_alpha, r_alpha^2 of "
-           "structure plus fuel at rest",
+    .doc =
+        "dry: x_alpha, r_alpha^2 of the structure alone, f_s by hand; with_fuel: mu, x_alpha, r_alpha^2 of "
+        "structure plus fuel at rest",
     .choices = {"dry", "with_fuel"},
     .fallback = "dry"};
 inline const ChoiceKey equilibrium{
@@ -26,22 +32,39 @@ inline const ChoiceKey equilibrium{
     .doc = "loaded: the springs balance the fuel's weight at rest; unloaded: relaxed at the reference pose",
     .choices = {"loaded", "unloaded"},
     .fallback = "loaded"};
-inline const NumberKey fuel_density{.name = "fuel_density", .unit = "kg/m^3",
+inline const NumberKey fuel_density{.name = "fuel_density",
+                                    .unit = "kg/m^3",
                                     .doc = "the fuel's density for the slosh index S_f, if no fuel plugin reports one",
-                                    .bounds = Bounds::positive(), .default_text = "the fuel plugin's"};
-inline const NumberKey initial_h{.name = "initial_h", .unit = "semichords", .doc = "initial plunge h, positive down",
-                                 .bounds = Bounds::any(), .fallback = 0.0};
-inline const NumberKey initial_alpha_deg{.name = "initial_alpha_deg", .unit = "deg", .doc = "initial pitch, nose-up",
-                                         .bounds = Bounds::closed(-90, 90), .fallback = 0.0};
-inline const NumberKey initial_h_rate{.name = "initial_h_rate", .doc = "initial dh/dtau, semichords per unit tau",
-                                      .bounds = Bounds::any(), .fallback = 0.0};
-inline const NumberKey initial_alpha_rate{.name = "initial_alpha_rate", .doc = "initial dalpha/dtau, rad per unit tau",
-                                          .bounds = Bounds::any(), .fallback = 0.0};
-inline const NumberKey limit_alpha_deg{.name = "limit_alpha_deg", .unit = "deg",
+                                    .bounds = Bounds::positive(),
+                                    .default_text = "the fuel plugin's"};
+inline const NumberKey initial_h{.name = "initial_h",
+                                 .unit = "semichords",
+                                 .doc = "initial plunge h, positive down",
+                                 .bounds = Bounds::any(),
+                                 .fallback = 0.0};
+inline const NumberKey initial_alpha_deg{.name = "initial_alpha_deg",
+                                         .unit = "deg",
+                                         .doc = "initial pitch, nose-up",
+                                         .bounds = Bounds::closed(-90, 90),
+                                         .fallback = 0.0};
+inline const NumberKey initial_h_rate{.name = "initial_h_rate",
+                                      .doc = "initial dh/dtau, semichords per unit tau",
+                                      .bounds = Bounds::any(),
+                                      .fallback = 0.0};
+inline const NumberKey initial_alpha_rate{.name = "initial_alpha_rate",
+                                          .doc = "initial dalpha/dtau, rad per unit tau",
+                                          .bounds = Bounds::any(),
+                                          .fallback = 0.0};
+inline const NumberKey limit_alpha_deg{.name = "limit_alpha_deg",
+                                       .unit = "deg",
                                        .doc = "the run stops (exit 3) when |alpha| exceeds this",
-                                       .bounds = Bounds::positive(), .fallback = 90.0};
-inline const NumberKey limit_h{.name = "limit_h", .unit = "semichords", .doc = "the run stops (exit 3) when |h| exceeds this",
-                               .bounds = Bounds::positive(), .fallback = 100.0};
+                                       .bounds = Bounds::positive(),
+                                       .fallback = 90.0};
+inline const NumberKey limit_h{.name = "limit_h",
+                               .unit = "semichords",
+                               .doc = "the run stops (exit 3) when |h| exceeds this",
+                               .bounds = Bounds::positive(),
+                               .fallback = 100.0};
 
 // Every key of the plugin: the section's, then its own.
 inline KeyList all() {

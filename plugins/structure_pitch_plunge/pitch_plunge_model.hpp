@@ -21,7 +21,6 @@
 
 namespace sloshwing::pitch_plunge {
 
-
 // The section's parameters and matrices are the toolkit's (sloshwing/toolkit/typical_section.hpp),
 // shared with the p-k flutter solver through Structure::linear_section.
 using sloshwing::FuelledSection;

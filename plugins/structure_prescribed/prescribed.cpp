@@ -77,8 +77,10 @@ class Prescribed final : public Structure {
     m.omega = pitch_amplitude_ * w * c;
     m.alpha = -pitch_amplitude_ * w * w * s;
     // Pivot translation s(t) and its derivatives.
-    const double sy = plunge_amplitude_ * std::sin(w * t + plunge_phase_), sx = sway_amplitude_ * std::sin(w * t + sway_phase_);
-    const double vy = plunge_amplitude_ * w * std::cos(w * t + plunge_phase_), vx = sway_amplitude_ * w * std::cos(w * t + sway_phase_);
+    const double sy = plunge_amplitude_ * std::sin(w * t + plunge_phase_),
+                 sx = sway_amplitude_ * std::sin(w * t + sway_phase_);
+    const double vy = plunge_amplitude_ * w * std::cos(w * t + plunge_phase_),
+                 vx = sway_amplitude_ * w * std::cos(w * t + sway_phase_);
     // The pivot, at p + s(t), is the reference point plus the rotated arm r = R(theta) p; its
     // velocity and acceleration are those of a body point (see body_point), which fixes the
     // reference point's.

@@ -81,20 +81,19 @@ BENCHMARK(PseudoIteration)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRe
 void PseudoIterationOnCpu(benchmark::State& state) {
   sloshwing::bench::on_cpu(state, int(state.range(0)), [&] { time_pseudo_iterations(state); });
 }
-BENCHMARK(PseudoIterationOnCpu)
-    ->Apply(sloshwing::bench::each_cpu)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(PseudoIterationOnCpu)->Apply(sloshwing::bench::each_cpu)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
 // One run of the flutter case through the sloshwing command; returns its wall time and fills
 // `alpha` with the pitch history.
 static double flutter_run(const std::filesystem::path& out, const std::string& sets, std::vector<double>& alpha) {
-  const std::string command = std::string("OMP_NUM_THREADS=2 ") + SLOSHWING_EXECUTABLE + " run " + SLOSHWING_SOURCE_DIR +
-                              "/cases/isogai_flutter.toml -q --no-progress --out " + out.string() +
+  const std::string command = std::string("OMP_NUM_THREADS=2 ") + SLOSHWING_EXECUTABLE + " run " +
+                              SLOSHWING_SOURCE_DIR + "/cases/isogai_flutter.toml -q --no-progress --out " +
+                              out.string() +
                               " --set simulation.vtk_every=0 --set aerodynamics.cells_around=128"
-                              " --set aerodynamics.cells_normal=48 " + sets;
+                              " --set aerodynamics.cells_normal=48 " +
+                              sets;
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -157,8 +156,8 @@ static void steady_runs() {
     double coarse_eps2;
   };
   // W cycles visit the coarse grids twice per cycle and need the lighter coarse dissipation.
-  for (const Variant& v : {Variant{1, 1, 0.5}, Variant{2, 1, 0.5}, Variant{3, 1, 0.5}, Variant{4, 1, 0.5},
-                           Variant{3, 2, 0.25}}) {
+  for (const Variant& v :
+       {Variant{1, 1, 0.5}, Variant{2, 1, 0.5}, Variant{3, 1, 0.5}, Variant{4, 1, 0.5}, Variant{3, 2, 0.25}}) {
     FlowSettings s;
     s.steady_mode = true;
     s.steady.max_iterations = 6000;

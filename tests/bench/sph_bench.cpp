@@ -81,10 +81,10 @@ void BM_Rates_body(benchmark::State& state, double dx = 0.01, bool kept_pairs = 
   const double evaluations = static_cast<double>(state.iterations());
   state.counters["particles"] = static_cast<double>(particles.size());
   state.counters["pairs"] = static_cast<double>(pairs.total());
-  state.counters["terms_per_s"] = benchmark::Counter(2.0 * static_cast<double>(pairs.total()) * evaluations,
-                                                     benchmark::Counter::kIsRate);
-  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(pairs.total()) * evaluations,
-                                                     benchmark::Counter::kIsRate);
+  state.counters["terms_per_s"] =
+      benchmark::Counter(2.0 * static_cast<double>(pairs.total()) * evaluations, benchmark::Counter::kIsRate);
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(pairs.total()) * evaluations, benchmark::Counter::kIsRate);
 }
 
 // state.range(0): threads, wherever the system runs them; range(1): 1 to keep the pairs.
@@ -92,8 +92,15 @@ void BM_Rates(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   BM_Rates_body(state, 0.01, state.range(1) != 0);
 }
-BENCHMARK(BM_Rates)->ArgNames({"threads", "kept_pairs"})->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})
-    ->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rates)
+    ->ArgNames({"threads", "kept_pairs"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->UseRealTime()
+    ->Repetitions(10)
+    ->Unit(benchmark::kMillisecond);
 
 // The right-hand sides on one thread pinned to CPU state.range(0) (pinned_cpu.hpp): two threads
 // can at best add the two CPUs' speeds, which these runs measure one by one.
@@ -133,9 +140,17 @@ void BM_Substep(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(solver->fluid_count() + solver->wall_count());
   state.counters["newmark_passes"] = solver->committed_summary().most_iterations;
 }
-BENCHMARK(BM_Substep)->ArgNames({"newmark", "threads", "kept_pairs"})->Args({0, 1, 0})->Args({0, 2, 0})
-    ->Args({1, 1, 0})->Args({1, 2, 0})->Args({0, 1, 1})->Args({0, 2, 1})
-    ->UseRealTime()->Repetitions(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Substep)
+    ->ArgNames({"newmark", "threads", "kept_pairs"})
+    ->Args({0, 1, 0})
+    ->Args({0, 2, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 0})
+    ->Args({0, 1, 1})
+    ->Args({0, 2, 1})
+    ->UseRealTime()
+    ->Repetitions(10)
+    ->Unit(benchmark::kMillisecond);
 
 // Keeps the fastest of each benchmark's repetitions (its real time per iteration and counters)
 // for the summary: other work on the machine only ever slows a repetition down.
@@ -198,8 +213,10 @@ int main(int argc, char** argv) {
     const auto it = collector.counters.find(name);
     return it == collector.counters.end() ? NAN : it->second[c];
   };
-  const std::string rates1 = "BM_Rates/threads:1/kept_pairs:0/real_time", rates2 = "BM_Rates/threads:2/kept_pairs:0/real_time";
-  const std::string kept1 = "BM_Rates/threads:1/kept_pairs:1/real_time", kept2 = "BM_Rates/threads:2/kept_pairs:1/real_time";
+  const std::string rates1 = "BM_Rates/threads:1/kept_pairs:0/real_time",
+                    rates2 = "BM_Rates/threads:2/kept_pairs:0/real_time";
+  const std::string kept1 = "BM_Rates/threads:1/kept_pairs:1/real_time",
+                    kept2 = "BM_Rates/threads:2/kept_pairs:1/real_time";
   const std::string symp1 = "BM_Substep/newmark:0/threads:1/kept_pairs:0/real_time";
   const std::string symp2 = "BM_Substep/newmark:0/threads:2/kept_pairs:0/real_time";
   const std::string symk1 = "BM_Substep/newmark:0/threads:1/kept_pairs:1/real_time";
@@ -208,21 +225,23 @@ int main(int argc, char** argv) {
   std::printf("\nfuel_sph, standing-wave tank at dx = 1 cm (%.0f particles):\n", counter(symp1, "particles"));
   std::printf("  pair terms per second per core   %.3g  (%.3g distinct pairs per second)\n",
               counter(rates1, "terms_per_s"), counter(rates1, "pairs_per_s"));
-  std::printf("  2-thread speed-up                %.2f (coupled step), %.2f (right-hand sides)\n", time(symp1) / time(symp2),
-              time(rates1) / time(rates2));
-  std::printf("  with kept pairs (neighbour_skin %.2g): %.3g distinct pairs per second per core (%.2fx the gather's); "
-              "coupled step %.2fx the gather's on 1 thread, 2-thread speed-up %.2f (coupled step), %.2f (right-hand "
-              "sides)\n",
-              kSkin, counter(kept1, "pairs_per_s"), time(rates1) / time(kept1), time(symp1) / time(symk1),
-              time(symk1) / time(symk2), time(kept1) / time(kept2));
+  std::printf("  2-thread speed-up                %.2f (coupled step), %.2f (right-hand sides)\n",
+              time(symp1) / time(symp2), time(rates1) / time(rates2));
+  std::printf(
+      "  with kept pairs (neighbour_skin %.2g): %.3g distinct pairs per second per core (%.2fx the gather's); "
+      "coupled step %.2fx the gather's on 1 thread, 2-thread speed-up %.2f (coupled step), %.2f (right-hand "
+      "sides)\n",
+      kSkin, counter(kept1, "pairs_per_s"), time(rates1) / time(kept1), time(symp1) / time(symk1),
+      time(symk1) / time(symk2), time(kept1) / time(kept2));
   // Two threads at best add the speeds of the two CPUs: the efficiency is their 2-thread speed over
   // that sum, whatever the CPUs' difference.
   const double cpu0 = time("BM_RatesOnCpu/0/real_time"), cpu1 = time("BM_RatesOnCpu/1/real_time");
-  std::printf("  right-hand sides on one thread   %.2f ms on CPU 0, %.2f ms on CPU 1 (%.3g and %.3g distinct pairs per "
-              "second); 2 threads %.2f ms, %.0f %% of the two CPUs' summed speed\n",
-              cpu0, cpu1, counter("BM_RatesOnCpu/0/real_time", "pairs_per_s"),
-              counter("BM_RatesOnCpu/1/real_time", "pairs_per_s"), time(rates2),
-              100 * (1 / time(rates2)) / (1 / cpu0 + 1 / cpu1));
+  std::printf(
+      "  right-hand sides on one thread   %.2f ms on CPU 0, %.2f ms on CPU 1 (%.3g and %.3g distinct pairs per "
+      "second); 2 threads %.2f ms, %.0f %% of the two CPUs' summed speed\n",
+      cpu0, cpu1, counter("BM_RatesOnCpu/0/real_time", "pairs_per_s"),
+      counter("BM_RatesOnCpu/1/real_time", "pairs_per_s"), time(rates2),
+      100 * (1 / time(rates2)) / (1 / cpu0 + 1 / cpu1));
   std::printf("  Newmark / symplectic cost        %.2f per simulated second (%.0f fixed-point passes)\n",
               time(newm1) / time(symp1), counter(newm1, "newmark_passes"));
   std::printf("  cost against particle count (right-hand sides, one thread):\n");
@@ -231,8 +250,9 @@ int main(int argc, char** argv) {
     const std::string name = "BM_RatesScaling/" + std::to_string(k) + "/real_time";
     const double n = counter(name, "particles"), per_particle = time(name) * 1e6 / n;  // ns
     if (k == 0) first_per_particle = per_particle;
-    std::printf("    %9.0f particles  %9.2f ms  %6.1f ns per particle (%.2f of the smallest)  %.3g distinct pairs per second\n",
-                n, time(name), per_particle, per_particle / first_per_particle, counter(name, "pairs_per_s"));
+    std::printf(
+        "    %9.0f particles  %9.2f ms  %6.1f ns per particle (%.2f of the smallest)  %.3g distinct pairs per second\n",
+        n, time(name), per_particle, per_particle / first_per_particle, counter(name, "pairs_per_s"));
   }
   std::printf("  heap bytes per particle          %.0f (symplectic), %.0f (Newmark)\n",
               bytes_per_particle(Scheme::symplectic), bytes_per_particle(Scheme::newmark));

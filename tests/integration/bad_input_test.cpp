@@ -11,14 +11,14 @@ using namespace sloshwing::test;
 
 // A valid case the malformed variants start from.
 const std::string valid_case =
-    "[simulation]\n"                  // 1
-    "dt = 0.01\n"                     // 2
-    "steps = 5\n"                     // 3
-    "vtk_every = 0\n"                 // 4
-    "[structure]\n"                   // 5
+    "[simulation]\n"                   // 1
+    "dt = 0.01\n"                      // 2
+    "steps = 5\n"                      // 3
+    "vtk_every = 0\n"                  // 4
+    "[structure]\n"                    // 5
     "plugin = \"test_spring_mass\"\n"  // 6
-    "mass = 1.0\n"                    // 7
-    "stiffness = 10.0\n";             // 8
+    "mass = 1.0\n"                     // 7
+    "stiffness = 10.0\n";              // 8
 
 struct BadCase {
   std::string name;
@@ -49,8 +49,7 @@ std::vector<BadCase> bad_cases() {
       {"missing_plugin_key", replace(valid_case, "plugin = \"test_spring_mass\"\n", ""), "[structure] plugin"},
       {"missing_structure", "[simulation]\ndt = 0.01\nsteps = 5\n", "[structure]"},
       {"unknown_plugin", replace(valid_case, "test_spring_mass", "spring_mas"), "spring_mas"},
-      {"plugin_name_is_a_path", replace(valid_case, "test_spring_mass", "../plugins/test_spring_mass"),
-       "bad.toml:6"},
+      {"plugin_name_is_a_path", replace(valid_case, "test_spring_mass", "../plugins/test_spring_mass"), "bad.toml:6"},
       {"missing_required_parameter", replace(valid_case, "stiffness = 10.0\n", ""), "[structure] stiffness"},
       {"both_end_time_and_steps", replace(valid_case, "steps = 5", "steps = 5\nend_time = 1.0"), "bad.toml"},
       {"no_time_step", replace(valid_case, "dt = 0.01\n", ""), "[simulation]"},
@@ -59,28 +58,30 @@ std::vector<BadCase> bad_cases() {
       {"bad_tolerance", valid_case + "[coupling]\ntolerance = 0\n", "bad.toml:10: [coupling] tolerance"},
       {"zero_iterations", valid_case + "[coupling]\nmax_iterations = 0\n", "[coupling] max_iterations"},
       {"table_as_value", replace(valid_case, "mass = 1.0", "mass = { value = 1.0 }"), "[structure] mass"},
-      {"simulation_not_a_table", "simulation = 3\n" + valid_case.substr(valid_case.find("[structure]")),
-       "simulation"},
+      {"simulation_not_a_table", "simulation = 3\n" + valid_case.substr(valid_case.find("[structure]")), "simulation"},
       {"wrong_role", valid_case + "[fuel]\nplugin = \"test_probe\"\n", "aerodynamics"},
       {"structure_plugin_as_fuel", valid_case + "[fuel]\nplugin = \"test_spring_mass\"\n", "structure"},
       {"date_value", replace(valid_case, "mass = 1.0", "mass = 1979-05-27"), "bad.toml:7"},
       {"empty_file", "", "required table is missing"},
       // Absurd scales a real case never has: bad input, not an unstable run.
       {"gravity_1e308", valid_case + "[reference]\ngravity = 1e308\n", "bad.toml:10: [reference] gravity"},
-      {"semichord_1e_minus_308", valid_case + "[reference]\nsemichord = 1e-308\n", "bad.toml:10: [reference] semichord"},
-      {"mach_1e6", valid_case + "[reference]\nsound_speed = 340\nmach = 1e6\n",
-       "bad.toml:11: [reference] mach"},
+      {"semichord_1e_minus_308", valid_case + "[reference]\nsemichord = 1e-308\n",
+       "bad.toml:10: [reference] semichord"},
+      {"mach_1e6", valid_case + "[reference]\nsound_speed = 340\nmach = 1e6\n", "bad.toml:11: [reference] mach"},
       {"density_1e308", valid_case + "[reference]\ndensity = 1e308\n", "bad.toml:10: [reference] density"},
       // Particle counts are known before they are allocated: a spacing far too fine, or a tank a
       // million metres wide, is refused at once, naming the key.
       {"sph_spacing_far_too_fine",
-       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1.0\nheight = 1.0\n[fuel.fuel_sph]\ndx = 1e-7\n",
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1.0\nheight = "
+                    "1.0\n[fuel.fuel_sph]\ndx = 1e-7\n",
        "bad.toml:16: [fuel.fuel_sph] dx"},
       {"sph_tank_a_kilometre_wide_at_a_millimetre",
-       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1000\nheight = 1.0\n[fuel.fuel_sph]\ndx = 0.001\n",
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1000\nheight = "
+                    "1.0\n[fuel.fuel_sph]\ndx = 0.001\n",
        "bad.toml:16: [fuel.fuel_sph] dx"},
       {"tank_a_million_metres_wide",
-       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1e6\nheight = 1.0\n[fuel.fuel_sph]\ndx = 0.01\n",
+       valid_case + "[fuel]\nplugin = \"fuel_sph\"\nfill = 0.5\n[fuel.tank]\nwidth = 1e6\nheight = "
+                    "1.0\n[fuel.fuel_sph]\ndx = 0.01\n",
        "bad.toml:13: [fuel.tank] width"},
   };
 }
@@ -130,8 +131,9 @@ TEST(BadInput, PlannedMemoryBeyondTheLimitIsRefusedNamingTheKey) {
   EXPECT_NE(fuel.output.find("[fuel.fuel_sph] dx"), std::string::npos) << fuel.output;
   EXPECT_NE(fuel.output.find("memory limit"), std::string::npos) << fuel.output;
   EXPECT_EQ(run_sloshwing("check " + quote(cases + "slosh_box.toml") + " --memory-limit 1").exit_code, 0);
-  const auto flow = run_sloshwing("check " + quote(cases + "isogai_flutter.toml") +
-                                  " --set simulation.memory_limit_gb=0.001 --set 'aerodynamics.initial=\"free_stream\"'");
+  const auto flow =
+      run_sloshwing("check " + quote(cases + "isogai_flutter.toml") +
+                    " --set simulation.memory_limit_gb=0.001 --set 'aerodynamics.initial=\"free_stream\"'");
   EXPECT_EQ(flow.exit_code, 2) << flow.output;
   EXPECT_NE(flow.output.find("[aerodynamics] cells_normal"), std::string::npos) << flow.output;
 }
@@ -147,7 +149,7 @@ TEST(Loader, MissingPluginListsSearchedDirectoriesAndFoundPlugins) {
   const auto r = run_sloshwing("check " + quote(file.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(SLOSHWING_TEST_PLUGIN_DIR), std::string::npos) << r.output;  // searched
-  EXPECT_NE(r.output.find("test_spring_mass"), std::string::npos) << r.output;        // found, suggested
+  EXPECT_NE(r.output.find("test_spring_mass"), std::string::npos) << r.output;         // found, suggested
 }
 
 TEST(Loader, HandshakeMismatchIsRefusedBeforeAnyObjectIsMade) {
@@ -169,7 +171,8 @@ TEST(Loader, ThrowingFactoryIsAnError) {
 
 TEST(Loader, ThrowInConfigureIsAnError) {
   const auto dir = scratch_dir();
-  const auto file = write_file(dir / "c.toml", valid_case + "[aerodynamics]\nplugin = \"test_probe\"\nthrow_in_configure = true\n");
+  const auto file =
+      write_file(dir / "c.toml", valid_case + "[aerodynamics]\nplugin = \"test_probe\"\nthrow_in_configure = true\n");
   const auto r = run_sloshwing("check " + quote(file.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("probe asked to fail in configure"), std::string::npos) << r.output;
@@ -182,8 +185,8 @@ TEST(Loader, ThrowInConfigureIsAnError) {
 TEST(Loader, PluginsCommandListsNameRoleVersionAndPath) {
   const auto r = run_sloshwing("plugins");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* expected : {"pitch_plunge", "prescribed", "test_spring_mass", "structure", "aerodynamics",
-                               "fuel", "1.0", SLOSHWING_TEST_PLUGIN_DIR})
+  for (const char* expected : {"pitch_plunge", "prescribed", "test_spring_mass", "structure", "aerodynamics", "fuel",
+                               "1.0", SLOSHWING_TEST_PLUGIN_DIR})
     EXPECT_NE(r.output.find(expected), std::string::npos) << expected << " in\n" << r.output;
   // The broken plugins are listed with their problem rather than crashing the listing.
   EXPECT_NE(r.output.find("test_bad_version"), std::string::npos) << r.output;
@@ -191,7 +194,8 @@ TEST(Loader, PluginsCommandListsNameRoleVersionAndPath) {
 
 TEST(Loader, PluginPathInTheCaseFile) {
   const auto dir = scratch_dir();
-  const auto file = write_file(dir / "c.toml", "plugin_path = \"" + std::string(SLOSHWING_TEST_PLUGIN_DIR) + "\"\n" + valid_case);
+  const auto file =
+      write_file(dir / "c.toml", "plugin_path = \"" + std::string(SLOSHWING_TEST_PLUGIN_DIR) + "\"\n" + valid_case);
   // Without SLOSHWING_PLUGIN_PATH the test plugins are found only through the case's plugin_path.
   const auto r = run_shell("env -u SLOSHWING_PLUGIN_PATH " + quote(SLOSHWING_EXE) + " check " + quote(file.string()));
   EXPECT_EQ(r.exit_code, 0) << r.output;

@@ -80,12 +80,11 @@ Mutant random_mutant(const std::vector<std::string>& lines, std::mt19937& random
   std::smatch m;
   std::regex_match(lines[at], m, key_line);
   const std::string key = m[1], value = m[2];
-  static const char* extremes[] = {"0", "-1", "1e308", "-1e308", "1e-308", "1e6", "-1e6", "1e-12", "nan", "inf", "-inf"};
+  static const char* extremes[] = {"0",    "-1",    "1e308", "-1e308", "1e-308", "1e6",
+                                   "-1e6", "1e-12", "nan",   "inf",    "-inf"};
   static const char* other_types[] = {"\"text\"", "true", "[1, 2]", "{ a = 1 }", "0.5"};
   switch (pick(8)) {
-    case 0:
-      out.erase(out.begin() + long(at));
-      return {"deleted " + key, join(out)};
+    case 0: out.erase(out.begin() + long(at)); return {"deleted " + key, join(out)};
     case 1: {
       const std::string v = std::regex_match(value, number) ? extremes[pick(std::size(extremes))] : "1e308";
       out[at] = key + " = " + v;
@@ -107,30 +106,31 @@ Mutant random_mutant(const std::vector<std::string>& lines, std::mt19937& random
       out[at] = misspelt + " = " + value;
       return {"misspelt " + key + " as " + misspelt, join(out)};
     }
-    case 4:
-      out.insert(out.begin() + long(at), lines[at]);
-      return {"repeated " + key, join(out)};
-    case 5:
-      out.insert(out.begin() + long(at), "unknown_key = 1");
-      return {"unknown key before " + key, join(out)};
-    case 6:
-      out.resize(at);
-      return {"cut before " + key, join(out)};
-    default:
-      out[at] = key + " " + value;
-      return {"no '=' after " + key, join(out)};
+    case 4: out.insert(out.begin() + long(at), lines[at]); return {"repeated " + key, join(out)};
+    case 5: out.insert(out.begin() + long(at), "unknown_key = 1"); return {"unknown key before " + key, join(out)};
+    case 6: out.resize(at); return {"cut before " + key, join(out)};
+    default: out[at] = key + " " + value; return {"no '=' after " + key, join(out)};
   }
 }
 
 // The extremes named in the reports this test guards: set wherever the case has the key.
 std::vector<Mutant> known_extremes(const std::vector<std::string>& lines) {
   static const std::vector<std::pair<std::string, std::string>> extremes = {
-      {"dx", "1e-7"},          {"width", "1e6"},       {"gravity", "1e308"},
-      {"fuel_density", "1e308"}, {"semichord", "1e-308"}, {"speed", "1e-308"},
-      {"mach", "1e6"},         {"radius_of_gyration_sq", "1e308"},
+      {"dx", "1e-7"},
+      {"width", "1e6"},
+      {"gravity", "1e308"},
+      {"fuel_density", "1e308"},
+      {"semichord", "1e-308"},
+      {"speed", "1e-308"},
+      {"mach", "1e6"},
+      {"radius_of_gyration_sq", "1e308"},
       // Once answered with "non-finite initial loads" (exit 3) rather than the key.
-      {"fuel_density", "1e-308"}, {"density_ratio", "1e-308"}, {"mach", "1e-308"},
-      {"sway_amplitude", "1e308"}, {"width", "1e308"}, {"width", "9.9e99"}};
+      {"fuel_density", "1e-308"},
+      {"density_ratio", "1e-308"},
+      {"mach", "1e-308"},
+      {"sway_amplitude", "1e308"},
+      {"width", "1e308"},
+      {"width", "9.9e99"}};
   std::vector<Mutant> out;
   for (const auto& [key, value] : extremes)
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -157,15 +157,14 @@ TEST_P(CaseFuzz, EveryMutantIsValidOrRefusedNamingTheFile) {
   int refused = 0;
   for (std::size_t i = 0; i < mutants.size(); ++i) {
     const fs::path file = write_file(dir / ("mutant_" + std::to_string(i) + ".toml"), mutants[i].text);
-    const auto r = run_shell(memory_cap + "timeout " + std::to_string(seconds_per_check) + " " +
-                             quote(SLOSHWING_EXE) + " check " +
-                             quote(file.string()) + " -q </dev/null");
+    const auto r = run_shell(memory_cap + "timeout " + std::to_string(seconds_per_check) + " " + quote(SLOSHWING_EXE) +
+                             " check " + quote(file.string()) + " -q </dev/null");
     const std::string context = mutants[i].what + " (" + file.string() + "):\n" + r.output;
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "exit " << r.exit_code << " for " << context;
     if (r.exit_code == 2) {
       ++refused;
-      EXPECT_NE(r.output.find(file.filename().string()), std::string::npos) << "the message does not name the file: "
-                                                                            << context;
+      EXPECT_NE(r.output.find(file.filename().string()), std::string::npos)
+          << "the message does not name the file: " << context;
     }
   }
   std::cout << GetParam() << ": " << mutants.size() << " mutants, " << refused << " refused, "

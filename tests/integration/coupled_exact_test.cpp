@@ -2,8 +2,8 @@
 // system split across two plugins (cases/two_mass_exact.toml).
 #include "test_support.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <iostream>
@@ -39,7 +39,8 @@ struct RunResult {
 
 RunResult run_case(const std::string& sets, const std::string& tag) {
   const auto out = scratch_dir() / tag;
-  const auto r = run_sloshwing("run " + quote(case_file) + " --no-progress -q --out " + quote(out.string()) + " " + sets);
+  const auto r =
+      run_sloshwing("run " + quote(case_file) + " --no-progress -q --out " + quote(out.string()) + " " + sets);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto h5 = out / "history.h5";
   const auto y = read_h5_column(h5, "/history/motion", "y");
@@ -59,8 +60,8 @@ TEST(CoupledExact, SecondOrderConvergenceToTheMonolithicSolution) {
   for (const char* dt : {"0.02", "0.01", "0.005"}) {
     const auto r = run_case(std::string("--set simulation.dt=") + dt, std::string("dt") + dt);
     errors.push_back(std::abs(r.y1_end - exact));
-    std::cout << "dt " << dt << ": y1(4) = " << r.y1_end << ", exact " << exact << ", error " << errors.back()
-              << ", " << r.total_iterations / r.steps << " iterations per step\n";
+    std::cout << "dt " << dt << ": y1(4) = " << r.y1_end << ", exact " << exact << ", error " << errors.back() << ", "
+              << r.total_iterations / r.steps << " iterations per step\n";
   }
   // Newmark-beta and linear interpolation of the body inside the fuel substeps are each 2nd order,
   // so halving dt divides the error by 4: the observed order must lie in [1.8, 2.2].
@@ -87,8 +88,8 @@ TEST(CoupledExact, AitkenNeedsFewerIterationsThanConstantRelaxation) {
   const auto aitken = run_case("--set coupling.relaxation='\"aitken\"'", "aitken");
   const auto constant =
       run_case("--set coupling.relaxation='\"constant\"' --set coupling.relaxation_factor=0.5", "constant");
-  std::cout << "iterations over " << aitken.steps << " steps: Aitken " << aitken.total_iterations
-            << ", constant (0.5) " << constant.total_iterations << "\n";
+  std::cout << "iterations over " << aitken.steps << " steps: Aitken " << aitken.total_iterations << ", constant (0.5) "
+            << constant.total_iterations << "\n";
   EXPECT_LT(aitken.total_iterations, constant.total_iterations);
   // Both reach the same converged solution (tolerance 1e-10 relative to the first change).
   EXPECT_NEAR(aitken.y1_end, constant.y1_end, 1e-6 * y1_0);

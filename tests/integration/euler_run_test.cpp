@@ -103,10 +103,10 @@ TEST(EulerRun, RestartFromTheCommandLineReproducesTheRunBitForBit) {
   ASSERT_TRUE(fs::exists(restart_file));
   r = run_pitching(dir / "continued", sets + " --restart " + quote(restart_file.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* dataset : {"/history/t", "/history/motion", "/history/loads/aerodynamics", "/history/iterations",
-                              "/history/scalars/aerodynamics/cl", "/history/scalars/aerodynamics/cm",
-                              "/history/scalars/aerodynamics/inner_iterations", "/profiles/t",
-                              "/profiles/aerodynamics/surface_cp"}) {
+  for (const char* dataset :
+       {"/history/t", "/history/motion", "/history/loads/aerodynamics", "/history/iterations",
+        "/history/scalars/aerodynamics/cl", "/history/scalars/aerodynamics/cm",
+        "/history/scalars/aerodynamics/inner_iterations", "/profiles/t", "/profiles/aerodynamics/surface_cp"}) {
     const auto a = read_h5_doubles(dir / "whole" / "history.h5", dataset);
     const auto b = read_h5_doubles(dir / "continued" / "history.h5", dataset);
     ASSERT_EQ(a.size(), b.size()) << dataset;
@@ -150,17 +150,19 @@ TEST(EulerRun, ACoupledSectionKickedPastFifteenDegreesStaysPhysical) {
   // towards the flow's own limit cycle of about 12 deg. The coupled run must pass 15 deg and
   // complete, its loads finite.
   const auto out = scratch_dir();
-  const auto r = run_sloshwing(
-      "run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_flutter_above.toml") + " -q --no-progress --out " +
-      quote(out.string()) +
-      " --set simulation.periods=1.25 --set simulation.vtk_every=0 --set structure.speed_index=1.0"
-      " --set structure.initial_alpha_rate=0.7 --set structure.limit_alpha_deg=40"
-      " --set aerodynamics.cells_around=128 --set aerodynamics.cells_normal=40");
+  const auto r =
+      run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_flutter_above.toml") +
+                    " -q --no-progress --out " + quote(out.string()) +
+                    " --set simulation.periods=1.25 --set simulation.vtk_every=0 --set structure.speed_index=1.0"
+                    " --set structure.initial_alpha_rate=0.7 --set structure.limit_alpha_deg=40"
+                    " --set aerodynamics.cells_around=128 --set aerodynamics.cells_normal=40");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   double largest = 0;
-  for (double a : read_h5_doubles(out / "history.h5", "/history/scalars/structure/alpha")) largest = std::max(largest, std::abs(a));
+  for (double a : read_h5_doubles(out / "history.h5", "/history/scalars/structure/alpha"))
+    largest = std::max(largest, std::abs(a));
   EXPECT_GT(largest, 15 * M_PI / 180);
-  for (double cl : read_h5_doubles(out / "history.h5", "/history/scalars/aerodynamics/cl")) ASSERT_TRUE(std::isfinite(cl));
+  for (double cl : read_h5_doubles(out / "history.h5", "/history/scalars/aerodynamics/cl"))
+    ASSERT_TRUE(std::isfinite(cl));
 }
 
 TEST(EulerRun, DivergingFlowStopsWithExitThreeAndKeepsWhatWasWritten) {
@@ -180,8 +182,7 @@ TEST(EulerRun, DivergingFlowStopsWithExitThreeAndKeepsWhatWasWritten) {
   EXPECT_EQ(read_h5_doubles(out / "history.h5", "/history/t"), std::vector<double>{0.0});
   EXPECT_TRUE(fs::exists(out / "vtk" / "aerodynamics_flow_000000.vtu"));
   EXPECT_NE(read_text(out / "aerodynamics_flow.pvd").find("<DataSet"), std::string::npos);
-  EXPECT_EQ(h5_dims(out / "history.h5", "/profiles/aerodynamics/surface_cp"),
-            (std::vector<unsigned long long>{1, 64}));
+  EXPECT_EQ(h5_dims(out / "history.h5", "/profiles/aerodynamics/surface_cp"), (std::vector<unsigned long long>{1, 64}));
   EXPECT_NE(read_text(out / "run.log").find("diverged"), std::string::npos);
 }
 

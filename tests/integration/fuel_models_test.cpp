@@ -32,7 +32,8 @@ std::string number(double v) {
 
 fs::path run_case(const std::string& name, const std::string& tag, const std::string& sets = "") {
   const auto out = scratch_dir() / tag;
-  const auto r = run_sloshwing("run " + quote(cases + name) + " -q --no-progress --out " + quote(out.string()) + " " + sets);
+  const auto r =
+      run_sloshwing("run " + quote(cases + name) + " -q --no-progress --out " + quote(out.string()) + " " + sets);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return out / "history.h5";
 }
@@ -73,8 +74,9 @@ std::string dry_section_settings() {
   const double r_dry_sq = fs * r_alpha_sq - (fs - 1) * xi * xi - fuel_inertia / (dry * semichord * semichord);
   const double omega_dry = omega_alpha * std::sqrt(r_alpha_sq / r_dry_sq);
   return "--set structure.fuel_mass_factor=" + number(fs) + " --set structure.static_imbalance=" + number(x_dry) +
-         " --set structure.radius_of_gyration_sq=" + number(r_dry_sq) + " --set structure.omega_alpha=" +
-         number(omega_dry) + " --set structure.frequency_ratio=" + number(frequency_ratio * omega_alpha / omega_dry) +
+         " --set structure.radius_of_gyration_sq=" + number(r_dry_sq) +
+         " --set structure.omega_alpha=" + number(omega_dry) +
+         " --set structure.frequency_ratio=" + number(frequency_ratio * omega_alpha / omega_dry) +
          " --set structure.initial_alpha_rate=" + number(alpha_rate * omega_alpha / omega_dry);
 }
 
@@ -102,10 +104,11 @@ TEST(FrozenFuel, OnTheDrySectionItMakesTheFullSection) {
 
   // The comparison sees the fuel: 1 % more of it, or the same fuel mirrored to the other side of
   // the elastic axis, changes the history by far more.
-  const auto heavier = run_case("frozen_fuelled_section.toml", "heavier", dry_section_settings() + " --set fuel.fuel_density=808.0");
+  const auto heavier =
+      run_case("frozen_fuelled_section.toml", "heavier", dry_section_settings() + " --set fuel.fuel_density=808.0");
   EXPECT_GT(history_difference(full, heavier), 1e-3);
-  const auto mirrored =
-      run_case("frozen_fuelled_section.toml", "mirrored", dry_section_settings() + " --set fuel.tank.centre='[-1.5, 0.075]'");
+  const auto mirrored = run_case("frozen_fuelled_section.toml", "mirrored",
+                                 dry_section_settings() + " --set fuel.tank.centre='[-1.5, 0.075]'");
   EXPECT_GT(history_difference(full, mirrored), 0.1);
 }
 
@@ -162,13 +165,15 @@ TEST(PendulumFuel, FreeSloshingOscillatesAtTheFirstModeFrequency) {
 
 TEST(PendulumFuel, DampedFreeSloshingDecaysAtTheGivenDampingRatio) {
   const double zeta = 0.02;
-  const auto h5 = run_case("pendulum_free_decay.toml", "damped", "--set fuel.fuel_pendulum.damping_ratio=" + number(zeta));
+  const auto h5 =
+      run_case("pendulum_free_decay.toml", "damped", "--set fuel.fuel_pendulum.damping_ratio=" + number(zeta));
   const auto fx = column(read_h5_doubles(h5, "/history/loads/fuel"), 0);
   // Successive maxima, each refined by the vertex of the parabola through three samples.
   std::vector<double> peaks;
   for (std::size_t i = 1; i + 1 < fx.size(); ++i)
     if (fx[i] > fx[i - 1] && fx[i] >= fx[i + 1] && fx[i] > 0)
-      peaks.push_back(fx[i] - (fx[i + 1] - fx[i - 1]) * (fx[i + 1] - fx[i - 1]) / (8 * (fx[i + 1] - 2 * fx[i] + fx[i - 1])));
+      peaks.push_back(fx[i] -
+                      (fx[i + 1] - fx[i - 1]) * (fx[i + 1] - fx[i - 1]) / (8 * (fx[i + 1] - 2 * fx[i] + fx[i - 1])));
   ASSERT_GE(peaks.size(), 8u);
   // Logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) per period.
   const double delta = std::log(peaks.front() / peaks.back()) / double(peaks.size() - 1);
@@ -195,7 +200,8 @@ TEST(PendulumFuel, SteadySwayForceIsTheEquivalentSystemsResponse) {
   const double zeta = 0.05, A = 0.002;
   for (const double ratio : {0.3, 0.95}) {  // forcing frequency / first slosh frequency
     const double W = ratio * mode_omega(1);
-    const auto h5 = run_case("pendulum_sway.toml", "ratio" + number(ratio), "--set structure.frequency=" + number(W / (2 * pi)));
+    const auto h5 =
+        run_case("pendulum_sway.toml", "ratio" + number(ratio), "--set structure.frequency=" + number(W / (2 * pi)));
     const auto t = read_h5_doubles(h5, "/history/t");
     const auto fx = column(read_h5_doubles(h5, "/history/loads/fuel"), 0);
     ASSERT_EQ(t.size(), 8001u);
@@ -203,7 +209,8 @@ TEST(PendulumFuel, SteadySwayForceIsTheEquivalentSystemsResponse) {
     // phase is not compared: with a prescribed structure the scheduler hands the load models the
     // motion at the start of each step, so the force lags by one step; the amplitude is unaffected.
     std::complex<double> c = 0;
-    for (std::size_t i = t.size() - 2001; i + 1 < t.size(); ++i) c += fx[i] * std::exp(std::complex<double>(0, -W * t[i]));
+    for (std::size_t i = t.size() - 2001; i + 1 < t.size(); ++i)
+      c += fx[i] * std::exp(std::complex<double>(0, -W * t[i]));
     const double measured = 2 * std::abs(c) / 2000, expected = steady_sway_force(W, zeta, A);
     std::printf("W / w_1 = %.2f: force amplitude %.6f N/m, equivalent system %.6f N/m\n", ratio, measured, expected);
     // Newmark-beta's frequency error (w dt)^2 / 12 ~ 1e-4 at 200 steps per period, times the slope
@@ -216,7 +223,8 @@ TEST(PendulumFuel, SteadySwayForceIsTheEquivalentSystemsResponse) {
 }
 
 // Centroid x of a horizontal slice below `level` of a convex polygon, and its area.
-std::pair<double, double> area_and_centroid_x_below(const std::vector<std::pair<double, double>>& polygon, double level) {
+std::pair<double, double> area_and_centroid_x_below(const std::vector<std::pair<double, double>>& polygon,
+                                                    double level) {
   std::vector<std::pair<double, double>> clipped;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const auto a = polygon[i], b = polygon[(i + 1) % polygon.size()];
@@ -247,8 +255,10 @@ TEST(PendulumFuel, TiltedTankHoldsItsLiquidWithALevelSurface) {
   double lo = -1, hi = 1;
   for (int i = 0; i < 200; ++i) {
     const double level = 0.5 * (lo + hi);
-    if (area_and_centroid_x_below(tank, level).first < tank_width * liquid_depth) lo = level;
-    else hi = level;
+    if (area_and_centroid_x_below(tank, level).first < tank_width * liquid_depth)
+      lo = level;
+    else
+      hi = level;
   }
   // The weight behind the reference point (x > 0) pitches the nose up: a positive moment.
   const double exact = liquid_mass * g * area_and_centroid_x_below(tank, lo).second;
@@ -256,7 +266,8 @@ TEST(PendulumFuel, TiltedTankHoldsItsLiquidWithALevelSurface) {
   const double frozen = liquid_mass * g * (c * 0.3 + s * (-0.175));
 
   for (const char* modes : {"3", "1"}) {  // exact for a slowly tilted tank whatever the mode count
-    const auto h5 = run_case("pendulum_tilt.toml", std::string("modes") + modes, std::string("--set fuel.fuel_pendulum.modes=") + modes);
+    const auto h5 = run_case("pendulum_tilt.toml", std::string("modes") + modes,
+                             std::string("--set fuel.fuel_pendulum.modes=") + modes);
     const auto loads = read_h5_doubles(h5, "/history/loads/fuel");
     ASSERT_EQ(loads.size(), 3u * 201);
     for (std::size_t i = 0; i < loads.size(); i += 3) {
@@ -265,8 +276,8 @@ TEST(PendulumFuel, TiltedTankHoldsItsLiquidWithALevelSurface) {
       EXPECT_NEAR(loads[i + 1], -liquid_mass * g, 1e-12 * liquid_mass * g) << i / 3;
       EXPECT_NEAR(loads[i + 2], loads[2], 1e-12 * std::abs(loads[2])) << i / 3;
     }
-    std::printf("modes %s: tilted moment %.6f N m/m, level-surface geometry %.6f, frozen %.6f\n", modes, loads[2], exact,
-                frozen);
+    std::printf("modes %s: tilted moment %.6f N m/m, level-surface geometry %.6f, frozen %.6f\n", modes, loads[2],
+                exact, frozen);
     // The model is linear in the tilt; the exact geometry differs from it at relative order
     // theta^2 = 1.2e-3 in the part the slosh adds to the frozen moment. Allow twice that.
     EXPECT_NEAR(loads[2], exact, 2 * theta * theta * std::abs(exact - frozen)) << modes;
@@ -365,8 +376,9 @@ TEST(SphFuel, StepAverageLoadsAreTheMeanOverTheStepsSubsteps) {
   // end values (within 2 % of the load's rms here, measured 0.8 %), while the last substep's load
   // is the end value itself: a distinct series, off the mean by half a step's change.
   const std::string sway = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/forced_sway.toml");
-  const std::string sets = " -q --no-progress --set simulation.periods=2 --set simulation.vtk_every=0"
-                           " --set fuel.fuel_sph.dx=0.025";
+  const std::string sets =
+      " -q --no-progress --set simulation.periods=2 --set simulation.vtk_every=0"
+      " --set fuel.fuel_sph.dx=0.025";
   const auto out = scratch_dir();
   for (const char* loads : {"last_substep", "step_average"}) {
     const auto r = run_sloshwing("run " + sway + " --out " + quote((out / loads).string()) + sets +
@@ -394,8 +406,9 @@ TEST(SphFuel, LoadScaleMultipliesTheLoadLessTheWeightOrItsSloshingPart) {
   // ("sloshing"); the fuel's motion, prescribed, is the same. Vertically the weight -m g stays
   // as it is: fy = -m g + 3 (fy + m g).
   const std::string sway = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/forced_sway.toml");
-  const std::string sets = " -q --no-progress --set simulation.periods=0.5 --set simulation.vtk_every=0"
-                           " --set fuel.fuel_sph.dx=0.025";
+  const std::string sets =
+      " -q --no-progress --set simulation.periods=0.5 --set simulation.vtk_every=0"
+      " --set fuel.fuel_sph.dx=0.025";
   const auto out = scratch_dir();
   const std::vector<std::pair<std::string, std::string>> runs = {
       {"physical", ""},
@@ -404,9 +417,7 @@ TEST(SphFuel, LoadScaleMultipliesTheLoadLessTheWeightOrItsSloshingPart) {
   for (const auto& [name, extra] : runs) {
     const auto r = run_sloshwing("run " + sway + " --out " + quote((out / name).string()) + sets + extra);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    if (!extra.empty()) {
-      EXPECT_NE(r.output.find("not the physical coupling"), std::string::npos) << r.output;
-    }
+    if (!extra.empty()) { EXPECT_NE(r.output.find("not the physical coupling"), std::string::npos) << r.output; }
   }
   const auto fx = read_h5_column(out / "physical" / "history.h5", "/history/loads/fuel", "fx");
   const auto dynamic = read_h5_column(out / "dynamic" / "history.h5", "/history/loads/fuel", "fx");
@@ -431,9 +442,10 @@ TEST(SphFuel, LoadScaleMultipliesTheLoadLessTheWeightOrItsSloshingPart) {
 TEST(SphFuel, UnconvergedNewmarkSubstepsAreCountedOrStopTheRun) {
   // One fixed-point pass cannot meet a tolerance of 1e-14: every Newmark substep stops at the cap.
   const std::string box = std::string(SLOSHWING_SOURCE_DIR) + "/cases/slosh_box.toml";
-  const std::string capped = " -q --no-progress --set simulation.vtk_every=0 --set simulation.end_time=0.0367"
-                             " --set 'fuel.fuel_sph.integrator=\"newmark\"'"
-                             " --set fuel.fuel_sph.newmark_max_iterations=1 --set fuel.fuel_sph.newmark_tolerance=1e-14";
+  const std::string capped =
+      " -q --no-progress --set simulation.vtk_every=0 --set simulation.end_time=0.0367"
+      " --set 'fuel.fuel_sph.integrator=\"newmark\"'"
+      " --set fuel.fuel_sph.newmark_max_iterations=1 --set fuel.fuel_sph.newmark_tolerance=1e-14";
   const auto out = scratch_dir();
   const auto warned = run_sloshwing("run " + quote(box) + " --out " + quote((out / "warn").string()) + capped);
   ASSERT_EQ(warned.exit_code, 0) << warned.output;

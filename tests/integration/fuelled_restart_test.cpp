@@ -24,7 +24,8 @@ void expect_restart_continues_bit_for_bit(const std::string& extra_sets) {
       " -q --no-progress --set simulation.periods=0.5 --set simulation.restart_every=10 --set simulation.vtk_every=0"
       " --set reference.mach=0.825 --set fuel.fuel_sph.dx=0.12 --set aerodynamics.cells_around=64"
       " --set aerodynamics.cells_normal=24 --set aerodynamics.far_field_radius_chords=8"
-      " --set aerodynamics.wall_spacing_chords=0.01 --set 'aerodynamics.initial=\"free_stream\"'" + extra_sets;
+      " --set aerodynamics.wall_spacing_chords=0.01 --set 'aerodynamics.initial=\"free_stream\"'" +
+      extra_sets;
   const std::string case_file = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_fuel_internal_40.toml");
   const auto first = run_sloshwing("run " + case_file + " --out " + quote(whole.string()) + sets);
   ASSERT_EQ(first.exit_code, 0) << first.output;

@@ -21,7 +21,8 @@ const std::string cases = std::string(SLOSHWING_SOURCE_DIR) + "/tests/integratio
 
 fs::path run(const std::string& case_path, const std::string& tag, const std::string& sets) {
   const auto out = scratch_dir() / tag;
-  const auto r = run_sloshwing("run " + quote(case_path) + " -q --no-progress --out " + quote(out.string()) + " " + sets);
+  const auto r =
+      run_sloshwing("run " + quote(case_path) + " -q --no-progress --out " + quote(out.string()) + " " + sets);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return out / "history.h5";
 }
@@ -64,12 +65,13 @@ TEST(FuelledSection, FrozenFuelUnderFixedTotalsIsTheUnfuelledSection) {
                         {"full_low", 1.0, 1.7, -0.3, 0.4, 0.2}};
   for (const Tank& t : tanks) {
     char sets[512];
-    std::snprintf(sets, sizeof sets,
-                  "--set structure.section_properties='\"with_fuel\"' --set fuel.plugin='\"fuel_frozen\"' "
-                  "--set fuel.fill=%.17g --set fuel.fuel_density=800 --set fuel.tank.width=%.17g "
-                  "--set fuel.tank.height=%.17g --set 'fuel.tank.centre=[%.17g, %.17g]' "
-                  "--set coupling.tolerance=1e-12 --set coupling.absolute_tolerance=1e-25 --set coupling.max_iterations=100",
-                  t.fill, t.width, t.height, t.x, t.y);
+    std::snprintf(
+        sets, sizeof sets,
+        "--set structure.section_properties='\"with_fuel\"' --set fuel.plugin='\"fuel_frozen\"' "
+        "--set fuel.fill=%.17g --set fuel.fuel_density=800 --set fuel.tank.width=%.17g "
+        "--set fuel.tank.height=%.17g --set 'fuel.tank.centre=[%.17g, %.17g]' "
+        "--set coupling.tolerance=1e-12 --set coupling.absolute_tolerance=1e-25 --set coupling.max_iterations=100",
+        t.fill, t.width, t.height, t.x, t.y);
     const auto fuelled = run(cases + "frozen_full_section.toml", t.tag, small + sets);
     EXPECT_LT(relative_difference(alpha0, read_h5_doubles(fuelled, "/history/scalars/structure/alpha")), 1e-9) << t.tag;
     EXPECT_LT(relative_difference(h0, read_h5_doubles(fuelled, "/history/scalars/structure/h")), 1e-9) << t.tag;
@@ -116,7 +118,9 @@ TEST_P(FuelledSectionAtRest, StaysAtRestUnderItsFuelsWeight) {
 INSTANTIATE_TEST_SUITE_P(
     EveryFuelPlugin, FuelledSectionAtRest,
     ::testing::Values(AtRestCase{"fuel_frozen", "", 1e-9}, AtRestCase{"fuel_pendulum", "", 1e-9},
-                      AtRestCase{"fuel_sph", "--set fuel.fuel_sph.dx=0.01 --set fuel.fuel_sph.integrator='\"symplectic\"' --set fuel.fuel_sph.delta_sph=0.1",
+                      AtRestCase{"fuel_sph",
+                                 "--set fuel.fuel_sph.dx=0.01 --set fuel.fuel_sph.integrator='\"symplectic\"' --set "
+                                 "fuel.fuel_sph.delta_sph=0.1",
                                  2e-3}),
     [](const auto& test) { return std::string(test.param.plugin); });
 
@@ -154,8 +158,9 @@ namespace {
 
 // fuelled_section_at_rest.toml in the wind (linear aerodynamics, 60 m/s) with a pendulum fuel and
 // a pitch rate: the three plugins, two of them load models.
-const std::string in_the_wind = "--set reference.speed=60 --set aerodynamics.plugin='\"aero_linear\"' "
-                                "--set fuel.plugin='\"fuel_pendulum\"' --set structure.initial_alpha_rate=0.01 ";
+const std::string in_the_wind =
+    "--set reference.speed=60 --set aerodynamics.plugin='\"aero_linear\"' "
+    "--set fuel.plugin='\"fuel_pendulum\"' --set structure.initial_alpha_rate=0.01 ";
 
 TEST(FuelledSection, LoadModelsSideBySideGiveTheSameRunAsInTurn) {
   // The aerodynamics and the fuel see the same guess and nothing of each other within an
@@ -225,8 +230,10 @@ TEST(FuelledSection, SphFuelAtRestKeepsTheUnfuelledWindOffFrequency) {
   const std::string release = "--set structure.initial_alpha_rate=1e-3 --set simulation.periods=6 ";
   const auto frozen = run(cases + "fuelled_section_at_rest.toml", "frozen", release);
   const auto sph = run(cases + "fuelled_section_at_rest.toml", "sph",
-                       release + "--set fuel.plugin='\"fuel_sph\"' --set fuel.fuel_sph.dx=0.01 --set fuel.fuel_sph.integrator='\"symplectic\"' "
-                                 "--set fuel.fuel_sph.delta_sph=0.1");
+                       release +
+                           "--set fuel.plugin='\"fuel_sph\"' --set fuel.fuel_sph.dx=0.01 --set "
+                           "fuel.fuel_sph.integrator='\"symplectic\"' "
+                           "--set fuel.fuel_sph.delta_sph=0.1");
   const double omega_alpha = 20, w1 = 0.7134 * omega_alpha;
   auto period = [&](const fs::path& h) {
     return fitted_period(read_h5_doubles(h, "/history/t"), read_h5_doubles(h, "/history/scalars/structure/alpha"), w1);
@@ -241,11 +248,12 @@ TEST(FuelledSection, SphFuelAtRestKeepsTheUnfuelledWindOffFrequency) {
 
   // The fuel's energies are all relative to t = 0 and add up to its total.
   auto scalar = [&](const char* name) { return read_h5_doubles(sph, std::string("/history/scalars/fuel/") + name); };
-  const auto kinetic = scalar("kinetic_energy"), potential = scalar("potential_energy"), elastic = scalar("elastic_energy"),
-             total = scalar("total_energy");
+  const auto kinetic = scalar("kinetic_energy"), potential = scalar("potential_energy"),
+             elastic = scalar("elastic_energy"), total = scalar("total_energy");
   EXPECT_EQ(kinetic.front(), 0.0);
   for (std::size_t i = 0; i < total.size(); ++i)
-    EXPECT_NEAR(total[i], kinetic[i] + potential[i] + elastic[i], 1e-9 * (std::abs(kinetic[i]) + std::abs(potential[i]) + 1e-12));
+    EXPECT_NEAR(total[i], kinetic[i] + potential[i] + elastic[i],
+                1e-9 * (std::abs(kinetic[i]) + std::abs(potential[i]) + 1e-12));
 }
 
 }  // namespace

@@ -27,14 +27,16 @@ TEST(PluginKeys, EveryPluginDeclaresItsKeysAndThePluginsCommandPrintsThem) {
 }
 
 TEST(PluginKeys, TheReadmeTablesAreThePluginsDeclarations) {
-  const auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/core/scripts/readme_keys.py") +
+  const auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " +
+                           quote(std::string(SLOSHWING_SOURCE_DIR) + "/core/scripts/readme_keys.py") +
                            " --check --sloshwing " + quote(SLOSHWING_EXE));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("key blocks match"), std::string::npos) << r.output;
 }
 
 TEST(PluginKeys, APluginThatReadsAKeyItDoesNotDeclareIsStopped) {
-  const std::string two_mass = quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/integration/cases/two_mass_exact.toml");
+  const std::string two_mass =
+      quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/integration/cases/two_mass_exact.toml");
   auto r = run_sloshwing("check " + two_mass);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   r = run_sloshwing("check " + two_mass + " --set structure.undeclared_key=1.0");

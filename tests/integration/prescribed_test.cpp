@@ -16,8 +16,9 @@ using namespace sloshwing::test;
 
 TEST(Prescribed, HarmonicPitchAboutAPivotWithSway) {
   const auto out = scratch_dir();
-  const auto r = run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/integration/cases/prescribed_pitch.toml") +
-                               " -q --no-progress --out " + quote(out.string()));
+  const auto r = run_sloshwing(
+      "run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/integration/cases/prescribed_pitch.toml") +
+      " -q --no-progress --out " + quote(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto t = read_h5_doubles(out / "history.h5", "/history/t");
   const auto m = read_h5_doubles(out / "history.h5", "/history/motion");
@@ -53,8 +54,9 @@ TEST(Prescribed, HarmonicPitchAboutAPivotWithSway) {
 
 TEST(Prescribed, FixedKindNeedsAnExplicitTimeStep) {
   const auto dir = scratch_dir();
-  const auto file = write_file(dir / "fixed.toml",
-                               "[simulation]\nsteps_per_period = 10\nperiods = 1\n[structure]\nplugin = \"prescribed\"\nkind = \"fixed\"\n");
+  const auto file = write_file(
+      dir / "fixed.toml",
+      "[simulation]\nsteps_per_period = 10\nperiods = 1\n[structure]\nplugin = \"prescribed\"\nkind = \"fixed\"\n");
   const auto r = run_sloshwing("check " + quote(file.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no period"), std::string::npos) << r.output;

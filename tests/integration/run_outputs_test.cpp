@@ -35,7 +35,8 @@ TEST(Restart, ReproducesTheUninterruptedRunBitForBit) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto restart_file = dir / "continued" / "restart" / "restart_000100.h5";
   ASSERT_TRUE(fs::exists(restart_file));
-  r = run_sloshwing(run_command("two_mass_exact.toml", dir / "continued", sets + " --restart " + quote(restart_file.string())));
+  r = run_sloshwing(
+      run_command("two_mass_exact.toml", dir / "continued", sets + " --restart " + quote(restart_file.string())));
   ASSERT_EQ(r.exit_code, 0) << r.output;
 
   for (const char* dataset : {"/history/t", "/history/motion", "/history/loads/fuel", "/history/iterations",
@@ -56,7 +57,8 @@ TEST(Restart, IntoAnEmptyDirectoryWritesAPartialHistoryThatSaysSo) {
   auto r = run_sloshwing(run_command("two_mass_exact.toml", dir / "full", sets));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto restart_file = dir / "full" / "restart" / "restart_000100.h5";
-  r = run_sloshwing(run_command("two_mass_exact.toml", dir / "partial", sets + " --restart " + quote(restart_file.string())));
+  r = run_sloshwing(
+      run_command("two_mass_exact.toml", dir / "partial", sets + " --restart " + quote(restart_file.string())));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("partial"), std::string::npos) << r.output;
   const auto partial = dir / "partial" / "history.h5";
@@ -71,8 +73,9 @@ TEST(Restart, IntoAnEmptyDirectoryWritesAPartialHistoryThatSaysSo) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("note: the history is partial: it starts at step 101"), std::string::npos) << r.output;
   // Restarting again from step 150 keeps the rows of steps 101..150 and writes the rest again.
-  r = run_sloshwing(run_command("two_mass_exact.toml", dir / "partial",
-                                sets + " --restart " + quote((dir / "partial" / "restart" / "restart_000150.h5").string())));
+  r = run_sloshwing(
+      run_command("two_mass_exact.toml", dir / "partial",
+                  sets + " --restart " + quote((dir / "partial" / "restart" / "restart_000150.h5").string())));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_h5_doubles(partial, "/history/step"), steps);
 }
@@ -114,8 +117,8 @@ TEST(Restart, RefusesADamagedFileNamingIt) {
   const fs::path bad[] = {truncated_copy(good, dir / "truncated.h5", fs::file_size(good) / 3),
                           overwritten_copy(good, dir / "overwritten.h5"), write_file(dir / "text.h5", "not HDF5\n")};
   for (const auto& file : bad) {
-    const auto r = run_sloshwing(run_command("probe.toml", dir / ("from_" + file.stem().string()),
-                                             "--restart " + quote(file.string())));
+    const auto r = run_sloshwing(
+        run_command("probe.toml", dir / ("from_" + file.stem().string()), "--restart " + quote(file.string())));
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("restart file '" + file.string() + "'"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
@@ -144,14 +147,19 @@ TEST(Analyze, TwoStartsOfALinearSectionBelowItsBoundaryBothDecay) {
   // rate: both decay, and analyze --high-start says so for the two together.
   const auto dir = scratch_dir();
   const std::string linear = quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_linear_flutter.toml");
-  const std::string sets = " -q --no-progress --set simulation.periods=20 --set simulation.vtk_every=0"
-                           " --set structure.speed_index=1.0";
+  const std::string sets =
+      " -q --no-progress --set simulation.periods=20 --set simulation.vtk_every=0"
+      " --set structure.speed_index=1.0";
   ASSERT_EQ(run_sloshwing("run " + linear + " --out " + quote((dir / "small").string()) + sets +
-                          " --set structure.initial_alpha_rate=0.01").exit_code, 0);
+                          " --set structure.initial_alpha_rate=0.01")
+                .exit_code,
+            0);
   ASSERT_EQ(run_sloshwing("run " + linear + " --out " + quote((dir / "high").string()) + sets +
-                          " --set structure.initial_alpha_rate=0.1").exit_code, 0);
-  const auto r = run_sloshwing("analyze " + quote((dir / "small" / "history.h5").string()) + " -Q structure/alpha --high-start " +
-                               quote((dir / "high" / "history.h5").string()));
+                          " --set structure.initial_alpha_rate=0.1")
+                .exit_code,
+            0);
+  const auto r = run_sloshwing("analyze " + quote((dir / "small" / "history.h5").string()) +
+                               " -Q structure/alpha --high-start " + quote((dir / "high" / "history.h5").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("structure/alpha from both starts: decaying"), std::string::npos) << r.output;
 }
@@ -162,14 +170,15 @@ TEST(Kill, HistoryAfterSigkillOpensAndHoldsEveryCompletedStep) {
   const auto out = dir / "out";
   // 200 steps of 20 ms each, about 4 s; killed once the probe has committed ten steps (polled
   // every 50 ms, so a slow start on a loaded machine does not kill it before its first step).
-  const std::string wait_for_ten_steps =
-      "for i in $(seq 1200); do c=$(cat " + quote(marker.string()) +
-      " 2>/dev/null); [ \"${c:-0}\" -ge 10 ] 2>/dev/null && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; ";
-  const std::string command = "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " " + quote(SLOSHWING_EXE) +
-                              " " + run_command("probe.toml", out,
-                                                "--set aerodynamics.sleep_ms=20 --set aerodynamics.commit_marker=" +
-                                                    quote("\"" + marker.string() + "\"")) +
-                              " >/dev/null 2>&1 & pid=$!; " + wait_for_ten_steps + "kill -9 $pid; wait $pid; echo killed $?";
+  const std::string wait_for_ten_steps = "for i in $(seq 1200); do c=$(cat " + quote(marker.string()) +
+                                         " 2>/dev/null); [ \"${c:-0}\" -ge 10 ] 2>/dev/null && break; kill -0 $pid "
+                                         "2>/dev/null || break; sleep 0.05; done; ";
+  const std::string command =
+      "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " " + quote(SLOSHWING_EXE) + " " +
+      run_command(
+          "probe.toml", out,
+          "--set aerodynamics.sleep_ms=20 --set aerodynamics.commit_marker=" + quote("\"" + marker.string() + "\"")) +
+      " >/dev/null 2>&1 & pid=$!; " + wait_for_ten_steps + "kill -9 $pid; wait $pid; echo killed $?";
   const auto r = run_shell(command);
   ASSERT_NE(r.output.find("killed 137"), std::string::npos) << r.output;  // 128 + SIGKILL
 
@@ -196,34 +205,38 @@ TEST(LiveHistory, ReadWhileTheRunGoesAndOneRunPerDirectory) {
   const auto dir = scratch_dir();
   const auto marker = dir / "committed";
   const auto out = dir / "out";
-  const std::string exe = "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " " + quote(SLOSHWING_EXE) + " ";
-  const std::string wait_for_ten_steps =
-      "for i in $(seq 1200); do c=$(cat " + quote(marker.string()) +
-      " 2>/dev/null); [ \"${c:-0}\" -ge 10 ] 2>/dev/null && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; ";
+  const std::string exe =
+      "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " " + quote(SLOSHWING_EXE) + " ";
+  const std::string wait_for_ten_steps = "for i in $(seq 1200); do c=$(cat " + quote(marker.string()) +
+                                         " 2>/dev/null); [ \"${c:-0}\" -ge 10 ] 2>/dev/null && break; kill -0 $pid "
+                                         "2>/dev/null || break; sleep 0.05; done; ";
   const std::string read_rows =
-      std::string(SLOSHWING_PYTHON) + " -c 'import h5py, sys; f = h5py.File(sys.argv[1], \"r\"); print(\"rows\", len(f[\"history/t\"]))' " +
+      std::string(SLOSHWING_PYTHON) +
+      " -c 'import h5py, sys; f = h5py.File(sys.argv[1], \"r\"); print(\"rows\", len(f[\"history/t\"]))' " +
       quote((out / "history.h5").string()) + "; ";
   const std::string second = exe + run_command("probe.toml", out) + " > " + quote((dir / "second.txt").string()) +
                              " 2>&1; echo second exit $?; ";
-  const std::string follow = std::string(SLOSHWING_PYTHON) + " " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_history.py") + " " +
+  const std::string follow = std::string(SLOSHWING_PYTHON) + " " +
+                             quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_history.py") + " " +
                              quote((out / "history.h5").string()) + " --follow 0.3 -o " +
                              quote((dir / "live.png").string()) + " | wc -l | sed 's/^/redraws /'; ";
-  const auto r = run_shell(exe +
-                           run_command("probe.toml", out,
-                                       "--set simulation.steps=200 --set aerodynamics.sleep_ms=20 --set aerodynamics.commit_marker=" +
-                                           quote("\"" + marker.string() + "\"")) +
-                           " > /dev/null 2>&1 & pid=$!; " + wait_for_ten_steps + read_rows + second + follow +
-                           "wait $pid; echo first exit $?");
+  const auto r = run_shell(
+      exe +
+      run_command("probe.toml", out,
+                  "--set simulation.steps=200 --set aerodynamics.sleep_ms=20 --set aerodynamics.commit_marker=" +
+                      quote("\"" + marker.string() + "\"")) +
+      " > /dev/null 2>&1 & pid=$!; " + wait_for_ten_steps + read_rows + second + follow +
+      "wait $pid; echo first exit $?");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output, m, std::regex("rows ([0-9]+)"))) << r.output;
-  EXPECT_GE(std::stol(m[1]), 11) << r.output;    // t = 0 and at least ten steps, mid-run
-  EXPECT_LT(std::stol(m[1]), 201) << r.output;   // not yet the whole run
+  EXPECT_GE(std::stol(m[1]), 11) << r.output;   // t = 0 and at least ten steps, mid-run
+  EXPECT_LT(std::stol(m[1]), 201) << r.output;  // not yet the whole run
   EXPECT_NE(r.output.find("second exit 2"), std::string::npos) << r.output;
   const std::string refused = read_text(dir / "second.txt");
   EXPECT_NE(refused.find("another sloshwing run is writing into this output directory"), std::string::npos) << refused;
   EXPECT_NE(refused.find(out.string()), std::string::npos) << refused;
   ASSERT_TRUE(std::regex_search(r.output, m, std::regex("redraws ([0-9]+)"))) << r.output;
-  EXPECT_GE(std::stol(m[1]), 2) << r.output;     // at least once while running and once at the end
+  EXPECT_GE(std::stol(m[1]), 2) << r.output;  // at least once while running and once at the end
   EXPECT_TRUE(fs::exists(dir / "live.png"));
   EXPECT_NE(r.output.find("first exit 0"), std::string::npos) << r.output;
   EXPECT_EQ(read_h5_doubles(out / "history.h5", "/history/t").size(), 201u);
@@ -243,7 +256,8 @@ TEST(RunOutputs, AnOutputPathThatIsAFileIsRefusedNamingIt) {
 
 TEST(Unstable, StopsWithExitThreeAndKeepsWhatWasWritten) {
   const auto dir = scratch_dir();
-  const auto r = run_sloshwing(run_command("probe.toml", dir, "--set aerodynamics.nan_after_steps=30 --set simulation.vtk_every=10"));
+  const auto r = run_sloshwing(
+      run_command("probe.toml", dir, "--set aerodynamics.nan_after_steps=30 --set simulation.vtk_every=10"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("test_probe"), std::string::npos) << r.output;
@@ -267,7 +281,8 @@ TEST(MaxIterations, CountedInTheHistoryOrAnErrorWhenAsked) {
   double not_converged = 0;
   for (double c : converged) not_converged += c == 0;
   EXPECT_GT(not_converged, 0);
-  r = run_sloshwing(run_command("two_mass_exact.toml", dir / "error", tight + " --set coupling.on_max_iterations='\"error\"'"));
+  r = run_sloshwing(
+      run_command("two_mass_exact.toml", dir / "error", tight + " --set coupling.on_max_iterations='\"error\"'"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("did not converge"), std::string::npos) << r.output;
 }
@@ -295,7 +310,8 @@ TEST(DefaultCase, RunsAndWritesHistoryAndVtk) {
 }
 
 TEST(Check, ValidatesWithoutRunning) {
-  const auto r = run_sloshwing("check " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_free_vibration.toml"));
+  const auto r =
+      run_sloshwing("check " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_free_vibration.toml"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("valid"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("pitch_plunge"), std::string::npos) << r.output;
@@ -306,9 +322,9 @@ TEST(Check, ValidatesWithoutRunning) {
 // at least 4 s (0:04); check writes nothing into the output directory.
 TEST(Check, TrialStepsGiveARoughRunTime) {
   const auto dir = scratch_dir();
-  const auto r = run_sloshwing("check " + quote(cases + "probe.toml") + " --trial-steps 5 --set simulation.steps=200" +
-                               " --set aerodynamics.sleep_ms=20 --set simulation.output_dir=" +
-                               quote("\"" + (dir / "out").string() + "\""));
+  const auto r = run_sloshwing(
+      "check " + quote(cases + "probe.toml") + " --trial-steps 5 --set simulation.steps=200" +
+      " --set aerodynamics.sleep_ms=20 --set simulation.output_dir=" + quote("\"" + (dir / "out").string() + "\""));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output, m, std::regex("5 trial steps: ([0-9.e+-]+) s each"))) << r.output;

@@ -70,24 +70,23 @@ integrator = "symplectic"
 delta_sph = 0.1
 )";
 
-std::string tool_missing(const std::string& tool) {
-  return run_shell("command -v " + tool).exit_code == 0 ? "" : tool;
-}
+std::string tool_missing(const std::string& tool) { return run_shell("command -v " + tool).exit_code == 0 ? "" : tool; }
 
 // Runs the scene case into `out`; every series the render draws must be there.
 void run_scene(const fs::path& out) {
   const auto case_file = write_file(out / "scene.toml", scene_case);
   const auto r = run_sloshwing("run " + quote(case_file.string()) + " -q --no-progress --out " + quote(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* series : {"aerodynamics_flow", "aerodynamics_outline", "fuel_particles", "fuel_walls", "fuel_tank",
-                             "structure_section"})
+  for (const char* series :
+       {"aerodynamics_flow", "aerodynamics_outline", "fuel_particles", "fuel_walls", "fuel_tank", "structure_section"})
     ASSERT_TRUE(fs::exists(out / (std::string(series) + ".pvd"))) << series;
 }
 
 void expect_paraview() {
   // pvbatch and xvfb-run come from Debian packages that core/scripts/install-deps.sh installs.
-  ASSERT_EQ(tool_missing("pvbatch"), "") << "pvbatch not found: install paraview and python3-paraview "
-                                            "(sudo apt-get install paraview python3-paraview, or core/scripts/install-deps.sh)";
+  ASSERT_EQ(tool_missing("pvbatch"), "")
+      << "pvbatch not found: install paraview and python3-paraview "
+         "(sudo apt-get install paraview python3-paraview, or core/scripts/install-deps.sh)";
   ASSERT_EQ(tool_missing("xvfb-run"), "") << "xvfb-run not found: install xvfb (sudo apt-get install xvfb, or "
                                              "core/scripts/install-deps.sh)";
 }
@@ -145,7 +144,8 @@ TEST(SceneRender, OpenScriptLoadsEverySeriesInPvbatch) {
   ASSERT_EQ(series, 6);
 
   // open_scene.py needs the standard library alone.
-  auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(source_dir + "/viz/open_scene.py") + " " + quote(out.string()));
+  auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(source_dir + "/viz/open_scene.py") + " " +
+                     quote(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto script = out / "open_in_paraview.py";
   ASSERT_TRUE(fs::exists(script)) << r.output;
@@ -166,7 +166,8 @@ TEST(SceneRender, OpenScriptLoadsEverySeriesInPvbatch) {
   // A directory without series: exit code 2 and no script.
   const auto empty = scratch_dir() / "empty";
   fs::create_directories(empty);
-  r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(source_dir + "/viz/open_scene.py") + " " + quote(empty.string()));
+  r = run_shell(std::string(SLOSHWING_PYTHON) + " " + quote(source_dir + "/viz/open_scene.py") + " " +
+                quote(empty.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(fs::exists(empty / "open_in_paraview.py"));
 }

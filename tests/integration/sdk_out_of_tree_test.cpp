@@ -19,8 +19,8 @@ TEST(SdkOutOfTree, BuildAndRunTheExamplePlugin) {
   ASSERT_TRUE(std::filesystem::exists(prefix / "include" / "sloshwing" / "sloshwing.hpp"));
 
   r = run_shell("cmake -S " + quote(example) + " -B " + quote((dir / "build").string()) +
-                " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" + quote(prefix.string()) +
-                " && cmake --build " + quote((dir / "build").string()));
+                " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" + quote(prefix.string()) + " && cmake --build " +
+                quote((dir / "build").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(std::filesystem::exists(dir / "build" / "libsloshwing_pitch_damper.so"));
 

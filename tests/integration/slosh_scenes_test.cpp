@@ -42,9 +42,7 @@ std::vector<double> swing_amplitudes(const std::vector<double>& angle) {
   return a;
 }
 
-std::string tool_missing(const std::string& tool) {
-  return run_shell("command -v " + tool).exit_code == 0 ? "" : tool;
-}
+std::string tool_missing(const std::string& tool) { return run_shell("command -v " + tool).exit_code == 0 ? "" : tool; }
 
 TEST(SloshBox, SwingDecaysAndTheCoupledSystemNeverGainsEnergy) {
   // Also writes the decay plot (viz/plot_history.py), checked to be a PNG.
@@ -62,8 +60,10 @@ TEST(SloshBox, SwingDecaysAndTheCoupledSystemNeverGainsEnergy) {
   const auto amplitude = swing_amplitudes(angle);
   ASSERT_GE(amplitude.size(), 4u);
   const double decrement = std::log(amplitude.front() / amplitude.back()) / double(amplitude.size() - 1);
-  std::printf("slosh box: amplitude %.3f deg at release, %.3f deg after %zu half swings; log decrement %.4f per half "
-              "swing\n", amplitude.front(), amplitude.back(), amplitude.size() - 1, decrement);
+  std::printf(
+      "slosh box: amplitude %.3f deg at release, %.3f deg after %zu half swings; log decrement %.4f per half "
+      "swing\n",
+      amplitude.front(), amplitude.back(), amplitude.size() - 1, decrement);
   EXPECT_LT(amplitude.back(), amplitude.front());
 
   // Strongly coupled: the water's moment changes the box's motion within each step, so the
@@ -86,8 +86,9 @@ TEST(SloshBox, SwingDecaysAndTheCoupledSystemNeverGainsEnergy) {
   for (std::size_t i = 0; i < box.size(); ++i)
     highest = std::max(highest, box[i] - box.front() + water[i] + friction[i] + viscous[i]);
   const double water_dissipated = -(box.back() - box.front() + water.back() + friction.back() + viscous.back());
-  std::printf("release energy of the dry box %.4f J/m; bearing took %.4f J/m, the water %.4f J/m; largest gain %.2g J/m\n",
-              box.front(), friction.back() + viscous.back(), water_dissipated, highest);
+  std::printf(
+      "release energy of the dry box %.4f J/m; bearing took %.4f J/m, the water %.4f J/m; largest gain %.2g J/m\n",
+      box.front(), friction.back() + viscous.back(), water_dissipated, highest);
   EXPECT_LT(highest, 0.01 * box.front());
   EXPECT_GT(water_dissipated, 0.0);
   EXPECT_GT(friction.back(), 0.0);
@@ -106,8 +107,9 @@ TEST(SloshBox, SwingDecaysAndTheCoupledSystemNeverGainsEnergy) {
 TEST(SloshBox, RendersAFrameHeadless) {
   // The render runs ParaView's pvbatch under a virtual X server; both come from Debian packages
   // that core/scripts/install-deps.sh installs. Missing, the test fails and says what to install.
-  ASSERT_EQ(tool_missing("pvbatch"), "") << "pvbatch not found: install paraview and python3-paraview "
-                                            "(sudo apt-get install paraview python3-paraview, or core/scripts/install-deps.sh)";
+  ASSERT_EQ(tool_missing("pvbatch"), "")
+      << "pvbatch not found: install paraview and python3-paraview "
+         "(sudo apt-get install paraview python3-paraview, or core/scripts/install-deps.sh)";
   ASSERT_EQ(tool_missing("xvfb-run"), "") << "xvfb-run not found: install xvfb (sudo apt-get install xvfb, or "
                                              "core/scripts/install-deps.sh)";
   ASSERT_TRUE(fs::exists(SLOSHWING_PYTHON)) << SLOSHWING_PYTHON << " not found: install python3 and python3-matplotlib";
@@ -121,8 +123,9 @@ TEST(SloshBox, RendersAFrameHeadless) {
   ASSERT_TRUE(fs::exists(out / "fuel_tank.pvd"));
 
   const auto frames = out / "frames";
-  r = run_shell("xvfb-run -a -s '-noreset -screen 0 1280x1024x24' pvbatch " + quote(source_dir + "/viz/render_slosh.py") +
-                " " + quote(out.string()) + " --frames 1 --out " + quote(frames.string()));
+  r = run_shell("xvfb-run -a -s '-noreset -screen 0 1280x1024x24' pvbatch " +
+                quote(source_dir + "/viz/render_slosh.py") + " " + quote(out.string()) + " --frames 1 --out " +
+                quote(frames.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto png = frames / "frame_00000.png";
   ASSERT_TRUE(fs::exists(png)) << r.output;
@@ -131,7 +134,8 @@ TEST(SloshBox, RendersAFrameHeadless) {
   // about 0.18, 2600, 0.09 and 0.013.
   const ImageStatistics image = image_statistics(png);
   const double spread = image.spread, colours = image.colours, drawn = image.drawn, coloured = image.coloured;
-  std::printf("rendered frame: pixel std %.3f, %g colours, %.3f drawn, %.4f coloured\n", spread, colours, drawn, coloured);
+  std::printf("rendered frame: pixel std %.3f, %g colours, %.3f drawn, %.4f coloured\n", spread, colours, drawn,
+              coloured);
   EXPECT_GT(spread, 0.05);
   EXPECT_GT(colours, 100);
   EXPECT_GT(drawn, 0.02);
@@ -141,7 +145,8 @@ TEST(SloshBox, RendersAFrameHeadless) {
 TEST(SloshBox, RestartReproducesTheRunBitForBit) {
   const std::string run = "run " + quote(source_dir + "/cases/slosh_box.toml") +
                           " -q --no-progress --set simulation.end_time=0.2 --set simulation.vtk_every=0"
-                          " --set simulation.restart_every=8" + coarse_box;
+                          " --set simulation.restart_every=8" +
+                          coarse_box;
   const auto full = scratch_dir() / "full", continued = scratch_dir() / "continued";
   ASSERT_EQ(run_sloshwing(run + " --out " + quote(full.string())).exit_code, 0);
   ASSERT_EQ(run_sloshwing(run + " --out " + quote(continued.string())).exit_code, 0);

@@ -45,7 +45,8 @@ TEST(Sweep, LocalSweepWritesOneRowPerPoint) {
 
 TEST(Sweep, MpiRanksGiveTheSameSummaryAsLocalProcesses) {
   const auto dir = scratch_dir();
-  auto r = run_sloshwing("sweep " + quote(case_file) + " " + grid + " --jobs 2 --out " + quote((dir / "local").string()));
+  auto r =
+      run_sloshwing("sweep " + quote(case_file) + " " + grid + " --jobs 2 --out " + quote((dir / "local").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Open MPI refuses root without these and more ranks than cores without --oversubscribe.
   std::string ranks_env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
@@ -55,9 +56,9 @@ TEST(Sweep, MpiRanksGiveTheSameSummaryAsLocalProcesses) {
   // without leak checking; address and undefined-behaviour checks stay on.
   ranks_env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
 #endif
-  r = run_shell(ranks_env + "SLOSHWING_PLUGIN_PATH=" +
-                quote(SLOSHWING_TEST_PLUGIN_DIR) + " mpirun --oversubscribe -n 3 " + quote(SLOSHWING_EXE) + " sweep " +
-                quote(case_file) + " " + grid + " --jobs 1 --out " + quote((dir / "mpi").string()));
+  r = run_shell(ranks_env + "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) +
+                " mpirun --oversubscribe -n 3 " + quote(SLOSHWING_EXE) + " sweep " + quote(case_file) + " " + grid +
+                " --jobs 1 --out " + quote((dir / "mpi").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("on each of 3 MPI ranks"), std::string::npos) << r.output;
   const std::string local = read_text(dir / "local" / "summary.csv"), mpi = read_text(dir / "mpi" / "summary.csv");
@@ -68,17 +69,20 @@ TEST(Sweep, MpiRanksGiveTheSameSummaryAsLocalProcesses) {
 TEST(Sweep, AKilledSweepResumesWhereItStopped) {
   const auto dir = scratch_dir();
   const std::string eight = "--vary structure.speed_index=1.0:2.0:8 --set simulation.periods=60";  // ~1 s a point
-  auto r = run_sloshwing("sweep " + quote(case_file) + " " + eight + " --jobs 1 --out " + quote((dir / "whole").string()));
+  auto r =
+      run_sloshwing("sweep " + quote(case_file) + " " + eight + " --jobs 1 --out " + quote((dir / "whole").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Killed with its running point: the whole process group, as a terminal's Ctrl-C or a batch
   // system's kill would end it.
-  const std::string command = "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " setsid " + quote(SLOSHWING_EXE) +
-                              " sweep " + quote(case_file) + " " + eight + " --jobs 1 --out " + quote((dir / "killed").string());
+  const std::string command = "SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) + " setsid " +
+                              quote(SLOSHWING_EXE) + " sweep " + quote(case_file) + " " + eight + " --jobs 1 --out " +
+                              quote((dir / "killed").string());
   // Killed as soon as the first point has finished (polled every 50 ms, at most 60 s), so that
   // neither a slow start nor a fast machine moves the kill out of the sweep.
   const std::string first_finished = quote((dir / "killed" / "point_00000" / "finished").string());
-  r = run_shell(command + " >/dev/null 2>&1 & pid=$!; for i in $(seq 1200); do [ -e " + first_finished +
-                " ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; kill -9 -$pid; wait $pid; echo killed");
+  r = run_shell(
+      command + " >/dev/null 2>&1 & pid=$!; for i in $(seq 1200); do [ -e " + first_finished +
+      " ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done; kill -9 -$pid; wait $pid; echo killed");
   ASSERT_NE(r.output.find("killed"), std::string::npos);
   int finished_before = 0;
   for (int i = 0; i < 8; ++i)
@@ -88,7 +92,8 @@ TEST(Sweep, AKilledSweepResumesWhereItStopped) {
   r = run_sloshwing("sweep " + quote(case_file) + " " + eight + " --jobs 1 --out " + quote((dir / "killed").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int skipped = 0;
-  for (auto at = r.output.find("finished earlier"); at != std::string::npos; at = r.output.find("finished earlier", at + 1))
+  for (auto at = r.output.find("finished earlier"); at != std::string::npos;
+       at = r.output.find("finished earlier", at + 1))
     ++skipped;
   EXPECT_EQ(skipped, finished_before) << r.output;
   EXPECT_EQ(read_text(dir / "killed" / "summary.csv"), read_text(dir / "whole" / "summary.csv"));
@@ -96,16 +101,19 @@ TEST(Sweep, AKilledSweepResumesWhereItStopped) {
 
 TEST(Sweep, RefusesToMixTwoGridsInOneDirectory) {
   const auto out = scratch_dir();
-  auto r = run_sloshwing("sweep " + quote(case_file) + " --vary structure.speed_index=1.0:1.2:2 --out " + quote(out.string()));
+  auto r = run_sloshwing("sweep " + quote(case_file) + " --vary structure.speed_index=1.0:1.2:2 --out " +
+                         quote(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = run_sloshwing("sweep " + quote(case_file) + " --vary structure.speed_index=1.0:1.4:3 --out " + quote(out.string()));
+  r = run_sloshwing("sweep " + quote(case_file) + " --vary structure.speed_index=1.0:1.4:3 --out " +
+                    quote(out.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("different sweep"), std::string::npos) << r.output;
 }
 
 TEST(Sweep, BadVaryKeyIsReportedOnceBeforeAnyRun) {
   const auto out = scratch_dir();
-  const auto r = run_sloshwing("sweep " + quote(case_file) + " --vary structure.speed_indx=1:2:3 --out " + quote(out.string()));
+  const auto r =
+      run_sloshwing("sweep " + quote(case_file) + " --vary structure.speed_indx=1:2:3 --out " + quote(out.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("speed_indx"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "point_00000"));
@@ -117,9 +125,9 @@ TEST(Boundary, SearchesAtOtherMachNumbersAddToTheTables) {
   // second keeps the first's rows; repeating one replaces its own.
   const auto out = scratch_dir();
   auto search = [&](const char* value) {
-    const auto r = run_sloshwing("boundary " + quote(case_file) + " --out " + quote(out.string()) +
-                                 " --vf 1.0,2.8 --scan 3 --tolerance 0.05 --mach-key structure.frequency_ratio --mach " +
-                                 value + " -q");
+    const auto r = run_sloshwing(
+        "boundary " + quote(case_file) + " --out " + quote(out.string()) +
+        " --vf 1.0,2.8 --scan 3 --tolerance 0.05 --mach-key structure.frequency_ratio --mach " + value + " -q");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   };
   search("1");

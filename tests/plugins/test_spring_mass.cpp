@@ -54,14 +54,18 @@ class SpringMass final : public Structure {
   void save_state(StateStore& s) const override { s.put("qva", {committed_.q(0), committed_.v(0), committed_.a(0)}); }
   void load_state(const StateStore& s) override {
     const auto& v = s.get("qva", 3);
-    committed_.q(0) = v[0]; committed_.v(0) = v[1]; committed_.a(0) = v[2];
+    committed_.q(0) = v[0];
+    committed_.v(0) = v[1];
+    committed_.a(0) = v[2];
     trial_ = committed_;
   }
 
  private:
   static Motion motion(const Integrator::State& s) {
     Motion m;
-    m.y = s.q(0); m.vy = s.v(0); m.ay = s.a(0);
+    m.y = s.q(0);
+    m.vy = s.v(0);
+    m.ay = s.a(0);
     return m;
   }
   Integrator integrator_;

@@ -45,7 +45,9 @@ class TunedMass final : public Fuel {
   void save_state(StateStore& s) const override { s.put("qva", {committed_.q(0), committed_.v(0), committed_.a(0)}); }
   void load_state(const StateStore& s) override {
     const auto& v = s.get("qva", 3);
-    committed_.q(0) = v[0]; committed_.v(0) = v[1]; committed_.a(0) = v[2];
+    committed_.q(0) = v[0];
+    committed_.v(0) = v[1];
+    committed_.a(0) = v[2];
     trial_ = committed_;
   }
 

@@ -4,12 +4,15 @@
 namespace {
 // The plugin's keys in [aerodynamics], declared once: configure reads each through its constant
 // and keys() lists them (`sloshwing plugins --keys pitch_damper`).
-const sloshwing::NumberKey pitch_damping_key{.name = "pitch_damping", .unit = "N m s/rad",
+const sloshwing::NumberKey pitch_damping_key{.name = "pitch_damping",
+                                             .unit = "N m s/rad",
                                              .doc = "pitch damping c_alpha: mz = -c_alpha omega",
                                              .bounds = sloshwing::Bounds::non_negative()};
-const sloshwing::NumberKey plunge_damping_key{.name = "plunge_damping", .unit = "N s/m",
+const sloshwing::NumberKey plunge_damping_key{.name = "plunge_damping",
+                                              .unit = "N s/m",
                                               .doc = "plunge damping c_h: fy = -c_h vy",
-                                              .bounds = sloshwing::Bounds::non_negative(), .fallback = 0.0};
+                                              .bounds = sloshwing::Bounds::non_negative(),
+                                              .fallback = 0.0};
 
 class PitchDamper final : public sloshwing::Aerodynamics {
  public:

@@ -3,14 +3,14 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
-#include <array>
+#include <sys/wait.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <sys/wait.h>
 
 namespace sloshwing::test {
 
@@ -78,7 +78,9 @@ namespace {
 struct H5 {
   hid_t id;
   herr_t (*close)(hid_t);
-  ~H5() { if (id >= 0) close(id); }
+  ~H5() {
+    if (id >= 0) close(id);
+  }
 };
 }  // namespace
 
@@ -105,7 +107,8 @@ std::vector<double> read_h5_doubles(const std::filesystem::path& file, const std
   return values;
 }
 
-std::string read_h5_string_attribute(const std::filesystem::path& file, const std::string& object, const std::string& name) {
+std::string read_h5_string_attribute(const std::filesystem::path& file, const std::string& object,
+                                     const std::string& name) {
   H5 f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
   if (f.id < 0) throw std::runtime_error("cannot open " + file.string());
   H5 o{H5Oopen(f.id, object.c_str(), H5P_DEFAULT), H5Oclose};
@@ -125,7 +128,8 @@ std::string read_h5_string_attribute(const std::filesystem::path& file, const st
   return value.substr(0, value.find('\0'));
 }
 
-std::vector<double> read_h5_column(const std::filesystem::path& file, const std::string& dataset, const std::string& column) {
+std::vector<double> read_h5_column(const std::filesystem::path& file, const std::string& dataset,
+                                   const std::string& column) {
   std::istringstream names(read_h5_string_attribute(file, dataset, "columns"));
   std::vector<std::string> columns;
   for (std::string n; names >> n;) columns.push_back(n);

@@ -33,10 +33,12 @@ std::vector<unsigned long long> h5_dims(const std::filesystem::path& file, const
 
 // A float64 attribute of an HDF5 object ("/" or a group path); NaN when it is not there.
 // A string attribute of an object; throws when it is not there.
-std::string read_h5_string_attribute(const std::filesystem::path& file, const std::string& object, const std::string& name);
+std::string read_h5_string_attribute(const std::filesystem::path& file, const std::string& object,
+                                     const std::string& name);
 // One column of a two-dimensional dataset by its name in the dataset's `columns` attribute
 // (/history/motion: "x y theta vx vy omega ax ay alpha"; /history/loads/<role>: "fx fy mz").
-std::vector<double> read_h5_column(const std::filesystem::path& file, const std::string& dataset, const std::string& column);
+std::vector<double> read_h5_column(const std::filesystem::path& file, const std::string& dataset,
+                                   const std::string& column);
 double read_h5_double_attribute(const std::filesystem::path& file, const std::string& object, const std::string& name);
 
 // Period [s] of the sinusoid a cos(w t) + b sin(w t) + c closest to y in least squares, w searched

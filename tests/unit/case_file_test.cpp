@@ -16,21 +16,19 @@ using sloshwing::parse_case_text;
 std::string message_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(no error)";
 }
 
 const char* sample =
-    "[simulation]\n"          // 1
-    "dt = 0.01\n"             // 2
-    "steps = 10\n"            // 3
-    "[structure]\n"           // 4
-    "plugin = \"pitch_plunge\"\n"  // 5
-    "mass_ratio = 60\n"       // 6
+    "[simulation]\n"                                               // 1
+    "dt = 0.01\n"                                                  // 2
+    "steps = 10\n"                                                 // 3
+    "[structure]\n"                                                // 4
+    "plugin = \"pitch_plunge\"\n"                                  // 5
+    "mass_ratio = 60\n"                                            // 6
     "tank = { fill = 0.5, corners = [[0, 0], [1, 0], [1, 1]] }\n"  // 7
-    "flags = [1.0, 2.5]\n";   // 8
+    "flags = [1.0, 2.5]\n";                                        // 8
 
 TEST(CaseFile, ValuesAndLines) {
   const CaseFile c = parse_case_text(sample, "sample.toml");
@@ -87,8 +85,9 @@ TEST(Params, MissingRequiredKey) {
 
 TEST(Params, ChoiceListsValidValues) {
   const CaseFile c = parse_case_text("[coupling]\nrelaxation = \"aitkin\"\n", "c.toml");
-  const std::string m =
-      message_of([&] { c.table("coupling")->get_choice("relaxation", {"aitken", "constant", "none"}); });
+  const std::string m = message_of([&] {
+    c.table("coupling")->get_choice("relaxation", {"aitken", "constant", "none"});
+  });
   EXPECT_NE(m.find("did you mean 'aitken'"), std::string::npos) << m;
   EXPECT_NE(m.find("constant"), std::string::npos) << m;
 }
@@ -126,10 +125,10 @@ TEST(Overrides, ReplaceAndAddValues) {
 
 TEST(Overrides, MalformedAssignmentsRefused) {
   CaseFile c = parse_case_text(sample, "sample.toml");
-  EXPECT_THROW(sloshwing::apply_override(c, "structure.mass_ratio"), InputError);   // no '='
-  EXPECT_THROW(sloshwing::apply_override(c, "mass_ratio=3"), InputError);           // no table
+  EXPECT_THROW(sloshwing::apply_override(c, "structure.mass_ratio"), InputError);      // no '='
+  EXPECT_THROW(sloshwing::apply_override(c, "mass_ratio=3"), InputError);              // no table
   EXPECT_THROW(sloshwing::apply_override(c, "structure.mass_ratio=[1,"), InputError);  // bad value
-  EXPECT_THROW(sloshwing::apply_override(c, "strcture.mass_ratio=3"), InputError);  // unknown table
+  EXPECT_THROW(sloshwing::apply_override(c, "strcture.mass_ratio=3"), InputError);     // unknown table
 }
 
 }  // namespace
@@ -137,13 +136,12 @@ TEST(Overrides, MalformedAssignmentsRefused) {
 namespace {
 
 TEST(CaseFile, MissingRequiredKeyNamesTheMisspeltOneBesideIt) {
-  const sloshwing::CaseFile c = sloshwing::parse_case_text("[structure]\nplugin = \"x\"\nmass_ratoi = 60\n", "typo.toml");
+  const sloshwing::CaseFile c =
+      sloshwing::parse_case_text("[structure]\nplugin = \"x\"\nmass_ratoi = 60\n", "typo.toml");
   std::string m;
   try {
     c.table("structure")->get_number("mass_ratio", sloshwing::Bounds::positive());
-  } catch (const sloshwing::InputError& e) {
-    m = e.what();
-  }
+  } catch (const sloshwing::InputError& e) { m = e.what(); }
   EXPECT_NE(m.find("typo.toml:3"), std::string::npos) << m;  // the misspelt key's line
   EXPECT_NE(m.find("mass_ratio"), std::string::npos) << m;
   EXPECT_NE(m.find("'mass_ratoi'"), std::string::npos) << m;

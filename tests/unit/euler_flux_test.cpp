@@ -92,7 +92,8 @@ TEST(EulerFlux, InteriorFluxesCancelInTheSumOverTheCells) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> noise(-0.05, 0.05);
   std::vector<Conserved> U(m.cell_count());
-  for (auto& u : U) u = conserved({1 + noise(random), 0.6 + noise(random), noise(random), 1 / gamma_gas + noise(random)});
+  for (auto& u : U)
+    u = conserved({1 + noise(random), 0.6 + noise(random), noise(random), 1 / gamma_gas + noise(random)});
   ASSERT_EQ(scheme.update_primitives(U), -1);
   scheme.update_spectral_radii();
   std::vector<Conserved> Q, D;
@@ -104,8 +105,8 @@ TEST(EulerFlux, InteriorFluxesCancelInTheSumOverTheCells) {
   for (int i = 0; i < m.ni; ++i) {
     const MovingFace& far = g.j_faces[i + m.ni * m.nj];
     const double len = std::hypot(far.sx, far.sy);
-    const Primitive b = far_field_state(primitive(U[m.cell(i, m.nj - 1)]), free_stream(0.6), far.sx / len,
-                                        far.sy / len, 0.0);
+    const Primitive b =
+        far_field_state(primitive(U[m.cell(i, m.nj - 1)]), free_stream(0.6), far.sx / len, far.sy / len, 0.0);
     const Conserved out = ale_flux(b, conserved(b)[3], far.sx, far.sy, 0.0);
     const MovingFace& wall = g.j_faces[i];
     const Conserved in = wall_flux(scheme.wall_pressure_at(i), wall.sx, wall.sy, 0.0);

@@ -51,12 +51,8 @@ TEST(EulerAerofoil, IsConvexAheadAndNearlyStraightAft) {
   const double h = 1e-3;
   for (double x = 0.01; x < 0.99; x += 0.005) {
     const double d2 = (a.half_thickness(x + h) - 2 * a.half_thickness(x) + a.half_thickness(x - h)) / (h * h);
-    if (x < 0.75) {
-      EXPECT_LT(d2, -0.05) << "x = " << x;
-    }
-    if (x > 0.80) {
-      EXPECT_LT(std::abs(d2), 0.15) << "x = " << x;
-    }
+    if (x < 0.75) { EXPECT_LT(d2, -0.05) << "x = " << x; }
+    if (x > 0.80) { EXPECT_LT(std::abs(d2), 0.15) << "x = " << x; }
   }
 }
 

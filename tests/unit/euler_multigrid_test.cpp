@@ -193,7 +193,8 @@ FlowSettings coupled_settings(bool warm) {
 // iterations on three grids gives the single grid's loads to the inner tolerance (6 orders).
 TEST(Multigrid, DualTimeStepGivesTheSingleGridsLoads) {
   const StructuredGrid g = small_grid();
-  SectionFlow single(g, reference(0.6), unsteady_settings(1, true)), multi(g, reference(0.6), unsteady_settings(3, true));
+  SectionFlow single(g, reference(0.6), unsteady_settings(1, true)),
+      multi(g, reference(0.6), unsteady_settings(3, true));
   sloshwing::Motion m0;
   m0.theta = 0.0175;
   sloshwing::Motion m1 = m0;

@@ -59,7 +59,8 @@ TEST(FuelBetweenPasses, BeforeAnyPairTheLoadMovesAsTheRigidFuelsWould) {
   estimate.passed(a, linear_fuel(a));
   const Loads ra = rigid_fuel_loads(kFuel, a, kGravity), rb = rigid_fuel_loads(kFuel, b, kGravity);
   const Loads fa = linear_fuel(a);
-  expect_loads_near(estimate.loads(b), Loads{fa.fx + rb.fx - ra.fx, fa.fy + rb.fy - ra.fy, fa.mz + rb.mz - ra.mz}, 1e-9);
+  expect_loads_near(estimate.loads(b), Loads{fa.fx + rb.fx - ra.fx, fa.fy + rb.fy - ra.fy, fa.mz + rb.mz - ra.mz},
+                    1e-9);
 }
 
 TEST(FuelBetweenPasses, PairsOfPassesTeachTheFuelsOwnResponse) {
@@ -167,7 +168,8 @@ class Column : public Structure {
     m.ay = s.a(0);
     return m;
   }
-  NewmarkLinear<1> newmark_{NewmarkLinear<1>::Matrix(2.0), NewmarkLinear<1>::Matrix(0.0), NewmarkLinear<1>::Matrix(50.0)};
+  NewmarkLinear<1> newmark_{NewmarkLinear<1>::Matrix(2.0), NewmarkLinear<1>::Matrix(0.0),
+                            NewmarkLinear<1>::Matrix(50.0)};
   NewmarkLinear<1>::State committed_, trial_;
 };
 

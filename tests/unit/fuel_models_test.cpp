@@ -69,7 +69,7 @@ TEST(RectangularTankModes, DeepAndShallowLimitsOfTheFirstModalMass) {
   }
   // x_n = (2n-1) pi 1e-4 <= 0.031: each tanh(x)/x is 1 - x^2/3 > 1 - 3.3e-4; together they lose 1.3e-6.
   EXPECT_NEAR(fractions, shallow_limits, 1e-5);
-  EXPECT_GT(shallow_limits, 0.995);              // the 50 modes hold all but 0.4 % (tail ~ 2 / (pi^2 n))
+  EXPECT_GT(shallow_limits, 0.995);  // the 50 modes hold all but 0.4 % (tail ~ 2 / (pi^2 n))
 }
 
 TEST(RectangularTankModes, ModeMassesSitAtTheFloorWhenShallowAndNearTheSurfaceWhenDeep) {
@@ -120,7 +120,8 @@ TEST(RectangularTankModes, TheRigidPartHasAPositiveInertia) {
   // The fixed mass stands for the impulsive liquid and the omitted modes, whose kinetic energy is
   // positive: I_0 > 0 for any depth and number of modes.
   for (const double h : {1e-3, 0.05, 0.3, 1.0, 5.0})
-    for (const int N : {1, 3, 10}) EXPECT_GT(fp::equivalent_model(1.0, h, 1.0, g, N).fixed_inertia, 0.0) << h << " " << N;
+    for (const int N : {1, 3, 10})
+      EXPECT_GT(fp::equivalent_model(1.0, h, 1.0, g, N).fixed_inertia, 0.0) << h << " " << N;
 }
 
 // ---- frozen fuel ------------------------------------------------------------------------------
@@ -199,7 +200,8 @@ TEST(FrozenFuel, LoadsAreMinusTheRateOfChangeOfMomentumPlusTheWeight) {
   // The structure feels F = weight - dP/dt and, about the reference point at (m.x, m.y),
   // M = (torque of the weight about the origin - dH/dt) - (moment of F about the origin at r_ref).
   const double Fx = -dPx, Fy = -f.mass * g - dPy;
-  const double Mz = sloshwing::moment_about(cg.x, cg.y, 0.0, -f.mass * g) - dH - sloshwing::moment_about(m.x, m.y, Fx, Fy);
+  const double Mz =
+      sloshwing::moment_about(cg.x, cg.y, 0.0, -f.mass * g) - dH - sloshwing::moment_about(m.x, m.y, Fx, Fy);
   const auto l = sloshwing::rigid_fuel_loads(f, m, g);
   EXPECT_NEAR(l.fx, Fx, 1e-6 * std::abs(Fx));
   EXPECT_NEAR(l.fy, Fy, 1e-6 * std::abs(Fy));

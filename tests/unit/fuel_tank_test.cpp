@@ -33,9 +33,7 @@ FuelTank read(const std::string& text, const Context& ctx = scene_context()) {
 std::string error_of(const std::string& text) {
   try {
     read(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(no error)";
 }
 
@@ -55,7 +53,8 @@ TEST(AreaMoments, RectangleAndTriangleAgreeWithTheirFormulas) {
 }
 
 TEST(FuelTank, RectangleLiquidIsTheFilledRectangle) {
-  const FuelTank t = read("[fuel]\nfill = 0.25\nfuel_density = 800\n[fuel.tank]\nwidth = 2\nheight = 0.4\ncentre = [1, 0.2]\n");
+  const FuelTank t =
+      read("[fuel]\nfill = 0.25\nfuel_density = 800\n[fuel.tank]\nwidth = 2\nheight = 0.4\ncentre = [1, 0.2]\n");
   const MassProperties m = t.liquid_mass();
   EXPECT_NEAR(m.mass, 800 * 2 * 0.1, 1e-12);
   EXPECT_NEAR(m.x, 1.0, 1e-14);
@@ -72,13 +71,15 @@ TEST(FuelTank, RectangleLiquidIsTheFilledRectangle) {
 TEST(FuelTank, DensityRatioIsOverTheReferenceDensity) {
   const FuelTank t = read("[fuel]\nfill = 0.5\ndensity_ratio = 833.3\n[fuel.tank]\nwidth = 1\nheight = 1\n");
   EXPECT_NEAR(t.density, 833.3 * 1.2, 1e-9);
-  EXPECT_NE(error_of("[fuel]\nfill = 0.5\ndensity_ratio = 800\nfuel_density = 800\n[fuel.tank]\nwidth = 1\nheight = 1\n")
-                .find("density_ratio"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("[fuel]\nfill = 0.5\ndensity_ratio = 800\nfuel_density = 800\n[fuel.tank]\nwidth = 1\nheight = 1\n")
+          .find("density_ratio"),
+      std::string::npos);
 }
 
 TEST(FuelTank, AerofoilTankFollowsTheProfileLessTheSkin) {
-  const FuelTank t = read("[fuel]\nfill = 0.4\n[fuel.tank]\nkind = \"aerofoil\"\nfrom_chord = 0.2\nto_chord = 0.6\nskin_chord = 0.005\n");
+  const FuelTank t = read(
+      "[fuel]\nfill = 0.4\n[fuel.tank]\nkind = \"aerofoil\"\nfrom_chord = 0.2\nto_chord = 0.6\nskin_chord = 0.005\n");
   const SymmetricAerofoil a = SymmetricAerofoil::naca64a010();
   const double b = 2, le = -b * (1 - 2);  // leading edge at body x = 2 m
   ASSERT_GT(t.geometry.outline.size(), 10u);
@@ -98,19 +99,24 @@ TEST(FuelTank, AerofoilTankFollowsTheProfileLessTheSkin) {
 }
 
 TEST(FuelTank, AerofoilTankThinnerThanItsSkinIsRefused) {
-  const std::string m = error_of("[fuel]\nfill = 0.4\n[fuel.tank]\nkind = \"aerofoil\"\nfrom_chord = 0.5\nto_chord = 0.99\nskin_chord = 0.02\n");
+  const std::string m = error_of(
+      "[fuel]\nfill = 0.4\n[fuel.tank]\nkind = \"aerofoil\"\nfrom_chord = 0.5\nto_chord = 0.99\nskin_chord = 0.02\n");
   EXPECT_NE(m.find("skin_chord"), std::string::npos) << m;
   EXPECT_NE(m.find("tank.toml"), std::string::npos) << m;
 }
 
 TEST(FuelTank, PodLiesBelowTheAerofoil) {
-  const FuelTank t = read("[fuel]\nfill = 0.3\n[fuel.tank]\nkind = \"pod\"\ncentre_chord = [0.35, -0.12]\nlength_chord = 0.35\nheight_chord = 0.08\n");
+  const FuelTank t = read(
+      "[fuel]\nfill = 0.3\n[fuel.tank]\nkind = \"pod\"\ncentre_chord = [0.35, -0.12]\nlength_chord = "
+      "0.35\nheight_chord = 0.08\n");
   const Box box = t.box();
   EXPECT_NEAR(box.y_max - box.y_min, 2 * 2 * 0.08, 1e-12);
   EXPECT_NEAR(box.x_max - box.x_min, 2 * 2 * 0.35, 1e-12);
   EXPECT_LT(box.y_max, -2 * 2 * 0.049);  // below the lower surface (half thickness under 0.0496 c there)
   // A pod pushed up into the aerofoil is refused, naming the key that placed it.
-  const std::string m = error_of("[fuel]\nfill = 0.3\n[fuel.tank]\nkind = \"pod\"\ncentre_chord = [0.35, -0.05]\nlength_chord = 0.35\nheight_chord = 0.08\n");
+  const std::string m = error_of(
+      "[fuel]\nfill = 0.3\n[fuel.tank]\nkind = \"pod\"\ncentre_chord = [0.35, -0.05]\nlength_chord = "
+      "0.35\nheight_chord = 0.08\n");
   EXPECT_NE(m.find("centre_chord"), std::string::npos) << m;
   EXPECT_NE(m.find("inside the aerofoil"), std::string::npos) << m;
 }
@@ -118,9 +124,11 @@ TEST(FuelTank, PodLiesBelowTheAerofoil) {
 TEST(FuelTank, InternalRectangleThatCrossesTheSurfaceIsRefused) {
   // At x/c = 0.4 the NACA 64A010 is 0.0999 c thick: 0.4 m on a 4 m chord. A 0.3 m tall box fits,
   // a 0.5 m one does not.
-  const std::string fits = "[fuel]\nfill = 0.4\n[fuel.tank]\nplacement = \"internal\"\nwidth = 0.4\nheight = 0.3\ncentre = [3.6, 0]\n";
+  const std::string fits =
+      "[fuel]\nfill = 0.4\n[fuel.tank]\nplacement = \"internal\"\nwidth = 0.4\nheight = 0.3\ncentre = [3.6, 0]\n";
   EXPECT_EQ(error_of(fits), "(no error)");
-  const std::string m = error_of("[fuel]\nfill = 0.4\n[fuel.tank]\nplacement = \"internal\"\nwidth = 0.4\nheight = 0.5\ncentre = [3.6, 0]\n");
+  const std::string m = error_of(
+      "[fuel]\nfill = 0.4\n[fuel.tank]\nplacement = \"internal\"\nwidth = 0.4\nheight = 0.5\ncentre = [3.6, 0]\n");
   EXPECT_NE(m.find("centre"), std::string::npos) << m;
   EXPECT_NE(m.find("outside the aerofoil"), std::string::npos) << m;
 }
@@ -135,7 +143,8 @@ TEST(FuelTank, BaffleOutsideItsTankIsRefused) {
 }
 
 TEST(FuelTank, OutlineThatCrossesItselfIsRefused) {
-  const std::string m = error_of("[fuel]\nfill = 0.4\n[fuel.tank]\nkind = \"polygon\"\npoints = [[0, 0], [1, 1], [1, 0], [0, 1]]\n");
+  const std::string m =
+      error_of("[fuel]\nfill = 0.4\n[fuel.tank]\nkind = \"polygon\"\npoints = [[0, 0], [1, 1], [1, 0], [0, 1]]\n");
   EXPECT_NE(m.find("points"), std::string::npos) << m;
   EXPECT_NE(m.find("crosses itself"), std::string::npos) << m;
 }
@@ -143,7 +152,7 @@ TEST(FuelTank, OutlineThatCrossesItselfIsRefused) {
 TEST(FuelTank, FillsAreReadOneWay) {
   const std::string tank = "[fuel.tank]\nwidth = 1\nheight = 0.5\n";
   EXPECT_NEAR(read("[fuel]\nfill_volume = 0.1\n" + tank).fill, 0.2, 1e-12);  // 0.1 m^2 over a 1 m floor: 0.1 m of 0.5
-  EXPECT_DOUBLE_EQ(read("[fuel]\nfill = 1\n" + tank).fill, 1.0);  // full: every model takes (0, 1]
+  EXPECT_DOUBLE_EQ(read("[fuel]\nfill = 1\n" + tank).fill, 1.0);             // full: every model takes (0, 1]
   EXPECT_TRUE(read("[fuel]\nfill = 1\n" + tank).full());
   EXPECT_NE(error_of("[fuel]\nfill = 0\n" + tank).find("fill"), std::string::npos);
   EXPECT_NE(error_of("[fuel]\nfill_volume = 0.6\n" + tank).find("capacity"), std::string::npos);

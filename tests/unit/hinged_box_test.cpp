@@ -126,7 +126,8 @@ TEST(HingedBoxModel, TwentyDegreeSwingHasTheExactPendulumPeriod) {
 TEST(HingedBoxModel, UndampedEnergyStaysConstant) {
   const HingedBox box(offset_box());
   const double t0 = box.small_oscillation_period(), dt = t0 / 100;
-  const auto h = simulate(box, box.with_consistent_acceleration(box.equilibrium_angle() + 20 * degree, 0, 0), dt, 10000);
+  const auto h =
+      simulate(box, box.with_consistent_acceleration(box.equilibrium_angle() + 20 * degree, 0, 0), dt, 10000);
   const double e0 = box.energy(h.front());
   double worst = 0, first_mean = 0, last_mean = 0;
   for (std::size_t i = 0; i < h.size(); ++i) {
@@ -217,7 +218,8 @@ TEST(HingedBoxModel, EnergyBalanceWithBearingAndLoadMoment) {
   p.friction_moment = 0.4;
   const HingedBox box(p);
   const double dt = box.small_oscillation_period() / 400, mz = 3.0;
-  const auto h = simulate(box, box.with_consistent_acceleration(box.equilibrium_angle() + 15 * degree, 0, mz), dt, 4000, mz);
+  const auto h =
+      simulate(box, box.with_consistent_acceleration(box.equilibrium_angle() + 15 * degree, 0, mz), dt, 4000, mz);
   double bearing = 0;
   for (std::size_t i = 0; i + 1 < h.size(); ++i) {
     const StepWork w = box.dissipation(h[i], h[i + 1]);

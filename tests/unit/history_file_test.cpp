@@ -38,8 +38,7 @@ RunInfo run_info() {
   RunInfo info;
   info.case_text = "[structure]\nmass = 1.5\n# ünïcode comment\n";
   info.case_path = "/cases/wing.toml";
-  info.plugins = {{"aerodynamics", "theodorsen 1.0.0 /lib/libtheodorsen.so"},
-                  {"fuel", "sph 0.3.1 /lib/libsph.so"}};
+  info.plugins = {{"aerodynamics", "theodorsen 1.0.0 /lib/libtheodorsen.so"}, {"fuel", "sph 0.3.1 /lib/libsph.so"}};
   info.sloshwing_version = "0.1.0";
   return info;
 }
@@ -97,9 +96,7 @@ std::vector<std::int64_t> read_integers(hid_t file, const std::string& name) {
   H5Tclose(t);
   const hid_t s = H5Dget_space(d);
   v.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
-  if (!v.empty()) {
-    EXPECT_GE(H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0) << name;
-  }
+  if (!v.empty()) { EXPECT_GE(H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0) << name; }
   H5Sclose(s);
   H5Dclose(d);
   return v;

@@ -26,7 +26,9 @@ State lorenz_tangent(const State& s, const State& v) {
 
 // One RK4 step of the state and of a tangent vector together.
 void rk4(State& s, State& v, double h) {
-  auto add = [](const State& a, const State& b, double k) { return State{a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2]}; };
+  auto add = [](const State& a, const State& b, double k) {
+    return State{a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2]};
+  };
   const State k1 = lorenz(s), l1 = lorenz_tangent(s, v);
   const State s2 = add(s, k1, h / 2), v2 = add(v, l1, h / 2);
   const State k2 = lorenz(s2), l2 = lorenz_tangent(s2, v2);

@@ -1,9 +1,9 @@
 // The p-k flutter solver's parts: Theodorsen's function and Jones's approximation of it, the
 // aerodynamic matrix, the structure at zero speed, the p-k roots and the flutter-point search.
+#include "flutter/pk_solver.hpp"
 #include "aero_linear/indicial_lift.hpp"
 #include "flutter/aerodynamic_matrix.hpp"
 #include "flutter/flutter_point.hpp"
-#include "flutter/pk_solver.hpp"
 #include "flutter/static_divergence.hpp"
 
 #include <gtest/gtest.h>
@@ -37,7 +37,9 @@ TEST(Theodorsen, QuasiSteadyAndHighFrequencyLimits) {
 TEST(Theodorsen, TabulatedValues) {
   // F and G to 4 decimals as tabulated by Bisplinghoff, Ashley & Halfman (1955), table 5-1, and
   // Fung, An Introduction to the Theory of Aeroelasticity, table 6.1.
-  struct Row { double k, F, G; };
+  struct Row {
+    double k, F, G;
+  };
   for (const Row& r : {Row{0.1, 0.8319, -0.1723}, Row{0.5, 0.5979, -0.1507}, Row{1.0, 0.5394, -0.1003}}) {
     const auto c = theodorsen_exact(r.k);
     EXPECT_NEAR(c.real(), r.F, 5e-5) << "k = " << r.k;
@@ -146,7 +148,8 @@ TEST(PkSolver, LowSpeedLimitCarriesTheAirsApparentMass) {
   const StructuralMatrices m = structural_matrices(s);
   Eigen::Matrix2d apparent;
   apparent << 1, -s.elastic_axis, -s.elastic_axis, 0.125 + s.elastic_axis * s.elastic_axis;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> loaded(m.stiffness, m.mass + apparent / s.mass_ratio());
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> loaded(m.stiffness,
+                                                                         m.mass + apparent / s.mass_ratio());
   const PkResult sweep = solve_pk(s, AeroOptions{}, {1e-5});
   for (int i = 0; i < mode_count; ++i) {
     EXPECT_NEAR(sweep.roots[0][i].frequency_ratio(), std::sqrt(loaded.eigenvalues()(i)), 1e-4) << i;

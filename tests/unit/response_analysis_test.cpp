@@ -109,9 +109,8 @@ TEST(ResponseAnalysis, AStoppedRunIsStoppedNotGrowing) {
 TEST(ResponseAnalysis, BeatingLimitCycle) {
   // Two close frequencies, 10 and 11 rad/s, of amplitudes 1 and 0.6, grown from rest: the envelope
   // swings between 0.4 and 1.6 with the period 2 pi / 1.
-  const auto r = classify([](double t) {
-    return (1 - std::exp(-t / 5)) * (std::sin(10 * t) + 0.6 * std::sin(11 * t + 0.3));
-  });
+  const auto r =
+      classify([](double t) { return (1 - std::exp(-t / 5)) * (std::sin(10 * t) + 0.6 * std::sin(11 * t + 0.3)); });
   ASSERT_TRUE(r.beating.beating);
   EXPECT_NEAR(r.beating.first.frequency, 10, 0.02);
   EXPECT_NEAR(r.beating.second.frequency, 11, 0.02);

@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 using sloshwing::Loads;
 using sloshwing::Motion;
 using sloshwing::StateStore;
-using sloshwing::io::RestartData;
 using sloshwing::io::read_restart;
+using sloshwing::io::RestartData;
 using sloshwing::io::write_restart;
 
 namespace {
@@ -72,8 +72,8 @@ RestartData sample() {
   StateStore fuel;
   fuel.put("positions", v);
   fuel.put("empty", {});
-  fuel.put_integers("ids", {std::numeric_limits<std::int64_t>::min(), -1, 0, 1,
-                            std::numeric_limits<std::int64_t>::max()});
+  fuel.put_integers("ids",
+                    {std::numeric_limits<std::int64_t>::min(), -1, 0, 1, std::numeric_limits<std::int64_t>::max()});
   fuel.put_integers("no_ids", {});
   d.states["fuel"] = fuel;
   d.states["aerodynamics"] = StateStore{};  // a plugin with an empty state
@@ -126,9 +126,7 @@ void expect_same(const RestartData& a, const RestartData& b) {
 std::string message_of(const fs::path& path) {
   try {
     read_restart(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
+  } catch (const std::runtime_error& e) { return e.what(); }
   ADD_FAILURE() << "read_restart(" << path << ") did not throw";
   return {};
 }

@@ -104,7 +104,7 @@ class Spring : public Fuel {
 
   std::vector<Step> steps;  // every trial's step, in order
   bool restless_state = false;
-  int nan_from_step = 0;    // >0: non-finite loads from this step (counted from 0) on
+  int nan_from_step = 0;  // >0: non-finite loads from this step (counted from 0) on
 
  private:
   std::string name_;
@@ -178,7 +178,7 @@ TEST(Scheduler, ConvergedStepsAreTheMonolithicOnes) {
 TEST(Scheduler, EveryTrialStartsFromTheCommittedStateAndCommitsComeOnceAfterTheLast) {
   CouplingSettings s = tight();
   s.relaxation = RelaxationKind::constant;  // several trials per step (Aitken solves this linear coupling in two)
-  s.predictor = Predictor::structure;  // its trial of the structure comes first (its test is below)
+  s.predictor = Predictor::structure;       // its trial of the structure comes first (its test is below)
   Rig rig({30.0, 20.0}, s);
   for (int k = 0; k < 3; ++k) {
     const Motion committed = rig.scheduler->committed().motion;

@@ -61,9 +61,8 @@ double max_speed(const Particles& p) {
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
-           return std::memcmp(&x, &y, sizeof x) == 0;
-         });
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                            [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; });
 }
 
 void expect_identical(const Particles& a, const Particles& b) {
@@ -126,7 +125,8 @@ TEST_P(SphStep, EnergyOfAFreeSloshNeverIncreases) {
       // past them (zero in the continuum) is a discretisation error of either sign: the total
       // may rise briefly, but never above its start by more than 0.1 % of the slosh's energy,
       // rho0 g a^2 L / 4 for the tilt a = 1 cm across L = 0.4 m (measured: 0.04 %).
-      ASSERT_LE(e.total() - start, 1e-3 * rho0 * g * 0.01 * 0.01 * 0.4 / 4) << "energy rose above its start at step " << k + 1;
+      ASSERT_LE(e.total() - start, 1e-3 * rho0 * g * 0.01 * 0.01 * 0.4 / 4)
+          << "energy rose above its start at step " << k + 1;
     }
     previous = e.total();
   }
@@ -191,8 +191,9 @@ TEST_P(SphStep, TiltedTankAtRestStartsWithALevelSurfaceAndStaysAtRest) {
     return max_speed(sph.committed());
   };
   const double level_speed = hold(*solver), parallel_speed = hold(*parallel);
-  std::printf("largest speed after 0.1 s held at 20 degrees: %.3g m/s (level start), %.3g m/s (parallel to the floor)\n",
-              level_speed, parallel_speed);
+  std::printf(
+      "largest speed after 0.1 s held at 20 degrees: %.3g m/s (level start), %.3g m/s (parallel to the floor)\n",
+      level_speed, parallel_speed);
   EXPECT_LT(level_speed, 0.08 * std::sqrt(2 * g * depth));
   EXPECT_LT(level_speed, 0.25 * parallel_speed);
 }

@@ -1,9 +1,9 @@
 // Sweep grids from --vary specifications, and the boundary search on constructed runs with known
 // boundaries: a smooth growth curve (a hard crossing) and a band of limit cycles (a soft one).
-#include "sweep/boundary_search.hpp"
-#include "sweep/child_process.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "io/history_file.hpp"
+#include "sweep/boundary_search.hpp"
+#include "sweep/child_process.hpp"
 #include "test_support.hpp"
 
 #include <sloshwing/errors.hpp>

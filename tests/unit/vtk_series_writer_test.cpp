@@ -36,8 +36,8 @@ struct TempDir {
   fs::path path;
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("sloshwing_vtk_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    path =
+        fs::temp_directory_path() / ("sloshwing_vtk_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -111,9 +111,7 @@ std::string read_text(const fs::path& path) {
 std::string error_of(VtkSeriesWriter& w, const std::string& series, Dataset d) {
   try {
     w.add(series, std::move(d));
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
+  } catch (const std::runtime_error& e) { return e.what(); }
   return "";
 }
 

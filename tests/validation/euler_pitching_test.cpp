@@ -63,8 +63,9 @@ std::complex<double> harmonic(const PitchingRun& r, const std::vector<double>& y
   for (std::size_t i = 1; i < r.t.size(); ++i) {
     if (r.t[i - 1] < p * period - 1e-12 || r.t[i] > (p + 1) * period + 1e-12) continue;
     const double dt = r.t[i] - r.t[i - 1];
-    sum += 0.5 * dt * (y[i - 1] * std::exp(std::complex<double>(0, -omega * r.t[i - 1])) +
-                       y[i] * std::exp(std::complex<double>(0, -omega * r.t[i])));
+    sum += 0.5 * dt *
+           (y[i - 1] * std::exp(std::complex<double>(0, -omega * r.t[i - 1])) +
+            y[i] * std::exp(std::complex<double>(0, -omega * r.t[i])));
   }
   return sum * (2 / period);
 }
@@ -81,8 +82,9 @@ std::pair<double, double> difference(std::complex<double> a, std::complex<double
 
 void expect_close(const char* what, std::complex<double> a, std::complex<double> b, double amplitude, double phase) {
   const auto [da, dp] = difference(a, b);
-  std::cout << what << ": " << std::abs(a) << " at " << std::arg(a) * 180 / std::numbers::pi << " deg vs " << std::abs(b)
-            << " at " << std::arg(b) * 180 / std::numbers::pi << " deg: " << 100 * da << " %, " << dp << " deg\n";
+  std::cout << what << ": " << std::abs(a) << " at " << std::arg(a) * 180 / std::numbers::pi << " deg vs "
+            << std::abs(b) << " at " << std::arg(b) * 180 / std::numbers::pi << " deg: " << 100 * da << " %, " << dp
+            << " deg\n";
   EXPECT_LE(da, amplitude) << what;
   EXPECT_LE(dp, phase) << what;
 }
@@ -107,9 +109,10 @@ TEST(EulerPitching, LoadLoopsArePeriodicAndConvergedInTimeStepAndGrid) {
   const auto png = scratch_dir() / "loops.png";
   const auto r = run_shell("python3 " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/viz/plot_loops.py") + " " +
                            quote(base.history.string()) + " " + quote(half_step.history.string()) + " " +
-                           quote(fine.history.string()) + " --label '128 x 40, 40 steps' --label '128 x 40, 80 steps'"
-                           " --label '160 x 48, 40 steps' --periods " + std::to_string(periods) + " -o " +
-                           quote(png.string()));
+                           quote(fine.history.string()) +
+                           " --label '128 x 40, 40 steps' --label '128 x 40, 80 steps'"
+                           " --label '160 x 48, 40 steps' --periods " +
+                           std::to_string(periods) + " -o " + quote(png.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string bytes = read_text(png);
   ASSERT_GT(bytes.size(), 10000u);

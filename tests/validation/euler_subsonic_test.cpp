@@ -34,10 +34,11 @@ struct Errors {
 
 Errors run_grid(int around, int normal, double wall_spacing) {
   const auto out = scratch_dir() / ("grid_" + std::to_string(around));
-  const auto r = run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) +
-                               " --set simulation.vtk_every=0 --set aerodynamics.cells_around=" + std::to_string(around) +
-                               " --set aerodynamics.cells_normal=" + std::to_string(normal) +
-                               " --set aerodynamics.wall_spacing_chords=" + std::to_string(wall_spacing));
+  const auto r =
+      run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) +
+                    " --set simulation.vtk_every=0 --set aerodynamics.cells_around=" + std::to_string(around) +
+                    " --set aerodynamics.cells_normal=" + std::to_string(normal) +
+                    " --set aerodynamics.wall_spacing_chords=" + std::to_string(wall_spacing));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("not converged"), std::string::npos) << r.output;
   const auto h5 = out / "history.h5";

@@ -51,7 +51,7 @@ TEST(EulerSteady, Naca64a010AtMach08ConvergesSixOrdersSymmetrically) {
     EXPECT_GE(orders, 6.0) << grid.name;
     EXPECT_LT(std::abs(cl), 1e-8) << grid.name;
     EXPECT_LT(std::abs(cm), 1e-8) << grid.name;
-    EXPECT_GT(cd, 0.0) << grid.name;   // a weak shock at M = 0.8: wave drag, never thrust
+    EXPECT_GT(cd, 0.0) << grid.name;  // a weak shock at M = 0.8: wave drag, never thrust
     EXPECT_LT(cd, 0.01) << grid.name;
   }
   ASSERT_EQ(cds.size(), 3u);

@@ -46,7 +46,8 @@ double measured_frequency_ratio(double published, const std::string& tag) {
   sets << " --set structure.initial_alpha_rate=0 --set structure.initial_alpha_deg=1.0"
        << " --set structure.initial_h=" << h0 << " --set simulation.steps_per_period=400"
        << " --set simulation.periods=" << (published > 1 ? 10 : 40) << " --set simulation.vtk_every=0";
-  const auto r = run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) + sets.str());
+  const auto r =
+      run_sloshwing("run " + quote(case_file) + " -q --no-progress --out " + quote(out.string()) + sets.str());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto h5 = out / "history.h5";
   const auto t = read_h5_doubles(h5, "/history/t");
@@ -57,8 +58,8 @@ double measured_frequency_ratio(double published, const std::string& tag) {
 TEST(IsogaiFreeVibration, CoupledNaturalFrequencies) {
   for (double published : {0.713, 5.34}) {
     const double measured = measured_frequency_ratio(published, "mode_" + std::to_string(published));
-    std::cout << "mode at " << published << " omega_alpha (published): measured " << measured
-              << " omega_alpha, " << 100 * (measured / published - 1) << "%\n";
+    std::cout << "mode at " << published << " omega_alpha (published): measured " << measured << " omega_alpha, "
+              << 100 * (measured / published - 1) << "%\n";
     EXPECT_NEAR(measured / published, 1.0, 0.005);
   }
 }

@@ -5,8 +5,8 @@
 #include "flutter/pk_solver.hpp"
 #include "test_support.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -34,8 +34,8 @@ FlutterPoint flutter_of(const TypicalSection& s, const AeroOptions& aero) {
 // sensitive. At the point it is as small as the bisection's 1e-6 in V allows (about 1e-8).
 double harmonic_determinant(const TypicalSection& s, const AeroOptions& aero, const FlutterPoint& f,
                             double speed_scale = 1.0) {
-  const Eigen::Matrix2cd m = flutter_matrix(s, aero, speed_scale * f.speed_index, f.reduced_frequency / speed_scale,
-                                            {0.0, f.frequency_ratio});
+  const Eigen::Matrix2cd m =
+      flutter_matrix(s, aero, speed_scale * f.speed_index, f.reduced_frequency / speed_scale, {0.0, f.frequency_ratio});
   return std::abs(m.determinant()) / m.squaredNorm();
 }
 
@@ -52,7 +52,8 @@ TEST(PkFlutter, HodgesPierceSection) {
             << ", k = " << f.reduced_frequency << ", mode " << f.mode + 1 << "\n";
   EXPECT_NEAR(f.speed_index, 2.17, 0.02);
   EXPECT_EQ(f.mode, 1);
-  EXPECT_GT(f.frequency_ratio, wind_off_modes(s)[0].frequency_ratio());  // between the two wind-off frequencies 0.40 and 1.03
+  EXPECT_GT(f.frequency_ratio,
+            wind_off_modes(s)[0].frequency_ratio());  // between the two wind-off frequencies 0.40 and 1.03
   EXPECT_LT(f.frequency_ratio, 1.0);
   EXPECT_LT(harmonic_determinant(s, AeroOptions{}, f), 1e-7);
   EXPECT_GT(harmonic_determinant(s, AeroOptions{}, f, 1.01), 1e-5);
@@ -122,16 +123,16 @@ TEST(PkFlutter, TimeDomainJonesModelChangesStabilityAtThePkFlutterSpeed) {
     double mach;
     std::string sets;
   };
-  for (const Condition& c : {Condition{0.0, ""},
-                             Condition{0.5, " --set reference.sound_speed=200 --set "
-                                            "aerodynamics.compressibility='\"prandtl_glauert\"'"}}) {
+  for (const Condition& c : {Condition{0.0, ""}, Condition{0.5,
+                                                           " --set reference.sound_speed=200 --set "
+                                                           "aerodynamics.compressibility='\"prandtl_glauert\"'"}}) {
     AeroOptions aero{TheodorsenModel::jones};
     if (c.mach > 0) aero = AeroOptions{TheodorsenModel::jones, Compressibility::prandtl_glauert, c.mach};
     const double v_f = flutter_of(isogai_case_a(), aero).flutter_speed_index;
     const double below = time_domain_growth(0.99 * v_f, c.sets, "below_" + std::to_string(c.mach));
     const double above = time_domain_growth(1.01 * v_f, c.sets, "above_" + std::to_string(c.mach));
-    std::cout << "M = " << c.mach << ": p-k V_f = " << v_f << "; time-domain growth " << below << " at -1%, "
-              << above << " at +1%\n";
+    std::cout << "M = " << c.mach << ": p-k V_f = " << v_f << "; time-domain growth " << below << " at -1%, " << above
+              << " at +1%\n";
     EXPECT_LT(below, 0.5) << "M = " << c.mach;
     EXPECT_GT(above, 2.0) << "M = " << c.mach;
   }
@@ -177,7 +178,9 @@ TEST(PkFlutter, CommandReportsTheReferenceCase) {
                     " --set reference.elastic_axis=0 --out " + quote(out.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("[structure] plugin: sloshwing flutter analyses a structure that states its equations as a "
-                          "linear pitch-plunge section"), std::string::npos) << r.output;
+                          "linear pitch-plunge section"),
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("'hinged_box' does not"), std::string::npos) << r.output;
 
   // The case is also a valid time-domain case.

@@ -38,11 +38,21 @@ const std::string case_file = std::string(SLOSHWING_SOURCE_DIR) + "/cases/dam_br
 constexpr double g = 9.80665, a = 0.1;  // the case's column width [m]
 
 // Martin & Moyce (1952), n^2 = 2: (T, Z).
-constexpr std::array<std::pair<double, double>, 15> martin_moyce{{{0.41, 1.11}, {0.84, 1.22}, {1.19, 1.44},
-                                                                  {1.43, 1.67}, {1.63, 1.89}, {1.83, 2.11},
-                                                                  {1.98, 2.33}, {2.20, 2.56}, {2.32, 2.78},
-                                                                  {2.51, 3.00}, {2.65, 3.22}, {2.83, 3.44},
-                                                                  {2.98, 3.67}, {3.11, 3.89}, {3.33, 4.11}}};
+constexpr std::array<std::pair<double, double>, 15> martin_moyce{{{0.41, 1.11},
+                                                                  {0.84, 1.22},
+                                                                  {1.19, 1.44},
+                                                                  {1.43, 1.67},
+                                                                  {1.63, 1.89},
+                                                                  {1.83, 2.11},
+                                                                  {1.98, 2.33},
+                                                                  {2.20, 2.56},
+                                                                  {2.32, 2.78},
+                                                                  {2.51, 3.00},
+                                                                  {2.65, 3.22},
+                                                                  {2.83, 3.44},
+                                                                  {2.98, 3.67},
+                                                                  {3.11, 3.89},
+                                                                  {3.33, 4.11}}};
 
 struct Front {
   std::vector<double> T, Z;

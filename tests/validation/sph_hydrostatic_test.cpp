@@ -84,15 +84,17 @@ TEST(SphHydrostatic, PressureIsHydrostaticAndDoesNotDrift) {
   const std::vector<double> errors = pressure_errors(run);
   for (std::size_t k = 0; k < probe_depths.size(); ++k) {
     const double head = rho0 * g * probe_depths[k];
-    const double drift = (mean_over(run.t, run.pressure[k], end - period, end) - mean_over(run.t, run.pressure[k], 0, period)) / head;
-    std::cout << "gauge " << k + 1 << ", " << probe_depths[k] << " m deep: " << 100 * errors[k] << "% from rho0 g depth, drift "
-              << 100 * drift << "% over " << (end - period) / period << " periods\n";
+    const double drift =
+        (mean_over(run.t, run.pressure[k], end - period, end) - mean_over(run.t, run.pressure[k], 0, period)) / head;
+    std::cout << "gauge " << k + 1 << ", " << probe_depths[k] << " m deep: " << 100 * errors[k]
+              << "% from rho0 g depth, drift " << 100 * drift << "% over " << (end - period) / period << " periods\n";
     EXPECT_NEAR(errors[k], 0.0, 0.02) << "gauge " << k + 1;
     EXPECT_NEAR(drift, 0.0, 0.005) << "gauge " << k + 1;
   }
   const double weight = rho0 * g * width * depth;
   EXPECT_NEAR(mean_over(run.t, run.fy, end - period, end) / -weight, 1.0, 0.005);
-  const double first = largest_over(run.t, run.kinetic, 0, period), last = largest_over(run.t, run.kinetic, end - period, end);
+  const double first = largest_over(run.t, run.kinetic, 0, period),
+               last = largest_over(run.t, run.kinetic, end - period, end);
   std::cout << "kinetic energy: " << first << " J/m at most in the first period, " << last << " in the last\n";
   // Below the energy of the fuel moving at 1 cm/s, and not growing.
   EXPECT_LT(first, 0.5 * weight / g * 0.01 * 0.01);
@@ -105,13 +107,15 @@ TEST(SphHydrostatic, PressureErrorShrinksWithResolutionSlow) {
   // 0.58 %, 0.48 %; the case's 15 particles give 0.51 %).
   std::vector<double> rms;
   for (double dx : {0.06, 0.03, 0.015}) {
-    const RestRun run = run_case("--set simulation.end_time=2 --set fuel.fuel_sph.dx=" + std::to_string(dx), "dx_" + std::to_string(dx));
+    const RestRun run = run_case("--set simulation.end_time=2 --set fuel.fuel_sph.dx=" + std::to_string(dx),
+                                 "dx_" + std::to_string(dx));
     double sum = 0;
     for (double e : pressure_errors(run)) sum += e * e;
     rms.push_back(std::sqrt(sum / double(probe_depths.size())));
     std::cout << "dx = " << dx << " m: rms pressure error " << 100 * rms.back() << "%\n";
   }
-  for (std::size_t k = 1; k < rms.size(); ++k) EXPECT_LT(rms[k], rms[k - 1]) << "pressure error did not shrink at step " << k;
+  for (std::size_t k = 1; k < rms.size(); ++k)
+    EXPECT_LT(rms[k], rms[k - 1]) << "pressure error did not shrink at step " << k;
 }
 
 }  // namespace

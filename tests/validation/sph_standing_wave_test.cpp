@@ -33,7 +33,6 @@ double linear_period() {
   return 2 * std::numbers::pi / std::sqrt(g * k * std::tanh(k * depth));
 }
 
-
 struct SloshRun {
   std::vector<double> t, centre_x, gauge_difference, total_energy, kinetic_energy;
 };

@@ -38,9 +38,10 @@ double run_boundary(const std::string& case_name, const std::string& arguments) 
   const auto out = scratch_dir() / case_name;
   // The linear section may grow far past the model's range above the boundary; the growth rate is
   // what is measured, so the section's stop limits are lifted.
-  const auto r = run_sloshwing("boundary " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/" + case_name) +
-                               " --out " + quote(out.string()) + " " + arguments +
-                               " --set simulation.vtk_every=0 --set structure.limit_alpha_deg=1e6 --set structure.limit_h=1e9");
+  const auto r =
+      run_sloshwing("boundary " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/" + case_name) + " --out " +
+                    quote(out.string()) + " " + arguments +
+                    " --set simulation.vtk_every=0 --set structure.limit_alpha_deg=1e6 --set structure.limit_h=1e9");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return boundary_from_csv(out / "boundary.csv");
 }

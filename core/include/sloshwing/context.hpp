@@ -19,7 +19,7 @@ struct ReferenceScales {
   // Elastic axis position a: semichords aft of mid-chord (Isogai case A: -2.0). It places the
   // reference point in the section, for every plugin that draws or meshes the aerofoil.
   double elastic_axis = NAN;
-  std::string source;        // the case file, for error messages
+  std::string source;  // the case file, for error messages
 
   // The value, or an InputError saying which plugin needs which [reference] key.
   double require(double value, const char* key, const std::string& who) const {
@@ -40,7 +40,7 @@ class Log {
 };
 
 struct Context {
-  std::string plugin_name;   // as named in the case file
+  std::string plugin_name;  // as named in the case file
   ReferenceScales reference;
   const Log* log = nullptr;  // never null while the plugin lives
   std::string cache_dir;     // a directory for files worth keeping between runs (grids, tables)

@@ -25,8 +25,7 @@ struct SourceLocation {
 class SLOSHWING_VISIBLE InputError : public std::runtime_error {
  public:
   InputError(const SourceLocation& where, const std::string& key, const std::string& what)
-      : std::runtime_error(where.str() + ": " + (key.empty() ? "" : key + ": ") + what),
-        where_(where), key_(key) {}
+      : std::runtime_error(where.str() + ": " + (key.empty() ? "" : key + ": ") + what), where_(where), key_(key) {}
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
   const SourceLocation& where() const { return where_; }
   const std::string& key() const { return key_; }

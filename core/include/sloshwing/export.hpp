@@ -41,8 +41,10 @@ namespace sloshwing {
 template <class T>
 constexpr Role role_of() {
   static_assert(std::is_base_of_v<Plugin, T>, "a plugin class derives from Structure, Aerodynamics or Fuel");
-  if constexpr (std::is_base_of_v<Structure, T>) return Role::structure;
-  else if constexpr (std::is_base_of_v<Aerodynamics, T>) return Role::aerodynamics;
+  if constexpr (std::is_base_of_v<Structure, T>)
+    return Role::structure;
+  else if constexpr (std::is_base_of_v<Aerodynamics, T>)
+    return Role::aerodynamics;
   else {
     static_assert(std::is_base_of_v<Fuel, T>, "a plugin class derives from Structure, Aerodynamics or Fuel");
     return Role::fuel;
@@ -50,9 +52,18 @@ constexpr Role role_of() {
 }
 
 inline sloshwing_handshake make_handshake(Role role, const char* name, const char* version) {
-  return {SLOSHWING_SDK_VERSION_MAJOR, SLOSHWING_SDK_VERSION_MINOR,
-          sizeof(Motion), alignof(Motion), sizeof(Loads), alignof(Loads),
-          sizeof(Step), sizeof(Params), static_cast<int>(role), name, version, SLOSHWING_COMPILER_ID};
+  return {SLOSHWING_SDK_VERSION_MAJOR,
+          SLOSHWING_SDK_VERSION_MINOR,
+          sizeof(Motion),
+          alignof(Motion),
+          sizeof(Loads),
+          alignof(Loads),
+          sizeof(Step),
+          sizeof(Params),
+          static_cast<int>(role),
+          name,
+          version,
+          SLOSHWING_COMPILER_ID};
 }
 
 // The class's static keys(), if it has one.
@@ -67,14 +78,13 @@ bool plugin_keys(KeyList* out) {
 }
 }  // namespace sloshwing
 
-#define SLOSHWING_PLUGIN(Class, Name, Version)                                                      \
-  extern "C" SLOSHWING_VISIBLE const sloshwing_handshake* sloshwing_plugin_handshake() {            \
-    static const sloshwing_handshake h =                                                            \
-        sloshwing::make_handshake(sloshwing::role_of<Class>(), Name, Version);                      \
-    return &h;                                                                                      \
-  }                                                                                                 \
-  extern "C" SLOSHWING_VISIBLE sloshwing::Plugin* sloshwing_plugin_create() { return new Class(); } \
-  extern "C" SLOSHWING_VISIBLE void sloshwing_plugin_destroy(sloshwing::Plugin* p) { delete p; }       \
-  extern "C" SLOSHWING_VISIBLE bool sloshwing_plugin_keys(sloshwing::KeyList* out) {                \
-    return sloshwing::plugin_keys<Class>(out);                                                      \
+#define SLOSHWING_PLUGIN(Class, Name, Version)                                                                  \
+  extern "C" SLOSHWING_VISIBLE const sloshwing_handshake* sloshwing_plugin_handshake() {                        \
+    static const sloshwing_handshake h = sloshwing::make_handshake(sloshwing::role_of<Class>(), Name, Version); \
+    return &h;                                                                                                  \
+  }                                                                                                             \
+  extern "C" SLOSHWING_VISIBLE sloshwing::Plugin* sloshwing_plugin_create() { return new Class(); }             \
+  extern "C" SLOSHWING_VISIBLE void sloshwing_plugin_destroy(sloshwing::Plugin* p) { delete p; }                \
+  extern "C" SLOSHWING_VISIBLE bool sloshwing_plugin_keys(sloshwing::KeyList* out) {                            \
+    return sloshwing::plugin_keys<Class>(out);                                                                  \
   }

@@ -69,7 +69,9 @@ struct NumberKey {
   std::optional<double> fallback = std::nullopt;
   const char* default_text = nullptr;  // a default computed at run time, or a choice among keys
 
-  double read(const Params& p) const { return fallback ? p.get_number(name, *fallback, bounds) : p.get_number(name, bounds); }
+  double read(const Params& p) const {
+    return fallback ? p.get_number(name, *fallback, bounds) : p.get_number(name, bounds);
+  }
   double read(const Params& p, double computed_fallback) const { return p.get_number(name, computed_fallback, bounds); }
   std::optional<double> read_optional(const Params& p) const {
     return p.has(name) ? std::optional<double>(p.get_number(name, bounds)) : std::nullopt;
@@ -77,8 +79,14 @@ struct NumberKey {
   bool given(const Params& p) const { return p.has(name); }
   InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
   KeyInfo info() const {
-    return {name, "number", default_text ? default_text : fallback ? detail::number_text(*fallback) : "",
-            detail::bounds_text(bounds), unit, doc};
+    return {name,
+            "number",
+            default_text ? default_text
+            : fallback   ? detail::number_text(*fallback)
+                         : "",
+            detail::bounds_text(bounds),
+            unit,
+            doc};
   }
 };
 
@@ -100,11 +108,16 @@ struct IntegerKey {
   bool given(const Params& p) const { return p.has(name); }
   InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
   KeyInfo info() const {
-    const bool any_lo = lo == std::numeric_limits<std::int64_t>::min(), any_hi = hi == std::numeric_limits<std::int64_t>::max();
+    const bool any_lo = lo == std::numeric_limits<std::int64_t>::min(),
+               any_hi = hi == std::numeric_limits<std::int64_t>::max();
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + string.
     std::string range;
     if (!(any_lo && any_hi))
-      range.append("[").append(any_lo ? "-inf" : std::to_string(lo)).append(", ").append(any_hi ? "inf" : std::to_string(hi)).append("]");
+      range.append("[")
+          .append(any_lo ? "-inf" : std::to_string(lo))
+          .append(", ")
+          .append(any_hi ? "inf" : std::to_string(hi))
+          .append("]");
     return {name, "integer", default_text ? default_text : fallback ? std::to_string(*fallback) : "", range, unit, doc};
   }
 };

@@ -8,10 +8,10 @@
 namespace sloshwing {
 
 struct MassProperties {
-  double mass = 0;            // [kg/m]
-  double x = 0, y = 0;        // centre of mass, body coordinates [m]
-  double inertia = 0;         // moment of inertia about the reference point [kg m^2/m]
-  double density = 0;         // of the material (a fuel's liquid density) [kg/m^3]; 0 if not known
+  double mass = 0;      // [kg/m]
+  double x = 0, y = 0;  // centre of mass, body coordinates [m]
+  double inertia = 0;   // moment of inertia about the reference point [kg m^2/m]
+  double density = 0;   // of the material (a fuel's liquid density) [kg/m^3]; 0 if not known
 
   // Moment of inertia about the centre of mass.
   bool known() const { return std::isfinite(mass) && mass > 0; }

@@ -15,9 +15,9 @@ namespace sloshwing {
 // and the inertial frame coincide [m];
 // theta: rotation about the reference point [rad].
 struct Motion {
-  double x = 0, y = 0, theta = 0;      // pose
-  double vx = 0, vy = 0, omega = 0;    // rates [m/s, rad/s]
-  double ax = 0, ay = 0, alpha = 0;    // accelerations [m/s^2, rad/s^2]
+  double x = 0, y = 0, theta = 0;    // pose
+  double vx = 0, vy = 0, omega = 0;  // rates [m/s, rad/s]
+  double ax = 0, ay = 0, alpha = 0;  // accelerations [m/s^2, rad/s^2]
 
   static constexpr int size = 9;
   std::array<double, size> as_array() const { return {x, y, theta, vx, vy, omega, ax, ay, alpha}; }
@@ -37,7 +37,9 @@ struct Loads {
   double fx = 0, fy = 0, mz = 0;
 
   Loads& operator+=(const Loads& o) {
-    fx += o.fx; fy += o.fy; mz += o.mz;
+    fx += o.fx;
+    fy += o.fy;
+    mz += o.mz;
     return *this;
   }
   friend Loads operator+(Loads a, const Loads& b) { return a += b; }

@@ -35,9 +35,7 @@ struct Bounds {
   static Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Bounds open(double lo, double hi) { return {lo, hi, true, true}; }
 
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
   std::string str() const {
     std::ostringstream s;
     s << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
@@ -82,8 +80,8 @@ class Params {
     const auto* v = std::get_if<std::int64_t>(&e.value);
     if (!v) throw error(key, "expected an integer, got " + type_name(e.value));
     if (*v < lo || *v > hi)
-      throw error(key, "value " + std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " +
-                           std::to_string(hi) + "]");
+      throw error(
+          key, "value " + std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return *v;
   }
   bool get_bool(const std::string& key) const {
@@ -109,8 +107,10 @@ class Params {
   std::vector<double> get_vector(const std::string& key, Bounds bounds = Bounds::any()) const {
     const Entry& e = require(key);
     std::vector<double> out;
-    if (const auto* v = std::get_if<std::vector<double>>(&e.value)) out = *v;
-    else throw error(key, "expected an array of numbers, got " + type_name(e.value));
+    if (const auto* v = std::get_if<std::vector<double>>(&e.value))
+      out = *v;
+    else
+      throw error(key, "expected an array of numbers, got " + type_name(e.value));
     for (double x : out) check_number(key, x, bounds);
     return out;
   }
@@ -121,8 +121,8 @@ class Params {
     if (!v) throw error(key, "expected an array of arrays of numbers, got " + type_name(e.value));
     for (const auto& row : *v) {
       if (row.size() != columns)
-        throw error(key, "each row must have " + std::to_string(columns) + " numbers, one has " +
-                             std::to_string(row.size()));
+        throw error(
+            key, "each row must have " + std::to_string(columns) + " numbers, one has " + std::to_string(row.size()));
       for (double x : row) check_number(key, x, Bounds::any());
     }
     return *v;
@@ -194,10 +194,10 @@ class Params {
     for (const auto& [key, entry] : entries_) {
       if (!asked_.count(key)) {
         std::vector<std::string> known(asked_.begin(), asked_.end());
-        throw InputError(entry.where, label(key),
-                         "unknown key for " + who + detail::did_you_mean(key, known) +
-                             (known.empty() ? std::string("; it takes no keys here")
-                                            : "; known keys: " + detail::join(known)));
+        throw InputError(
+            entry.where, label(key),
+            "unknown key for " + who + detail::did_you_mean(key, known) +
+                (known.empty() ? std::string("; it takes no keys here") : "; known keys: " + detail::join(known)));
       }
       if (set_aside_.count(key)) continue;
       if (const auto* sub = std::get_if<std::shared_ptr<Params>>(&entry.value)) (*sub)->reject_unused(who);
@@ -243,8 +243,8 @@ class Params {
       for (const auto& [other, entry] : entries_) {
         if (asked_.count(other) || detail::did_you_mean(other, {key}).empty()) continue;
         throw InputError(entry.where, label(key),
-                         "required key is missing; this table has '" + other + "', which is not a key here: did you mean '" +
-                             key + "'?");
+                         "required key is missing; this table has '" + other +
+                             "', which is not a key here: did you mean '" + key + "'?");
       }
       throw InputError(where_, label(key), "required key is missing");
     }

@@ -208,7 +208,9 @@ class SLOSHWING_VISIBLE Fuel : public LoadModel {
   // needs it refuses a fuel plugin that does not provide it. Called once, after every plugin's
   // configure and before carry_fuel, in every run (at a restart too); the first fuel's centre,
   // when known, goes to /parameters as fuel.rest_centre_x/_y.
-  virtual MassProperties mass_at_rest() const { throw NotProvided("this fuel plugin does not report its mass at rest"); }
+  virtual MassProperties mass_at_rest() const {
+    throw NotProvided("this fuel plugin does not report its mass at rest");
+  }
 };
 
 }  // namespace sloshwing

@@ -7,8 +7,8 @@
 #include <sloshwing/export.hpp>
 #include <sloshwing/keys.hpp>
 #include <sloshwing/linear_section.hpp>
-#include <sloshwing/motion.hpp>
 #include <sloshwing/mass.hpp>
+#include <sloshwing/motion.hpp>
 #include <sloshwing/output.hpp>
 #include <sloshwing/params.hpp>
 #include <sloshwing/plugin.hpp>

@@ -29,8 +29,8 @@ class StateStore {
   const std::vector<double>& get(const std::string& name, std::size_t expected_size) const {
     const auto& v = get(name);
     if (v.size() != expected_size)
-      throw InputError("restart state array '" + name + "' has " + std::to_string(v.size()) +
-                       " values, expected " + std::to_string(expected_size));
+      throw InputError("restart state array '" + name + "' has " + std::to_string(v.size()) + " values, expected " +
+                       std::to_string(expected_size));
     return v;
   }
 

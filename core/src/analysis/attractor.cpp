@@ -21,8 +21,8 @@ std::string one_start(const char* label, const QuantityResponse& q) {
                   q.last_amplitude);
   else
     std::snprintf(text, sizeof text, "%s: %s%s%s, amplitude %.4g, growth %.3g /s", label, response_kind_name(q.kind),
-                  q.approach == Approach::none ? "" : " ", q.approach == Approach::none ? "" : approach_name(q.approach),
-                  q.amplitude, q.rms_growth);
+                  q.approach == Approach::none ? "" : " ",
+                  q.approach == Approach::none ? "" : approach_name(q.approach), q.amplitude, q.rms_growth);
   return text;
 }
 

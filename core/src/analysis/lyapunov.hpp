@@ -12,9 +12,9 @@ namespace sloshwing::analysis {
 
 struct LyapunovOptions {
   int embedding_dimension = 3;
-  int delay = 0;               // samples; 0: where the autocorrelation first drops below 1 - 1/e
-  int min_separation = 0;      // samples between neighbours; 0: one mean period (from the mean frequency)
-  int max_steps = 0;           // length of the divergence curve in samples; 0: a tenth of the record
+  int delay = 0;           // samples; 0: where the autocorrelation first drops below 1 - 1/e
+  int min_separation = 0;  // samples between neighbours; 0: one mean period (from the mean frequency)
+  int max_steps = 0;       // length of the divergence curve in samples; 0: a tenth of the record
   // The fitted region, as fractions of the rise of the divergence curve from its start to its
   // plateau: past the initial alignment of the pairs with the most unstable direction, before
   // saturation (Rosenstein et al. Fig. 2).
@@ -34,12 +34,12 @@ struct LyapunovOptions {
 };
 
 struct LyapunovEstimate {
-  bool log_linear = false;           // false: no log-linear region (non-chaotic, "NC"); see `verdict`
-  std::string verdict;               // why not, or the region found
-  double exponent = 0;               // slope over the fitted region [1/time]; meaningful only if log_linear
-  std::vector<double> divergence;    // <ln d(k)>, k = 0 .. max_steps - 1
-  int fit_first = 0, fit_last = 0;   // the samples of the curve the slope was fitted over
-  int delay = 0, min_separation = 0; // as used
+  bool log_linear = false;            // false: no log-linear region (non-chaotic, "NC"); see `verdict`
+  std::string verdict;                // why not, or the region found
+  double exponent = 0;                // slope over the fitted region [1/time]; meaningful only if log_linear
+  std::vector<double> divergence;     // <ln d(k)>, k = 0 .. max_steps - 1
+  int fit_first = 0, fit_last = 0;    // the samples of the curve the slope was fitted over
+  int delay = 0, min_separation = 0;  // as used
 };
 
 // x sampled at a constant interval dt.

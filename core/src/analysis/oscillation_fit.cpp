@@ -133,7 +133,8 @@ OscillationFit fit_oscillation(const std::vector<double>& t, const std::vector<d
   // Extrema of zero amplitude (a signal that decayed to round-off) carry no information.
   double largest = 0;
   for (const auto& e : ex) largest = std::max(largest, std::abs(e.value));
-  std::erase_if(ex, [&](const Extremum& e) { return !(std::abs(e.value) > 1e-300) || std::abs(e.value) < 1e-14 * largest; });
+  std::erase_if(
+      ex, [&](const Extremum& e) { return !(std::abs(e.value) > 1e-300) || std::abs(e.value) < 1e-14 * largest; });
   fit.extrema = int(ex.size());
   if (ex.size() < 4) {
     fit.problem = "fewer than 4 extrema in the window: not an oscillation, or too short a record";

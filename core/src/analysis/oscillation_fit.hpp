@@ -15,13 +15,13 @@ namespace sloshwing::analysis {
 
 struct OscillationFit {
   bool valid = false;
-  std::string problem;     // why not valid: too few extrema, not oscillating, ...
-  double growth_rate = 0;  // sigma [1/time]: > 0 grows, < 0 decays
-  double frequency = 0;    // omega [rad/time], damped
-  double damping_ratio = 0;  // zeta = -sigma / sqrt(sigma^2 + omega^2)
+  std::string problem;                            // why not valid: too few extrema, not oscillating, ...
+  double growth_rate = 0;                         // sigma [1/time]: > 0 grows, < 0 decays
+  double frequency = 0;                           // omega [rad/time], damped
+  double damping_ratio = 0;                       // zeta = -sigma / sqrt(sigma^2 + omega^2)
   double amplitude_start = 0, amplitude_end = 0;  // of the envelope at the window's ends
-  int extrema = 0;         // how many were fitted
-  double fit_rms = 0;      // rms of the residual of ln|extremum|: large means not one mode
+  int extrema = 0;                                // how many were fitted
+  double fit_rms = 0;                             // rms of the residual of ln|extremum|: large means not one mode
 };
 
 struct FitWindow {

@@ -206,8 +206,8 @@ QuantityResponse analyze_series(const std::string& name, const std::vector<doubl
   }
   // A trend within twice its standard error of zero is not told from the scatter of an irregular
   // amplitude.
-  const double threshold =
-      std::max(options.bounded_log_change, std::isfinite(trend.standard_error) ? 2 * trend.standard_error * window : 0.0);
+  const double threshold = std::max(options.bounded_log_change,
+                                    std::isfinite(trend.standard_error) ? 2 * trend.standard_error * window : 0.0);
   // 3. The halves: has the amplitude settled?
   bool settled = false;
   if (!r.beating.beating) {
@@ -231,14 +231,14 @@ QuantityResponse analyze_series(const std::string& name, const std::vector<doubl
   } else {
     // 4. Bounded: a limit cycle if it grew to its amplitude or settled onto it from above.
     const double ratio = r.start_amplitude > 0 ? r.amplitude / r.start_amplitude : INFINITY;
-    r.approach = ratio > options.limit_cycle_ratio                   ? Approach::from_below
+    r.approach = ratio > options.limit_cycle_ratio                     ? Approach::from_below
                  : ratio * options.limit_cycle_ratio < 1 && above_zero ? Approach::from_above
                                                                        : Approach::none;
     r.kind = r.approach == Approach::none ? ResponseKind::neutral : ResponseKind::limit_cycle;
   }
   // 5. Its shape.
   if (r.kind == ResponseKind::limit_cycle)
-    r.shape = r.beating.beating ? CycleShape::beating
+    r.shape = r.beating.beating                               ? CycleShape::beating
               : r.amplitude_spread > options.irregular_spread ? CycleShape::irregular
                                                               : CycleShape::steady;
   return r;
@@ -299,7 +299,8 @@ ResponseSummary analyze_open_history(const std::filesystem::path& file, const Re
   if (names.empty()) {
     const auto known = available_quantities(h.history.get());
     const bool section = std::find(known.begin(), known.end(), "structure/alpha") != known.end();
-    names = section ? std::vector<std::string>{"structure/alpha", "structure/h"} : std::vector<std::string>{"theta", "y"};
+    names =
+        section ? std::vector<std::string>{"structure/alpha", "structure/h"} : std::vector<std::string>{"theta", "y"};
   }
   s.stop = io::read_stop_record(h.history.get());
   if (io::attribute_exists(h.file.get(), "reference_period"))

@@ -59,16 +59,16 @@ enum class CycleShape { none, steady, beating, irregular };
 const char* cycle_shape_name(CycleShape s);
 
 struct QuantityResponse {
-  std::string name;        // e.g. "structure/alpha"
-  OscillationFit fit;      // extrema-based: frequency, damping ratio
-  double rms_growth = 0;   // least damped component [1/s]
-  double log_change = 0;   // rms_growth x the window's duration
+  std::string name;       // e.g. "structure/alpha"
+  OscillationFit fit;     // extrema-based: frequency, damping ratio
+  double rms_growth = 0;  // least damped component [1/s]
+  double log_change = 0;  // rms_growth x the window's duration
   // sqrt(2) x rms about the mean over the record's last tenth, or its last envelope period when
   // that is longer: the amplitude of a limit cycle, averaged over its irregularity.
   double amplitude = 0;
-  double peak = 0;             // largest |y - mean| in the window
-  double start_amplitude = 0;  // largest |y - mean| in the record's first period
-  double amplitude_spread = 0; // coefficient of variation of the window's extrema magnitudes
+  double peak = 0;                  // largest |y - mean| in the window
+  double start_amplitude = 0;       // largest |y - mean| in the record's first period
+  double amplitude_spread = 0;      // coefficient of variation of the window's extrema magnitudes
   std::vector<SpectralPeak> peaks;  // of the window, largest first
   Beating beating;
   double early_log_change = NAN, late_log_change = NAN;  // over the window's halves (rule 3)
@@ -101,7 +101,7 @@ struct ResponseSummary {
   std::filesystem::path file;
   double t_end = 0;
   long steps = 0;
-  double reference_period = NAN;    // [s], NaN when the history has none
+  double reference_period = NAN;       // [s], NaN when the history has none
   std::optional<io::StopRecord> stop;  // the run stopped before its end
   std::vector<QuantityResponse> quantities;
 };

@@ -14,10 +14,10 @@
 namespace sloshwing::analysis {
 
 struct TankAcceleration {
-  double peak_g = 0;           // max |a| / g of the point
-  double peak_floor_ratio = 0; // max of -(a . n) / (g n_y), n the tank's up direction
-  double first_lift_off = NAN; // first time the floor ratio passed 1 [s]; NaN if never
-  int lift_offs = 0;           // how many times it passed 1 from below
+  double peak_g = 0;            // max |a| / g of the point
+  double peak_floor_ratio = 0;  // max of -(a . n) / (g n_y), n the tank's up direction
+  double first_lift_off = NAN;  // first time the floor ratio passed 1 [s]; NaN if never
+  int lift_offs = 0;            // how many times it passed 1 from below
 };
 
 // (bx, by): the point in body coordinates [m]; gravity [m/s^2] > 0.

@@ -13,8 +13,7 @@ SourceLocation location_of(const toml::node& node, const std::string& file) {
   return SourceLocation{file, static_cast<int>(node.source().begin.line)};
 }
 
-Value convert(const toml::node& node, const std::string& key, const std::string& table_name,
-              const std::string& file);
+Value convert(const toml::node& node, const std::string& key, const std::string& table_name, const std::string& file);
 
 std::shared_ptr<Params> convert_table(const toml::table& table, const std::string& name, const std::string& file) {
   auto params = std::make_shared<Params>(name, location_of(table, file));
@@ -25,8 +24,7 @@ std::shared_ptr<Params> convert_table(const toml::table& table, const std::strin
   return params;
 }
 
-Value convert(const toml::node& node, const std::string& key, const std::string& table_name,
-              const std::string& file) {
+Value convert(const toml::node& node, const std::string& key, const std::string& table_name, const std::string& file) {
   const std::string label = table_name.empty() ? key : "[" + table_name + "] " + key;
   auto fail = [&](const std::string& what) { return InputError(location_of(node, file), label, what); };
   if (auto v = node.as_boolean()) return v->get();
@@ -68,16 +66,15 @@ void check_top_level(const CaseFile& c) {
                        "unknown table or key" + detail::did_you_mean(key, valid) +
                            "; valid top-level names: " + detail::join(valid));
     const bool is_table = std::holds_alternative<std::shared_ptr<Params>>(entry.value);
-    if (key != "plugin_path" && !is_table)
-      throw InputError(entry.where, key, "must be a table, written [" + key + "]");
+    if (key != "plugin_path" && !is_table) throw InputError(entry.where, key, "must be a table, written [" + key + "]");
   }
 }
 
 }  // namespace
 
 const std::vector<std::string>& top_level_names() {
-  static const std::vector<std::string> names{"simulation", "reference", "coupling", "structure",
-                                              "aerodynamics", "fuel", "plugin_path"};
+  static const std::vector<std::string> names{"simulation",   "reference", "coupling",   "structure",
+                                              "aerodynamics", "fuel",      "plugin_path"};
   return names;
 }
 
@@ -120,8 +117,7 @@ CaseFile read_case_file(const std::filesystem::path& path) {
 void apply_override(CaseFile& c, const std::string& assignment) {
   const SourceLocation where{"--set " + assignment, 0};
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(where, "", "expected table.key=value");
+  if (eq == std::string::npos || eq == 0) throw InputError(where, "", "expected table.key=value");
   const std::string dotted = assignment.substr(0, eq);
   const std::string value_text = assignment.substr(eq + 1);
   std::vector<std::string> parts;
@@ -135,8 +131,9 @@ void apply_override(CaseFile& c, const std::string& assignment) {
   try {
     parsed = toml::parse(std::string_view(document), std::string_view("--set"));
   } catch (const toml::parse_error& e) {
-    throw InputError(where, dotted, "value is not valid TOML (" + std::string(e.description()) +
-                                        "); strings need quotes, e.g. --set coupling.relaxation='\"aitken\"'");
+    throw InputError(where, dotted,
+                     "value is not valid TOML (" + std::string(e.description()) +
+                         "); strings need quotes, e.g. --set coupling.relaxation='\"aitken\"'");
   }
   Params* table = &c.root;
   std::string name;

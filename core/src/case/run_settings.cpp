@@ -8,9 +8,18 @@ SimulationSettings read_simulation(const Params& p, const CaseFile& c) {
   if (p.has("dt")) s.dt = p.get_number("dt", Bounds::positive());
   if (p.has("steps_per_period")) s.steps_per_period = p.get_integer("steps_per_period", 1);
   int lengths = 0;
-  if (p.has("end_time")) { s.end_time = p.get_number("end_time", Bounds::positive()); ++lengths; }
-  if (p.has("periods")) { s.periods = p.get_number("periods", Bounds::positive()); ++lengths; }
-  if (p.has("steps")) { s.steps = p.get_integer("steps", 1); ++lengths; }
+  if (p.has("end_time")) {
+    s.end_time = p.get_number("end_time", Bounds::positive());
+    ++lengths;
+  }
+  if (p.has("periods")) {
+    s.periods = p.get_number("periods", Bounds::positive());
+    ++lengths;
+  }
+  if (p.has("steps")) {
+    s.steps = p.get_integer("steps", 1);
+    ++lengths;
+  }
   s.output_dir = p.get_string_or("output_dir", "");
   s.vtk_every = p.get_integer_or("vtk_every", 10, 0);
   s.restart_every = p.get_integer_or("restart_every", 0, 0);
@@ -26,13 +35,13 @@ SimulationSettings read_simulation(const Params& p, const CaseFile& c) {
   // Unknown keys first: a misspelt "stpes" is better reported as such than as a missing "steps".
   p.reject_unused("[simulation]");
 
-  if (s.dt && s.steps_per_period)
-    throw p.error("steps_per_period", "give either dt or steps_per_period, not both");
+  if (s.dt && s.steps_per_period) throw p.error("steps_per_period", "give either dt or steps_per_period, not both");
   if (!s.dt && !s.steps_per_period) throw p.error("dt", "required (or steps_per_period)");
   s.step_key = std::string("[simulation] ") + (s.dt ? "dt" : "steps_per_period");
   s.step_where = p.where(s.dt ? "dt" : "steps_per_period");
   if (lengths == 0) throw p.error("end_time", "required (or periods, or steps)");
-  if (lengths > 1) throw p.error(p.has("periods") ? "periods" : "steps", "give only one of end_time, periods and steps");
+  if (lengths > 1)
+    throw p.error(p.has("periods") ? "periods" : "steps", "give only one of end_time, periods and steps");
   return s;
 }
 
@@ -44,9 +53,10 @@ CouplingSettings read_coupling(const Params* table) {
   s.tolerance = p.get_number("tolerance", s.tolerance, Bounds::open(0, 1));
   s.absolute_tolerance = p.get_number("absolute_tolerance", s.absolute_tolerance, Bounds::non_negative());
   const std::string relax = p.get_choice_or("relaxation", {"aitken", "iqn_ils", "constant", "none"}, "aitken");
-  s.relaxation = relax == "aitken" ? RelaxationKind::aitken
-               : relax == "iqn_ils" ? RelaxationKind::iqn_ils
-               : relax == "constant" ? RelaxationKind::constant : RelaxationKind::none;
+  s.relaxation = relax == "aitken"     ? RelaxationKind::aitken
+                 : relax == "iqn_ils"  ? RelaxationKind::iqn_ils
+                 : relax == "constant" ? RelaxationKind::constant
+                                       : RelaxationKind::none;
   s.group_scaling = p.get_choice_or("relaxation_scaling", {"groups", "none"}, "groups") == "groups";
   s.iqn_reuse_steps = p.get_integer_or("iqn_reuse_steps", s.iqn_reuse_steps, 0, 100);
   s.load_models_side_by_side = p.get_choice_or("load_models", {"in_turn", "side_by_side"}, "in_turn") == "side_by_side";
@@ -60,14 +70,13 @@ CouplingSettings read_coupling(const Params* table) {
   }
   s.fuel_dt_safety = p.get_number("fuel_dt_safety", s.fuel_dt_safety, Bounds{0, 1, true, false});
   s.fail_on_max_iterations = p.get_choice_or("on_max_iterations", {"warn", "error"}, "warn") == "error";
-  const std::string pred =
-      p.get_choice_or("predictor", {"quadratic", "structure", "linear", "constant"}, "quadratic");
+  const std::string pred = p.get_choice_or("predictor", {"quadratic", "structure", "linear", "constant"}, "quadratic");
   s.predictor = pred == "structure"   ? Predictor::structure
                 : pred == "quadratic" ? Predictor::quadratic
                 : pred == "linear"    ? Predictor::linear
                                       : Predictor::constant;
-  s.measure = p.get_choice_or("measure", {"paper", "interface"}, "paper") == "interface" ? ConvergenceMeasureKind::interface
-                                                                                       : ConvergenceMeasureKind::paper;
+  s.measure =
+      p.get_choice_or("measure", {"paper", "interface"}, "paper") == "interface" ? ConvergenceMeasureKind::interface : ConvergenceMeasureKind::paper;
   if (p.get_choice_or("fuel_in_iterations", {"full", "rigid_inertia"}, "full") == "rigid_inertia") {
     s.fuel_in_iterations = FuelInIterations::rigid_inertia;
     s.fuel_in_iterations_where = p.where("fuel_in_iterations");
@@ -83,21 +92,24 @@ ReferenceScales read_reference(const Params* table, const CaseFile& c) {
   r.source = c.path.string();
   if (!table) return r;
   const Params& p = *table;
-  auto optional = [&](const char* key, double& out, Bounds b) { if (p.has(key)) out = p.get_number(key, b); };
+  auto optional = [&](const char* key, double& out, Bounds b) {
+    if (p.has(key)) out = p.get_number(key, b);
+  };
   // Bounds that no real case leaves (README, "Errors and exit codes"): beyond them a case cannot
   // even be initialised, which is bad input rather than an unstable run.
-  optional("semichord", r.semichord, Bounds{1e-4, 1e3, false, false});    // 0.1 mm to 1 km [m]
-  optional("density", r.density, Bounds{1e-6, 1e4, false, false});        // [kg/m^3]
-  optional("speed", r.speed, Bounds::closed(0, 1e4));                     // [m/s]
-  optional("sound_speed", r.sound_speed, Bounds::closed(1, 1e5));         // [m/s]
-  optional("gravity", r.gravity, Bounds::closed(0, 1e3));                 // up to 100 g [m/s^2]
-  optional("elastic_axis", r.elastic_axis, Bounds::closed(-100, 100));    // [semichords]
+  optional("semichord", r.semichord, Bounds{1e-4, 1e3, false, false});  // 0.1 mm to 1 km [m]
+  optional("density", r.density, Bounds{1e-6, 1e4, false, false});      // [kg/m^3]
+  optional("speed", r.speed, Bounds::closed(0, 1e4));                   // [m/s]
+  optional("sound_speed", r.sound_speed, Bounds::closed(1, 1e5));       // [m/s]
+  optional("gravity", r.gravity, Bounds::closed(0, 1e3));               // up to 100 g [m/s^2]
+  optional("elastic_axis", r.elastic_axis, Bounds::closed(-100, 100));  // [semichords]
   // The paper fixes g b / c^2 (5.435e-4 in its section 6) rather than the semichord: with gravity
   // and the speed of sound it gives b.
   if (p.has("gravity_number")) {
     const double number = p.get_number("gravity_number", Bounds{0, 1, true, false});
     if (p.has("semichord"))
-      throw p.error("gravity_number", "give either semichord or gravity_number (g b / c^2, which fixes the semichord), not both");
+      throw p.error("gravity_number",
+                    "give either semichord or gravity_number (g b / c^2, which fixes the semichord), not both");
     const double sound = r.require(r.sound_speed, "sound_speed", "[reference] gravity_number");
     if (!(r.gravity > 0)) throw p.error("gravity_number", "needs gravity > 0");
     r.semichord = number * sound * sound / r.gravity;
@@ -130,8 +142,9 @@ std::vector<RoleSelection> read_roles(const CaseFile& c) {
     const Params* t = c.table(role_name(role));
     if (!t) {
       if (role == Role::structure)
-        throw InputError(SourceLocation{c.path.string(), 0}, "[structure]",
-                         "required table is missing: every scene has a structure (use plugin = \"prescribed\" for forced motion)");
+        throw InputError(
+            SourceLocation{c.path.string(), 0}, "[structure]",
+            "required table is missing: every scene has a structure (use plugin = \"prescribed\" for forced motion)");
       continue;
     }
     roles.push_back({role, t->get_string("plugin"), t});
@@ -144,8 +157,10 @@ std::vector<std::filesystem::path> read_plugin_path(const CaseFile& c) {
   if (c.root.has("plugin_path")) {
     const auto& entry = c.root.entries().at("plugin_path");
     std::vector<std::string> dirs;
-    if (const auto* one = std::get_if<std::string>(&entry.value)) dirs.push_back(*one);
-    else throw InputError(entry.where, "plugin_path", "expected a string (directories separated by ':')");
+    if (const auto* one = std::get_if<std::string>(&entry.value))
+      dirs.push_back(*one);
+    else
+      throw InputError(entry.where, "plugin_path", "expected a string (directories separated by ':')");
     for (const auto& d : dirs) {
       std::size_t start = 0;
       while (start <= d.size()) {

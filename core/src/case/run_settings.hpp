@@ -16,22 +16,22 @@ namespace sloshwing {
 // How long a run is and how often it writes. Times are either seconds or, with steps_per_period
 // and periods, counted in the structure's reference period (the pitch period of a wing section).
 struct SimulationSettings {
-  std::optional<double> dt;                   // [s]
+  std::optional<double> dt;  // [s]
   std::optional<std::int64_t> steps_per_period;
-  std::optional<double> end_time;             // [s]
+  std::optional<double> end_time;  // [s]
   std::optional<double> periods;
   std::optional<std::int64_t> steps;
-  std::filesystem::path output_dir;           // empty: output/<case name>
-  std::int64_t vtk_every = 10;                // steps between VTK snapshots; 0 = none
-  std::int64_t restart_every = 0;             // steps between restart files; 0 = none
-  std::string name;                           // the run's name (default: case file stem)
+  std::filesystem::path output_dir;  // empty: output/<case name>
+  std::int64_t vtk_every = 10;       // steps between VTK snapshots; 0 = none
+  std::int64_t restart_every = 0;    // steps between restart files; 0 = none
+  std::string name;                  // the run's name (default: case file stem)
   // What the plugins may plan to allocate [GB]; 0: the machine's memory (toolkit/memory_limit.hpp).
   // --memory-limit on the command line takes precedence.
   double memory_limit_gb = 0;
   // Where steps_per_period or periods was given, for the error when the structure has no period.
   SourceLocation period_where;
   std::string period_key;
-  SourceLocation step_where;   // the key that sets the time step (dt or steps_per_period)
+  SourceLocation step_where;  // the key that sets the time step (dt or steps_per_period)
   std::string step_key;
 };
 
@@ -48,10 +48,10 @@ enum class FuelInIterations { full, rigid_inertia };
 
 struct CouplingSettings {
   std::int64_t max_iterations = 50;
-  double tolerance = 1e-3;           // change relative to the first change of the step (the paper's 1e-3)
-  double absolute_tolerance = 1e-12; // a change below this counts as converged (no-motion steps)
+  double tolerance = 1e-3;            // change relative to the first change of the step (the paper's 1e-3)
+  double absolute_tolerance = 1e-12;  // a change below this counts as converged (no-motion steps)
   RelaxationKind relaxation = RelaxationKind::aitken;
-  double relaxation_factor = 0.5;    // the constant factor, or Aitken's first factor in a step
+  double relaxation_factor = 0.5;  // the constant factor, or Aitken's first factor in a step
   // Aitken: start each step after the first from the factor the previous step ended with (limited
   // to (0, 1]) instead of relaxation_factor. The coupling changes little from one step to the
   // next, so the last factor is already near the best one and one iteration per step is saved.
@@ -63,7 +63,7 @@ struct CouplingSettings {
   // same motion guess and nothing of each other within an iteration), instead of in turn.
   bool load_models_side_by_side = false;
   std::optional<std::int64_t> fuel_substeps;  // empty: automatic from the fuel plugin's stable_dt
-  double fuel_dt_safety = 0.9;       // automatic substeps keep dt_sub <= safety * stable_dt
+  double fuel_dt_safety = 0.9;                // automatic substeps keep dt_sub <= safety * stable_dt
   bool fail_on_max_iterations = false;
   Predictor predictor = Predictor::quadratic;  // coupling/predictor.hpp says which to choose
   ConvergenceMeasureKind measure = ConvergenceMeasureKind::paper;
@@ -81,7 +81,7 @@ struct RunSettings {
   SimulationSettings simulation;
   CouplingSettings coupling;
   ReferenceScales reference;
-  std::vector<RoleSelection> roles;            // structure first, then aerodynamics, then fuel
+  std::vector<RoleSelection> roles;                // structure first, then aerodynamics, then fuel
   std::vector<std::filesystem::path> plugin_path;  // from the case, made absolute
 };
 

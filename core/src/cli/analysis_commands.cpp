@@ -5,10 +5,10 @@
 #include "analysis/response_analysis.hpp"
 #include "analysis/tank_acceleration.hpp"
 #include "io/hdf5_handle.hpp"
-#include "viz/viz_scripts.hpp"
 #include "sweep/boundary_search.hpp"
 #include "sweep/sweep_command.hpp"
 #include "sweep/sweep_grid.hpp"
+#include "viz/viz_scripts.hpp"
 
 #include <sloshwing/errors.hpp>
 
@@ -36,7 +36,7 @@ struct AnalysisCommands::Options {
   std::vector<std::string> vary, overrides, plugin_path;
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
   std::string machs, speeds, speed_key = "structure.speed_index", mach_key = "reference.mach",
-              high_start_assignment;  // boundary --high-start
+                             high_start_assignment;  // boundary --high-start
   double tolerance = 1e-3;
   int scan = 5, max_runs = 30;
 };
@@ -76,7 +76,8 @@ sweep::SweepOptions sweep_options(const AnalysisCommands::Options& o, const char
 // The rows of an earlier table in `file` whose first column (the Mach number) is none of `machs`,
 // when the file has `header`: searches at other Mach numbers into the same folder add to the
 // tables instead of replacing them.
-std::string rows_of_other_machs(const fs::path& file, const std::string& header, const std::vector<std::string>& machs) {
+std::string rows_of_other_machs(const fs::path& file, const std::string& header,
+                                const std::vector<std::string>& machs) {
   std::ifstream in(file);
   std::string line, kept;
   if (!std::getline(in, line) || line != header) return kept;
@@ -105,7 +106,8 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
   const std::string header =
       "mach,found,speed_index,band_end,crossing,frequency,lco_amplitudes,evaluations,problem,rests_on_stopped";
   const std::string runs_header =
-      "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem,both_starts,band_low,"
+      "mach,speed_index,response,shape,growth_rate,frequency,amplitude,peak,envelope_period,problem,both_starts,band_"
+      "low,"
       "band_high";
   std::vector<std::string> machs;
   for (const auto& p : points) machs.push_back(value(p.mach));
@@ -130,9 +132,9 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
     for (const auto* r : sorted)
       runs << value(p.mach) << "," << value(r->speed) << "," << analysis::response_kind_name(r->kind) << ","
            << analysis::cycle_shape_name(r->shape) << "," << value(r->growth) << "," << value(r->frequency) << ","
-           << value(r->amplitude) << "," << value(r->peak) << "," << (r->envelope_period > 0 ? value(r->envelope_period) : "")
-           << "," << csv_text(r->problem) << "," << r->both_starts << "," << value(r->band_low) << "," << value(r->band_high)
-           << "\n";
+           << value(r->amplitude) << "," << value(r->peak) << ","
+           << (r->envelope_period > 0 ? value(r->envelope_period) : "") << "," << csv_text(r->problem) << ","
+           << r->both_starts << "," << value(r->band_low) << "," << value(r->band_high) << "\n";
     const std::string m = mach_name(p.mach);
     if (!p.found) {
       std::printf("Mach %-6s no boundary: %s\n", m.c_str(), p.problem.c_str());
@@ -141,9 +143,10 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
     std::printf("Mach %-6s onset at %s = %.6g (response frequency %.4g rad/s), %d runs\n", m.c_str(), speed_key.c_str(),
                 p.speed, p.frequency, p.evaluations);
     if (p.rests_on_stopped)
-      std::printf("Mach %-6s note: the boundary rests on a run that stopped before its end (see runs.csv): it left "
-                  "the small amplitudes, but how it grew is not known\n",
-                  m.c_str());
+      std::printf(
+          "Mach %-6s note: the boundary rests on a run that stopped before its end (see runs.csv): it left "
+          "the small amplitudes, but how it grew is not known\n",
+          m.c_str());
     if (!p.soft)
       std::printf("Mach %-6s hard crossing: no limit cycles between decay and growth\n", m.c_str());
     else if (std::isfinite(p.band_end))
@@ -192,9 +195,10 @@ void print_spectrum(const analysis::QuantityResponse& q) {
 void print_tank_acceleration(const std::string& history, double skip) {
   const auto a = analysis::tank_acceleration_of_run(history, skip);
   if (!a.known) return;
-  std::printf("tank (the fuel's centre at rest), in the window: peak acceleration %.3g g; peak downward acceleration "
-              "along the floor's normal %.3g of gravity's component",
-              a.value.peak_g, a.value.peak_floor_ratio);
+  std::printf(
+      "tank (the fuel's centre at rest), in the window: peak acceleration %.3g g; peak downward acceleration "
+      "along the floor's normal %.3g of gravity's component",
+      a.value.peak_g, a.value.peak_floor_ratio);
   if (a.value.lift_offs > 0)
     std::printf(", above it %d times, first at t = %.4g s (the fuel can leave the floor)\n", a.value.lift_offs,
                 a.value.first_lift_off);
@@ -233,12 +237,14 @@ void print_lyapunov(const AnalysisCommands::Options& o, const analysis::Quantity
   // The paper's unit of time is tau = omega_alpha t (its figures' time axis), so per unit tau the
   // exponent is the one per second over omega_alpha = 2 pi / reference period.
   std::printf("%.6g 1/s", e.exponent);
-  if (std::isfinite(period)) std::printf(" = %.4g per unit tau = omega_alpha t", e.exponent * period / (2 * std::numbers::pi));
+  if (std::isfinite(period))
+    std::printf(" = %.4g per unit tau = omega_alpha t", e.exponent * period / (2 * std::numbers::pi));
   std::printf("; %s\n", e.verdict.c_str());
   if (q.kind == analysis::ResponseKind::growing)
-    std::printf("  (the response grows: nearby states part at its growth rate, %.4g 1/s, whether or not it is "
-                "chaotic)\n",
-                q.rms_growth);
+    std::printf(
+        "  (the response grows: nearby states part at its growth rate, %.4g 1/s, whether or not it is "
+        "chaotic)\n",
+        q.rms_growth);
 }
 
 void print_responses(const analysis::ResponseSummary& summary) {
@@ -281,9 +287,10 @@ int analyze(const AnalysisCommands::Options& o) {
   std::printf("%s: %ld steps to t = %.6g s, window from %.0f%% of the record\n", o.history.c_str(), summary.steps,
               summary.t_end, 100 * o.skip);
   if (const long first = first_step_of(o.history); first > 0)
-    std::printf("note: the history is partial: it starts at step %ld, after the restart step of a run restarted into a "
-                "directory without the earlier history, so it holds neither the initial state nor the steps before\n",
-                first);
+    std::printf(
+        "note: the history is partial: it starts at step %ld, after the restart step of a run restarted into a "
+        "directory without the earlier history, so it holds neither the initial state nor the steps before\n",
+        first);
   print_responses(summary);
   if (!o.high_start.empty()) print_attractors(summary, analysis::analyze_history(o.high_start, r));
   for (const auto& q : summary.quantities) print_spectrum(q);
@@ -307,11 +314,13 @@ AnalysisCommands::AnalysisCommands(CLI::App& app, bool& quiet, bool& verbose) : 
   o.analyze = app.add_subcommand("analyze", "growth rate, damping, frequency and kind of a run's response");
   o.analyze->add_option("HISTORY", o.history, "history.h5 written by sloshwing run")->required();
   o.analyze->add_option("-Q,--quantity", o.quantities, "quantity, e.g. structure/alpha or theta (repeatable)")
-      ->expected(1)->take_all();
+      ->expected(1)
+      ->take_all();
   o.analyze->add_option("--skip", o.skip, "fraction of the record skipped as transient (default 0.25)")
       ->check(CLI::Range(0.0, 0.9));
-  o.analyze->add_option("--high-start", o.high_start,
-                        "history.h5 of the same scene from a start above the limit cycle: classify both together")
+  o.analyze
+      ->add_option("--high-start", o.high_start,
+                   "history.h5 of the same scene from a start above the limit cycle: classify both together")
       ->check(CLI::ExistingFile);
   o.analyze->add_flag("--lyapunov", o.lyapunov, "also the largest Lyapunov exponent (Rosenstein et al. 1993)");
   o.analyze->add_option("--embedding", o.embedding, "embedding dimension for --lyapunov (default 3)")
@@ -321,18 +330,26 @@ AnalysisCommands::AnalysisCommands(CLI::App& app, bool& quiet, bool& verbose) : 
 
   auto add_run_options = [&](CLI::App* c) {
     c->add_option("CASE", o.case_path, "case file (TOML)")->required();
-    c->add_option("--set", o.overrides, "override for every run: table.key=value (repeatable)")->expected(1)->take_all();
-    c->add_option("--plugin-path", o.plugin_path, "plugin directory for every run (repeatable)")->expected(1)->take_all();
+    c->add_option("--set", o.overrides, "override for every run: table.key=value (repeatable)")
+        ->expected(1)
+        ->take_all();
+    c->add_option("--plugin-path", o.plugin_path, "plugin directory for every run (repeatable)")
+        ->expected(1)
+        ->take_all();
     c->add_option("--out", o.out_dir, "output directory (default output/<case>_sweep or _boundary)");
-    c->add_option("--jobs", o.jobs, "runs at a time on this machine (per MPI rank under mpirun)")->check(CLI::Range(1, 1024));
+    c->add_option("--jobs", o.jobs, "runs at a time on this machine (per MPI rank under mpirun)")
+        ->check(CLI::Range(1, 1024));
     add_verbosity(c);
   };
   o.sweep = app.add_subcommand("sweep", "run a grid of cases (resumable; local processes or MPI ranks)");
   add_run_options(o.sweep);
   o.sweep->add_option("--vary", o.vary, "table.key=start:stop:count or table.key=v1,v2,... (repeatable)")
-      ->expected(1)->take_all()->required();
+      ->expected(1)
+      ->take_all()
+      ->required();
 
-  o.boundary = app.add_subcommand("boundary", "flutter boundaries by time marching per Mach: the onset and the end of the limit-cycle band");
+  o.boundary = app.add_subcommand(
+      "boundary", "flutter boundaries by time marching per Mach: the onset and the end of the limit-cycle band");
   add_run_options(o.boundary);
   o.boundary->add_option("--vf", o.speeds, "search interval low,high of the speed index")->required();
   o.boundary->add_option("--mach", o.machs, "Mach numbers, comma-separated (default: the case's)");

@@ -16,8 +16,8 @@
 #include "run/version.hpp"
 #include "run/wait_policy.hpp"
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -43,14 +43,15 @@ void add_common(CLI::App& cmd, CommonOptions& o, bool with_overrides) {
   cmd.add_flag("-q,--quiet", o.quiet, "log warnings and errors only");
   // One value per occurrence, so that `--set a.b=1 case.toml` does not take the case as a value.
   cmd.add_option("--plugin-path", o.plugin_path, "directory searched for plugins before all others (repeatable)")
-      ->expected(1)->take_all();
+      ->expected(1)
+      ->take_all();
   if (with_overrides) {
     cmd.add_option("--set", o.overrides, "override a case value: table.key=value in TOML syntax (repeatable)")
-        ->expected(1)->take_all();
+        ->expected(1)
+        ->take_all();
     // Through the environment, which the plugins read (toolkit/memory_limit.hpp).
     cmd.add_option_function<double>(
-           "--memory-limit",
-           [](double gb) { setenv("SLOSHWING_MEMORY_LIMIT_GB", std::to_string(gb).c_str(), 1); },
+           "--memory-limit", [](double gb) { setenv("SLOSHWING_MEMORY_LIMIT_GB", std::to_string(gb).c_str(), 1); },
            "memory the plugins may plan to take [GB] (default: [simulation] memory_limit_gb, else the machine's)")
         ->check(CLI::PositiveNumber);
   }
@@ -105,10 +106,11 @@ void print_trial_steps(Scheduler& scheduler, const TimeGrid& grid, long trial_st
               double(iterations) / double(n));
   if (fuel_passes > 0) std::printf(", %.2f fuel passes per step", double(fuel_passes) / double(n));
   std::printf("\n");
-  std::printf("  rough run time %s (initialisation %s and %ld steps at that rate; the coupling iterations per step "
-              "change as the motion grows, outputs not counted)\n",
-              format_duration(initialisation + each * double(grid.steps)).c_str(), format_duration(initialisation).c_str(),
-              grid.steps);
+  std::printf(
+      "  rough run time %s (initialisation %s and %ld steps at that rate; the coupling iterations per step "
+      "change as the motion grows, outputs not counted)\n",
+      format_duration(initialisation + each * double(grid.steps)).c_str(), format_duration(initialisation).c_str(),
+      grid.steps);
 }
 
 int check_case(const std::string& case_path, const CommonOptions& o, long trial_steps) {
@@ -124,7 +126,8 @@ int check_case(const std::string& case_path, const CommonOptions& o, long trial_
     scheduler.check_time_step(grid.dt, scene->settings.simulation.step_where, scene->settings.simulation.step_key);
     std::printf("%s: valid\n", case_path.c_str());
     for (const auto& p : scene->plugins)
-      std::printf("  %-13s %s %s (%s)\n", role_name(p.role), p.name.c_str(), p.info.version.c_str(), p.info.path.c_str());
+      std::printf("  %-13s %s %s (%s)\n", role_name(p.role), p.name.c_str(), p.info.version.c_str(),
+                  p.info.path.c_str());
     std::printf("  time step %g s, %ld steps\n", grid.dt, grid.steps);
     for (const auto& p : scene->plugins)
       if (p.role == Role::fuel) std::printf("  fuel substeps per step %d\n", scheduler.fuel_substeps(grid.dt));
@@ -181,7 +184,8 @@ int main(int argc, char** argv) {
   add_common(*run, common, true);
 
   long trial_steps = 0;
-  auto* check = app.add_subcommand("check", "validate a case file and load its plugins; run nothing (unless --trial-steps)");
+  auto* check =
+      app.add_subcommand("check", "validate a case file and load its plugins; run nothing (unless --trial-steps)");
   check->add_option("CASE", case_path, "case file (TOML)")->required();
   check->add_option("--trial-steps", trial_steps, "run and time this many coupled steps, for a rough run time")
       ->check(CLI::PositiveNumber);
@@ -189,8 +193,9 @@ int main(int argc, char** argv) {
 
   long contract_steps = 6;
   auto* contract_command = app.add_subcommand(
-      "contract", "check every plugin of a case against the plugin contract: repeated trials, restart, 1 and 2 threads "
-                  "(exit 4 when a check fails)");
+      "contract",
+      "check every plugin of a case against the plugin contract: repeated trials, restart, 1 and 2 threads "
+      "(exit 4 when a check fails)");
   contract_command->add_option("CASE", case_path, "case file (TOML) whose scene uses the plugins to check")->required();
   contract_command->add_option("--steps", contract_steps, "coupled steps of each run (default 6)")
       ->check(CLI::Range(2L, 1000000L));
@@ -200,35 +205,50 @@ int main(int argc, char** argv) {
   add_common(*plugins, common, false);
   std::string keys_of;
   bool keys_markdown = false;
-  plugins->add_option("--keys", keys_of, "print the keys plugin NAME declares: name, type, default, range, unit, meaning")
+  plugins
+      ->add_option("--keys", keys_of, "print the keys plugin NAME declares: name, type, default, range, unit, meaning")
       ->type_name("NAME");
   plugins->add_flag("--markdown", keys_markdown, "with --keys: as the Markdown table of the README");
 
   flutter::FlutterOptions flutter_options;
-  auto* flutter = app.add_subcommand("flutter", "p-k flutter speed of a linear pitch-plunge section on Theodorsen's function");
+  auto* flutter =
+      app.add_subcommand("flutter", "p-k flutter speed of a linear pitch-plunge section on Theodorsen's function");
   flutter->add_option("CASE", flutter_options.case_path,
-                      "case file: its structure plugin (one that states a linear section, such as pitch_plunge) and [reference] give the section");
+                      "case file: its structure plugin (one that states a linear section, such as pitch_plunge) and "
+                      "[reference] give the section");
   flutter->add_option("--mass-ratio", flutter_options.mass_ratio, "mu (overrides the case's)");
   flutter->add_option("--xa", flutter_options.static_imbalance, "x_alpha (overrides the case's)");
   flutter->add_option("--ra2", flutter_options.radius_of_gyration_sq, "r_alpha^2 (overrides the case's)");
   flutter->add_option("--sigma", flutter_options.frequency_ratio, "w_h/w_alpha (overrides the case's)");
-  flutter->add_option("--a", flutter_options.elastic_axis, "elastic axis, semichords aft of mid-chord (overrides the case's)");
+  flutter->add_option("--a", flutter_options.elastic_axis,
+                      "elastic axis, semichords aft of mid-chord (overrides the case's)");
   flutter->add_option("--mach", flutter_options.mach, "Mach number (overrides [reference] mach)");
   flutter->add_option("--v-min", flutter_options.v_min, "lowest speed index V = U/(b w_alpha) (default 0)");
   flutter->add_option("--v-max", flutter_options.v_max, "highest speed index V (default 3 sqrt(mu))");
   flutter->add_option("--points", flutter_options.points, "speeds in the sweep (default 201)");
-  flutter->add_option("--theodorsen", flutter_options.theodorsen, "Theodorsen's function: exact or jones (R.T. Jones's approximation)")
+  flutter
+      ->add_option("--theodorsen", flutter_options.theodorsen,
+                   "Theodorsen's function: exact or jones (R.T. Jones's approximation)")
       ->check(CLI::IsMember({"exact", "jones"}));
-  flutter->add_option("--compressibility", flutter_options.compressibility, "none or prandtl_glauert (default when Mach > 0)")
+  flutter
+      ->add_option("--compressibility", flutter_options.compressibility,
+                   "none or prandtl_glauert (default when Mach > 0)")
       ->check(CLI::IsMember({"none", "prandtl_glauert"}));
   flutter->add_option("--csv", flutter_options.csv, "CSV of the sweep (default: flutter.csv in the output directory)");
-  flutter->add_option("--out", flutter_options.out_dir, "output directory (default output/<case name>, or output/flutter)");
+  flutter->add_option("--out", flutter_options.out_dir,
+                      "output directory (default output/<case name>, or output/flutter)");
   flutter->add_flag("--plot", flutter_options.plot, "plot damping and frequency against V with viz/plot_flutter.py");
-  flutter->add_option("--set", flutter_options.overrides, "override a case value: table.key=value in TOML syntax (repeatable)")
-      ->expected(1)->take_all();
+  flutter
+      ->add_option("--set", flutter_options.overrides,
+                   "override a case value: table.key=value in TOML syntax (repeatable)")
+      ->expected(1)
+      ->take_all();
   flutter->add_flag("-q,--quiet", common.quiet, "log warnings and errors only");
-  flutter->add_option("--plugin-path", flutter_options.plugin_path, "directory searched for plugins before all others (repeatable)")
-      ->expected(1)->take_all();
+  flutter
+      ->add_option("--plugin-path", flutter_options.plugin_path,
+                   "directory searched for plugins before all others (repeatable)")
+      ->expected(1)
+      ->take_all();
 
   cli::AnalysisCommands analysis_commands(app, common.quiet, common.verbose);
 

@@ -40,7 +40,8 @@ int print_plugin_keys(const PluginLoader& loader, const std::string& name, bool 
     std::printf("keys of %s plugin '%s' (%s):\n", role_name(info.role), name.c_str(), info.path.c_str());
     std::size_t width = 3;
     for (const KeyInfo& k : *keys) width = std::max(width, k.name.size());
-    std::printf("  %-*s  %-10s  %-14s  %-16s  %-7s  %s\n", int(width), "key", "type", "default", "range", "unit", "meaning");
+    std::printf("  %-*s  %-10s  %-14s  %-16s  %-7s  %s\n", int(width), "key", "type", "default", "range", "unit",
+                "meaning");
     for (const KeyInfo& k : *keys) {
       std::printf("  %-*s  %-10s  %-14s  %-16s  %-7s  %s\n", int(width), k.name.c_str(), k.type.c_str(),
                   k.default_value.empty() ? "required" : k.default_value.c_str(), k.range.c_str(), k.unit.c_str(),

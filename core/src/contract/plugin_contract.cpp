@@ -202,9 +202,7 @@ Reference run_reference(const ContractOptions& options, const Plan& plan) {
       if (s == plan.restart_step) r.restart = save_states(run, r.saved);
     }
     return r;
-  } catch (...) {
-    rethrow_from_core();
-  }
+  } catch (...) { rethrow_from_core(); }
 }
 
 // ---- repeated trial --------------------------------------------------------------------------
@@ -236,18 +234,14 @@ Verdicts repeat_trials(const Run& run) {
       const Loads second = m.model->advance(step);
       verdicts[i] = compare_trials(load_values(first), load_values(second));
       total += first;
-    } catch (const std::exception& e) {
-      verdicts[i] = fail(std::string("advance threw: ") + e.what());
-    }
+    } catch (const std::exception& e) { verdicts[i] = fail(std::string("advance threw: ") + e.what()); }
   }
   const std::size_t s = plugin_index(scene, Role::structure);
   try {
     const Motion first = scene.structure()->advance(c.t, dt, total);
     const Motion second = scene.structure()->advance(c.t, dt, total);
     verdicts[s] = compare_trials(motion_values(first), motion_values(second));
-  } catch (const std::exception& e) {
-    verdicts[s] = fail(std::string("advance threw: ") + e.what());
-  }
+  } catch (const std::exception& e) { verdicts[s] = fail(std::string("advance threw: ") + e.what()); }
   return verdicts;
 }
 
@@ -275,9 +269,7 @@ Verdicts check_repeated_trials(const ContractOptions& options, const Plan& plan,
                            " left a trace: at step " + std::to_string(plan.steps) + " " + d);
     }
     return verdicts;
-  } catch (...) {
-    rethrow_from_core();
-  }
+  } catch (...) { rethrow_from_core(); }
 }
 
 // ---- restart ---------------------------------------------------------------------------------
@@ -385,9 +377,7 @@ Verdicts check_restart(const ContractOptions& options, const Plan& plan, const R
     }
     compare_restored_steps(run, plan, reference, verdicts);
     return verdicts;
-  } catch (...) {
-    rethrow_from_core();
-  }
+  } catch (...) { rethrow_from_core(); }
 }
 
 // ---- thread count ----------------------------------------------------------------------------
@@ -413,9 +403,7 @@ std::vector<Values> run_on_threads(const ContractOptions& options, const Plan& p
   try {
     step_to(run, plan.steps);
     return snapshot(run);
-  } catch (...) {
-    rethrow_from_core();
-  }
+  } catch (...) { rethrow_from_core(); }
 }
 
 // A run on `threads` threads, or nothing with every passing verdict failed by what stopped it. The
@@ -494,9 +482,10 @@ ContractReport check_plugin_contract(const ContractOptions& options) {
 }
 
 void print_report(const ContractReport& report) {
-  std::printf("contract of %s: runs of %ld steps of %g s; repeated trials after step %ld, restart from step %ld, "
-              "1 thread against 2\n",
-              report.case_path.c_str(), report.steps, report.dt, report.trial_step, report.restart_step);
+  std::printf(
+      "contract of %s: runs of %ld steps of %g s; repeated trials after step %ld, restart from step %ld, "
+      "1 thread against 2\n",
+      report.case_path.c_str(), report.steps, report.dt, report.trial_step, report.restart_step);
   for (const auto& n : report.notes) std::printf("  note: %s\n", n.c_str());
   std::size_t checks = 0, failed = 0, notes = 0;
   for (const auto& p : report.plugins) {

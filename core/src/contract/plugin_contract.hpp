@@ -40,9 +40,9 @@ struct PluginResults {
 struct ContractReport {
   std::string case_path;
   double dt = 0;
-  long steps = 0;         // of each run
-  long trial_step = 0;    // committed steps before the repeated trials
-  long restart_step = 0;  // the step whose state the restart check saves
+  long steps = 0;                      // of each run
+  long trial_step = 0;                 // committed steps before the repeated trials
+  long restart_step = 0;               // the step whose state the restart check saves
   std::vector<std::string> notes;      // what the contract changed in the case's coupling, and why
   std::vector<PluginResults> plugins;  // in the scene's order, structure first
 

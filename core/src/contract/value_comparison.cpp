@@ -20,7 +20,8 @@ std::string number(double v) {
 }
 
 Values motion_values(const Motion& m) {
-  static constexpr std::array<const char*, Motion::size> names{"x", "y", "theta", "vx", "vy", "omega", "ax", "ay", "alpha"};
+  static constexpr std::array<const char*, Motion::size> names{"x",     "y",  "theta", "vx",   "vy",
+                                                               "omega", "ax", "ay",    "alpha"};
   const auto a = m.as_array();
   Values v;
   for (std::size_t i = 0; i < names.size(); ++i) v[std::string("motion.") + names[i]] = a[i];
@@ -29,11 +30,12 @@ Values motion_values(const Motion& m) {
 
 Values load_values(const Loads& l) { return {{"loads.fx", l.fx}, {"loads.fy", l.fy}, {"loads.mz", l.mz}}; }
 
-std::string first_difference(const Values& expected, const Values& got, Tolerance tol, const std::string& expected_label,
-                             const std::string& got_label) {
+std::string first_difference(const Values& expected, const Values& got, Tolerance tol,
+                             const std::string& expected_label, const std::string& got_label) {
   for (const auto& [name, value] : expected) {
     const auto it = got.find(name);
-    if (it == got.end()) return name + ": given by the " + expected_label + " run, missing from the " + got_label + " one";
+    if (it == got.end())
+      return name + ": given by the " + expected_label + " run, missing from the " + got_label + " one";
     if (agree(value, it->second, tol)) continue;
     const double scale = std::max(std::abs(value), std::abs(it->second));
     return name + ": " + got_label + " " + number(it->second) + ", " + expected_label + " " + number(value) +
@@ -41,7 +43,8 @@ std::string first_difference(const Values& expected, const Values& got, Toleranc
   }
   for (const auto& [name, value] : got)
     if (!expected.count(name))
-      return name + " = " + number(value) + ": given by the " + got_label + " run only, not by the " + expected_label + " one";
+      return name + " = " + number(value) + ": given by the " + got_label + " run only, not by the " + expected_label +
+             " one";
   return {};
 }
 

@@ -47,7 +47,7 @@ Values load_values(const Loads& l);
 
 // The first value in which `got` differs from `expected` beyond `tol`, described with the runs'
 // labels ("cl: restored 0.1, uninterrupted 0.2, relative difference 0.5"); empty when they agree.
-std::string first_difference(const Values& expected, const Values& got, Tolerance tol, const std::string& expected_label,
-                             const std::string& got_label);
+std::string first_difference(const Values& expected, const Values& got, Tolerance tol,
+                             const std::string& expected_label, const std::string& got_label);
 
 }  // namespace sloshwing::contract

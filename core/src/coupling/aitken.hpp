@@ -11,8 +11,8 @@ class Aitken : public Acceleration {
  public:
   Aitken(double factor, bool carry_over) : factor_(factor), carry_over_(carry_over) {}
   void restart() override;
-  MotionVector next(const MotionVector& g, const MotionVector& r, const MotionVector& residual, const MotionVector& scale,
-                    bool first) override;
+  MotionVector next(const MotionVector& g, const MotionVector& r, const MotionVector& residual,
+                    const MotionVector& scale, bool first) override;
   void forget_previous() override { have_previous_ = false; }
   void end_step() override;
   double omega() const override { return omega_; }

@@ -57,7 +57,10 @@ std::string ConvergenceMeasure::worst_group() const {
   std::string name;
   for (std::size_t i = 0; i < last_.size(); ++i) {
     const double ratio = last_[i] <= absolute_ ? 0 : (first_[i] > 0 ? last_[i] / first_[i] : INFINITY);
-    if (ratio > worst) { worst = ratio; name = names_[i]; }
+    if (ratio > worst) {
+      worst = ratio;
+      name = names_[i];
+    }
   }
   return name;
 }

@@ -13,8 +13,8 @@ class IqnIls : public Acceleration {
  public:
   IqnIls(double first_factor, int reuse_steps) : factor_(first_factor), reuse_steps_(reuse_steps) {}
   void restart() override;
-  MotionVector next(const MotionVector& g, const MotionVector& r, const MotionVector& residual, const MotionVector& scale,
-                    bool first) override;
+  MotionVector next(const MotionVector& g, const MotionVector& r, const MotionVector& residual,
+                    const MotionVector& scale, bool first) override;
   void forget_previous() override { have_previous_ = false; }
   void end_step() override;
   // [steps, columns of each step (newest first)..., then per column its 9 V and 9 W values].

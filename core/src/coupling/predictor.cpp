@@ -7,9 +7,7 @@ namespace sloshwing {
 Motion extrapolate_motion(const Motion& c, double dt, Predictor kind) {
   Motion p = c;
   switch (kind) {
-    case Predictor::constant:
-      p.ax = p.ay = p.alpha = 0;
-      return p;
+    case Predictor::constant: p.ax = p.ay = p.alpha = 0; return p;
     case Predictor::linear:
       p.x += dt * c.vx;
       p.y += dt * c.vy;
@@ -25,8 +23,7 @@ Motion extrapolate_motion(const Motion& c, double dt, Predictor kind) {
       p.omega += dt * c.alpha;
       return p;
     }
-    case Predictor::structure:
-      break;
+    case Predictor::structure: break;
   }
   throw std::logic_error("extrapolate_motion: the structure predictor needs the structure");
 }

@@ -25,9 +25,7 @@ template <class F>
 decltype(auto) attributed_to(const std::string& by, F&& f) {
   try {
     return f();
-  } catch (const RunStopped&) {
-    throw;
-  } catch (const Unstable& e) {
+  } catch (const RunStopped&) { throw; } catch (const Unstable& e) {
     throw RunStopped(by, e.what());
   }
 }

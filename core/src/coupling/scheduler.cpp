@@ -46,13 +46,11 @@ void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<
     // (nested parallelism is off), so two models share the cores instead of each taking both in
     // turn. An exception on either thread is carried out and rethrown here.
     std::vector<std::exception_ptr> failures(models_.size());
-#pragma omp parallel for num_threads(static_cast<int>(models_.size())) schedule(static, 1)
+#pragma omp parallel for num_threads(static_cast <int>(models_.size())) schedule(static, 1)
     for (std::size_t i = 0; i < models_.size(); ++i) {
       try {
         advance(i);
-      } catch (...) {
-        failures[i] = std::current_exception();
-      }
+      } catch (...) { failures[i] = std::current_exception(); }
     }
     for (const auto& f : failures)
       if (f) std::rethrow_exception(f);
@@ -64,8 +62,13 @@ void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<
 
 Scheduler::Scheduler(std::shared_ptr<Structure> structure, std::string structure_name,
                      std::vector<CoupledLoadModel> models, CouplingSettings settings, const Log& log)
-    : structure_(std::move(structure)), structure_name_(std::move(structure_name)), models_(std::move(models)),
-      settings_(settings), log_(log), relaxation_(settings), convergence_(settings.tolerance, settings.absolute_tolerance) {
+    : structure_(std::move(structure)),
+      structure_name_(std::move(structure_name)),
+      models_(std::move(models)),
+      settings_(settings),
+      log_(log),
+      relaxation_(settings),
+      convergence_(settings.tolerance, settings.absolute_tolerance) {
   cost_.models.assign(models_.size(), 0.0);
   cost_.side_by_side = settings_.load_models_side_by_side && models_.size() > 1;
   std::vector<std::string> names;
@@ -133,7 +136,8 @@ void Scheduler::resume(const CommittedState& state) {
     if (!b) continue;
     const std::size_t n = FuelBetweenPasses::kStateSize;
     if (at + n > state.fuel_estimates.size() ||
-        !b->set_state(std::vector<double>(state.fuel_estimates.begin() + long(at), state.fuel_estimates.begin() + long(at + n))))
+        !b->set_state(
+            std::vector<double>(state.fuel_estimates.begin() + long(at), state.fuel_estimates.begin() + long(at + n))))
       throw InputError("the restart file's fuel estimates (/fuel_estimates) do not fit the case's fuels");
     at += n;
   }
@@ -144,7 +148,8 @@ void Scheduler::resume(const CommittedState& state) {
 std::vector<double> Scheduler::measured_quantities(std::size_t i, const Loads& loads) const {
   // A fuel estimated between its passes is measured by its loads: what a pass must confirm is the
   // estimate the structure moved under (its own quantities do not change between passes).
-  if (between_passes_[i] || settings_.measure == ConvergenceMeasureKind::interface) return {loads.fx, loads.fy, loads.mz};
+  if (between_passes_[i] || settings_.measure == ConvergenceMeasureKind::interface)
+    return {loads.fx, loads.fy, loads.mz};
   return models_[i].model->convergence_quantities();
 }
 
@@ -168,8 +173,8 @@ int Scheduler::fuel_substeps(double dt) const {
 void Scheduler::check_time_step(double dt, const SourceLocation& where, const std::string& key) const {
   auto refuse = [&](const std::string& who, double limit, double used) {
     std::ostringstream s;
-    s << who << " allows a time step of at most " << limit << " s at the initial state, but the case uses "
-      << used << " s; reduce the time step";
+    s << who << " allows a time step of at most " << limit << " s at the initial state, but the case uses " << used
+      << " s; reduce the time step";
     throw InputError(where, key, s.str());
   };
   if (dt > structure_->stable_dt()) refuse("structure plugin '" + structure_name_ + "'", structure_->stable_dt(), dt);
@@ -187,15 +192,17 @@ void Scheduler::check_time_step(double dt, const SourceLocation& where, const st
 }
 
 Motion Scheduler::predict(double dt) {
-  if (settings_.predictor != Predictor::structure) return extrapolate_motion(committed_.motion, dt, settings_.predictor);
+  if (settings_.predictor != Predictor::structure)
+    return extrapolate_motion(committed_.motion, dt, settings_.predictor);
   // A trial of the structure like those of the iterations: the first iteration's advance replaces it.
   const Loads loads = extrapolate_loads(total_loads(), committed_.previous_loads);
   const auto start = std::chrono::steady_clock::now();
   const Motion guess = attributed_to("structure", [&] { return structure_->advance(committed_.t, dt, loads); });
   cost_.structure += seconds_since(start);
   if (!guess.finite())
-    throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
-                   std::to_string(committed_.t + dt) + " under the predicted loads " + describe(loads));
+    throw RunStopped("structure", "structure plugin '" + structure_name_ +
+                                      "' gave a non-finite motion at t = " + std::to_string(committed_.t + dt) +
+                                      " under the predicted loads " + describe(loads));
   return guess;
 }
 
@@ -210,8 +217,9 @@ StepReport Scheduler::step(double dt) {
   convergence_.restart();
   // Without iterations the load models see the end-of-step motion at once: a prescribed structure
   // knows it without loads; a structure alone needs no guess.
-  Motion guess = iterate ? predict(dt)
-                 : structure_->prescribed() ? structure_->advance(t, dt, Loads{}) : committed_.motion;
+  Motion guess = iterate                    ? predict(dt)
+                 : structure_->prescribed() ? structure_->advance(t, dt, Loads{})
+                                            : committed_.motion;
   Motion result;
   std::vector<Loads> loads(models_.size());
   std::vector<std::vector<double>> previous_quantities = committed_.model_quantities;
@@ -246,8 +254,8 @@ StepReport Scheduler::step(double dt) {
         if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
       }
       if (!loads[i].finite())
-        throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
-                       " (" + describe(loads[i]) + ")");
+        throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) + " (" +
+                                                describe(loads[i]) + ")");
       total += loads[i];
       auto q = measured_quantities(i, loads[i]);
       quantity_changes.push_back(difference(q, previous_quantities[i], m.who()));
@@ -259,7 +267,7 @@ StepReport Scheduler::step(double dt) {
     cost_.structure += seconds_since(structure_start);
     if (!result.finite())
       throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
-                     std::to_string(t + dt) + " under loads " + describe(total));
+                                        std::to_string(t + dt) + " under loads " + describe(total));
     report.iterations = k;
     if (!iterate) break;
 
@@ -283,7 +291,8 @@ StepReport Scheduler::step(double dt) {
       s << "step " << committed_.step + 1 << " (t = " << t + dt << " s) did not converge in " << k
         << " iterations: residual " << report.residual << " (" << convergence_.worst_group() << "), tolerance "
         << settings_.tolerance;
-      if (settings_.fail_on_max_iterations) throw RunStopped("coupling", s.str() + "; [coupling] on_max_iterations = \"error\"");
+      if (settings_.fail_on_max_iterations)
+        throw RunStopped("coupling", s.str() + "; [coupling] on_max_iterations = \"error\"");
       log_.warn(s.str());
       break;
     }

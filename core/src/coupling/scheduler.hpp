@@ -55,7 +55,7 @@ struct CommittedState {
   Motion motion;
   std::vector<Loads> model_loads;  // one per load model, in order
   std::vector<std::vector<double>> model_quantities;
-  double relaxation = 0;           // Aitken factor the next step starts from (0: the case's)
+  double relaxation = 0;                   // Aitken factor the next step starts from (0: the case's)
   std::vector<double> relaxation_columns;  // IQN-ILS columns kept for the next steps (Relaxation::saved_columns)
   // What each fuel's estimate between passes carries (FuelBetweenPasses::state, concatenated in
   // the models' order; empty without fuel_in_iterations = "rigid_inertia").

@@ -10,9 +10,7 @@ std::complex<double> theodorsen(double k, TheodorsenModel model) {
   return model == TheodorsenModel::jones ? theodorsen_jones(k) : theodorsen_exact(k);
 }
 
-const char* theodorsen_model_name(TheodorsenModel model) {
-  return model == TheodorsenModel::jones ? "jones" : "exact";
-}
+const char* theodorsen_model_name(TheodorsenModel model) { return model == TheodorsenModel::jones ? "jones" : "exact"; }
 
 const char* compressibility_name(Compressibility c) {
   return c == Compressibility::prandtl_glauert ? "prandtl_glauert" : "none";
@@ -20,8 +18,7 @@ const char* compressibility_name(Compressibility c) {
 
 double prandtl_glauert_beta(const AeroOptions& aero) {
   if (aero.compressibility == Compressibility::none) return 1.0;
-  if (!(aero.mach >= 0 && aero.mach < 1))
-    throw std::invalid_argument("Prandtl-Glauert needs a Mach number in [0, 1)");
+  if (!(aero.mach >= 0 && aero.mach < 1)) throw std::invalid_argument("Prandtl-Glauert needs a Mach number in [0, 1)");
   return std::sqrt(1.0 - aero.mach * aero.mach);
 }
 
@@ -48,8 +45,8 @@ Eigen::Matrix2cd aerodynamic_matrix(double a, double k, const AeroOptions& aero)
   return q;
 }
 
-Eigen::Matrix2cd aerodynamic_stiffness(const TypicalSection& section, const AeroOptions& aero,
-                                       double speed_index, double k) {
+Eigen::Matrix2cd aerodynamic_stiffness(const TypicalSection& section, const AeroOptions& aero, double speed_index,
+                                       double k) {
   const double scale =
       section.structure.aero_force_factor * speed_index * speed_index / (section.mass_ratio() * std::numbers::pi);
   return scale * aerodynamic_matrix(section.elastic_axis, k, aero);

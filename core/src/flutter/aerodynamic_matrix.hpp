@@ -52,7 +52,7 @@ std::complex<double> circulatory_lag(double k, const AeroOptions& aero);
 Eigen::Matrix2cd aerodynamic_matrix(double elastic_axis, double k, const AeroOptions& aero);
 
 // f_s V^2 / (mu pi) Q(k): the aerodynamic forces of the non-dimensional equations, per unit q.
-Eigen::Matrix2cd aerodynamic_stiffness(const TypicalSection& section, const AeroOptions& aero,
-                                       double speed_index, double k);
+Eigen::Matrix2cd aerodynamic_stiffness(const TypicalSection& section, const AeroOptions& aero, double speed_index,
+                                       double k);
 
 }  // namespace sloshwing::flutter

@@ -26,12 +26,12 @@ FlutterProblem read_flutter_problem(CaseFile c, const std::vector<std::filesyste
     problem.section.structure = scene->structure()->linear_section();
   } catch (const NotProvided&) {
     const Params& table = *scene->settings.roles.front().table;
-    throw InputError(table.where("plugin"), "[structure] plugin",
-                     "sloshwing flutter analyses a structure that states its equations as a linear pitch-plunge section "
-                     "(Structure::linear_section, as pitch_plunge does); " + structure.who() + " does not");
-  } catch (const std::exception& e) {
-    throw PluginError(structure.who() + " failed in linear_section: " + e.what());
-  }
+    throw InputError(
+        table.where("plugin"), "[structure] plugin",
+        "sloshwing flutter analyses a structure that states its equations as a linear pitch-plunge section "
+        "(Structure::linear_section, as pitch_plunge does); " +
+            structure.who() + " does not");
+  } catch (const std::exception& e) { throw PluginError(structure.who() + " failed in linear_section: " + e.what()); }
   return problem;
 }
 

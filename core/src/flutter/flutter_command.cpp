@@ -42,9 +42,10 @@ CaseFile flutter_case(const FlutterOptions& o) {
   // Without a case, unit scales: the non-dimensional analysis does not depend on them, but the
   // pitch_plunge plugin needs a semichord, a density and a frequency to be configured.
   CaseFile c = o.case_path ? read_case_file(*o.case_path)
-                           : parse_case_text("[reference]\nsemichord = 1.0\ndensity = 1.0\n"
-                                             "[structure]\nplugin = \"pitch_plunge\"\nomega_alpha = 1.0\n",
-                                             command_line.file);
+                           : parse_case_text(
+                                 "[reference]\nsemichord = 1.0\ndensity = 1.0\n"
+                                 "[structure]\nplugin = \"pitch_plunge\"\nomega_alpha = 1.0\n",
+                                 command_line.file);
   for (const auto& assignment : o.overrides) apply_override(c, assignment);
   for (const SectionOption& s : section_options(o)) {
     if (s.value) {
@@ -62,7 +63,8 @@ AeroOptions aero_options(const FlutterOptions& o, double mach) {
   aero.theodorsen = o.theodorsen == "jones" ? TheodorsenModel::jones : TheodorsenModel::exact;
   aero.mach = mach;
   const std::string compressibility = o.compressibility.value_or(mach > 0 ? "prandtl_glauert" : "none");
-  aero.compressibility = compressibility == "prandtl_glauert" ? Compressibility::prandtl_glauert : Compressibility::none;
+  aero.compressibility =
+      compressibility == "prandtl_glauert" ? Compressibility::prandtl_glauert : Compressibility::none;
   if (mach > 0 && aero.compressibility == Compressibility::none)
     spdlog::warn("Mach {} is not used: --compressibility none gives incompressible loads", mach);
   return aero;
@@ -71,15 +73,14 @@ AeroOptions aero_options(const FlutterOptions& o, double mach) {
 std::vector<double> sweep_speeds(const FlutterOptions& o, const TypicalSection& section) {
   const double v_max = o.v_max.value_or(default_speeds(section).back());  // --v-max widens it
   if (!(o.v_min >= 0) || !std::isfinite(o.v_min)) throw InputError(command_line, "--v-min", "must be >= 0");
-  if (!(v_max > o.v_min) || !std::isfinite(v_max))
-    throw InputError(command_line, "--v-max", "must exceed --v-min");
+  if (!(v_max > o.v_min) || !std::isfinite(v_max)) throw InputError(command_line, "--v-max", "must exceed --v-min");
   if (o.points < 2 || o.points > 1000000) throw InputError(command_line, "--points", "must be in [2, 1000000]");
   return speed_range(o.v_min, v_max, o.points);
 }
 
 fs::path csv_path(const FlutterOptions& o) {
   if (o.csv) return *o.csv;
-  const fs::path dir = o.out_dir ? fs::path(*o.out_dir)
+  const fs::path dir = o.out_dir     ? fs::path(*o.out_dir)
                        : o.case_path ? fs::path("output") / fs::path(*o.case_path).stem()
                                      : fs::path("output") / "flutter";
   return dir / "flutter.csv";

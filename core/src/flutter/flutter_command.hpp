@@ -12,7 +12,7 @@ namespace sloshwing::flutter {
 
 struct FlutterOptions {
   std::optional<std::string> case_path;
-  std::vector<std::string> overrides;  // --set table.key=value, applied to the case first
+  std::vector<std::string> overrides;              // --set table.key=value, applied to the case first
   std::vector<std::filesystem::path> plugin_path;  // --plugin-path, searched before all others
   // The section: [structure] mass_ratio, static_imbalance, radius_of_gyration_sq, frequency_ratio
   // and [reference] elastic_axis, mach.
@@ -20,10 +20,10 @@ struct FlutterOptions {
   double v_min = 0;
   std::optional<double> v_max;  // default 3 sqrt(mu): V_f up to 3
   int points = 201;
-  std::string theodorsen = "exact";         // "exact" or "jones"
+  std::string theodorsen = "exact";            // "exact" or "jones"
   std::optional<std::string> compressibility;  // "none" or "prandtl_glauert"; default: the latter when mach > 0
-  std::optional<std::string> csv;           // default <out>/flutter.csv
-  std::optional<std::string> out_dir;       // default output/<case name>, or output/flutter without a case
+  std::optional<std::string> csv;              // default <out>/flutter.csv
+  std::optional<std::string> out_dir;          // default output/<case name>, or output/flutter without a case
   bool plot = false;
 };
 

@@ -1,7 +1,7 @@
 #include "flutter/flutter_plot.hpp"
 
-#include "viz/viz_scripts.hpp"
 #include "sweep/sweep_grid.hpp"
+#include "viz/viz_scripts.hpp"
 
 namespace sloshwing::flutter {
 

@@ -43,8 +43,8 @@ ModeRoot refine(const TypicalSection& section, const AeroOptions& aero, Bracket 
 
 }  // namespace
 
-std::optional<FlutterPoint> find_flutter(const TypicalSection& section, const AeroOptions& aero,
-                                         const PkResult& sweep, double tolerance) {
+std::optional<FlutterPoint> find_flutter(const TypicalSection& section, const AeroOptions& aero, const PkResult& sweep,
+                                         double tolerance) {
   std::optional<FlutterPoint> lowest;
   for (int m = 0; m < mode_count; ++m) {
     const auto bracket = first_crossing(sweep, m);

@@ -19,8 +19,8 @@ struct FlutterPoint {
 // Bisection to a bracket narrower than `tolerance` in V; the point reported is its middle.
 // Brackets start at a speed > 0: at V = 0 an undamped structure has zero damping, not positive.
 // Empty when no mode goes unstable within the sweep.
-std::optional<FlutterPoint> find_flutter(const TypicalSection& section, const AeroOptions& aero,
-                                         const PkResult& sweep, double tolerance = 1e-6);
+std::optional<FlutterPoint> find_flutter(const TypicalSection& section, const AeroOptions& aero, const PkResult& sweep,
+                                         double tolerance = 1e-6);
 
 // The default sweep of `sloshwing flutter`: 201 speeds from 0 to V_f = 3 (V = 3 sqrt(mu)), beyond
 // Isogai's case A (2.37) and most typical sections.

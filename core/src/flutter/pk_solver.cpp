@@ -53,8 +53,8 @@ Roots aeroelastic_roots(const TypicalSection& section, const AeroOptions& aero, 
   return quadratic_roots(s.mass, s.damping, effective);
 }
 
-Eigen::Matrix2cd flutter_matrix(const TypicalSection& section, const AeroOptions& aero, double speed_index,
-                                double k, std::complex<double> p) {
+Eigen::Matrix2cd flutter_matrix(const TypicalSection& section, const AeroOptions& aero, double speed_index, double k,
+                                std::complex<double> p) {
   const StructuralMatrices s = structural_matrices(section);
   const Eigen::Matrix2cd structure = (p * p) * s.mass.cast<std::complex<double>>() +
                                      p * s.damping.cast<std::complex<double>>() +

@@ -46,12 +46,12 @@ struct PkResult {
 
 // The four roots of det[p^2 M + p C + f_s K - f_s V^2/(mu pi) Q(k)] = 0 at fixed k.
 std::array<std::complex<double>, 2 * mode_count> aeroelastic_roots(const TypicalSection& section,
-                                                                   const AeroOptions& aero,
-                                                                   double speed_index, double k);
+                                                                   const AeroOptions& aero, double speed_index,
+                                                                   double k);
 
 // The matrix of that determinant at one p, to check a root: it is singular at every p-k root.
-Eigen::Matrix2cd flutter_matrix(const TypicalSection& section, const AeroOptions& aero, double speed_index,
-                                double k, std::complex<double> p);
+Eigen::Matrix2cd flutter_matrix(const TypicalSection& section, const AeroOptions& aero, double speed_index, double k,
+                                std::complex<double> p);
 
 // The structure alone (V = 0), with Im p >= 0, lowest frequency first.
 ModeRoots wind_off_modes(const TypicalSection& section);

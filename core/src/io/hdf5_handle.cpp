@@ -15,11 +15,11 @@ std::string take_hdf5_message() {
     auto* out = static_cast<std::string*>(data);
     if (n == 0 && err) {
       try {
-        if (err->desc && *err->desc) *out = err->desc;
-        else if (err->func_name) *out = std::string("failure in ") + err->func_name;
-      } catch (...) {
-        return -1;
-      }
+        if (err->desc && *err->desc)
+          *out = err->desc;
+        else if (err->func_name)
+          *out = std::string("failure in ") + err->func_name;
+      } catch (...) { return -1; }
     }
     return 0;
   };
@@ -52,53 +52,44 @@ std::vector<hsize_t> dims_of(hid_t space, const std::string& object, const std::
   return dims;
 }
 
-void write_1d(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, std::size_t n,
-              const void* values) {
+void write_1d(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, std::size_t n, const void* values) {
   const std::string object = where(loc, name), file = file_name_of(loc);
   const hsize_t dims[1] = {static_cast<hsize_t>(n)};
-  Handle space = checked(H5Screate_simple(1, dims, nullptr), H5Sclose, "cannot create the dataspace of",
-                         object, file);
-  Handle dset = checked(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                                   H5P_DEFAULT),
+  Handle space = checked(H5Screate_simple(1, dims, nullptr), H5Sclose, "cannot create the dataspace of", object, file);
+  Handle dset = checked(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                         H5Dclose, "cannot create dataset", object, file);
-  if (n > 0) check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values),
-                   "cannot write dataset", object, file);
+  if (n > 0)
+    check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values), "cannot write dataset", object, file);
 }
 
 // Opens a 1-D dataset of the given type class and returns it with its length.
-Handle open_1d(hid_t loc, const std::string& name, H5T_class_t type_class, const char* type_text,
-               hsize_t& n) {
+Handle open_1d(hid_t loc, const std::string& name, H5T_class_t type_class, const char* type_text, hsize_t& n) {
   const std::string object = where(loc, name), file = file_name_of(loc);
   Handle dset = open_dataset(loc, name);
   Handle type = checked(H5Dget_type(dset.get()), H5Tclose, "cannot get the type of dataset", object, file);
   if (H5Tget_class(type.get()) != type_class)
-    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " +
-                             type_text);
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " + type_text);
   Handle space = dataspace_of(dset.get());
   const auto dims = dims_of(space.get(), object, file);
   if (dims.size() != 1)
-    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' has rank " +
-                             std::to_string(dims.size()) + ", expected a 1-D array");
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' has rank " + std::to_string(dims.size()) +
+                    ", expected a 1-D array");
   n = dims[0];
   return dset;
 }
 
 template <class T>
-T read_scalar_as(hid_t loc, const std::string& name, hid_t mem_type, H5T_class_t type_class,
-                 const char* type_text) {
+T read_scalar_as(hid_t loc, const std::string& name, hid_t mem_type, H5T_class_t type_class, const char* type_text) {
   const std::string object = where(loc, name), file = file_name_of(loc);
   Handle dset = open_dataset(loc, name);
   Handle type = checked(H5Dget_type(dset.get()), H5Tclose, "cannot get the type of dataset", object, file);
   if (H5Tget_class(type.get()) != type_class)
-    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " +
-                             type_text);
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold " + type_text);
   Handle space = dataspace_of(dset.get());
   if (H5Sget_simple_extent_npoints(space.get()) != 1)
-    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file +
-                             "' does not hold exactly one value");
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold exactly one value");
   T value{};
-  check(H5Dread(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), "cannot read dataset",
-        object, file);
+  check(H5Dread(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), "cannot read dataset", object, file);
   return value;
 }
 
@@ -106,11 +97,9 @@ template <class T>
 void write_scalar_as(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, T value) {
   const std::string object = where(loc, name), file = file_name_of(loc);
   Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "cannot create the dataspace of", object, file);
-  Handle dset = checked(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                                   H5P_DEFAULT),
+  Handle dset = checked(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                         H5Dclose, "cannot create dataset", object, file);
-  check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), "cannot write dataset",
-        object, file);
+  check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), "cannot write dataset", object, file);
 }
 
 }  // namespace
@@ -184,8 +173,8 @@ Handle unlocked_access(const std::string& file) {
 Handle create_file(const std::filesystem::path& path) {
   silence_hdf5_errors();
   const Handle fapl = unlocked_access(path.string());
-  return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
-                 "cannot create file", "/", path.string());
+  return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose, "cannot create file", "/",
+                 path.string());
 }
 
 Handle open_file(const std::filesystem::path& path, bool writable) {
@@ -214,8 +203,8 @@ void flush_file(hid_t file) {
 
 Handle create_group(hid_t loc, const std::string& name) {
   const std::string object = where(loc, name), file = file_name_of(loc);
-  return checked(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                 "cannot create group", object, file);
+  return checked(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "cannot create group",
+                 object, file);
 }
 
 Handle open_group(hid_t loc, const std::string& name) {
@@ -237,9 +226,7 @@ template <class Info>
 herr_t collect_name(hid_t, const char* name, const Info*, void* data) {
   try {
     static_cast<std::vector<std::string>*>(data)->emplace_back(name);
-  } catch (...) {
-    return -1;
-  }
+  } catch (...) { return -1; }
   return 0;
 }
 }  // namespace
@@ -277,14 +264,13 @@ std::vector<std::string> attribute_names(hid_t obj) {
 void write_string_attribute(hid_t obj, const std::string& name, const std::string& value) {
   const std::string object = object_name_of(obj), file = file_name_of(obj);
   const std::string what = "attribute '" + name + "' of";
-  if (attribute_exists(obj, name))
-    check(H5Adelete(obj, name.c_str()), "cannot replace " + what, object, file);
+  if (attribute_exists(obj, name)) check(H5Adelete(obj, name.c_str()), "cannot replace " + what, object, file);
   Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "cannot make the string type of " + what, object, file);
   check(H5Tset_size(type.get(), H5T_VARIABLE), "cannot make the string type of " + what, object, file);
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "cannot make the string type of " + what, object, file);
   Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "cannot make the dataspace of " + what, object, file);
-  Handle attr = checked(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        H5Aclose, "cannot create " + what, object, file);
+  Handle attr = checked(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                        "cannot create " + what, object, file);
   const char* text = value.c_str();
   check(H5Awrite(attr.get(), type.get(), &text), "cannot write " + what, object, file);
 }
@@ -292,17 +278,17 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
 void write_double_attribute(hid_t obj, const std::string& name, double value) {
   const std::string object = object_name_of(obj), file = file_name_of(obj);
   const std::string what = "attribute '" + name + "' of";
-  if (attribute_exists(obj, name))
-    check(H5Adelete(obj, name.c_str()), "cannot replace " + what, object, file);
+  if (attribute_exists(obj, name)) check(H5Adelete(obj, name.c_str()), "cannot replace " + what, object, file);
   Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "cannot make the dataspace of " + what, object, file);
-  Handle attr = checked(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        H5Aclose, "cannot create " + what, object, file);
+  Handle attr = checked(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                        "cannot create " + what, object, file);
   check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "cannot write " + what, object, file);
 }
 
 void delete_attribute(hid_t obj, const std::string& name) {
   if (!attribute_exists(obj, name)) return;
-  check(H5Adelete(obj, name.c_str()), "cannot delete attribute '" + name + "' of", object_name_of(obj), file_name_of(obj));
+  check(H5Adelete(obj, name.c_str()), "cannot delete attribute '" + name + "' of", object_name_of(obj),
+        file_name_of(obj));
 }
 
 double read_double_attribute(hid_t obj, const std::string& name) {
@@ -323,15 +309,13 @@ std::string read_string_attribute(hid_t obj, const std::string& name) {
     throw Hdf5Error("HDF5: " + what + " '" + object + "' in file '" + file + "' is not a string");
   Handle space = checked(H5Aget_space(attr.get()), H5Sclose, "cannot get the dataspace of " + what, object, file);
   if (H5Sget_simple_extent_npoints(space.get()) != 1)
-    throw Hdf5Error("HDF5: " + what + " '" + object + "' in file '" + file +
-                             "' is not a single string");
+    throw Hdf5Error("HDF5: " + what + " '" + object + "' in file '" + file + "' is not a single string");
   const htri_t variable = H5Tis_variable_str(ftype.get());
   if (variable < 0) throw_hdf5_error("cannot get the type of " + what, object, file);
   if (variable > 0) {
     Handle mtype = checked(H5Tcopy(H5T_C_S1), H5Tclose, "cannot make a string type for " + what, object, file);
     check(H5Tset_size(mtype.get(), H5T_VARIABLE), "cannot make a string type for " + what, object, file);
-    check(H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get())), "cannot make a string type for " + what, object,
-          file);
+    check(H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get())), "cannot make a string type for " + what, object, file);
     char* text = nullptr;
     check(H5Aread(attr.get(), mtype.get(), &text), "cannot read " + what, object, file);
     std::string value = text ? text : "";
@@ -369,8 +353,8 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name) {
   std::vector<double> values(static_cast<std::size_t>(n));
   const std::string object = where(loc, name), file = file_name_of(loc);
   if (n > 0)
-    check(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          "cannot read dataset", object, file);
+    check(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "cannot read dataset",
+          object, file);
   return values;
 }
 
@@ -380,8 +364,7 @@ std::vector<double> read_column(hid_t loc, const std::string& name, hsize_t colu
   Handle space = dataspace_of(dset.get());
   const auto dims = dims_of(space.get(), object, file);
   if (dims.size() != 2 || column >= dims[1])
-    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' has no column " +
-                             std::to_string(column));
+    throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' has no column " + std::to_string(column));
   std::vector<double> all(static_cast<std::size_t>(dims[0] * dims[1]));
   if (!all.empty())
     check(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data()), "cannot read dataset",
@@ -397,8 +380,8 @@ std::vector<std::int64_t> read_int64s(hid_t loc, const std::string& name) {
   std::vector<std::int64_t> values(static_cast<std::size_t>(n));
   const std::string object = where(loc, name), file = file_name_of(loc);
   if (n > 0)
-    check(H5Dread(dset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          "cannot read dataset", object, file);
+    check(H5Dread(dset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "cannot read dataset",
+          object, file);
   return values;
 }
 
@@ -420,27 +403,26 @@ std::int64_t read_int64_scalar(hid_t loc, const std::string& name) {
 
 // ---- extendible row datasets --------------------------------------------------------------------
 
-Handle create_extendible(hid_t loc, const std::string& name, hid_t file_type, hsize_t columns,
-                         hsize_t chunk_rows) {
+Handle create_extendible(hid_t loc, const std::string& name, hid_t file_type, hsize_t columns, hsize_t chunk_rows) {
   const std::string object = where(loc, name), file = file_name_of(loc);
   const int rank = columns > 0 ? 2 : 1;
   const hsize_t dims[2] = {0, columns};
   const hsize_t maxdims[2] = {H5S_UNLIMITED, columns};
   const hsize_t chunk[2] = {chunk_rows > 0 ? chunk_rows : 1, columns};
-  Handle space = checked(H5Screate_simple(rank, dims, maxdims), H5Sclose, "cannot create the dataspace of",
-                         object, file);
+  Handle space =
+      checked(H5Screate_simple(rank, dims, maxdims), H5Sclose, "cannot create the dataspace of", object, file);
   Handle dcpl = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot create the properties of", object, file);
   check(H5Pset_chunk(dcpl.get(), rank, chunk), "cannot set the chunk size of", object, file);
-  return checked(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                 H5Dclose, "cannot create dataset", object, file);
+  return checked(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose,
+                 "cannot create dataset", object, file);
 }
 
 hsize_t row_count(hid_t dataset) {
   Handle space = dataspace_of(dataset);
   const auto dims = dims_of(space.get(), object_name_of(dataset), file_name_of(dataset));
   if (dims.empty())
-    throw Hdf5Error("HDF5: dataset '" + object_name_of(dataset) + "' in file '" +
-                             file_name_of(dataset) + "' is a scalar, expected rows");
+    throw Hdf5Error("HDF5: dataset '" + object_name_of(dataset) + "' in file '" + file_name_of(dataset) +
+                    "' is a scalar, expected rows");
   return dims[0];
 }
 
@@ -466,8 +448,8 @@ void write_rows(hid_t dataset, hid_t mem_type, hsize_t first, hsize_t rows, cons
   if (dims.empty() || dims.size() > 2)
     throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' is not a 1-D or 2-D array");
   if (first > dims[0])
-    throw Hdf5Error("HDF5: cannot write row " + std::to_string(first) + " of dataset '" + object +
-                             "' in file '" + file + "', which has " + std::to_string(dims[0]) + " rows");
+    throw Hdf5Error("HDF5: cannot write row " + std::to_string(first) + " of dataset '" + object + "' in file '" +
+                    file + "', which has " + std::to_string(dims[0]) + " rows");
   if (rows == 0) return;
   if (first + rows > dims[0]) {
     dims[0] = first + rows;
@@ -481,8 +463,8 @@ void write_rows(hid_t dataset, hid_t mem_type, hsize_t first, hsize_t rows, cons
         "cannot select rows of dataset", object, file);
   Handle memspace = checked(H5Screate_simple(rank, count, nullptr), H5Sclose,
                             "cannot create a memory dataspace for dataset", object, file);
-  check(H5Dwrite(dataset, mem_type, memspace.get(), space.get(), H5P_DEFAULT, values), "cannot write dataset",
-        object, file);
+  check(H5Dwrite(dataset, mem_type, memspace.get(), space.get(), H5P_DEFAULT, values), "cannot write dataset", object,
+        file);
 }
 
 void append_rows(hid_t dataset, hid_t mem_type, hsize_t rows, const void* values) {

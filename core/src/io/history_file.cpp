@@ -193,7 +193,8 @@ struct HistoryFile::Impl {
                                      [&](const Profile& p) { return p.role == role && p.name == name; });
         if (it == profiles.end())
           throw std::runtime_error(where() + ": the profiles of step " + std::to_string(row.step) + " have '" + name +
-                                   "' of role '" + role + "', which the first profile row did not have; a plugin "
+                                   "' of role '" + role +
+                                   "', which the first profile row did not have; a plugin "
                                    "must report the same profiles at every output step");
         if (values.size() != it->length)
           throw std::runtime_error(where() + ": profile '" + name + "' of role '" + role + "' has " +
@@ -216,7 +217,8 @@ struct HistoryFile::Impl {
         Handle history = open_group(file.get(), "history");
         Handle group = link_exists(history.get(), "scalars") ? open_group(history.get(), "scalars")
                                                              : create_group(history.get(), "scalars");
-        Handle role_group = link_exists(group.get(), role) ? open_group(group.get(), role) : create_group(group.get(), role);
+        Handle role_group =
+            link_exists(group.get(), role) ? open_group(group.get(), role) : create_group(group.get(), role);
         Handle d = create_extendible(role_group.get(), name, H5T_IEEE_F64LE);
         const std::vector<double> before(static_cast<std::size_t>(rows), nan);
         if (rows > 0) write_rows(d.get(), H5T_NATIVE_DOUBLE, 0, static_cast<hsize_t>(rows), before.data());
@@ -230,7 +232,8 @@ struct HistoryFile::Impl {
       const bool known = std::any_of(loads.begin(), loads.end(), [&](const auto& c) { return c.first == role; });
       if (!known)
         throw std::runtime_error(where() + ": the row of step " + std::to_string(row.step) + " has loads of role '" +
-                                 role + "', which the first row did not have; the first row fixes the load roles "
+                                 role +
+                                 "', which the first row did not have; the first row fixes the load roles "
                                  "of the history");
     }
     for (const auto& [role, names] : row.scalars)
@@ -238,8 +241,9 @@ struct HistoryFile::Impl {
         const bool known = std::any_of(scalars.begin(), scalars.end(),
                                        [&](const Scalar& c) { return c.role == role && c.name == name; });
         if (!known)
-          throw std::runtime_error(where() + ": the row of step " + std::to_string(row.step) + " has scalar '" +
-                                   name + "' of role '" + role + "', which the first row did not have; a plugin "
+          throw std::runtime_error(where() + ": the row of step " + std::to_string(row.step) + " has scalar '" + name +
+                                   "' of role '" + role +
+                                   "', which the first row did not have; a plugin "
                                    "must report the same scalar names at every step");
       }
   }
@@ -282,7 +286,8 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
     write_string_attribute(root.get(), "case_text", info.case_text);
     write_string_attribute(root.get(), "case_path", info.case_path);
     write_string_attribute(root.get(), "sloshwing_version", info.sloshwing_version);
-    if (std::isfinite(info.reference_period)) write_double_attribute(root.get(), "reference_period", info.reference_period);
+    if (std::isfinite(info.reference_period))
+      write_double_attribute(root.get(), "reference_period", info.reference_period);
   }
   {
     Handle parameters = create_group(file, "parameters");
@@ -321,8 +326,7 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
       throw InputError(where + " is not a sloshwing history file (no attribute format = \"" +
                        std::string(history_format) + "\" on '/')");
   }
-  if (!link_exists(file, "history"))
-    throw Hdf5Error(where + " has no group '/history'");
+  if (!link_exists(file, "history")) throw Hdf5Error(where + " has no group '/history'");
   Handle history = open_group(file, "history");
   // A partial history (a restart into a directory without one) holds the steps from first_step on.
   const long first_step = attribute_exists(history.get(), "first_step")
@@ -439,8 +443,9 @@ std::optional<StopRecord> read_stop_record(hid_t history_group) {
   r.by = read_string_attribute(history_group, stopped_by_attribute);
   if (attribute_exists(history_group, stop_reason_attribute))
     r.reason = read_string_attribute(history_group, stop_reason_attribute);
-  r.time = attribute_exists(history_group, stop_time_attribute) ? read_double_attribute(history_group, stop_time_attribute)
-                                                                 : std::numeric_limits<double>::quiet_NaN();
+  r.time = attribute_exists(history_group, stop_time_attribute)
+               ? read_double_attribute(history_group, stop_time_attribute)
+               : std::numeric_limits<double>::quiet_NaN();
   return r;
 }
 

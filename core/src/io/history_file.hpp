@@ -84,9 +84,9 @@ struct RunInfo {
   std::string case_path;
   std::map<std::string, std::string> plugins;  // role -> "name version path"
   std::string sloshwing_version;
-  double reference_period = 0;                 // [s]; NaN when the structure has none
-  std::map<std::string, double> parameters;    // "<role>.<name>" -> value
-  long first_step = 0;                         // the first row's step; > 0 marks a partial history
+  double reference_period = 0;               // [s]; NaN when the structure has none
+  std::map<std::string, double> parameters;  // "<role>.<name>" -> value
+  long first_step = 0;                       // the first row's step; > 0 marks a partial history
 };
 
 struct HistoryRow {

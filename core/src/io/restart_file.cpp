@@ -91,8 +91,8 @@ void write_contents(hid_t file, const RestartData& data, const std::filesystem::
 Loads read_loads(hid_t loc, const std::string& name, const std::filesystem::path& path) {
   const auto v = read_doubles(loc, name);
   if (v.size() != 3)
-    throw Hdf5Error("restart file '" + path.string() + "': dataset '" + name + "' has " +
-                             std::to_string(v.size()) + " values, expected 3 (fx fy mz)");
+    throw Hdf5Error("restart file '" + path.string() + "': dataset '" + name + "' has " + std::to_string(v.size()) +
+                    " values, expected 3 (fx fy mz)");
   return {v[0], v[1], v[2]};
 }
 
@@ -141,8 +141,7 @@ RestartData read_restart_contents(const std::filesystem::path& path) {
   {
     const auto m = read_doubles(f, "motion");
     if (m.size() != Motion::size)
-      throw Hdf5Error(where + ": dataset '/motion' has " + std::to_string(m.size()) +
-                               " values, expected 9");
+      throw Hdf5Error(where + ": dataset '/motion' has " + std::to_string(m.size()) + " values, expected 9");
     std::array<double, Motion::size> a{};
     std::copy(m.begin(), m.end(), a.begin());
     data.motion = Motion::from_array(a);
@@ -187,8 +186,8 @@ void check_restart_plugins(const RestartData& data, const std::map<std::string, 
       throw InputError(where + " was written with plugin '" + name + "' as role '" + role +
                        "', which the case does not have");
     if (it->second != name)
-      throw InputError(where + " was written with plugin '" + name + "' as role '" + role +
-                       "', but the case uses '" + it->second + "'");
+      throw InputError(where + " was written with plugin '" + name + "' as role '" + role + "', but the case uses '" +
+                       it->second + "'");
   }
   for (const auto& [role, name] : current)
     if (!data.plugins.count(role))

@@ -39,13 +39,13 @@ inline constexpr const char* restart_format = "sloshwing-restart-1";
 struct RestartData {
   long step = 0;
   double t = 0;
-  sloshwing::Motion motion;                              // committed structural motion
-  sloshwing::Loads loads;                                // committed total loads
-  std::map<std::string, sloshwing::Loads> role_loads;    // committed loads per load-model role
-  std::map<std::string, sloshwing::StateStore> states;   // role -> plugin state
-  std::map<std::string, std::string> plugins;            // role -> plugin name (see check_restart_plugins)
+  sloshwing::Motion motion;                             // committed structural motion
+  sloshwing::Loads loads;                               // committed total loads
+  std::map<std::string, sloshwing::Loads> role_loads;   // committed loads per load-model role
+  std::map<std::string, sloshwing::StateStore> states;  // role -> plugin state
+  std::map<std::string, std::string> plugins;           // role -> plugin name (see check_restart_plugins)
   std::string case_text;
-  double relaxation = 0;   // the coupling's carried Aitken factor (0: none; absent in older files)
+  double relaxation = 0;                   // the coupling's carried Aitken factor (0: none; absent in older files)
   std::vector<double> relaxation_columns;  // IQN-ILS columns kept (empty: none)
   std::vector<double> fuel_estimates;      // the fuels' estimates between passes (empty: none)
   // Total loads of the step before the committed one (the structure predictor's second point).

@@ -49,8 +49,7 @@ void check_cell(const std::string& series, std::size_t i, CellShape shape, std::
     case CellShape::polygon: ok = n >= 3; break;
     case CellShape::quad: ok = n == 4; break;
     default:
-      fail(series, "cell " + std::to_string(i) + " has unknown shape " +
-                       std::to_string(static_cast<int>(shape)));
+      fail(series, "cell " + std::to_string(i) + " has unknown shape " + std::to_string(static_cast<int>(shape)));
   }
   if (!ok)
     fail(series, "cell " + std::to_string(i) + " (VTK type " + std::to_string(static_cast<int>(shape)) +
@@ -61,9 +60,9 @@ void check_topology(const std::string& series, const Dataset& d) {
   const auto& off = d.offsets;
   if (off.size() != d.shapes.size() + 1 || off.front() != 0 ||
       off.back() != static_cast<std::int64_t>(d.connectivity.size()))
-    fail(series, "offsets do not match shapes and connectivity (" + std::to_string(off.size()) +
-                     " offsets, " + std::to_string(d.shapes.size()) + " cells, " +
-                     std::to_string(d.connectivity.size()) + " connectivity entries)");
+    fail(series, "offsets do not match shapes and connectivity (" + std::to_string(off.size()) + " offsets, " +
+                     std::to_string(d.shapes.size()) + " cells, " + std::to_string(d.connectivity.size()) +
+                     " connectivity entries)");
   for (std::size_t i = 0; i < d.shapes.size(); ++i) {
     if (off[i + 1] < off[i]) fail(series, "offsets decrease at cell " + std::to_string(i));
     check_cell(series, i, d.shapes[i], off[i + 1] - off[i]);
@@ -78,21 +77,20 @@ void check_topology(const std::string& series, const Dataset& d) {
 }
 
 // `order[t]` is the source tuple of output tuple t (polydata regroups its cells).
-void add_arrays(const std::string& series, const char* kind, const std::vector<FieldArray>& arrays,
-                std::size_t count, const std::vector<std::size_t>* order, vtkDataSetAttributes* out) {
+void add_arrays(const std::string& series, const char* kind, const std::vector<FieldArray>& arrays, std::size_t count,
+                const std::vector<std::size_t>* order, vtkDataSetAttributes* out) {
   std::set<std::string> names;
   for (const FieldArray& a : arrays) {
     if (a.name.empty()) fail(series, std::string(kind) + " array without a name");
     // Same-named arrays would shadow each other in every reader.
     if (!names.insert(a.name).second) fail(series, std::string(kind) + " array '" + a.name + "' given twice");
     if (a.components < 1)
-      fail(series, std::string(kind) + " array '" + a.name + "' has " + std::to_string(a.components) +
-                       " components");
+      fail(series, std::string(kind) + " array '" + a.name + "' has " + std::to_string(a.components) + " components");
     const std::size_t nc = static_cast<std::size_t>(a.components);
     if (a.values.size() != nc * count)
       fail(series, std::string(kind) + " array '" + a.name + "' has " + std::to_string(a.values.size()) +
-                       " values, expected " + std::to_string(nc) + " components x " + std::to_string(count) +
-                       " = " + std::to_string(nc * count));
+                       " values, expected " + std::to_string(nc) + " components x " + std::to_string(count) + " = " +
+                       std::to_string(nc * count));
     vtkNew<vtkDoubleArray> arr;
     arr->SetName(a.name.c_str());
     arr->SetNumberOfComponents(a.components);
@@ -295,8 +293,8 @@ void VtkSeriesWriter::resume_at(double time) {
       const bool ok = xml_attribute(element, "timestep", t_text) && xml_attribute(element, "file", file) &&
                       std::from_chars(t_text.data(), t_text.data() + t_text.size(), t).ec == std::errc();
       // A broken collection is not silently dropped: it would lose the earlier run's history.
-      if (!ok) throw std::runtime_error("VTK output: cannot parse " + path.string() + " near offset " +
-                                        std::to_string(pos));
+      if (!ok)
+        throw std::runtime_error("VTK output: cannot parse " + path.string() + " near offset " + std::to_string(pos));
       if (!(t > time + 1e-12 * std::max(std::abs(time), std::abs(t)))) kept.push_back({t, file});
       if (end == std::string::npos) break;
       pos = end;

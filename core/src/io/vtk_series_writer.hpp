@@ -43,7 +43,7 @@ class VtkSeriesWriter : public sloshwing::FieldSink {
   std::string prefix_;
   long step_ = -1;
   double time_ = 0;
-  bool added_ = false;  // resume_at() after add() would drop snapshots of this run
+  bool added_ = false;                                // resume_at() after add() would drop snapshots of this run
   std::map<std::string, std::vector<Entry>> series_;  // key: "<prefix>_<series>"
 };
 

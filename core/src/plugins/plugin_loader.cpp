@@ -31,7 +31,8 @@ bool valid_name(const std::string& name) {
 std::string handshake_problem(const sloshwing_handshake& h, const std::string& expected_name) {
   const sloshwing_handshake ours = make_handshake(Role::structure, "", "");
   auto mismatch = [](const std::string& what, const std::string& theirs, const std::string& mine) {
-    return what + " differs: plugin has " + theirs + ", this core has " + mine + "; rebuild the plugin against this SDK";
+    return what + " differs: plugin has " + theirs + ", this core has " + mine +
+           "; rebuild the plugin against this SDK";
   };
   if (h.sdk_major != ours.sdk_major || h.sdk_minor != ours.sdk_minor)
     return mismatch("SDK version", std::to_string(h.sdk_major) + "." + std::to_string(h.sdk_minor),
@@ -51,8 +52,7 @@ std::string handshake_problem(const sloshwing_handshake& h, const std::string& e
 
 std::string name_from_file(const fs::path& p) {
   const std::string f = p.filename().string();
-  if (f.rfind(prefix, 0) != 0 || f.size() <= std::string(prefix).size() + 3 ||
-      f.compare(f.size() - 3, 3, suffix) != 0)
+  if (f.rfind(prefix, 0) != 0 || f.size() <= std::string(prefix).size() + 3 || f.compare(f.size() - 3, 3, suffix) != 0)
     return "";
   return f.substr(std::string(prefix).size(), f.size() - std::string(prefix).size() - 3);
 }
@@ -111,7 +111,7 @@ std::vector<fs::path> PluginLoader::standard_search_path(const std::vector<fs::p
     }
   }
   const fs::path exe_dir = fs::path(boost::dll::program_location().string()).parent_path();
-  path.push_back(exe_dir.parent_path() / "plugins");                 // build tree: bin/ and plugins/
+  path.push_back(exe_dir.parent_path() / "plugins");                        // build tree: bin/ and plugins/
   path.push_back(exe_dir.parent_path() / "lib" / "sloshwing" / "plugins");  // install tree
   // Keep the first of duplicate directories so that the order stays the user's.
   std::vector<fs::path> unique;
@@ -145,7 +145,8 @@ std::vector<PluginInfo> PluginLoader::discover() const {
 
 std::shared_ptr<Plugin> PluginLoader::create(const std::string& name, Role role) const {
   if (!valid_name(name))
-    throw PluginError("'" + name + "' is not a plugin name: a name is lower-case letters, digits and '_' "
+    throw PluginError("'" + name +
+                      "' is not a plugin name: a name is lower-case letters, digits and '_' "
                       "(not a path; put directories on the plugin search path instead)");
   fs::path file;
   for (const auto& dir : search_path_) {
@@ -163,8 +164,8 @@ std::shared_ptr<Plugin> PluginLoader::create(const std::string& name, Role role)
       if (info.problem.empty() && info.role == role) available.push_back(info.name);
     }
     throw PluginError("plugin '" + name + "' not found" + detail::did_you_mean(name, names) +
-                      ". Searched: " + detail::join(dirs) + ". Available " + role_name(role) + " plugins: " +
-                      (available.empty() ? "none" : detail::join(available)));
+                      ". Searched: " + detail::join(dirs) + ". Available " + role_name(role) +
+                      " plugins: " + (available.empty() ? "none" : detail::join(available)));
   }
   Opened o = open(file, name);
   // "plugin 'foo' (/dir/libsloshwing_foo.so)": every failure from here on names the file, so that
@@ -179,9 +180,7 @@ std::shared_ptr<Plugin> PluginLoader::create(const std::string& name, Role role)
   Plugin* raw = nullptr;
   try {
     raw = create_fn();
-  } catch (const std::exception& e) {
-    throw PluginError(who + " failed to start: " + e.what());
-  } catch (...) {
+  } catch (const std::exception& e) { throw PluginError(who + " failed to start: " + e.what()); } catch (...) {
     throw PluginError(who + " failed to start (unknown exception)");
   }
   if (!raw) throw PluginError(who + " made no object");

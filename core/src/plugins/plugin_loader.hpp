@@ -8,8 +8,8 @@
 #include <sloshwing/keys.hpp>
 
 #include <filesystem>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 

@@ -9,7 +9,7 @@ void setup_console_logging(Verbosity verbosity) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   console->set_pattern("%^%l%$: %v");
   auto logger = std::make_shared<spdlog::logger>("sloshwing", console);
-  const auto level = verbosity == Verbosity::quiet   ? spdlog::level::warn
+  const auto level = verbosity == Verbosity::quiet     ? spdlog::level::warn
                      : verbosity == Verbosity::verbose ? spdlog::level::debug
                                                        : spdlog::level::info;
   console->set_level(level);

@@ -2,11 +2,11 @@
 
 #include <sloshwing/errors.hpp>
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 namespace sloshwing {
 
@@ -22,7 +22,8 @@ OutputLock::OutputLock(const std::filesystem::path& dir) {
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
     fd_ = -1;
-    throw InputError(dir.string() + ": another sloshwing run is writing into this output directory; wait for it to "
+    throw InputError(dir.string() +
+                     ": another sloshwing run is writing into this output directory; wait for it to "
                      "end or give another one with --out");
   }
 }

@@ -2,8 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace sloshwing {
 
@@ -11,14 +11,20 @@ std::string format_duration(double seconds) {
   if (!(seconds >= 0) || seconds > 1e8) return "?";
   const long s = static_cast<long>(seconds + 0.5);
   char buffer[32];
-  if (s >= 3600) std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  else std::snprintf(buffer, sizeof buffer, "%ld:%02ld", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else
+    std::snprintf(buffer, sizeof buffer, "%ld:%02ld", s / 60, s % 60);
   return buffer;
 }
 
 Progress::Progress(long first_step, long last_step, bool enabled)
-    : first_(first_step), last_(last_step), enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0),
-      start_(Clock::now()), last_draw_(start_) {}
+    : first_(first_step),
+      last_(last_step),
+      enabled_(enabled),
+      terminal_(isatty(STDERR_FILENO) != 0),
+      start_(Clock::now()),
+      last_draw_(start_) {}
 
 void Progress::update(long step, double t, int iterations) {
   ++steps_;
@@ -38,8 +44,8 @@ void Progress::update(long step, double t, int iterations) {
     const int width = 30, filled = static_cast<int>(fraction * width);
     std::string bar(filled, '#');
     bar.resize(width, '.');
-    std::fprintf(stderr, "\r[%s] %3.0f%% step %ld/%ld t=%.4g s  %.1f it/step  ETA %s   ", bar.c_str(),
-                 100 * fraction, step, last_, t, mean_iterations, format_duration(eta).c_str());
+    std::fprintf(stderr, "\r[%s] %3.0f%% step %ld/%ld t=%.4g s  %.1f it/step  ETA %s   ", bar.c_str(), 100 * fraction,
+                 step, last_, t, mean_iterations, format_duration(eta).c_str());
     std::fflush(stderr);
     drawn_ = true;
   } else {

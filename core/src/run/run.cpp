@@ -3,8 +3,8 @@
 #include "coupling/run_stopped.hpp"
 #include "io/history_file.hpp"
 #include "io/restart_file.hpp"
-#include "plugins/plugin_exceptions.hpp"
 #include "io/vtk_series_writer.hpp"
+#include "plugins/plugin_exceptions.hpp"
 #include "run/output_lock.hpp"
 #include "run/progress.hpp"
 #include "run/version.hpp"
@@ -48,22 +48,22 @@ class RunOutputs {
       return;
     }
     if (resume_rows)
-      spdlog::warn("{} has no history.h5 to continue: the new history.h5 is partial, its first row is step {}, after "
-                   "the restart step {} (not the initial state; its /history attribute first_step = {} says so). Give "
-                   "--out the directory of the run the restart file comes from to continue its whole history",
-                   dir_.string(), *resume_rows, *resume_rows - 1, *resume_rows);
+      spdlog::warn(
+          "{} has no history.h5 to continue: the new history.h5 is partial, its first row is step {}, after "
+          "the restart step {} (not the initial state; its /history attribute first_step = {} says so). Give "
+          "--out the directory of the run the restart file comes from to continue its whole history",
+          dir_.string(), *resume_rows, *resume_rows - 1, *resume_rows);
     io::RunInfo info;
     info.case_text = scene_.case_file.text;
     info.case_path = fs::absolute(scene_.case_file.path).string();
     info.sloshwing_version = sloshwing_version();
-    for (const auto& p : scene_.plugins) info.plugins[role_name(p.role)] = p.name + " " + p.info.version + " " + p.info.path.string();
+    for (const auto& p : scene_.plugins)
+      info.plugins[role_name(p.role)] = p.name + " " + p.info.version + " " + p.info.path.string();
     info.parameters = parameters;
     if (resume_rows) info.first_step = *resume_rows;
     try {
       info.reference_period = scene_.structure()->reference_period();
-    } catch (const NotProvided&) {
-      info.reference_period = NAN;
-    }
+    } catch (const NotProvided&) { info.reference_period = NAN; }
     history_.emplace(io::HistoryFile::create(file, info));
     if (resume_rows) vtk_.resume_at(scheduler_.committed().t);
   }
@@ -148,13 +148,13 @@ void restore(const io::RestartData& data, Scene& scene, Scheduler& scheduler, co
     } catch (const NotProvided& e) {
       throw InputError(SourceLocation{file.string(), 0}, "", p.who() + " cannot restart: " + e.what());
     } catch (const std::out_of_range&) {
-      throw InputError(SourceLocation{file.string(), 0}, "", "has no state for role '" + std::string(role_name(p.role)) + "'");
+      throw InputError(SourceLocation{file.string(), 0}, "",
+                       "has no state for role '" + std::string(role_name(p.role)) + "'");
     } catch (const std::exception& e) {
       // InputError or std::invalid_argument by the SDK's contract: a state that does not fit the
       // case (another particle count, another grid), which the plugin cannot know the file of.
       if (!dynamic_cast<const InputError*>(&e) && !dynamic_cast<const std::invalid_argument*>(&e)) throw;
-      throw InputError(SourceLocation{file.string(), 0}, "",
-                       "does not fit the case's " + p.who() + ": " + e.what());
+      throw InputError(SourceLocation{file.string(), 0}, "", "does not fit the case's " + p.who() + ": " + e.what());
     }
   }
   scheduler.resume(committed_state(data, scheduler));
@@ -167,11 +167,13 @@ void log_cost(const Scheduler& scheduler) {
   if (!(c.total > 0)) return;
   std::string parts;
   for (std::size_t i = 0; i < c.models.size(); ++i)
-    parts += fmt::format("{} {} {:.1f} %, ", role_name(scheduler.models()[i].role), scheduler.models()[i].name, 100 * c.models[i] / c.total);
+    parts += fmt::format("{} {} {:.1f} %, ", role_name(scheduler.models()[i].role), scheduler.models()[i].name,
+                         100 * c.models[i] / c.total);
   const double rest = c.total - c.load_models - c.structure;
-  spdlog::info("time in the coupled steps ({}): {}structure {:.1f} %, coupling {:.1f} %{}", format_duration(c.total), parts,
-               100 * c.structure / c.total, 100 * rest / c.total,
-               c.side_by_side ? fmt::format(" (the load models side by side: {:.1f} % together)", 100 * c.load_models / c.total)
+  spdlog::info("time in the coupled steps ({}): {}structure {:.1f} %, coupling {:.1f} %{}", format_duration(c.total),
+               parts, 100 * c.structure / c.total, 100 * rest / c.total,
+               c.side_by_side
+                   ? fmt::format(" (the load models side by side: {:.1f} % together)", 100 * c.load_models / c.total)
                    : std::string());
 }
 
@@ -200,7 +202,6 @@ std::map<std::string, double> scene_parameters(const Scene& scene) {
   return out;
 }
 
-
 TimeGrid resolve_time_grid(const SimulationSettings& s, const Structure& structure) {
   TimeGrid g;
   const bool needs_period = s.steps_per_period || s.periods;
@@ -208,12 +209,11 @@ TimeGrid resolve_time_grid(const SimulationSettings& s, const Structure& structu
   if (needs_period) {
     try {
       period = structure.reference_period();
-    } catch (const NotProvided& e) {
-      throw InputError(s.period_where, s.period_key, e.what());
-    }
+    } catch (const NotProvided& e) { throw InputError(s.period_where, s.period_key, e.what()); }
   }
   g.dt = s.dt ? *s.dt : period / double(*s.steps_per_period);
-  if (s.steps) g.steps = *s.steps;
+  if (s.steps)
+    g.steps = *s.steps;
   else {
     const double end = s.end_time ? *s.end_time : *s.periods * period;
     // Round to the nearest whole step unless that is clearly short of the end time.
@@ -300,9 +300,10 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
     spdlog::info("stopped: {} steps in {}, {:.2f} coupling iterations per step", summary.steps, format_duration(wall),
                  summary.steps ? double(iterations) / double(summary.steps) : 0.0);
     log_cost(scheduler);
-    throw Unstable(fmt::format("run stopped at step {} (t = {} s): {}\nthe history up to step {} and the last good "
-                               "VTK snapshot are in {}",
-                               c.step + 1, c.t, e.what(), c.step, summary.output_dir.string()));
+    throw Unstable(
+        fmt::format("run stopped at step {} (t = {} s): {}\nthe history up to step {} and the last good "
+                    "VTK snapshot are in {}",
+                    c.step + 1, c.t, e.what(), c.step, summary.output_dir.string()));
   }
   progress.finish();
   summary.not_converged = scheduler.steps_not_converged();

@@ -20,8 +20,8 @@ struct RunOptions {
 
 struct RunSummary {
   std::filesystem::path output_dir;
-  long steps = 0;            // steps taken by this run
-  long not_converged = 0;    // steps that reached max_iterations
+  long steps = 0;          // steps taken by this run
+  long not_converged = 0;  // steps that reached max_iterations
   double mean_iterations = 0;
   double wall_seconds = 0;
 };

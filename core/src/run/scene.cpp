@@ -49,9 +49,7 @@ void hand_fuel_to_structure(Scene& scene) {
     if (p.role != Role::fuel) continue;
     try {
       fuel.push_back(std::dynamic_pointer_cast<Fuel>(p.object)->mass_at_rest());
-    } catch (const NotProvided&) {
-      fuel.push_back(MassProperties{NAN, 0, 0, 0, 0});
-    }
+    } catch (const NotProvided&) { fuel.push_back(MassProperties{NAN, 0, 0, 0, 0}); }
   }
   scene.fuel_at_rest = fuel;
   const LoadedPlugin& s = scene.plugins.front();
@@ -112,16 +110,14 @@ void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::st
     object->configure(*selection.table, context);
   } catch (const InputError& e) {
     throw InputError(e);  // a core-made copy: the plugin's object must not outlive its library
-  } catch (const std::exception& e) {
-    throw PluginError(who + " failed in configure: " + e.what());
-  } catch (...) {
+  } catch (const std::exception& e) { throw PluginError(who + " failed in configure: " + e.what()); } catch (...) {
     throw PluginError(who + " failed in configure (unknown exception)");
   }
   // The sub-tables of the role's other plugins hold their settings for a swap of the plugin line.
   for (const auto& [key, entry] : selection.table->entries())
     if (const auto other = infos.find(key); other != infos.end() && key != selection.plugin &&
-                                              other->second.role == selection.role &&
-                                              std::holds_alternative<std::shared_ptr<Params>>(entry.value))
+                                            other->second.role == selection.role &&
+                                            std::holds_alternative<std::shared_ptr<Params>>(entry.value))
       selection.table->set_aside(key);
   selection.table->reject_unused(who);
   check_keys_declared(found, selection, who);

@@ -19,8 +19,8 @@ namespace sloshwing {
 
 struct SceneOptions {
   std::filesystem::path case_path;
-  std::vector<std::string> overrides;                // "table.key=value"
-  std::vector<std::filesystem::path> plugin_path;    // searched before all others
+  std::vector<std::string> overrides;              // "table.key=value"
+  std::vector<std::filesystem::path> plugin_path;  // searched before all others
 };
 
 struct LoadedPlugin {

@@ -33,7 +33,9 @@ bool past_onset(const RunVerdict& r) { return is_stopped(r) || off_the_growth_cu
 bool narrow(double lo, double hi, double tolerance) { return hi - lo <= tolerance * std::abs(hi); }
 
 // Zero of the line through (lo, g_lo) and (hi, g_hi).
-double false_position(double lo, double g_lo, double hi, double g_hi) { return (lo * g_hi - hi * g_lo) / (g_hi - g_lo); }
+double false_position(double lo, double g_lo, double hi, double g_hi) {
+  return (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+}
 
 }  // namespace
 
@@ -105,7 +107,8 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
   b.found = true;
   b.speed = off_the_growth_curve(*hi) ? 0.5 * (lo->speed + hi->speed)
                                       : false_position(lo->speed, lo->growth, hi->speed, hi->growth);
-  b.frequency = off_the_growth_curve(*hi) || std::abs(hi->growth) < std::abs(lo->growth) ? hi->frequency : lo->frequency;
+  b.frequency =
+      off_the_growth_curve(*hi) || std::abs(hi->growth) < std::abs(lo->growth) ? hi->frequency : lo->frequency;
   if (is_stopped(*hi)) b.rests_on_stopped = true;
 
   // The band's end: between the highest limit cycle below the lowest growing run and that run.
@@ -216,7 +219,8 @@ std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const Boundary
       const int code = run_point_in(run, p, dir);
       if (!(code == 0 || code == 3)) {
         RunVerdict failed;
-        failed.problem = "the run ended with exit code " + std::to_string(code) + "; see " + (dir / "console.log").string();
+        failed.problem =
+            "the run ended with exit code " + std::to_string(code) + "; see " + (dir / "console.log").string();
         failed.growth = NAN;
         return failed;
       }

@@ -28,11 +28,11 @@ namespace sloshwing::sweep {
 struct BoundaryOptions {
   std::string speed_key = "structure.speed_index";
   std::string mach_key = "reference.mach";
-  std::vector<double> machs;                    // empty: the case's own Mach number only
-  double speed_low = 0, speed_high = 0;         // the search interval
-  int scan_points = 5;                          // coarse scan to bracket the crossings
-  double tolerance = 1e-3;                      // relative width of the final brackets
-  int max_evaluations = 30;                     // per Mach number, both boundaries together
+  std::vector<double> machs;             // empty: the case's own Mach number only
+  double speed_low = 0, speed_high = 0;  // the search interval
+  int scan_points = 5;                   // coarse scan to bracket the crossings
+  double tolerance = 1e-3;               // relative width of the final brackets
+  int max_evaluations = 30;              // per Mach number, both boundaries together
   std::string quantity = "structure/alpha";
   // "table.key=value", e.g. structure.initial_alpha_rate=0.06: every run that is bounded or grows
   // slowly (its log change over the window below slow_growth_log_change) is run again from this
@@ -46,13 +46,13 @@ struct RunVerdict {
   double speed = 0;
   analysis::ResponseKind kind = analysis::ResponseKind::undetermined;
   analysis::CycleShape shape = analysis::CycleShape::none;
-  double growth = 0;     // [1/s]
-  double frequency = 0;  // [rad/s]
-  double amplitude = 0;  // at the end of the record
-  double peak = 0;       // largest excursion after the transient
+  double growth = 0;           // [1/s]
+  double frequency = 0;        // [rad/s]
+  double amplitude = 0;        // at the end of the record
+  double peak = 0;             // largest excursion after the transient
   double envelope_period = 0;  // when beating, else 0
-  std::string problem;   // why undetermined; for a stopped run, where and why it stopped
-  double log_change = 0; // the growth over the record's window (growth x its duration)
+  std::string problem;         // why undetermined; for a stopped run, where and why it stopped
+  double log_change = 0;       // the growth over the record's window (growth x its duration)
   // With a high start: the verdict of both starts ("limit-cycle", "bistable", ...; empty when the
   // run needed no second start) and the limit cycle's amplitude band (NaN when none).
   std::string both_starts;
@@ -70,7 +70,7 @@ struct BoundaryPoint {
   double frequency = 0;           // of the response nearest the onset [rad/s]
   bool rests_on_stopped = false;  // an end of the onset's or the band's final bracket is a stopped run
   int evaluations = 0;
-  std::vector<RunVerdict> runs;   // in evaluation order
+  std::vector<RunVerdict> runs;  // in evaluation order
 };
 
 using RunAt = std::function<RunVerdict(double speed)>;

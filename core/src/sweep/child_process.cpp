@@ -2,14 +2,14 @@
 
 #include <boost/dll/runtime_symbol_info.hpp>
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/wait.h>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 extern char** environ;
@@ -38,7 +38,8 @@ std::vector<std::string> child_environment() {
 
 std::filesystem::path path_of_rebuilt(std::string reported) {
   const std::string deleted = " (deleted)";
-  if (reported.size() > deleted.size() && reported.compare(reported.size() - deleted.size(), deleted.size(), deleted) == 0)
+  if (reported.size() > deleted.size() &&
+      reported.compare(reported.size() - deleted.size(), deleted.size(), deleted) == 0)
     reported.resize(reported.size() - deleted.size());
   return reported;
 }

@@ -21,9 +21,7 @@ double parse_number(const std::string& text, const SourceLocation& where, const 
   double v = 0;
   try {
     v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
+  } catch (const std::exception&) { used = 0; }
   if (used != text.size() || !std::isfinite(v))
     throw InputError(where, key, "'" + text + "' is not a finite number (expected start:stop:count)");
   return v;

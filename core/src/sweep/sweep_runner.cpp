@@ -90,8 +90,8 @@ void record_or_check_definition(const SweepOptions& o) {
     old << in.rdbuf();
     if (old.str() != text)
       throw InputError(SourceLocation{file.string(), 0}, "",
-                       "this directory holds a different sweep; use another --out or remove it. It has:\n" +
-                           old.str() + "this sweep is:\n" + text);
+                       "this directory holds a different sweep; use another --out or remove it. It has:\n" + old.str() +
+                           "this sweep is:\n" + text);
     return;
   }
   const fs::path tmp = o.out_dir / "sweep.txt.tmp";
@@ -136,8 +136,8 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
       }
       if (int(running.size()) >= std::max(1, o.jobs)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    running.push_back(Running{p, ChildProcess(exe, run_arguments(o, p, dir), dir / "console.log"),
-                              std::chrono::steady_clock::now()});
+    running.push_back(
+        Running{p, ChildProcess(exe, run_arguments(o, p, dir), dir / "console.log"), std::chrono::steady_clock::now()});
   }
   for (auto& r : running) finish(r, r.process.wait());
   return results;

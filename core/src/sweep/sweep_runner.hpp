@@ -23,7 +23,7 @@ struct SweepOptions {
 
 struct PointResult {
   int index = 0;
-  int exit_code = -1;  // -1: not run
+  int exit_code = -1;    // -1: not run
   bool skipped = false;  // finished by an earlier sweep
   double seconds = 0;
 };

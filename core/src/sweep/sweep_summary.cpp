@@ -43,8 +43,8 @@ fs::path write_summary(const SweepOptions& o, const std::vector<SweepPoint>& poi
         out << "," << summary.steps << "," << format_value(summary.t_end) << "," << q.name << ","
             << format_value(q.rms_growth) << "," << format_value(q.fit.damping_ratio) << ","
             << format_value(q.fit.frequency) << "," << analysis::response_kind_name(q.kind) << ","
-            << format_value(q.amplitude) << "," << analysis::cycle_shape_name(q.shape) << ","
-            << format_value(q.peak) << "," << (q.beating.beating ? format_value(q.beating.envelope_period) : "");
+            << format_value(q.amplitude) << "," << analysis::cycle_shape_name(q.shape) << "," << format_value(q.peak)
+            << "," << (q.beating.beating ? format_value(q.beating.envelope_period) : "");
         analysed = true;
       } catch (const std::exception&) {
         // A history that cannot be analysed (too short) leaves the columns empty.

@@ -1,10 +1,10 @@
 #include "viz/viz_scripts.hpp"
 
-#include <boost/dll/runtime_symbol_info.hpp>
 #include <spdlog/spdlog.h>
+#include <boost/dll/runtime_symbol_info.hpp>
 
-#include <cstdlib>
 #include <sys/wait.h>
+#include <cstdlib>
 
 namespace sloshwing {
 namespace fs = std::filesystem;
@@ -20,8 +20,8 @@ std::string shell_quote(const std::string& word) {
 
 std::optional<fs::path> find_viz_script(const std::string& name) {
   const fs::path exe_dir = fs::path(boost::dll::program_location().string()).parent_path();
-  for (const fs::path& candidate : {exe_dir.parent_path() / "share" / "sloshwing" / "viz" / name,
-                                    fs::path(SLOSHWING_SOURCE_DIR) / "viz" / name}) {
+  for (const fs::path& candidate :
+       {exe_dir.parent_path() / "share" / "sloshwing" / "viz" / name, fs::path(SLOSHWING_SOURCE_DIR) / "viz" / name}) {
     std::error_code ec;
     if (fs::is_regular_file(candidate, ec)) return candidate;
   }
@@ -50,7 +50,8 @@ bool run_viz_script(const std::string& name, const std::vector<std::string>& arg
   command += " > /dev/null";
   const int status = std::system(command.c_str());
   if (status != 0) {
-    spdlog::warn("{}: {} failed (exit status {})", what, script->string(), WIFEXITED(status) ? WEXITSTATUS(status) : status);
+    spdlog::warn("{}: {} failed (exit status {})", what, script->string(),
+                 WIFEXITED(status) ? WEXITSTATUS(status) : status);
     return false;
   }
   return true;

@@ -27,7 +27,10 @@ inline std::string did_you_mean(const std::string& word, const std::vector<std::
   std::size_t best_distance = 0;
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(word, c);
-    if (!best || d < best_distance) { best = &c; best_distance = d; }
+    if (!best || d < best_distance) {
+      best = &c;
+      best_distance = d;
+    }
   }
   if (!best || best_distance > std::max<std::size_t>(2, word.size() / 3)) return "";
   return " (did you mean '" + *best + "'?)";

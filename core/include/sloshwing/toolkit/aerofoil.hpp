@@ -38,9 +38,8 @@ class SymmetricAerofoil {
   std::string name_;
 };
 
-
 inline SymmetricAerofoil::SymmetricAerofoil(std::vector<double> x, std::vector<double> y, double leading_edge_radius,
-                                     std::string name)
+                                            std::string name)
     : radius_(leading_edge_radius), name_(std::move(name)) {
   const std::size_t n = x.size();
   if (n < 4 || y.size() != n || x.front() != 0.0 || x.back() != 1.0)

@@ -39,54 +39,79 @@ namespace sloshwing {
 // The keys every fuel plugin reads the same way, declared once (keys.hpp): [fuel] and [fuel.tank].
 namespace tank_keys {
 inline const TableKey tank{.name = "tank", .doc = "the tank: kind and its shape's keys"};
-inline const ChoiceKey kind{.name = "kind", .doc = "the tank's shape",
-                            .choices = {"rectangle", "polygon", "aerofoil", "pod"}, .fallback = "rectangle"};
+inline const ChoiceKey kind{.name = "kind",
+                            .doc = "the tank's shape",
+                            .choices = {"rectangle", "polygon", "aerofoil", "pod"},
+                            .fallback = "rectangle"};
 // A tank from a tenth of a millimetre (a test's) to a kilometre (more than any vehicle's).
-inline const NumberKey width{.name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::closed(1e-4, 1e3)};
-inline const NumberKey height{.name = "height", .unit = "m", .doc = "rectangle: inside height",
-                              .bounds = Bounds::closed(1e-4, 1e3)};
-inline const VectorKey centre{.name = "centre", .unit = "m", .doc = "rectangle: centre in body coordinates", .size = 2,
-                              .default_text = "[0, 0]"};
-inline const RowsKey points{.name = "points", .unit = "m", .doc = "polygon: outline [[x, y], ...], counter-clockwise",
-                            .columns = 2};
-inline const NumberKey from_chord{.name = "from_chord", .doc = "aerofoil: front wall, x/c from the leading edge",
-                                  .bounds = Bounds{0, 1, true, true}};
-inline const NumberKey to_chord{.name = "to_chord", .doc = "aerofoil: rear wall, x/c", .bounds = Bounds{0, 1, true, true}};
-inline const NumberKey skin_chord{.name = "skin_chord", .unit = "chords", .doc = "aerofoil: skin thickness",
-                                  .bounds = Bounds{0, 0.05, false, true}, .fallback = 0.0};
-inline const IntegerKey stations{.name = "stations", .doc = "aerofoil, pod: points along each curved wall", .lo = 2,
-                                 .hi = 400, .fallback = 24};
-inline const VectorKey centre_chord{.name = "centre_chord", .unit = "chords",
-                                    .doc = "pod: centre [x/c, y/c] from the leading edge", .size = 2};
-inline const NumberKey length_chord{.name = "length_chord", .unit = "chords", .doc = "pod: length",
-                                    .bounds = Bounds::positive()};
-inline const NumberKey height_chord{.name = "height_chord", .unit = "chords", .doc = "pod: height",
-                                    .bounds = Bounds::positive()};
+inline const NumberKey width{
+    .name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::closed(1e-4, 1e3)};
+inline const NumberKey height{
+    .name = "height", .unit = "m", .doc = "rectangle: inside height", .bounds = Bounds::closed(1e-4, 1e3)};
+inline const VectorKey centre{
+    .name = "centre", .unit = "m", .doc = "rectangle: centre in body coordinates", .size = 2, .default_text = "[0, 0]"};
+inline const RowsKey points{
+    .name = "points", .unit = "m", .doc = "polygon: outline [[x, y], ...], counter-clockwise", .columns = 2};
+inline const NumberKey from_chord{
+    .name = "from_chord", .doc = "aerofoil: front wall, x/c from the leading edge", .bounds = Bounds{0, 1, true, true}};
+inline const NumberKey to_chord{
+    .name = "to_chord", .doc = "aerofoil: rear wall, x/c", .bounds = Bounds{0, 1, true, true}};
+inline const NumberKey skin_chord{.name = "skin_chord",
+                                  .unit = "chords",
+                                  .doc = "aerofoil: skin thickness",
+                                  .bounds = Bounds{0, 0.05, false, true},
+                                  .fallback = 0.0};
+inline const IntegerKey stations{
+    .name = "stations", .doc = "aerofoil, pod: points along each curved wall", .lo = 2, .hi = 400, .fallback = 24};
+inline const VectorKey centre_chord{
+    .name = "centre_chord", .unit = "chords", .doc = "pod: centre [x/c, y/c] from the leading edge", .size = 2};
+inline const NumberKey length_chord{
+    .name = "length_chord", .unit = "chords", .doc = "pod: length", .bounds = Bounds::positive()};
+inline const NumberKey height_chord{
+    .name = "height_chord", .unit = "chords", .doc = "pod: height", .bounds = Bounds::positive()};
 inline const ChoiceKey placement{.name = "placement",
                                  .doc = "rectangle, polygon: checked to lie inside or wholly outside the aerofoil",
-                                 .choices = {"free", "internal", "external"}, .fallback = "free"};
-inline const RowsKey baffles{.name = "baffles", .unit = "m", .doc = "thin walls [[x1, y1, x2, y2], ...] inside the tank",
-                             .columns = 4, .default_text = "none"};
+                                 .choices = {"free", "internal", "external"},
+                                 .fallback = "free"};
+inline const RowsKey baffles{.name = "baffles",
+                             .unit = "m",
+                             .doc = "thin walls [[x1, y1, x2, y2], ...] inside the tank",
+                             .columns = 4,
+                             .default_text = "none"};
 // Liquids: from liquid hydrogen (71 kg/m^3) to mercury (13 534 kg/m^3), with room either side; a
 // density ratio to the air from 1 to a liquid's over a near vacuum.
-inline const NumberKey fuel_density{.name = "fuel_density", .unit = "kg/m^3", .doc = "the fuel's density",
-                                    .bounds = Bounds::closed(1, 1e5), .fallback = 800.0};
-inline const NumberKey density_ratio{.name = "density_ratio", .doc = "the fuel's density over [reference] density",
-                                     .bounds = Bounds::closed(1, 1e6), .default_text = "or fuel_density"};
-inline const NumberKey fill{.name = "fill", .doc = "liquid depth / tank height", .bounds = Bounds{0, 1, true, false},
+inline const NumberKey fuel_density{.name = "fuel_density",
+                                    .unit = "kg/m^3",
+                                    .doc = "the fuel's density",
+                                    .bounds = Bounds::closed(1, 1e5),
+                                    .fallback = 800.0};
+inline const NumberKey density_ratio{.name = "density_ratio",
+                                     .doc = "the fuel's density over [reference] density",
+                                     .bounds = Bounds::closed(1, 1e6),
+                                     .default_text = "or fuel_density"};
+inline const NumberKey fill{.name = "fill",
+                            .doc = "liquid depth / tank height",
+                            .bounds = Bounds{0, 1, true, false},
                             .default_text = "one of fill, fill_volume, column"};
-inline const NumberKey fill_volume{.name = "fill_volume", .unit = "m^2", .doc = "liquid area per metre of span",
-                                   .bounds = Bounds::positive(), .default_text = "or fill"};
-inline const VectorKey column{.name = "column", .unit = "m", .doc = "a dam-break column [width, height] at the left wall",
-                              .bounds = Bounds::positive(), .size = 2, .default_text = "or fill"};
+inline const NumberKey fill_volume{.name = "fill_volume",
+                                   .unit = "m^2",
+                                   .doc = "liquid area per metre of span",
+                                   .bounds = Bounds::positive(),
+                                   .default_text = "or fill"};
+inline const VectorKey column{.name = "column",
+                              .unit = "m",
+                              .doc = "a dam-break column [width, height] at the left wall",
+                              .bounds = Bounds::positive(),
+                              .size = 2,
+                              .default_text = "or fill"};
 
 // Every key above, as a fuel plugin's keys() lists them.
 inline KeyList all() {
   KeyList keys{fill.info(), fill_volume.info(), column.info(), fuel_density.info(), density_ratio.info(), tank.info()};
-  return append(keys, in_table("tank", {kind.info(), width.info(), height.info(), centre.info(), points.info(),
-                                        from_chord.info(), to_chord.info(), skin_chord.info(), centre_chord.info(),
-                                        length_chord.info(), height_chord.info(), stations.info(), placement.info(),
-                                        baffles.info()}));
+  return append(
+      keys, in_table("tank", {kind.info(), width.info(), height.info(), centre.info(), points.info(), from_chord.info(),
+                              to_chord.info(), skin_chord.info(), centre_chord.info(), length_chord.info(),
+                              height_chord.info(), stations.info(), placement.info(), baffles.info()}));
 }
 }  // namespace tank_keys
 
@@ -104,14 +129,14 @@ struct RectangularTank {
 };
 
 struct FuelTank {
-  std::string kind;        // "rectangle", "polygon", "aerofoil" or "pod"
-  TankGeometry geometry;   // body coordinates [m]
-  double density = 0;      // of the fuel [kg/m^3]
+  std::string kind;       // "rectangle", "polygon", "aerofoil" or "pod"
+  TankGeometry geometry;  // body coordinates [m]
+  double density = 0;     // of the fuel [kg/m^3]
   // The fuel at rest with the body at its reference pose: below the level `level` (body y), or a
   // column [x_min, x_min + column_width] x [y_min, y_min + column_height] of the bounding box.
   bool column = false;
   double level = 0, column_width = 0, column_height = 0;
-  double fill = 0;         // liquid depth / tank height
+  double fill = 0;  // liquid depth / tank height
 
   Box box() const { return geometry.bounding_box(); }
   bool full() const { return !column && level >= box().y_max; }
@@ -120,7 +145,9 @@ struct FuelTank {
   std::vector<Point> liquid() const {
     if (!column) return geometry.below(level);
     const Box b = box();
-    return {{b.x_min, b.y_min}, {b.x_min + column_width, b.y_min}, {b.x_min + column_width, b.y_min + column_height},
+    return {{b.x_min, b.y_min},
+            {b.x_min + column_width, b.y_min},
+            {b.x_min + column_width, b.y_min + column_height},
             {b.x_min, b.y_min + column_height}};
   }
 
@@ -161,7 +188,9 @@ inline std::string str(double v) {
 // Where chord coordinates (x/c from the leading edge, y/c) lie in the body frame.
 struct ChordFrame {
   double semichord = 1, elastic_axis = 0;
-  Point body(double xc, double yc) const { return {-semichord * (1 + elastic_axis) + 2 * semichord * xc, 2 * semichord * yc}; }
+  Point body(double xc, double yc) const {
+    return {-semichord * (1 + elastic_axis) + 2 * semichord * xc, 2 * semichord * yc};
+  }
   double chord_x(double body_x) const { return (body_x + semichord * (1 + elastic_axis)) / (2 * semichord); }
   // The aerofoil's half thickness above body abscissa x [m] (0 off the chord).
   double half_thickness(const SymmetricAerofoil& a, double body_x) const {
@@ -185,8 +214,9 @@ inline TankGeometry inside_aerofoil(const Params& t, const ChordFrame& f, const 
   for (int k = 0; k <= n; ++k) {
     xs[k] = x0 + (x1 - x0) * k / n;
     if (!(a.half_thickness(xs[k]) > skin))
-      throw tank_keys::skin_chord.error(t, "the aerofoil is only " + str(2 * a.half_thickness(xs[k])) + " chords thick at x/c = " +
-                                      str(xs[k]) + ", no more than twice the skin " + str(skin));
+      throw tank_keys::skin_chord.error(t, "the aerofoil is only " + str(2 * a.half_thickness(xs[k])) +
+                                               " chords thick at x/c = " + str(xs[k]) +
+                                               ", no more than twice the skin " + str(skin));
   }
   TankGeometry g;  // counter-clockwise: the lower skin forward to aft, the upper skin aft to forward
   for (int k = 0; k <= n; ++k) g.outline.push_back(f.body(xs[k], -(a.half_thickness(xs[k]) - skin)));
@@ -201,7 +231,8 @@ inline TankGeometry pod(const Params& t, const ChordFrame& f) {
     throw tank_keys::centre_chord.error(t, "expected [x/c, y/c]: the pod's centre in chords from the leading edge");
   const double length = tank_keys::length_chord.read(t);
   const double height = tank_keys::height_chord.read(t);
-  if (!(length >= height)) throw tank_keys::length_chord.error(t, "must be at least height_chord (" + str(height) + ")");
+  if (!(length >= height))
+    throw tank_keys::length_chord.error(t, "must be at least height_chord (" + str(height) + ")");
   const int n = static_cast<int>(tank_keys::stations.read(t));
   const double r = 0.5 * height, half = 0.5 * length - r;
   TankGeometry g;
@@ -278,7 +309,7 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
     const double area = tank.geometry.signed_area();
     if (!(area > 0))
       throw k::points.error(t, area < 0 ? "the outline runs clockwise; list the points counter-clockwise"
-                                       : "the outline encloses no area");
+                                        : "the outline encloses no area");
     where_key = k::points.name;
   } else if (tank.kind == "aerofoil") {
     tank.geometry = inside_aerofoil(t, chord_frame(ctx, "a tank inside the aerofoil"), aerofoil);
@@ -301,7 +332,7 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
       if (std::hypot(s.b.x - s.a.x, s.b.y - s.a.y) <= 0) throw k::baffles.error(t, "a baffle has zero length");
       if (!tank.geometry.holds(s, 1e-9 * std::max(width, height)))
         throw k::baffles.error(t, "the baffle [" + str(row[0]) + ", " + str(row[1]) + ", " + str(row[2]) + ", " +
-                                     str(row[3]) + "] does not lie inside the tank");
+                                      str(row[3]) + "] does not lie inside the tank");
       tank.geometry.baffles.push_back(s);
     }
   }
@@ -317,8 +348,9 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
 
   const int fills = int(k::fill.given(p)) + int(k::fill_volume.given(p)) + int(k::column.given(p));
   if (fills != 1)
-    throw k::fill.error(p, "give exactly one of fill (liquid depth / tank height), fill_volume [m^2 per metre of span] "
-                          "and column = [width, height]");
+    throw k::fill.error(p,
+                        "give exactly one of fill (liquid depth / tank height), fill_volume [m^2 per metre of span] "
+                        "and column = [width, height]");
   const double capacity = tank.geometry.signed_area();
   if (k::column.given(p)) {
     const auto c = p.get_vector(k::column.name, k::column.bounds);

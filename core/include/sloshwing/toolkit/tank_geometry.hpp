@@ -15,8 +15,8 @@ struct Box {
   double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
 
   static Box around(const double* x, const double* y, std::size_t n) {
-    Box b{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-          std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
+    Box b{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(),
+          std::numeric_limits<double>::lowest()};
     for (std::size_t i = 0; i < n; ++i) {
       b.x_min = std::min(b.x_min, x[i]);
       b.x_max = std::max(b.x_max, x[i]);
@@ -84,14 +84,16 @@ inline bool segments_cross(const Segment& s, const Segment& t) {
 }
 
 struct TankGeometry {
-  std::vector<Point> outline;     // counter-clockwise, the last vertex joins the first
+  std::vector<Point> outline;  // counter-clockwise, the last vertex joins the first
   std::vector<Segment> baffles;
 
   static TankGeometry rectangle(double width, double height, Point centre) {
     const double hw = 0.5 * width, hh = 0.5 * height;
     TankGeometry t;
-    t.outline = {{centre.x - hw, centre.y - hh}, {centre.x + hw, centre.y - hh},
-                 {centre.x + hw, centre.y + hh}, {centre.x - hw, centre.y + hh}};
+    t.outline = {{centre.x - hw, centre.y - hh},
+                 {centre.x + hw, centre.y - hh},
+                 {centre.x + hw, centre.y + hh},
+                 {centre.x - hw, centre.y + hh}};
     return t;
   }
 
