@@ -52,7 +52,7 @@ int read_grid_levels(const Params& p, const IntegerKey& key, const GridParameter
 class AeroEuler final : public Aerodynamics {
  public:
   // Every key of [aerodynamics], for `sloshwing plugins --keys` and the core's check after configure.
-  static sloshwing::KeyList keys() { return keys::all_keys(); }
+  static sloshwing::KeyList keys() { return keys::declared.list(); }
 
   void configure(const Params& p, const Context& ctx) override {
     const std::string who = "aerodynamics plugin 'aero_euler'";
@@ -82,7 +82,7 @@ class AeroEuler final : public Aerodynamics {
     // About 1 KiB a cell with the coarser multigrid levels and the dual-time history (measured:
     // 0.82 KiB between 128 x 40 and 512 x 160), counted before anything is allocated.
     const double cells = double(g.cells_around) * double(g.cells_normal);
-    if (const double bytes = 1024.0 * cells, limit = toolkit::memory_limit_bytes(); bytes > limit)
+    if (const double bytes = 1024.0 * cells, limit = toolkit::memory_limit_bytes(ctx); bytes > limit)
       throw keys::cells_normal.error(p, std::to_string(g.cells_around) + " x " + std::to_string(g.cells_normal) +
                                             " cells would take about " + toolkit::gigabytes(bytes) +
                                             ", more than the memory limit of " + toolkit::gigabytes(limit) +

@@ -31,7 +31,7 @@ SectionKinematics kinematics(const Motion& m) {
 
 class AeroLinear final : public Aerodynamics {
  public:
-  static KeyList keys() { return {keys::compressibility.info(), keys::initial_wake.info()}; }
+  static KeyList keys() { return keys::declared.list(); }
 
   void configure(const Params& p, const Context& ctx) override {
     const std::string who = "aerodynamics plugin 'aero_linear'";

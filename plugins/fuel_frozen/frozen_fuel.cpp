@@ -22,7 +22,7 @@ namespace {
 class FrozenFuel final : public Fuel {
  public:
   // The tank, its fill and density only (toolkit/fuel_tank.hpp): a rigid liquid has no settings.
-  static KeyList keys() { return tank_keys::all(); }
+  static KeyList keys() { return fuel_tank::keys::declared.list(); }
 
   void configure(const Params& p, const Context& ctx) override {
     tank_ = read_fuel_tank(p, ctx);

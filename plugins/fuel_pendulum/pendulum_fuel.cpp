@@ -31,42 +31,43 @@ namespace {
 constexpr double substeps_per_period_wanted = 20;
 
 // This model's own keys, in [fuel.fuel_pendulum] (Params::model_table).
-namespace key {
+namespace keys {
 const char* const model = "fuel_pendulum";
+// Each key below joins this list as it is declared (sloshwing/keys.hpp), named in the sub-table.
+KeyDeclarations declared{model};
 // Mode masses fall like (2n - 1)^-3: mode 50 carries 1e-6 of mode 1's mass, on a wave 1 % of
 // the tank wide. More modes add nothing but cost.
-const IntegerKey modes{
-    .name = "modes", .doc = "lateral slosh modes, one spring-mass each", .lo = 1, .hi = 50, .fallback = 3};
+const IntegerKey modes = declared.add(
+    IntegerKey{.name = "modes", .doc = "lateral slosh modes, one spring-mass each", .lo = 1, .hi = 50, .fallback = 3});
 // Viscous damping of sloshing in a smooth-walled tank is of order 1e-3 (boundary-layer theory,
 // Abramson, NASA SP-106, ch. 4); ribs and baffles of wing tanks raise it by about an order of
 // magnitude. 0.01 lies between and lets start-up transients die out; set it for a given tank.
-const NumberKey damping_ratio{.name = "damping_ratio",
-                              .doc = "linear damping ratio of every mode",
-                              .bounds = Bounds::closed(0, 1),
-                              .fallback = 0.01};
-const NumberKey initial_displacement{
-    .name = "initial_displacement", .unit = "m", .doc = "mode 1's displacement at t = 0", .fallback = 0.0};
-}  // namespace key
+const NumberKey damping_ratio = declared.add(NumberKey{.name = "damping_ratio",
+                                                       .doc = "linear damping ratio of every mode",
+                                                       .bounds = Bounds::closed(0, 1),
+                                                       .fallback = 0.01});
+const NumberKey initial_displacement = declared.add(
+    NumberKey{.name = "initial_displacement", .unit = "m", .doc = "mode 1's displacement at t = 0", .fallback = 0.0});
+}  // namespace keys
 
 class PendulumFuel final : public Fuel {
  public:
   static KeyList keys() {
-    KeyList list = tank_keys::all();
-    return append(
-        list, in_table(key::model, {key::modes.info(), key::damping_ratio.info(), key::initial_displacement.info()}));
+    KeyList list = fuel_tank::keys::declared.list();
+    return append(list, keys::declared.list());
   }
 
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;
     fuel_tank_ = read_fuel_tank(p, ctx);
     if (fuel_tank_.column)
-      throw tank_keys::column.error(
+      throw fuel_tank::keys::column.error(
           p, "a dam-break column is not a small slosh about rest: fuel_pendulum models level fills only");
     if (fuel_tank_.full())
-      throw p.error(tank_keys::fill.given(p) ? tank_keys::fill.name : tank_keys::fill_volume.name,
+      throw p.error(fuel_tank::keys::fill.given(p) ? fuel_tank::keys::fill.name : fuel_tank::keys::fill_volume.name,
                     "a full tank has no free surface to slosh; fuel_frozen is exact for it");
     const RectangularTank tank = fuel_tank_.equivalent_rectangle();
-    const Params& model = p.model_table(key::model);
+    const Params& model = p.model_table(keys::model);
     if (fuel_tank_.kind != "rectangle") {
       std::ostringstream s;
       s << "the " << fuel_tank_.kind << " tank is modelled by its equivalent rectangle: " << tank.width
@@ -75,8 +76,8 @@ class PendulumFuel final : public Fuel {
       ctx.log->info(s.str());
     }
     const double density = fuel_tank_.density;
-    const int modes = static_cast<int>(key::modes.read(model));
-    const double damping = key::damping_ratio.read(model);
+    const int modes = static_cast<int>(keys::modes.read(model));
+    const double damping = keys::damping_ratio.read(model);
     const double gravity = ctx.reference.gravity;
     if (!(gravity > 0))
       throw InputError(SourceLocation{ctx.reference.source, 0}, "[reference] gravity",
@@ -86,14 +87,14 @@ class PendulumFuel final : public Fuel {
 
     // The linear model holds while the surface stays off the floor and the lid: mode 1 displaced
     // by u raises the wall by 4 tanh(pi h / L) u / pi.
-    initial_displacement_ = key::initial_displacement.read(model);
+    initial_displacement_ = keys::initial_displacement.read(model);
     const double wall_rise =
         4 * std::tanh(std::numbers::pi * tank.depth / tank.width) / std::numbers::pi * std::abs(initial_displacement_);
     if (wall_rise >= std::min(tank.depth, tank.height - tank.depth)) {
       std::ostringstream s;
       s << "value " << initial_displacement_ << " m moves the free surface by " << wall_rise
         << " m at the walls, which reaches the tank's floor or lid; the linear model needs less";
-      throw key::initial_displacement.error(model, s.str());
+      throw keys::initial_displacement.error(model, s.str());
     }
     log_model();
   }

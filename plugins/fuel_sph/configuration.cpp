@@ -46,7 +46,7 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   SphConfiguration cfg;
   const FuelTank fuel = read_fuel_tank(p, ctx);
   // Everything else is this model's own, in [fuel.fuel_sph] (Params::model_table).
-  const Params& m = p.model_table(key::model);
+  const Params& m = p.model_table(keys::model);
   cfg.tank = fuel.geometry;
   cfg.fill_fraction = fuel.fill;
   const Box box = cfg.tank.bounding_box();
@@ -55,21 +55,21 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
 
   // Resolution: dx, or particles across the tank's width (default 40, so that a case written for
   // another fuel model runs as it is).
-  if (key::dx.given(m) && key::particles_across.given(m))
-    throw key::dx.error(m, "give one of dx [m] and particles_across (particles across the tank's width), not both");
-  const std::string dx_key = key::dx.given(m) ? key::dx.name : key::particles_across.name;
-  const double dx = key::dx.given(m) ? key::dx.read(m) : width / static_cast<double>(key::particles_across.read(m));
+  if (keys::dx.given(m) && keys::particles_across.given(m))
+    throw keys::dx.error(m, "give one of dx [m] and particles_across (particles across the tank's width), not both");
+  const std::string dx_key = keys::dx.given(m) ? keys::dx.name : keys::particles_across.name;
+  const double dx = keys::dx.given(m) ? keys::dx.read(m) : width / static_cast<double>(keys::particles_across.read(m));
   // h = 2 dx (the paper gives no value): a fuel at rest on the initial square lattice stays on it.
   // With 1.3, 1.5 or 1.7 dx the compressed lattice is unstable and rearranges after about a
   // second, the particles reaching 2-8 cm/s in a 0.3 m deep tank, against about 5 mm/s of
   // residual acoustic motion with 2 dx. It also makes the kernel-gradient sum on the lattice
   // exact to 0.1 % (1.3 dx: 2.6 %). The cost is about 50 neighbours and 4 wall layers instead of
   // 28 and 3, partly repaid by the longer stable time step.
-  cfg.h_factor = key::h_factor.read(m);
+  cfg.h_factor = keys::h_factor.read(m);
   // The lattice is counted before it is made: a spacing far too fine would otherwise take all the
   // machine's memory before anything could say so (about 400 bytes per particle).
   const double lattice_nodes = (width / dx + 12) * (height / dx + 12);
-  const double bytes = 400.0 * lattice_nodes, limit = toolkit::memory_limit_bytes();
+  const double bytes = 400.0 * lattice_nodes, limit = toolkit::memory_limit_bytes(ctx);
   if (lattice_nodes > 5e7 || bytes > limit)
     throw m.error(dx_key, "dx = " + str(dx) + " m would lay about " + str(lattice_nodes) +
                               " lattice nodes in a tank of " + str(width) + " x " + str(height) + " m, about " +
@@ -87,20 +87,20 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
     cfg.fill.kind = FillSpec::Kind::column;
     cfg.fill.column_width = fuel.column_width;
     cfg.fill.column_height = fuel.column_height;
-    if (key::initial_wave_amplitude.given(m))
-      throw key::initial_wave_amplitude.error(m, "applies to a level fill (fill or fill_volume), not to a column");
+    if (keys::initial_wave_amplitude.given(m))
+      throw keys::initial_wave_amplitude.error(m, "applies to a level fill (fill or fill_volume), not to a column");
   } else {
     cfg.fill.level = fuel.level;
-    const double a = key::initial_wave_amplitude.read(m);
+    const double a = keys::initial_wave_amplitude.read(m);
     if (std::abs(a) > 0 && !(std::abs(a) < depth - dx && std::abs(a) < box.y_max - cfg.fill.level))
-      throw key::initial_wave_amplitude.error(m, "the tilted surface must stay inside the tank and above its floor");
+      throw keys::initial_wave_amplitude.error(m, "the tilted surface must stay inside the tank and above its floor");
     cfg.fill.wave_amplitude = a;
     // Level at the initial pose by default: fuel held at rest in a tilted tank has settled.
-    const std::string surface = key::initial_surface.read(m);
+    const std::string surface = keys::initial_surface.read(m);
     cfg.fill.level_at_initial_pose = surface == "level";
-    if (a != 0 && key::initial_surface.given(m))
-      throw key::initial_surface.error(m,
-                                       "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
+    if (a != 0 && keys::initial_surface.given(m))
+      throw keys::initial_surface.error(m,
+                                        "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
   }
   if (depth < 3 * dx)
     throw m.error(dx_key,
@@ -108,61 +108,61 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
 
   // Sound speed: ten times the largest expected speed (Monaghan 1994), which by default is that of
   // free fall over the tank's height, sqrt(2 g H), plus any speed the motion adds (max_speed).
-  const double max_speed = key::max_speed.read(m);
+  const double max_speed = keys::max_speed.read(m);
   const double expected = std::sqrt(2 * g * height) + max_speed;
   double c0 = 10 * expected;
-  if (key::sound_speed.given(m)) {
-    c0 = key::sound_speed.read(m);
+  if (keys::sound_speed.given(m)) {
+    c0 = keys::sound_speed.read(m);
     if (c0 < 10 * expected)
       cfg.warnings.push_back("sound_speed = " + str(c0) + " m/s is below ten times the expected largest speed (" +
                              str(expected) + " m/s): density errors will exceed 1 %");
   }
-  if (!(c0 > 0)) throw key::sound_speed.error(m, "without gravity, give sound_speed or max_speed");
+  if (!(c0 > 0)) throw keys::sound_speed.error(m, "without gravity, give sound_speed or max_speed");
 
   // The paper's physical fuel properties; at coarse resolution the physical viscosity of fuel is
   // far below the numerical dissipation, and a larger (artificial) value may be given.
   const double rho0 = fuel.density;
-  const double nu = key::viscosity.read(m);
+  const double nu = keys::viscosity.read(m);
   cfg.settings = make_settings(dx, cfg.h_factor, rho0, c0, nu, g);
-  cfg.settings.physics.delta = key::delta_sph.read(m);
+  cfg.settings.physics.delta = keys::delta_sph.read(m);
   // Dynamic by default: it conserves energy exactly; wall_pressure.hpp says what it costs in
   // accuracy and what the extrapolated walls cost in energy.
-  cfg.settings.physics.walls = key::walls.read(m) == "dynamic" ? WallModel::dynamic : WallModel::extrapolated;
+  cfg.settings.physics.walls = keys::walls.read(m) == "dynamic" ? WallModel::dynamic : WallModel::extrapolated;
 
-  cfg.settings.scheme = key::integrator.read(m) == "newmark" ? Scheme::newmark : Scheme::symplectic;
+  cfg.settings.scheme = keys::integrator.read(m) == "newmark" ? Scheme::newmark : Scheme::symplectic;
   // The paper states no tolerance. 1e-8 (of dx, and of rho0, per fixed-point pass) takes 3-4
   // passes per substep at the time step used here; in a tank 1 m wide and 0.3 m deep at rest,
   // 1e-6 (2 passes) let the total energy rise by 3e-5 J/m in a second, 1e-8 kept it falling.
   // Monaghan's 0.25 by default, validated with both integrators; the dam break on the accuracy
   // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
-  cfg.settings.courant = key::courant.read(m);
-  cfg.settings.step_average_loads = key::loads.read(m) == "step_average";
-  cfg.load_scale = key::load_scale.read(m);
-  cfg.scale_sloshing_only = key::load_scale_part.read(m) == "sloshing";
+  cfg.settings.courant = keys::courant.read(m);
+  cfg.settings.step_average_loads = keys::loads.read(m) == "step_average";
+  cfg.load_scale = keys::load_scale.read(m);
+  cfg.scale_sloshing_only = keys::load_scale_part.read(m) == "sloshing";
   // The kept pairs (pair_list.hpp) leave the cell lists of the extrapolated walls' search stale.
-  cfg.settings.physics.skin = key::neighbour_skin.read(m) * cfg.settings.physics.kernel.h();
+  cfg.settings.physics.skin = keys::neighbour_skin.read(m) * cfg.settings.physics.kernel.h();
   if (cfg.settings.physics.skin > 0 && cfg.settings.physics.walls == WallModel::extrapolated)
-    throw key::neighbour_skin.error(
+    throw keys::neighbour_skin.error(
         m, "kept pairs need walls = \"dynamic\"; give neighbour_skin = 0 with extrapolated walls");
-  cfg.settings.newmark_tolerance = key::newmark_tolerance.read(m);
-  cfg.settings.newmark_max_iterations = static_cast<int>(key::newmark_max_iterations.read(m));
+  cfg.settings.newmark_tolerance = keys::newmark_tolerance.read(m);
+  cfg.settings.newmark_max_iterations = static_cast<int>(keys::newmark_max_iterations.read(m));
 
-  cfg.settings.density_min_ratio = key::density_min_ratio.read(m);
-  cfg.settings.density_max_ratio = key::density_max_ratio.read(m);
-  cfg.settings.sloshing_speed = key::sloshing_speed.read(m, 1e-3 * c0);
+  cfg.settings.density_min_ratio = keys::density_min_ratio.read(m);
+  cfg.settings.density_max_ratio = keys::density_max_ratio.read(m);
+  cfg.settings.sloshing_speed = keys::sloshing_speed.read(m, 1e-3 * c0);
 
   // Gauges in the tank's frame.
-  if (key::pressure_probes.given(m)) {
-    for (const auto& row : key::pressure_probes.read(m)) {
+  if (keys::pressure_probes.given(m)) {
+    for (const auto& row : keys::pressure_probes.read(m)) {
       const Point q{row[0], row[1]};
       if (!cfg.tank.contains(q))
-        throw key::pressure_probes.error(m, "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
+        throw keys::pressure_probes.error(m, "the point [" + str(q.x) + ", " + str(q.y) + "] is outside the tank");
       cfg.pressure_probes.push_back(q);
     }
   }
-  if (key::level_probes.given(m)) {
+  if (keys::level_probes.given(m)) {
     // Bounded by the tank, known only here.
-    for (double x : m.get_vector(key::level_probes.name, Bounds::closed(box.x_min, box.x_max)))
+    for (double x : m.get_vector(keys::level_probes.name, Bounds::closed(box.x_min, box.x_max)))
       cfg.level_probes.push_back(x);
   }
   return cfg;

@@ -44,14 +44,17 @@ auto restart_arrays(P& s) {
 
 class FuelSph final : public Fuel {
  public:
-  static KeyList keys() { return key::all(); }
+  static KeyList keys() {
+    KeyList list = fuel_tank::keys::declared.list();
+    return append(list, keys::declared.list());
+  }
 
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;
     SphConfiguration cfg = read_configuration(p, ctx);
     // A Newmark substep that ends at newmark_max_iterations passes its loads on ("warn", counted in
     // the scalar unconverged_substeps), or stops the run ("error", exit 3).
-    stop_on_unconverged_ = key::on_unconverged.read(p.model_table(key::model)) == "error";
+    stop_on_unconverged_ = keys::on_unconverged.read(p.model_table(keys::model)) == "error";
     fill_ = cfg.fill_fraction;
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
     load_scale_ = cfg.load_scale;

@@ -5,141 +5,124 @@
 #include <sloshwing/keys.hpp>
 #include <sloshwing/toolkit/fuel_tank.hpp>
 
-namespace sloshwing::fuel_sph::key {
+namespace sloshwing::fuel_sph::keys {
 
 inline const char* const model = "fuel_sph";  // the sub-table [fuel.fuel_sph]
+// Each key below joins this list as it is declared (sloshwing/keys.hpp), named in the sub-table.
+inline KeyDeclarations declared{model};
 
-inline const NumberKey dx{.name = "dx",
-                          .unit = "m",
-                          .doc = "lattice spacing of the particles",
-                          .bounds = Bounds::positive(),
-                          .default_text = "or particles_across"};
-inline const IntegerKey particles_across{
-    .name = "particles_across", .doc = "particles across the tank's width", .lo = 3, .hi = 100000, .fallback = 40};
-inline const NumberKey h_factor{
-    .name = "h_factor", .doc = "smoothing length over dx", .bounds = Bounds::closed(1.0, 3.0), .fallback = 2.0};
-inline const NumberKey initial_wave_amplitude{.name = "initial_wave_amplitude",
-                                              .unit = "m",
-                                              .doc = "first-mode tilt of a level fill, a cos(pi (x - x_min) / width)",
-                                              .fallback = 0.0};
-inline const ChoiceKey initial_surface{
-    .name = "initial_surface",
-    .doc = "a level fill at t = 0: level under gravity at the initial pose, or parallel to the tank floor",
-    .choices = {"level", "tank"},
-    .fallback = "level"};
-inline const NumberKey max_speed{.name = "max_speed",
-                                 .unit = "m/s",
-                                 .doc = "largest fluid speed expected besides free fall over the tank height",
-                                 .bounds = Bounds::non_negative(),
-                                 .fallback = 0.0};
-inline const NumberKey sound_speed{.name = "sound_speed",
-                                   .unit = "m/s",
-                                   .doc = "artificial sound speed c0",
-                                   .bounds = Bounds::positive(),
-                                   .default_text = "10 (sqrt(2 g H) + max_speed)"};
-inline const NumberKey viscosity{.name = "viscosity",
-                                 .unit = "m^2/s",
-                                 .doc = "kinematic viscosity in Morris's term",
-                                 .bounds = Bounds::non_negative(),
-                                 .fallback = 1e-6};
-inline const NumberKey delta_sph{.name = "delta_sph",
-                                 .doc = "density diffusion coefficient (0.1 is usual)",
-                                 .bounds = Bounds::closed(0, 1),
-                                 .fallback = 0.0};
-inline const ChoiceKey walls{.name = "walls",
-                             .doc = "wall-particle pressure from their own density, or extrapolated from the fluid",
-                             .choices = {"dynamic", "extrapolated"},
-                             .fallback = "dynamic"};
-inline const ChoiceKey integrator{.name = "integrator",
-                                  .doc = "the paper's Newmark-beta with fixed-point passes, or kick-drift-kick",
-                                  .choices = {"newmark", "symplectic"},
-                                  .fallback = "newmark"};
-inline const NumberKey courant{.name = "courant",
-                               .doc = "substep dt = courant min(h / (c + |v|max), sqrt(h / |a|max))",
-                               .bounds = Bounds{0, 1, false, true},
-                               .fallback = 0.25};
-inline const ChoiceKey loads{
+inline const NumberKey dx = declared.add(NumberKey{.name = "dx",
+                                                   .unit = "m",
+                                                   .doc = "lattice spacing of the particles",
+                                                   .bounds = Bounds::positive(),
+                                                   .default_text = "or particles_across"});
+inline const IntegerKey particles_across = declared.add(IntegerKey{
+    .name = "particles_across", .doc = "particles across the tank's width", .lo = 3, .hi = 100000, .fallback = 40});
+inline const NumberKey h_factor = declared.add(NumberKey{
+    .name = "h_factor", .doc = "smoothing length over dx", .bounds = Bounds::closed(1.0, 3.0), .fallback = 2.0});
+inline const NumberKey initial_wave_amplitude =
+    declared.add(NumberKey{.name = "initial_wave_amplitude",
+                           .unit = "m",
+                           .doc = "first-mode tilt of a level fill, a cos(pi (x - x_min) / width)",
+                           .fallback = 0.0});
+inline const ChoiceKey initial_surface = declared.add(
+    ChoiceKey{.name = "initial_surface",
+              .doc = "a level fill at t = 0: level under gravity at the initial pose, or parallel to the tank floor",
+              .choices = {"level", "tank"},
+              .fallback = "level"});
+inline const NumberKey max_speed =
+    declared.add(NumberKey{.name = "max_speed",
+                           .unit = "m/s",
+                           .doc = "largest fluid speed expected besides free fall over the tank height",
+                           .bounds = Bounds::non_negative(),
+                           .fallback = 0.0});
+inline const NumberKey sound_speed = declared.add(NumberKey{.name = "sound_speed",
+                                                            .unit = "m/s",
+                                                            .doc = "artificial sound speed c0",
+                                                            .bounds = Bounds::positive(),
+                                                            .default_text = "10 (sqrt(2 g H) + max_speed)"});
+inline const NumberKey viscosity = declared.add(NumberKey{.name = "viscosity",
+                                                          .unit = "m^2/s",
+                                                          .doc = "kinematic viscosity in Morris's term",
+                                                          .bounds = Bounds::non_negative(),
+                                                          .fallback = 1e-6});
+inline const NumberKey delta_sph = declared.add(NumberKey{.name = "delta_sph",
+                                                          .doc = "density diffusion coefficient (0.1 is usual)",
+                                                          .bounds = Bounds::closed(0, 1),
+                                                          .fallback = 0.0});
+inline const ChoiceKey walls =
+    declared.add(ChoiceKey{.name = "walls",
+                           .doc = "wall-particle pressure from their own density, or extrapolated from the fluid",
+                           .choices = {"dynamic", "extrapolated"},
+                           .fallback = "dynamic"});
+inline const ChoiceKey integrator =
+    declared.add(ChoiceKey{.name = "integrator",
+                           .doc = "the paper's Newmark-beta with fixed-point passes, or kick-drift-kick",
+                           .choices = {"newmark", "symplectic"},
+                           .fallback = "newmark"});
+inline const NumberKey courant =
+    declared.add(NumberKey{.name = "courant",
+                           .doc = "substep dt = courant min(h / (c + |v|max), sqrt(h / |a|max))",
+                           .bounds = Bounds{0, 1, false, true},
+                           .fallback = 0.25});
+inline const ChoiceKey loads = declared.add(ChoiceKey{
     .name = "loads",
     .doc = "the loads a coupled step hands on: the last substep's (the paper's), or the mean over the step's substeps",
     .choices = {"last_substep", "step_average"},
-    .fallback = "last_substep"};
-inline const NumberKey load_scale{.name = "load_scale",
-                                  .doc =
-                                      "the loads handed on, times this: 1 is physical; mu (60 for Isogai's section) is "
-                                      "the scaling of the paper's printed S_f (README, About S_f)",
-                                  .bounds = Bounds::closed(0, 1000),
-                                  .fallback = 1.0};
-inline const ChoiceKey load_scale_part{.name = "load_scale_part",
-                                       .doc =
-                                           "what load_scale multiplies: the load less the fuel's weight (which the "
-                                           "structure balances), or its sloshing part (the load less the rigid fuel's)",
-                                       .choices = {"dynamic", "sloshing"},
-                                       .fallback = "dynamic"};
-inline const NumberKey neighbour_skin{.name = "neighbour_skin",
-                                      .doc =
-                                          "> 0: the pairs within 2h + neighbour_skin h kept over substeps and summed "
-                                          "once per pair (dynamic walls); 0: a new neighbour search every evaluation",
-                                      .bounds = Bounds::closed(0, 1),
-                                      .fallback = 0.0};
-inline const NumberKey newmark_tolerance{.name = "newmark_tolerance",
-                                         .doc = "change per pass, relative to dx and rho0",
-                                         .bounds = Bounds{0, 1e-2, true, false},
-                                         .fallback = 1e-8};
-inline const IntegerKey newmark_max_iterations{
-    .name = "newmark_max_iterations", .doc = "fixed-point passes per substep", .lo = 1, .hi = 1000, .fallback = 20};
-inline const ChoiceKey on_unconverged{.name = "on_unconverged",
-                                      .doc = "a substep at newmark_max_iterations: warn and count it, or stop the run",
-                                      .choices = {"warn", "error"},
-                                      .fallback = "warn"};
-inline const NumberKey density_min_ratio{.name = "density_min_ratio",
-                                         .doc = "the run stops below this density / rho0",
-                                         .bounds = Bounds::open(0, 1),
-                                         .fallback = 0.5};
-inline const NumberKey density_max_ratio{.name = "density_max_ratio",
-                                         .doc = "the run stops above this density / rho0",
-                                         .bounds = Bounds{1, 100, true, false},
-                                         .fallback = 2.0};
-inline const NumberKey sloshing_speed{.name = "sloshing_speed",
-                                      .unit = "m/s",
-                                      .doc = "speed above which a particle counts in the sloshing mass",
-                                      .bounds = Bounds::positive(),
-                                      .default_text = "c0 / 1000"};
-inline const RowsKey pressure_probes{.name = "pressure_probes",
-                                     .unit = "m",
-                                     .doc = "points [[x, y], ...] in the tank: scalars pressure_probe_1, ...",
-                                     .columns = 2,
-                                     .default_text = "none"};
-inline const VectorKey level_probes{.name = "level_probes",
-                                    .unit = "m",
-                                    .doc = "abscissae [x, ...]: free-surface height scalars level_probe_1, ...",
-                                    .default_text = "none"};
+    .fallback = "last_substep"});
+inline const NumberKey load_scale =
+    declared.add(NumberKey{.name = "load_scale",
+                           .doc = "the loads handed on, times this: 1 is physical; mu (60 for Isogai's section) is "
+                                  "the scaling of the paper's printed S_f (README, About S_f)",
+                           .bounds = Bounds::closed(0, 1000),
+                           .fallback = 1.0});
+inline const ChoiceKey load_scale_part =
+    declared.add(ChoiceKey{.name = "load_scale_part",
+                           .doc = "what load_scale multiplies: the load less the fuel's weight (which the "
+                                  "structure balances), or its sloshing part (the load less the rigid fuel's)",
+                           .choices = {"dynamic", "sloshing"},
+                           .fallback = "dynamic"});
+inline const NumberKey neighbour_skin =
+    declared.add(NumberKey{.name = "neighbour_skin",
+                           .doc = "> 0: the pairs within 2h + neighbour_skin h kept over substeps and summed "
+                                  "once per pair (dynamic walls); 0: a new neighbour search every evaluation",
+                           .bounds = Bounds::closed(0, 1),
+                           .fallback = 0.0});
+inline const NumberKey newmark_tolerance = declared.add(NumberKey{.name = "newmark_tolerance",
+                                                                  .doc = "change per pass, relative to dx and rho0",
+                                                                  .bounds = Bounds{0, 1e-2, true, false},
+                                                                  .fallback = 1e-8});
+inline const IntegerKey newmark_max_iterations = declared.add(IntegerKey{
+    .name = "newmark_max_iterations", .doc = "fixed-point passes per substep", .lo = 1, .hi = 1000, .fallback = 20});
+inline const ChoiceKey on_unconverged =
+    declared.add(ChoiceKey{.name = "on_unconverged",
+                           .doc = "a substep at newmark_max_iterations: warn and count it, or stop the run",
+                           .choices = {"warn", "error"},
+                           .fallback = "warn"});
+inline const NumberKey density_min_ratio = declared.add(NumberKey{.name = "density_min_ratio",
+                                                                  .doc = "the run stops below this density / rho0",
+                                                                  .bounds = Bounds::open(0, 1),
+                                                                  .fallback = 0.5});
+inline const NumberKey density_max_ratio = declared.add(NumberKey{.name = "density_max_ratio",
+                                                                  .doc = "the run stops above this density / rho0",
+                                                                  .bounds = Bounds{1, 100, true, false},
+                                                                  .fallback = 2.0});
+inline const NumberKey sloshing_speed =
+    declared.add(NumberKey{.name = "sloshing_speed",
+                           .unit = "m/s",
+                           .doc = "speed above which a particle counts in the sloshing mass",
+                           .bounds = Bounds::positive(),
+                           .default_text = "c0 / 1000"});
+inline const RowsKey pressure_probes =
+    declared.add(RowsKey{.name = "pressure_probes",
+                         .unit = "m",
+                         .doc = "points [[x, y], ...] in the tank: scalars pressure_probe_1, ...",
+                         .columns = 2,
+                         .default_text = "none"});
+inline const VectorKey level_probes =
+    declared.add(VectorKey{.name = "level_probes",
+                           .unit = "m",
+                           .doc = "abscissae [x, ...]: free-surface height scalars level_probe_1, ...",
+                           .default_text = "none"});
 
-inline KeyList all() {
-  KeyList list = tank_keys::all();
-  return append(list, in_table(model, {dx.info(),
-                                       particles_across.info(),
-                                       h_factor.info(),
-                                       initial_wave_amplitude.info(),
-                                       initial_surface.info(),
-                                       max_speed.info(),
-                                       sound_speed.info(),
-                                       viscosity.info(),
-                                       delta_sph.info(),
-                                       walls.info(),
-                                       integrator.info(),
-                                       courant.info(),
-                                       loads.info(),
-                                       load_scale.info(),
-                                       load_scale_part.info(),
-                                       neighbour_skin.info(),
-                                       newmark_tolerance.info(),
-                                       newmark_max_iterations.info(),
-                                       on_unconverged.info(),
-                                       density_min_ratio.info(),
-                                       density_max_ratio.info(),
-                                       sloshing_speed.info(),
-                                       pressure_probes.info(),
-                                       level_probes.info()}));
-}
-
-}  // namespace sloshwing::fuel_sph::key
+}  // namespace sloshwing::fuel_sph::keys

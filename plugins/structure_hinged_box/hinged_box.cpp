@@ -21,34 +21,33 @@ constexpr double degree = std::numbers::pi / 180.0;
 
 class HingedBoxPlugin final : public Structure {
  public:
-  static sloshwing::KeyList keys() { return hinged_box_keys::all(); }
+  static sloshwing::KeyList keys() { return hinged_box::keys::declared.list(); }
 
   void configure(const Params& p, const Context& ctx) override {
-    namespace key = hinged_box_keys;
     BoxParameters b;
-    b.dry_mass = key::dry_mass.read(p);
-    const std::vector<double> cg = key::cg.read(p);
-    if (cg.size() != 2) throw key::cg.error(p, "expected [x, y] in metres from the hinge (body coordinates)");
+    b.dry_mass = keys::dry_mass.read(p);
+    const std::vector<double> cg = keys::cg.read(p);
+    if (cg.size() != 2) throw keys::cg.error(p, "expected [x, y] in metres from the hinge (body coordinates)");
     b.cg_x = cg[0];
     b.cg_y = cg[1];
     const double cg_sq = b.cg_x * b.cg_x + b.cg_y * b.cg_y;
-    if (key::inertia.given(p) == key::inertia_about_hinge.given(p))
-      throw key::inertia.error(p, "give exactly one of inertia (about the CG) and inertia_about_hinge [kg m^2/m]");
-    if (key::inertia.given(p)) {
-      b.inertia_about_hinge = key::inertia.read(p) + b.dry_mass * cg_sq;
+    if (keys::inertia.given(p) == keys::inertia_about_hinge.given(p))
+      throw keys::inertia.error(p, "give exactly one of inertia (about the CG) and inertia_about_hinge [kg m^2/m]");
+    if (keys::inertia.given(p)) {
+      b.inertia_about_hinge = keys::inertia.read(p) + b.dry_mass * cg_sq;
     } else {
-      b.inertia_about_hinge = key::inertia_about_hinge.read(p);
+      b.inertia_about_hinge = keys::inertia_about_hinge.read(p);
       if (b.inertia_about_hinge < b.dry_mass * cg_sq)
-        throw key::inertia_about_hinge.error(p, "is below dry_mass |cg|^2 = " + std::to_string(b.dry_mass * cg_sq) +
-                                                    " kg m^2/m: the inertia about the CG would be negative");
+        throw keys::inertia_about_hinge.error(p, "is below dry_mass |cg|^2 = " + std::to_string(b.dry_mass * cg_sq) +
+                                                     " kg m^2/m: the inertia about the CG would be negative");
     }
-    if (!(b.inertia_about_hinge > 0)) throw key::inertia.error(p, "the box has no inertia about the hinge");
+    if (!(b.inertia_about_hinge > 0)) throw keys::inertia.error(p, "the box has no inertia about the hinge");
     b.gravity = ctx.reference.gravity;
-    b.viscous_damping = key::bearing_damping.read(p);
-    b.friction_moment = key::bearing_friction.read(p);
+    b.viscous_damping = keys::bearing_damping.read(p);
+    b.friction_moment = keys::bearing_friction.read(p);
     box_ = HingedBox(b);
-    initial_angle_ = key::initial_angle_deg.read(p) * degree;
-    initial_rate_ = key::initial_rate.read(p);
+    initial_angle_ = keys::initial_angle_deg.read(p) * degree;
+    initial_rate_ = keys::initial_rate.read(p);
 
     std::ostringstream m;
     m << "inertia about the hinge " << b.inertia_about_hinge << " kg m^2/m, CG " << box_.cg_distance()

@@ -5,51 +5,47 @@
 #include <sloshwing/keys.hpp>
 #include <sloshwing/params.hpp>
 
-namespace sloshwing::hinged_box_keys {
+namespace sloshwing::hinged_box::keys {
 
-inline const NumberKey dry_mass{
-    .name = "dry_mass", .unit = "kg/m", .doc = "m, the mass of the empty box", .bounds = Bounds::positive()};
+// Each key below joins this list as it is declared (sloshwing/keys.hpp).
+inline KeyDeclarations declared;
+
+inline const NumberKey dry_mass = declared.add(
+    NumberKey{.name = "dry_mass", .unit = "kg/m", .doc = "m, the mass of the empty box", .bounds = Bounds::positive()});
 // [x, y]: its length is checked by the plugin, with a message of its own.
-inline const VectorKey cg{
-    .name = "cg", .unit = "m", .doc = "[x, y] of the dry box's centre of mass from the hinge (below it: y < 0)"};
+inline const VectorKey cg = declared.add(VectorKey{
+    .name = "cg", .unit = "m", .doc = "[x, y] of the dry box's centre of mass from the hinge (below it: y < 0)"});
 // Exactly one of inertia and inertia_about_hinge.
-inline const NumberKey inertia{.name = "inertia",
-                               .unit = "kg m^2/m",
-                               .doc = "the dry box's inertia about its centre of mass",
-                               .bounds = Bounds::non_negative(),
-                               .default_text = "or inertia_about_hinge"};
-inline const NumberKey inertia_about_hinge{.name = "inertia_about_hinge",
-                                           .unit = "kg m^2/m",
-                                           .doc = "the dry box's inertia about the hinge, at least dry_mass |cg|^2",
-                                           .bounds = Bounds::positive(),
-                                           .default_text = "or inertia"};
-inline const NumberKey bearing_damping{.name = "bearing_damping",
-                                       .unit = "N m s/rad per m",
-                                       .doc = "c, viscous bearing moment per rate",
-                                       .bounds = Bounds::non_negative(),
-                                       .fallback = 0.0};
-inline const NumberKey bearing_friction{.name = "bearing_friction",
-                                        .unit = "N m/m",
-                                        .doc = "M_c, Coulomb friction moment of the bearing",
-                                        .bounds = Bounds::non_negative(),
-                                        .fallback = 0.0};
-inline const NumberKey initial_angle_deg{.name = "initial_angle_deg",
-                                         .unit = "deg",
-                                         .doc = "release angle, nose-up (clockwise) positive",
-                                         .bounds = Bounds::closed(-180, 180),
-                                         .fallback = 0.0};
-inline const NumberKey initial_rate{.name = "initial_rate",
-                                    .unit = "rad/s",
-                                    .doc = "initial rate, nose-up positive",
-                                    .bounds = Bounds::any(),
-                                    .fallback = 0.0};
+inline const NumberKey inertia = declared.add(NumberKey{.name = "inertia",
+                                                        .unit = "kg m^2/m",
+                                                        .doc = "the dry box's inertia about its centre of mass",
+                                                        .bounds = Bounds::non_negative(),
+                                                        .default_text = "or inertia_about_hinge"});
+inline const NumberKey inertia_about_hinge =
+    declared.add(NumberKey{.name = "inertia_about_hinge",
+                           .unit = "kg m^2/m",
+                           .doc = "the dry box's inertia about the hinge, at least dry_mass |cg|^2",
+                           .bounds = Bounds::positive(),
+                           .default_text = "or inertia"});
+inline const NumberKey bearing_damping = declared.add(NumberKey{.name = "bearing_damping",
+                                                                .unit = "N m s/rad per m",
+                                                                .doc = "c, viscous bearing moment per rate",
+                                                                .bounds = Bounds::non_negative(),
+                                                                .fallback = 0.0});
+inline const NumberKey bearing_friction = declared.add(NumberKey{.name = "bearing_friction",
+                                                                 .unit = "N m/m",
+                                                                 .doc = "M_c, Coulomb friction moment of the bearing",
+                                                                 .bounds = Bounds::non_negative(),
+                                                                 .fallback = 0.0});
+inline const NumberKey initial_angle_deg = declared.add(NumberKey{.name = "initial_angle_deg",
+                                                                  .unit = "deg",
+                                                                  .doc = "release angle, nose-up (clockwise) positive",
+                                                                  .bounds = Bounds::closed(-180, 180),
+                                                                  .fallback = 0.0});
+inline const NumberKey initial_rate = declared.add(NumberKey{.name = "initial_rate",
+                                                             .unit = "rad/s",
+                                                             .doc = "initial rate, nose-up positive",
+                                                             .bounds = Bounds::any(),
+                                                             .fallback = 0.0});
 
-// Every key of the plugin.
-inline KeyList all() {
-  return {dry_mass.info(),          cg.info(),
-          inertia.info(),           inertia_about_hinge.info(),
-          bearing_damping.info(),   bearing_friction.info(),
-          initial_angle_deg.info(), initial_rate.info()};
-}
-
-}  // namespace sloshwing::hinged_box_keys
+}  // namespace sloshwing::hinged_box::keys

@@ -26,10 +26,12 @@ std::string str(double v) {
 
 class PitchPlunge final : public Structure {
  public:
-  static sloshwing::KeyList keys() { return pitch_plunge_keys::all(); }
+  static sloshwing::KeyList keys() {
+    KeyList list = typical_section::keys::declared.list();
+    return append(list, pitch_plunge::keys::declared.list());
+  }
 
   void configure(const Params& p, const Context& ctx) override {
-    namespace key = pitch_plunge_keys;
     params_ = read_section_parameters(p);
     log_ = ctx.log;
 
@@ -40,33 +42,33 @@ class PitchPlunge final : public Structure {
     // "dry": x_alpha and r_alpha^2 are the structure's own and f_s is given by hand; "with_fuel":
     // mu, x_alpha and r_alpha^2 are those of structure plus fuel at rest, the paper's choice
     // (section 5.3.1), and the dry section and f_s follow from the fuel the fuel plugins report.
-    with_fuel_ = key::section_properties.read(p) == "with_fuel";
-    if (with_fuel_ && section_keys::fuel_mass_factor.given(p))
-      throw section_keys::fuel_mass_factor.error(
+    with_fuel_ = keys::section_properties.read(p) == "with_fuel";
+    if (with_fuel_ && typical_section::keys::fuel_mass_factor.given(p))
+      throw typical_section::keys::fuel_mass_factor.error(
           p, "is derived from the fuel's mass with section_properties = \"with_fuel\"; leave it out");
     // "loaded": the springs are measured from the equilibrium under the fuel's weight at rest, so
     // a fuelled section at rest stays at rest; "unloaded": the springs are relaxed at the reference
     // pose and the fuel's weight deflects the section.
-    loaded_ = key::equilibrium.read(p) == "loaded";
+    loaded_ = keys::equilibrium.read(p) == "loaded";
 
-    const Bounds& omega_alpha_range = key::omega_alpha.bounds;
-    const bool has_speed_index = key::speed_index.given(p), has_omega = key::omega_alpha.given(p);
+    const Bounds& omega_alpha_range = keys::omega_alpha.bounds;
+    const bool has_speed_index = keys::speed_index.given(p), has_omega = keys::omega_alpha.given(p);
     if (has_speed_index == has_omega)
-      throw key::speed_index.error(
+      throw keys::speed_index.error(
           p, "give exactly one of speed_index (V_f, with [reference] speed) and omega_alpha [rad/s]");
     if (has_speed_index) {
-      speed_index_ = key::speed_index.read(p);
+      speed_index_ = keys::speed_index.read(p);
       const double U = ctx.reference.require(ctx.reference.speed, "speed", who + " with speed_index");
-      if (!(U > 0)) throw key::speed_index.error(p, "needs a free-stream [reference] speed > 0");
+      if (!(U > 0)) throw keys::speed_index.error(p, "needs a free-stream [reference] speed > 0");
       omega_alpha_ = U / (b_ * speed_index_ * std::sqrt(params_.mass_ratio));
       // The same range as a given omega_alpha: a derived one outside it (a speed of 1e-300 m/s)
       // would make every time scale of the run degenerate.
       if (!(omega_alpha_ >= omega_alpha_range.lo && omega_alpha_ <= omega_alpha_range.hi))
-        throw key::speed_index.error(p, "with [reference] speed = " + str(U) + " m/s and semichord " + str(b_) +
-                                            " m gives omega_alpha = " + str(omega_alpha_) + " rad/s, outside [" +
-                                            str(omega_alpha_range.lo) + ", " + str(omega_alpha_range.hi) + "]");
+        throw keys::speed_index.error(p, "with [reference] speed = " + str(U) + " m/s and semichord " + str(b_) +
+                                             " m gives omega_alpha = " + str(omega_alpha_) + " rad/s, outside [" +
+                                             str(omega_alpha_range.lo) + ", " + str(omega_alpha_range.hi) + "]");
     } else {
-      omega_alpha_ = key::omega_alpha.read(p);
+      omega_alpha_ = keys::omega_alpha.read(p);
       const double U = std::isnan(ctx.reference.speed) ? 0.0 : ctx.reference.speed;
       speed_index_ = U / (b_ * omega_alpha_ * std::sqrt(params_.mass_ratio));
     }
@@ -75,13 +77,13 @@ class PitchPlunge final : public Structure {
       section_ = Section(params_, SectionScales{b_, omega_alpha_, total_mass_ / params_.fuel_mass_factor});
     fuel_mass_factor_ = params_.fuel_mass_factor;
 
-    initial_.q = Section::Vector(key::initial_h.read(p), key::initial_alpha_deg.read(p) * degree);
-    initial_.v = Section::Vector(key::initial_h_rate.read(p), key::initial_alpha_rate.read(p));
-    limit_alpha_ = key::limit_alpha_deg.read(p) * degree;
-    limit_h_ = key::limit_h.read(p);
+    initial_.q = Section::Vector(keys::initial_h.read(p), keys::initial_alpha_deg.read(p) * degree);
+    initial_.v = Section::Vector(keys::initial_h_rate.read(p), keys::initial_alpha_rate.read(p));
+    limit_alpha_ = keys::limit_alpha_deg.read(p) * degree;
+    limit_h_ = keys::limit_h.read(p);
     elastic_axis_ = std::isnan(ctx.reference.elastic_axis) ? 0.0 : ctx.reference.elastic_axis;
-    if (const std::optional<double> density = key::fuel_density.read_optional(p)) fuel_density_ = *density;
-    section_where_ = p.where(key::section_properties.name);
+    if (const std::optional<double> density = keys::fuel_density.read_optional(p)) fuel_density_ = *density;
+    section_where_ = p.where(keys::section_properties.name);
     ctx.log->info("omega_alpha = " + str(omega_alpha_) + " rad/s, V_f = " + str(speed_index_) +
                   (with_fuel_ ? std::string(", mu, x_alpha, r_alpha^2 of structure plus fuel at rest")
                               : ", dry mass = " + str(section_.scales().dry_mass) + " kg/m"));
@@ -96,7 +98,7 @@ class PitchPlunge final : public Structure {
       if (!f.known()) {
         if (needed)
           throw InputError(
-              section_where_, std::string("[structure] ") + pitch_plunge_keys::section_properties.name,
+              section_where_, std::string("[structure] ") + pitch_plunge::keys::section_properties.name,
               "a fuel plugin of this case does not report its mass at rest (Fuel::mass_at_rest), which " +
                   std::string(with_fuel_ ? "section_properties = \"with_fuel\"" : "equilibrium = \"loaded\"") +
                   " needs");
@@ -116,7 +118,7 @@ class PitchPlunge final : public Structure {
       std::ostringstream s;
       s << "the fuel's mass " << mass << " kg/m is not less than the total mass mu pi rho b^2 = " << total_mass_
         << " kg/m that section_properties = \"with_fuel\" makes mass_ratio";
-      throw InputError(section_where_, std::string("[structure] ") + section_keys::mass_ratio.name, s.str());
+      throw InputError(section_where_, std::string("[structure] ") + typical_section::keys::mass_ratio.name, s.str());
     }
     const FuelledSection f = fuelled_matrices(params_, total_mass_, b_, mass, moment_x, inertia);
     if (!(f.matrices.r_alpha_sq > f.matrices.x_alpha * f.matrices.x_alpha)) {
@@ -125,7 +127,8 @@ class PitchPlunge final : public Structure {
         << " m) has r_alpha^2 = " << f.matrices.r_alpha_sq
         << " <= x_alpha^2 = " << f.matrices.x_alpha * f.matrices.x_alpha
         << ": no positive-definite mass matrix; less fuel, or a tank nearer the elastic axis";
-      throw InputError(section_where_, std::string("[structure] ") + section_keys::radius_of_gyration_sq.name, s.str());
+      throw InputError(section_where_, std::string("[structure] ") + typical_section::keys::radius_of_gyration_sq.name,
+                       s.str());
     }
     section_ = Section(f.matrices, SectionScales{b_, omega_alpha_, f.dry_mass});
     fuel_mass_factor_ = f.fuel_mass_factor;
@@ -174,8 +177,8 @@ class PitchPlunge final : public Structure {
     if (!(std::abs(trial_.q(1)) <= limit_alpha_) || !(std::abs(trial_.q(0)) <= limit_h_)) {
       std::ostringstream s;
       s << "the section left the range of the linear model at t = " << t + dt << " s: alpha = " << trial_.q(1) / degree
-        << " deg, h = " << trial_.q(0) << " semichords (limits " << pitch_plunge_keys::limit_alpha_deg.name << " = "
-        << limit_alpha_ / degree << ", " << pitch_plunge_keys::limit_h.name << " = " << limit_h_ << ")";
+        << " deg, h = " << trial_.q(0) << " semichords (limits " << pitch_plunge::keys::limit_alpha_deg.name << " = "
+        << limit_alpha_ / degree << ", " << pitch_plunge::keys::limit_h.name << " = " << limit_h_ << ")";
       throw Unstable(s.str());
     }
     return section_.to_motion(trial_);

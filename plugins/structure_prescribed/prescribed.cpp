@@ -23,33 +23,32 @@ constexpr double degree = std::numbers::pi / 180.0;
 
 class Prescribed final : public Structure {
  public:
-  static sloshwing::KeyList keys() { return prescribed_keys::all(); }
+  static sloshwing::KeyList keys() { return prescribed::keys::declared.list(); }
 
   void configure(const Params& p, const Context& ctx) override {
-    namespace key = prescribed_keys;
-    harmonic_ = key::kind.read(p) == "harmonic";
+    harmonic_ = keys::kind.read(p) == "harmonic";
     if (!harmonic_) return;
-    const bool has_f = key::frequency.given(p), has_k = key::reduced_frequency.given(p);
+    const bool has_f = keys::frequency.given(p), has_k = keys::reduced_frequency.given(p);
     if (has_f == has_k)
-      throw key::frequency.error(p, "give exactly one of frequency [Hz] and reduced_frequency (k = w b / U)");
+      throw keys::frequency.error(p, "give exactly one of frequency [Hz] and reduced_frequency (k = w b / U)");
     if (has_f) {
-      omega_ = 2 * std::numbers::pi * key::frequency.read(p);
+      omega_ = 2 * std::numbers::pi * keys::frequency.read(p);
     } else {
       const std::string who = "structure plugin 'prescribed' with reduced_frequency";
-      const double k = key::reduced_frequency.read(p);
+      const double k = keys::reduced_frequency.read(p);
       const double U = ctx.reference.require(ctx.reference.speed, "speed", who);
       const double b = ctx.reference.require(ctx.reference.semichord, "semichord", who);
-      if (!(U > 0)) throw key::reduced_frequency.error(p, "needs a free-stream [reference] speed > 0");
+      if (!(U > 0)) throw keys::reduced_frequency.error(p, "needs a free-stream [reference] speed > 0");
       omega_ = k * U / b;
     }
-    pitch_mean_ = key::pitch_mean_deg.read(p) * degree;
-    pitch_amplitude_ = key::pitch_amplitude_deg.read(p) * degree;
-    plunge_amplitude_ = key::plunge_amplitude.read(p);
-    sway_amplitude_ = key::sway_amplitude.read(p);
-    plunge_phase_ = key::plunge_phase_deg.read(p) * degree;
-    sway_phase_ = key::sway_phase_deg.read(p) * degree;
-    if (const std::optional<std::vector<double>> pivot = key::pivot.read_optional(p)) {
-      if (pivot->size() != 2) throw key::pivot.error(p, "expected [x, y] in metres");
+    pitch_mean_ = keys::pitch_mean_deg.read(p) * degree;
+    pitch_amplitude_ = keys::pitch_amplitude_deg.read(p) * degree;
+    plunge_amplitude_ = keys::plunge_amplitude.read(p);
+    sway_amplitude_ = keys::sway_amplitude.read(p);
+    plunge_phase_ = keys::plunge_phase_deg.read(p) * degree;
+    sway_phase_ = keys::sway_phase_deg.read(p) * degree;
+    if (const std::optional<std::vector<double>> pivot = keys::pivot.read_optional(p)) {
+      if (pivot->size() != 2) throw keys::pivot.error(p, "expected [x, y] in metres");
       px_ = (*pivot)[0];
       py_ = (*pivot)[1];
     }

@@ -6,68 +6,61 @@
 #include <sloshwing/keys.hpp>
 #include <sloshwing/params.hpp>
 
-namespace sloshwing::prescribed_keys {
+namespace sloshwing::prescribed::keys {
 
-inline const ChoiceKey kind{
-    .name = "kind",
-    .doc = "fixed: at rest in the reference position; harmonic: pitch, plunge and sway sin(w t)",
-    .choices = {"fixed", "harmonic"}};
+// Each key below joins this list as it is declared (sloshwing/keys.hpp).
+inline KeyDeclarations declared;
+
+inline const ChoiceKey kind =
+    declared.add(ChoiceKey{.name = "kind",
+                           .doc = "fixed: at rest in the reference position; harmonic: pitch, plunge and sway sin(w t)",
+                           .choices = {"fixed", "harmonic"}});
 // Exactly one of frequency and reduced_frequency.
-inline const NumberKey frequency{.name = "frequency",
-                                 .unit = "Hz",
-                                 .doc = "f of the motion, w = 2 pi f",
-                                 .bounds = Bounds::positive(),
-                                 .default_text = "or reduced_frequency"};
-inline const NumberKey reduced_frequency{.name = "reduced_frequency",
-                                         .doc = "k = w b / U, with [reference] speed and semichord",
-                                         .bounds = Bounds::positive(),
-                                         .default_text = "or frequency"};
-inline const NumberKey pitch_mean_deg{.name = "pitch_mean_deg",
-                                      .unit = "deg",
-                                      .doc = "mean pitch, nose-up",
-                                      .bounds = Bounds::closed(-90, 90),
-                                      .fallback = 0.0};
-inline const NumberKey pitch_amplitude_deg{.name = "pitch_amplitude_deg",
-                                           .unit = "deg",
-                                           .doc = "pitch amplitude: theta(t) = mean + amplitude sin(w t)",
-                                           .bounds = Bounds::closed(0, 90),
-                                           .fallback = 0.0};
-inline const NumberKey plunge_amplitude{.name = "plunge_amplitude",
-                                        .unit = "m",
-                                        .doc = "A_y of the pivot's plunge y_p(t) = A_y sin(w t + phase_y), y up",
-                                        .bounds = Bounds::closed(0, 1e3),
-                                        .fallback = 0.0};
-inline const NumberKey plunge_phase_deg{.name = "plunge_phase_deg",
-                                        .unit = "deg",
-                                        .doc = "phase_y of the plunge",
-                                        .bounds = Bounds::any(),
-                                        .fallback = 0.0};
-inline const NumberKey sway_amplitude{.name = "sway_amplitude",
-                                      .unit = "m",
-                                      .doc = "A_x of the pivot's sway x_p(t) = A_x sin(w t + phase_x), x downstream",
-                                      .bounds = Bounds::closed(0, 1e3),
-                                      .fallback = 0.0};
-inline const NumberKey sway_phase_deg{
-    .name = "sway_phase_deg", .unit = "deg", .doc = "phase_x of the sway", .bounds = Bounds::any(), .fallback = 0.0};
+inline const NumberKey frequency = declared.add(NumberKey{.name = "frequency",
+                                                          .unit = "Hz",
+                                                          .doc = "f of the motion, w = 2 pi f",
+                                                          .bounds = Bounds::positive(),
+                                                          .default_text = "or reduced_frequency"});
+inline const NumberKey reduced_frequency =
+    declared.add(NumberKey{.name = "reduced_frequency",
+                           .doc = "k = w b / U, with [reference] speed and semichord",
+                           .bounds = Bounds::positive(),
+                           .default_text = "or frequency"});
+inline const NumberKey pitch_mean_deg = declared.add(NumberKey{.name = "pitch_mean_deg",
+                                                               .unit = "deg",
+                                                               .doc = "mean pitch, nose-up",
+                                                               .bounds = Bounds::closed(-90, 90),
+                                                               .fallback = 0.0});
+inline const NumberKey pitch_amplitude_deg =
+    declared.add(NumberKey{.name = "pitch_amplitude_deg",
+                           .unit = "deg",
+                           .doc = "pitch amplitude: theta(t) = mean + amplitude sin(w t)",
+                           .bounds = Bounds::closed(0, 90),
+                           .fallback = 0.0});
+inline const NumberKey plunge_amplitude =
+    declared.add(NumberKey{.name = "plunge_amplitude",
+                           .unit = "m",
+                           .doc = "A_y of the pivot's plunge y_p(t) = A_y sin(w t + phase_y), y up",
+                           .bounds = Bounds::closed(0, 1e3),
+                           .fallback = 0.0});
+inline const NumberKey plunge_phase_deg = declared.add(NumberKey{.name = "plunge_phase_deg",
+                                                                 .unit = "deg",
+                                                                 .doc = "phase_y of the plunge",
+                                                                 .bounds = Bounds::any(),
+                                                                 .fallback = 0.0});
+inline const NumberKey sway_amplitude =
+    declared.add(NumberKey{.name = "sway_amplitude",
+                           .unit = "m",
+                           .doc = "A_x of the pivot's sway x_p(t) = A_x sin(w t + phase_x), x downstream",
+                           .bounds = Bounds::closed(0, 1e3),
+                           .fallback = 0.0});
+inline const NumberKey sway_phase_deg = declared.add(NumberKey{
+    .name = "sway_phase_deg", .unit = "deg", .doc = "phase_x of the sway", .bounds = Bounds::any(), .fallback = 0.0});
 // [x, y]: its length is checked by the plugin, with a message of its own.
-inline const VectorKey pivot{
-    .name = "pivot",
-    .unit = "m",
-    .doc = "[x, y] of the point the body pitches about, body coordinates from the reference point",
-    .default_text = "[0, 0]"};
+inline const VectorKey pivot = declared.add(
+    VectorKey{.name = "pivot",
+              .unit = "m",
+              .doc = "[x, y] of the point the body pitches about, body coordinates from the reference point",
+              .default_text = "[0, 0]"});
 
-// Every key of the plugin.
-inline KeyList all() {
-  return {kind.info(),
-          frequency.info(),
-          reduced_frequency.info(),
-          pitch_mean_deg.info(),
-          pitch_amplitude_deg.info(),
-          plunge_amplitude.info(),
-          plunge_phase_deg.info(),
-          sway_amplitude.info(),
-          sway_phase_deg.info(),
-          pivot.info()};
-}
-
-}  // namespace sloshwing::prescribed_keys
+}  // namespace sloshwing::prescribed::keys

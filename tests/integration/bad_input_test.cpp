@@ -136,6 +136,11 @@ TEST(BadInput, PlannedMemoryBeyondTheLimitIsRefusedNamingTheKey) {
                     " --set simulation.memory_limit_gb=0.001 --set 'aerodynamics.initial=\"free_stream\"'");
   EXPECT_EQ(flow.exit_code, 2) << flow.output;
   EXPECT_NE(flow.output.find("[aerodynamics] cells_normal"), std::string::npos) << flow.output;
+  // The command line's limit wins over the case's.
+  const auto raised = run_sloshwing("check " + quote(cases + "isogai_flutter.toml") +
+                                    " --set simulation.memory_limit_gb=0.001 --memory-limit 1 --set "
+                                    "'aerodynamics.initial=\"free_stream\"'");
+  EXPECT_EQ(raised.exit_code, 0) << raised.output;
 }
 
 TEST(BadInput, UnknownCommandLineOption) {

@@ -2,21 +2,24 @@
 #include <sloshwing/sloshwing.hpp>
 
 namespace {
-// The plugin's keys in [aerodynamics], declared once: configure reads each through its constant
-// and keys() lists them (`sloshwing plugins --keys pitch_damper`).
-const sloshwing::NumberKey pitch_damping_key{.name = "pitch_damping",
-                                             .unit = "N m s/rad",
-                                             .doc = "pitch damping c_alpha: mz = -c_alpha omega",
-                                             .bounds = sloshwing::Bounds::non_negative()};
-const sloshwing::NumberKey plunge_damping_key{.name = "plunge_damping",
-                                              .unit = "N s/m",
-                                              .doc = "plunge damping c_h: fy = -c_h vy",
-                                              .bounds = sloshwing::Bounds::non_negative(),
-                                              .fallback = 0.0};
+// The plugin's keys in [aerodynamics], declared once: each joins `declared` as it is declared,
+// configure reads it through its constant and keys() lists them (`sloshwing plugins --keys pitch_damper`).
+sloshwing::KeyDeclarations declared;
+const sloshwing::NumberKey pitch_damping_key =
+    declared.add(sloshwing::NumberKey{.name = "pitch_damping",
+                                      .unit = "N m s/rad",
+                                      .doc = "pitch damping c_alpha: mz = -c_alpha omega",
+                                      .bounds = sloshwing::Bounds::non_negative()});
+const sloshwing::NumberKey plunge_damping_key =
+    declared.add(sloshwing::NumberKey{.name = "plunge_damping",
+                                      .unit = "N s/m",
+                                      .doc = "plunge damping c_h: fy = -c_h vy",
+                                      .bounds = sloshwing::Bounds::non_negative(),
+                                      .fallback = 0.0});
 
 class PitchDamper final : public sloshwing::Aerodynamics {
  public:
-  static sloshwing::KeyList keys() { return {pitch_damping_key.info(), plunge_damping_key.info()}; }
+  static sloshwing::KeyList keys() { return declared.list(); }
 
   void configure(const sloshwing::Params& p, const sloshwing::Context&) override {
     pitch_damping_ = pitch_damping_key.read(p);    // required: no fallback

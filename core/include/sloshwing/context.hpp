@@ -45,6 +45,10 @@ struct Context {
   const Log* log = nullptr;  // never null while the plugin lives
   std::string cache_dir;     // a directory for files worth keeping between runs (grids, tables)
   std::string case_dir;      // directory of the case file, for relative paths in parameters
+  // What the plugin may plan to allocate [bytes]: `--memory-limit`, else [simulation]
+  // memory_limit_gb, else the machine's memory; 0 (a Context made outside the core) means the
+  // machine's. Read it through toolkit::memory_limit_bytes(context).
+  double memory_limit_bytes = 0;
 };
 
 }  // namespace sloshwing

@@ -51,11 +51,6 @@ inline std::string bounds_text(const Bounds& b) {
 }
 }  // namespace detail
 
-// The keys of a sub-table: "tank" and {width, ...} give "tank.width", ...
-inline KeyList in_table(const std::string& table, KeyList keys) {
-  for (KeyInfo& k : keys) k.name = table + "." + k.name;
-  return keys;
-}
 inline KeyList& append(KeyList& to, const KeyList& more) {
   to.insert(to.end(), more.begin(), more.end());
   return to;
@@ -215,6 +210,33 @@ struct TableKey {
   const Params& read(const Params& p) const { return p.get_table(name); }
   bool given(const Params& p) const { return p.has(name); }
   KeyInfo info() const { return {name, "table", "", "", "", doc}; }
+};
+
+// The list a plugin's keys join as they are declared, so that declaring a key is what lists it:
+//
+//   inline KeyDeclarations declared{"fuel_sph"};    // its keys' sub-table, or none
+//   inline const NumberKey dx = declared.add(NumberKey{.name = "dx", ...});
+//   static KeyList keys() { return declared.list(); }
+//
+// Keys declared one after another in one header are initialised, and so listed, in that order
+// (inline variables defined in the same order in every translation unit are initialised in it).
+class KeyDeclarations {
+ public:
+  explicit KeyDeclarations(const char* table = nullptr) : table_(table ? table : "") {}
+  // The key itself, listed; `table` names a sub-table of this list's own ("tank": "tank.width").
+  template <class Key>
+  Key add(Key key, const char* table = nullptr) {
+    KeyInfo info = key.info();
+    if (table) info.name = std::string(table) + "." + info.name;
+    if (!table_.empty()) info.name = table_ + "." + info.name;
+    list_.push_back(std::move(info));
+    return key;
+  }
+  const KeyList& list() const { return list_; }
+
+ private:
+  std::string table_;
+  KeyList list_;
 };
 
 }  // namespace sloshwing

@@ -36,6 +36,7 @@ struct CommonOptions {
   bool verbose = false, quiet = false;
   std::vector<std::string> overrides;
   std::vector<std::string> plugin_path;
+  double memory_limit_gb = 0;
 };
 
 void add_common(CLI::App& cmd, CommonOptions& o, bool with_overrides) {
@@ -49,9 +50,9 @@ void add_common(CLI::App& cmd, CommonOptions& o, bool with_overrides) {
     cmd.add_option("--set", o.overrides, "override a case value: table.key=value in TOML syntax (repeatable)")
         ->expected(1)
         ->take_all();
-    // Through the environment, which the plugins read (toolkit/memory_limit.hpp).
-    cmd.add_option_function<double>(
-           "--memory-limit", [](double gb) { setenv("SLOSHWING_MEMORY_LIMIT_GB", std::to_string(gb).c_str(), 1); },
+    // Handed to the plugins in their Context (toolkit/memory_limit.hpp).
+    cmd.add_option(
+           "--memory-limit", o.memory_limit_gb,
            "memory the plugins may plan to take [GB] (default: [simulation] memory_limit_gb, else the machine's)")
         ->check(CLI::PositiveNumber);
   }
@@ -62,6 +63,7 @@ SceneOptions scene_options(const std::string& case_path, const CommonOptions& o)
   s.case_path = case_path;
   s.overrides = o.overrides;
   for (const auto& p : o.plugin_path) s.plugin_path.push_back(std::filesystem::absolute(p));
+  s.memory_limit_gb = o.memory_limit_gb;
   return s;
 }
 

@@ -1,5 +1,7 @@
 #include "run/scene.hpp"
 
+#include <sloshwing/toolkit/memory_limit.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -82,7 +84,7 @@ void check_keys_declared(const PluginInfo& plugin, const RoleSelection& selectio
 
 // Loads the plugin a role table names, configures it and rejects the keys it did not ask for.
 void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::string, PluginInfo>& infos,
-                const RoleSelection& selection, const ReferenceScales& reference) {
+                const RoleSelection& selection, const ReferenceScales& reference, double memory_limit_bytes) {
   const std::string role = role_name(selection.role);
   std::shared_ptr<Plugin> object;
   try {
@@ -100,6 +102,7 @@ void add_plugin(Scene& scene, const PluginLoader& loader, const std::map<std::st
   context.log = scene.logs.back().get();
   context.cache_dir = cache_directory().string();
   context.case_dir = scene.case_file.directory().string();
+  context.memory_limit_bytes = memory_limit_bytes;
   const std::string who = role + " plugin '" + selection.plugin + "' (" + found.path.string() + ")";
   // The plugin's own sub-table (Params::model_table), made here when the case has none.
   if (!selection.table->has(selection.plugin)) {
@@ -139,15 +142,15 @@ std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
   scene->case_file = read_case_file(options.case_path);
   for (const auto& o : options.overrides) apply_override(scene->case_file, o);
   scene->settings = read_run_settings(scene->case_file);
-  // The plugins read the memory limit from the environment (toolkit/memory_limit.hpp); the
-  // command line's --memory-limit has set it already and wins over the case.
-  if (const double gb = scene->settings.simulation.memory_limit_gb; gb > 0 && !std::getenv("SLOSHWING_MEMORY_LIMIT_GB"))
-    setenv("SLOSHWING_MEMORY_LIMIT_GB", std::to_string(gb).c_str(), 1);
+  // The plugins' memory limit (Context::memory_limit_bytes): the command line's wins over the case's.
+  const double limit_gb =
+      options.memory_limit_gb > 0 ? options.memory_limit_gb : scene->settings.simulation.memory_limit_gb;
+  const double limit_bytes = limit_gb > 0 ? limit_gb * 1024.0 * 1024.0 * 1024.0 : toolkit::machine_memory_bytes();
 
   std::map<std::string, PluginInfo> infos;
   const PluginLoader loader = loader_for(options.plugin_path, scene->settings.plugin_path, infos);
   for (const auto& selection : scene->settings.roles)
-    add_plugin(*scene, loader, infos, selection, scene->settings.reference);
+    add_plugin(*scene, loader, infos, selection, scene->settings.reference, limit_bytes);
   hand_fuel_to_structure(*scene);
   return scene;
 }
@@ -161,7 +164,8 @@ std::unique_ptr<Scene> load_structure(CaseFile case_file, const std::vector<std:
   scene->settings.plugin_path = read_plugin_path(c);
   std::map<std::string, PluginInfo> infos;
   const PluginLoader loader = loader_for(plugin_path, scene->settings.plugin_path, infos);
-  add_plugin(*scene, loader, infos, scene->settings.roles.front(), scene->settings.reference);
+  add_plugin(*scene, loader, infos, scene->settings.roles.front(), scene->settings.reference,
+             toolkit::machine_memory_bytes());
   return scene;
 }
 

@@ -21,6 +21,7 @@ struct SceneOptions {
   std::filesystem::path case_path;
   std::vector<std::string> overrides;              // "table.key=value"
   std::vector<std::filesystem::path> plugin_path;  // searched before all others
+  double memory_limit_gb = 0;                      // --memory-limit; 0: the case's, else the machine's
 };
 
 struct LoadedPlugin {

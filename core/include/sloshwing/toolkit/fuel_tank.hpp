@@ -37,83 +37,96 @@
 namespace sloshwing {
 
 // The keys every fuel plugin reads the same way, declared once (keys.hpp): [fuel] and [fuel.tank].
-namespace tank_keys {
-inline const TableKey tank{.name = "tank", .doc = "the tank: kind and its shape's keys"};
-inline const ChoiceKey kind{.name = "kind",
-                            .doc = "the tank's shape",
-                            .choices = {"rectangle", "polygon", "aerofoil", "pod"},
-                            .fallback = "rectangle"};
+namespace fuel_tank::keys {
+// Each key below joins this list as it is declared (sloshwing/keys.hpp); the tank's shape keys are
+// named in the sub-table [fuel.tank].
+inline KeyDeclarations declared;
+inline const TableKey tank = declared.add(TableKey{.name = "tank", .doc = "the tank: kind and its shape's keys"});
+inline const ChoiceKey kind = declared.add(ChoiceKey{.name = "kind",
+                                                     .doc = "the tank's shape",
+                                                     .choices = {"rectangle", "polygon", "aerofoil", "pod"},
+                                                     .fallback = "rectangle"},
+                                           "tank");
 // A tank from a tenth of a millimetre (a test's) to a kilometre (more than any vehicle's).
-inline const NumberKey width{
-    .name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::closed(1e-4, 1e3)};
-inline const NumberKey height{
-    .name = "height", .unit = "m", .doc = "rectangle: inside height", .bounds = Bounds::closed(1e-4, 1e3)};
-inline const VectorKey centre{
-    .name = "centre", .unit = "m", .doc = "rectangle: centre in body coordinates", .size = 2, .default_text = "[0, 0]"};
-inline const RowsKey points{
-    .name = "points", .unit = "m", .doc = "polygon: outline [[x, y], ...], counter-clockwise", .columns = 2};
-inline const NumberKey from_chord{
-    .name = "from_chord", .doc = "aerofoil: front wall, x/c from the leading edge", .bounds = Bounds{0, 1, true, true}};
-inline const NumberKey to_chord{
-    .name = "to_chord", .doc = "aerofoil: rear wall, x/c", .bounds = Bounds{0, 1, true, true}};
-inline const NumberKey skin_chord{.name = "skin_chord",
-                                  .unit = "chords",
-                                  .doc = "aerofoil: skin thickness",
-                                  .bounds = Bounds{0, 0.05, false, true},
-                                  .fallback = 0.0};
-inline const IntegerKey stations{
-    .name = "stations", .doc = "aerofoil, pod: points along each curved wall", .lo = 2, .hi = 400, .fallback = 24};
-inline const VectorKey centre_chord{
-    .name = "centre_chord", .unit = "chords", .doc = "pod: centre [x/c, y/c] from the leading edge", .size = 2};
-inline const NumberKey length_chord{
-    .name = "length_chord", .unit = "chords", .doc = "pod: length", .bounds = Bounds::positive()};
-inline const NumberKey height_chord{
-    .name = "height_chord", .unit = "chords", .doc = "pod: height", .bounds = Bounds::positive()};
-inline const ChoiceKey placement{.name = "placement",
-                                 .doc = "rectangle, polygon: checked to lie inside or wholly outside the aerofoil",
-                                 .choices = {"free", "internal", "external"},
-                                 .fallback = "free"};
-inline const RowsKey baffles{.name = "baffles",
-                             .unit = "m",
-                             .doc = "thin walls [[x1, y1, x2, y2], ...] inside the tank",
-                             .columns = 4,
-                             .default_text = "none"};
+inline const NumberKey width = declared.add(
+    NumberKey{.name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::closed(1e-4, 1e3)},
+    "tank");
+inline const NumberKey height = declared.add(
+    NumberKey{.name = "height", .unit = "m", .doc = "rectangle: inside height", .bounds = Bounds::closed(1e-4, 1e3)},
+    "tank");
+inline const VectorKey centre = declared.add(VectorKey{.name = "centre",
+                                                       .unit = "m",
+                                                       .doc = "rectangle: centre in body coordinates",
+                                                       .size = 2,
+                                                       .default_text = "[0, 0]"},
+                                             "tank");
+inline const RowsKey points = declared.add(
+    RowsKey{.name = "points", .unit = "m", .doc = "polygon: outline [[x, y], ...], counter-clockwise", .columns = 2},
+    "tank");
+inline const NumberKey from_chord = declared.add(NumberKey{.name = "from_chord",
+                                                           .doc = "aerofoil: front wall, x/c from the leading edge",
+                                                           .bounds = Bounds{0, 1, true, true}},
+                                                 "tank");
+inline const NumberKey to_chord = declared.add(
+    NumberKey{.name = "to_chord", .doc = "aerofoil: rear wall, x/c", .bounds = Bounds{0, 1, true, true}}, "tank");
+inline const NumberKey skin_chord = declared.add(NumberKey{.name = "skin_chord",
+                                                           .unit = "chords",
+                                                           .doc = "aerofoil: skin thickness",
+                                                           .bounds = Bounds{0, 0.05, false, true},
+                                                           .fallback = 0.0},
+                                                 "tank");
+inline const IntegerKey stations = declared.add(
+    IntegerKey{
+        .name = "stations", .doc = "aerofoil, pod: points along each curved wall", .lo = 2, .hi = 400, .fallback = 24},
+    "tank");
+inline const VectorKey centre_chord = declared.add(
+    VectorKey{
+        .name = "centre_chord", .unit = "chords", .doc = "pod: centre [x/c, y/c] from the leading edge", .size = 2},
+    "tank");
+inline const NumberKey length_chord = declared.add(
+    NumberKey{.name = "length_chord", .unit = "chords", .doc = "pod: length", .bounds = Bounds::positive()}, "tank");
+inline const NumberKey height_chord = declared.add(
+    NumberKey{.name = "height_chord", .unit = "chords", .doc = "pod: height", .bounds = Bounds::positive()}, "tank");
+inline const ChoiceKey placement =
+    declared.add(ChoiceKey{.name = "placement",
+                           .doc = "rectangle, polygon: checked to lie inside or wholly outside the aerofoil",
+                           .choices = {"free", "internal", "external"},
+                           .fallback = "free"},
+                 "tank");
+inline const RowsKey baffles = declared.add(RowsKey{.name = "baffles",
+                                                    .unit = "m",
+                                                    .doc = "thin walls [[x1, y1, x2, y2], ...] inside the tank",
+                                                    .columns = 4,
+                                                    .default_text = "none"},
+                                            "tank");
 // Liquids: from liquid hydrogen (71 kg/m^3) to mercury (13 534 kg/m^3), with room either side; a
 // density ratio to the air from 1 to a liquid's over a near vacuum.
-inline const NumberKey fuel_density{.name = "fuel_density",
-                                    .unit = "kg/m^3",
-                                    .doc = "the fuel's density",
-                                    .bounds = Bounds::closed(1, 1e5),
-                                    .fallback = 800.0};
-inline const NumberKey density_ratio{.name = "density_ratio",
-                                     .doc = "the fuel's density over [reference] density",
-                                     .bounds = Bounds::closed(1, 1e6),
-                                     .default_text = "or fuel_density"};
-inline const NumberKey fill{.name = "fill",
-                            .doc = "liquid depth / tank height",
-                            .bounds = Bounds{0, 1, true, false},
-                            .default_text = "one of fill, fill_volume, column"};
-inline const NumberKey fill_volume{.name = "fill_volume",
-                                   .unit = "m^2",
-                                   .doc = "liquid area per metre of span",
-                                   .bounds = Bounds::positive(),
-                                   .default_text = "or fill"};
-inline const VectorKey column{.name = "column",
-                              .unit = "m",
-                              .doc = "a dam-break column [width, height] at the left wall",
-                              .bounds = Bounds::positive(),
-                              .size = 2,
-                              .default_text = "or fill"};
+inline const NumberKey fuel_density = declared.add(NumberKey{.name = "fuel_density",
+                                                             .unit = "kg/m^3",
+                                                             .doc = "the fuel's density",
+                                                             .bounds = Bounds::closed(1, 1e5),
+                                                             .fallback = 800.0});
+inline const NumberKey density_ratio = declared.add(NumberKey{.name = "density_ratio",
+                                                              .doc = "the fuel's density over [reference] density",
+                                                              .bounds = Bounds::closed(1, 1e6),
+                                                              .default_text = "or fuel_density"});
+inline const NumberKey fill = declared.add(NumberKey{.name = "fill",
+                                                     .doc = "liquid depth / tank height",
+                                                     .bounds = Bounds{0, 1, true, false},
+                                                     .default_text = "one of fill, fill_volume, column"});
+inline const NumberKey fill_volume = declared.add(NumberKey{.name = "fill_volume",
+                                                            .unit = "m^2",
+                                                            .doc = "liquid area per metre of span",
+                                                            .bounds = Bounds::positive(),
+                                                            .default_text = "or fill"});
+inline const VectorKey column = declared.add(VectorKey{.name = "column",
+                                                       .unit = "m",
+                                                       .doc = "a dam-break column [width, height] at the left wall",
+                                                       .bounds = Bounds::positive(),
+                                                       .size = 2,
+                                                       .default_text = "or fill"});
 
-// Every key above, as a fuel plugin's keys() lists them.
-inline KeyList all() {
-  KeyList keys{fill.info(), fill_volume.info(), column.info(), fuel_density.info(), density_ratio.info(), tank.info()};
-  return append(
-      keys, in_table("tank", {kind.info(), width.info(), height.info(), centre.info(), points.info(), from_chord.info(),
-                              to_chord.info(), skin_chord.info(), centre_chord.info(), length_chord.info(),
-                              height_chord.info(), stations.info(), placement.info(), baffles.info()}));
-}
-}  // namespace tank_keys
+}  // namespace fuel_tank::keys
 
 // A rectangle aligned with the body axes and the depth of liquid in it: the tank of the models
 // that need one (the equivalent mechanical model), exact for a rectangular tank and the
@@ -205,18 +218,18 @@ inline ChordFrame chord_frame(const Context& ctx, const std::string& why) {
 }
 
 inline TankGeometry inside_aerofoil(const Params& t, const ChordFrame& f, const SymmetricAerofoil& a) {
-  const double x0 = tank_keys::from_chord.read(t);
-  const double x1 = tank_keys::to_chord.read(t);
-  if (!(x1 > x0)) throw tank_keys::to_chord.error(t, "must lie aft of from_chord = " + str(x0));
-  const double skin = tank_keys::skin_chord.read(t);
-  const int n = static_cast<int>(tank_keys::stations.read(t));
+  const double x0 = fuel_tank::keys::from_chord.read(t);
+  const double x1 = fuel_tank::keys::to_chord.read(t);
+  if (!(x1 > x0)) throw fuel_tank::keys::to_chord.error(t, "must lie aft of from_chord = " + str(x0));
+  const double skin = fuel_tank::keys::skin_chord.read(t);
+  const int n = static_cast<int>(fuel_tank::keys::stations.read(t));
   std::vector<double> xs(n + 1);
   for (int k = 0; k <= n; ++k) {
     xs[k] = x0 + (x1 - x0) * k / n;
     if (!(a.half_thickness(xs[k]) > skin))
-      throw tank_keys::skin_chord.error(t, "the aerofoil is only " + str(2 * a.half_thickness(xs[k])) +
-                                               " chords thick at x/c = " + str(xs[k]) +
-                                               ", no more than twice the skin " + str(skin));
+      throw fuel_tank::keys::skin_chord.error(t, "the aerofoil is only " + str(2 * a.half_thickness(xs[k])) +
+                                                     " chords thick at x/c = " + str(xs[k]) +
+                                                     ", no more than twice the skin " + str(skin));
   }
   TankGeometry g;  // counter-clockwise: the lower skin forward to aft, the upper skin aft to forward
   for (int k = 0; k <= n; ++k) g.outline.push_back(f.body(xs[k], -(a.half_thickness(xs[k]) - skin)));
@@ -226,14 +239,15 @@ inline TankGeometry inside_aerofoil(const Params& t, const ChordFrame& f, const 
 
 // A stadium: a rectangle with half-round ends, the 2-D section of a pod along the chord.
 inline TankGeometry pod(const Params& t, const ChordFrame& f) {
-  const auto c = t.get_vector(tank_keys::centre_chord.name);
+  const auto c = t.get_vector(fuel_tank::keys::centre_chord.name);
   if (c.size() != 2)
-    throw tank_keys::centre_chord.error(t, "expected [x/c, y/c]: the pod's centre in chords from the leading edge");
-  const double length = tank_keys::length_chord.read(t);
-  const double height = tank_keys::height_chord.read(t);
+    throw fuel_tank::keys::centre_chord.error(t,
+                                              "expected [x/c, y/c]: the pod's centre in chords from the leading edge");
+  const double length = fuel_tank::keys::length_chord.read(t);
+  const double height = fuel_tank::keys::height_chord.read(t);
   if (!(length >= height))
-    throw tank_keys::length_chord.error(t, "must be at least height_chord (" + str(height) + ")");
-  const int n = static_cast<int>(tank_keys::stations.read(t));
+    throw fuel_tank::keys::length_chord.error(t, "must be at least height_chord (" + str(height) + ")");
+  const int n = static_cast<int>(fuel_tank::keys::stations.read(t));
   const double r = 0.5 * height, half = 0.5 * length - r;
   TankGeometry g;
   for (int end = 0; end < 2; ++end) {  // aft cap from the bottom up, then the front cap from the top down
@@ -284,7 +298,7 @@ inline void check_placement(const Params& t, const std::string& key, const TankG
 inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
   using namespace tank_detail;
   FuelTank tank;
-  namespace k = tank_keys;
+  namespace k = fuel_tank::keys;
   const Params& t = k::tank.read(p);
   tank.kind = k::kind.read(t);
   const SymmetricAerofoil aerofoil = SymmetricAerofoil::naca64a010();

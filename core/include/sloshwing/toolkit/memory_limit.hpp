@@ -3,25 +3,27 @@
 // (particles, cells) estimates the bytes first and refuses, naming its key, beyond this limit, so
 // that a mistyped resolution is an error rather than a machine out of memory.
 //
-// The limit is the machine's physical memory, or SLOSHWING_MEMORY_LIMIT_GB when that is set:
-// `sloshwing run|check --memory-limit GB` and `[simulation] memory_limit_gb` set it for the plugins
-// of that run.
+// The limit comes with the plugin's Context (Context::memory_limit_bytes, which the core sets from
+// `sloshwing run|check --memory-limit GB`, else `[simulation] memory_limit_gb`, else the machine's
+// physical memory).
+#include <sloshwing/context.hpp>
+
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <unistd.h>
 
 namespace sloshwing::toolkit {
 
-inline double memory_limit_bytes() {
-  if (const char* v = std::getenv("SLOSHWING_MEMORY_LIMIT_GB"); v && *v) {
-    char* end = nullptr;
-    const double gb = std::strtod(v, &end);
-    if (end != v && gb > 0) return gb * 1024.0 * 1024.0 * 1024.0;
-  }
+// The machine's physical memory [bytes] (16 GiB when the system cannot say).
+inline double machine_memory_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
   return pages > 0 && page > 0 ? double(pages) * double(page) : 16.0 * 1024 * 1024 * 1024;
+}
+
+// The run's limit, or the machine's memory for a Context that gives none.
+inline double memory_limit_bytes(const Context& context) {
+  return context.memory_limit_bytes > 0 ? context.memory_limit_bytes : machine_memory_bytes();
 }
 
 // "12.3 GB" for messages.

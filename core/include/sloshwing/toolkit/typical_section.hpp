@@ -29,61 +29,56 @@ struct SectionParameters {
 
 // The keys of the section's parameters, declared once (sloshwing/keys.hpp). m is the mass the
 // section is normalised by (the dry mass m_d, or the total where a plugin says so), b the semichord.
-namespace section_keys {
+namespace typical_section::keys {
+// Each key below joins this list as it is declared (sloshwing/keys.hpp).
+inline KeyDeclarations declared;
 // Bounds that no real section leaves (mass ratios of wings are 10 to 1000).
-inline const NumberKey mass_ratio{
-    .name = "mass_ratio", .doc = "mu = (m_d + m_f) / (pi rho b^2)", .bounds = Bounds{0, 1e6, true, false}};
-inline const NumberKey static_imbalance{
-    .name = "static_imbalance",
-    .doc = "x_alpha = S / (m b), > 0 with the centre of mass aft of the elastic axis",
-    .bounds = Bounds::closed(-100, 100)};
-inline const NumberKey radius_of_gyration_sq{.name = "radius_of_gyration_sq",
-                                             .doc = "r_alpha^2 = I_alpha / (m b^2) (Isogai's 3.48 is the square)",
-                                             .bounds = Bounds{0, 1e4, true, false}};
-inline const NumberKey frequency_ratio{.name = "frequency_ratio",
-                                       .doc = "omega_h / omega_alpha, of the uncoupled modes",
-                                       .bounds = Bounds::closed(0, 100)};
-inline const NumberKey fuel_mass_factor{.name = "fuel_mass_factor",
-                                        .doc = "f_s = (m_d + m_f) / m_d, which scales the stiffness",
-                                        .bounds = Bounds::closed(1.0, 1e6),
-                                        .fallback = 1.0};
-inline const NumberKey damping_ratio_h{.name = "damping_ratio_h",
-                                       .doc = "structural damping ratio of the uncoupled plunge mode",
-                                       .bounds = Bounds::closed(0, 10),
-                                       .fallback = 0.0};
-inline const NumberKey damping_ratio_alpha{.name = "damping_ratio_alpha",
-                                           .doc = "structural damping ratio of the uncoupled pitch mode",
-                                           .bounds = Bounds::closed(0, 10),
-                                           .fallback = 0.0};
-}  // namespace section_keys
-
-// The keys above, in the order read_section_parameters reads them, for a plugin's keys().
-inline KeyList section_parameter_keys() {
-  return {section_keys::mass_ratio.info(),
-          section_keys::static_imbalance.info(),
-          section_keys::radius_of_gyration_sq.info(),
-          section_keys::frequency_ratio.info(),
-          section_keys::fuel_mass_factor.info(),
-          section_keys::damping_ratio_h.info(),
-          section_keys::damping_ratio_alpha.info()};
-}
+inline const NumberKey mass_ratio = declared.add(
+    NumberKey{.name = "mass_ratio", .doc = "mu = (m_d + m_f) / (pi rho b^2)", .bounds = Bounds{0, 1e6, true, false}});
+inline const NumberKey static_imbalance =
+    declared.add(NumberKey{.name = "static_imbalance",
+                           .doc = "x_alpha = S / (m b), > 0 with the centre of mass aft of the elastic axis",
+                           .bounds = Bounds::closed(-100, 100)});
+inline const NumberKey radius_of_gyration_sq =
+    declared.add(NumberKey{.name = "radius_of_gyration_sq",
+                           .doc = "r_alpha^2 = I_alpha / (m b^2) (Isogai's 3.48 is the square)",
+                           .bounds = Bounds{0, 1e4, true, false}});
+inline const NumberKey frequency_ratio = declared.add(NumberKey{.name = "frequency_ratio",
+                                                                .doc = "omega_h / omega_alpha, of the uncoupled modes",
+                                                                .bounds = Bounds::closed(0, 100)});
+inline const NumberKey fuel_mass_factor =
+    declared.add(NumberKey{.name = "fuel_mass_factor",
+                           .doc = "f_s = (m_d + m_f) / m_d, which scales the stiffness",
+                           .bounds = Bounds::closed(1.0, 1e6),
+                           .fallback = 1.0});
+inline const NumberKey damping_ratio_h =
+    declared.add(NumberKey{.name = "damping_ratio_h",
+                           .doc = "structural damping ratio of the uncoupled plunge mode",
+                           .bounds = Bounds::closed(0, 10),
+                           .fallback = 0.0});
+inline const NumberKey damping_ratio_alpha =
+    declared.add(NumberKey{.name = "damping_ratio_alpha",
+                           .doc = "structural damping ratio of the uncoupled pitch mode",
+                           .bounds = Bounds::closed(0, 10),
+                           .fallback = 0.0});
+}  // namespace typical_section::keys
 
 // Keys mass_ratio, static_imbalance, radius_of_gyration_sq, frequency_ratio (required) and
 // fuel_mass_factor, damping_ratio_h, damping_ratio_alpha (optional), checked.
 inline SectionParameters read_section_parameters(const Params& p) {
   SectionParameters s;
-  s.mass_ratio = section_keys::mass_ratio.read(p);
-  s.static_imbalance = section_keys::static_imbalance.read(p);
-  s.radius_of_gyration_sq = section_keys::radius_of_gyration_sq.read(p);
+  s.mass_ratio = typical_section::keys::mass_ratio.read(p);
+  s.static_imbalance = typical_section::keys::static_imbalance.read(p);
+  s.radius_of_gyration_sq = typical_section::keys::radius_of_gyration_sq.read(p);
   if (s.radius_of_gyration_sq <= s.static_imbalance * s.static_imbalance)
-    throw section_keys::radius_of_gyration_sq.error(
+    throw typical_section::keys::radius_of_gyration_sq.error(
         p,
         "must exceed static_imbalance^2 for a positive-definite mass matrix "
         "(note: Isogai's 3.48 is r_alpha squared)");
-  s.frequency_ratio = section_keys::frequency_ratio.read(p);
-  s.fuel_mass_factor = section_keys::fuel_mass_factor.read(p);
-  s.damping_ratio_h = section_keys::damping_ratio_h.read(p);
-  s.damping_ratio_alpha = section_keys::damping_ratio_alpha.read(p);
+  s.frequency_ratio = typical_section::keys::frequency_ratio.read(p);
+  s.fuel_mass_factor = typical_section::keys::fuel_mass_factor.read(p);
+  s.damping_ratio_h = typical_section::keys::damping_ratio_h.read(p);
+  s.damping_ratio_alpha = typical_section::keys::damping_ratio_alpha.read(p);
   return s;
 }
 

@@ -1,0 +1,42 @@
+// Declaring a key is what lists it (sloshwing/keys.hpp, KeyDeclarations): the list holds every key
+// added, in the order declared, named in its sub-table, with the type, default and range the key
+// itself reads with.
+#include <sloshwing/keys.hpp>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace sloshwing;
+
+// As a plugin's keys header declares them: at namespace scope, one after another.
+KeyDeclarations declared{"model"};
+const NumberKey width =
+    declared.add(NumberKey{.name = "width", .unit = "m", .doc = "inside width", .bounds = Bounds::closed(1e-4, 1e3)});
+const IntegerKey stations =
+    declared.add(IntegerKey{.name = "stations", .doc = "points", .lo = 2, .hi = 400, .fallback = 24}, "tank");
+const ChoiceKey kind = declared.add(ChoiceKey{.name = "kind", .choices = {"a", "b"}, .fallback = "a"});
+
+TEST(KeyDeclarations, ListsEveryDeclaredKeyInOrderNamedInItsTable) {
+  const KeyList& list = declared.list();
+  ASSERT_EQ(list.size(), 3u);
+  EXPECT_EQ(list[0].name, "model.width");
+  EXPECT_EQ(list[0].type, "number");
+  EXPECT_EQ(list[0].default_value, "");  // required
+  EXPECT_EQ(list[0].range, "[0.0001, 1000]");
+  EXPECT_EQ(list[0].unit, "m");
+  EXPECT_EQ(list[1].name, "model.tank.stations");
+  EXPECT_EQ(list[1].default_value, "24");
+  EXPECT_EQ(list[1].range, "[2, 400]");
+  EXPECT_EQ(list[2].name, "model.kind");
+  EXPECT_EQ(list[2].range, "one of: \"a\", \"b\"");
+}
+
+TEST(KeyDeclarations, TheDeclaredKeyIsTheOneThatReads) {
+  // The constant keeps the key's own name (not the listed one) and its bounds.
+  EXPECT_STREQ(width.name, "width");
+  EXPECT_EQ(stations.hi, 400);
+  EXPECT_EQ(kind.fallback.value(), "a");
+}
+
+}  // namespace
