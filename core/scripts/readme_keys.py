@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""The key tables of the READMEs, generated from the plugins' own declarations.
+"""The key tables of the documentation, generated from the plugins' own declarations.
 
-A block in README.md or plugins/*/README.md
+A block in README.md, docs/**/*.md (the plugins' keys are in docs/case-files.md) or
+plugins/*/README.md
 
     <!-- keys PLUGIN [PREFIX] -->
     ...
@@ -9,8 +10,9 @@ A block in README.md or plugins/*/README.md
 
 holds the Markdown table that `sloshwing plugins --keys PLUGIN --markdown` prints, restricted to
 the keys whose names start with PREFIX when one is given (a fuel model's own "fuel_sph."), so the
-tables say what the code reads. `--check` reports the blocks that differ (exit 1, the test
-ReadmeKeys runs it); without it the blocks are rewritten in place.
+tables say what the code reads. `--check` reports the blocks that differ (exit 1; the test
+PluginKeys.TheReadmeTablesAreThePluginsDeclarations runs it); without it the blocks are rewritten
+in place.
 
     core/scripts/readme_keys.py --sloshwing build/bin/sloshwing [--check]
 """
@@ -42,7 +44,8 @@ def main():
     args = parser.parse_args()
     root = pathlib.Path(args.root)
     stale, blocks = [], 0
-    for readme in [root / "README.md", *sorted(root.glob("plugins/*/README.md"))]:
+    pages = [root / "README.md", *sorted(root.glob("docs/**/*.md")), *sorted(root.glob("plugins/*/README.md"))]
+    for readme in [p for p in pages if p.is_file()]:
         text = readme.read_text()
 
         def fill(m):

@@ -141,7 +141,7 @@ class FuelSph final : public Fuel {
 
   // The solver's loads at the end motion `end` as the coupling receives them ([fuel.fuel_sph]
   // load_scale): as they are, or a part of them scaled, so that the paper's printed slosh index
-  // (README, About S_f) can be tried. The part: the load less the fuel's weight at the pose (the
+  // (docs/fuelled-scenes.md, About S_f) can be tried. The part: the load less the fuel's weight at the pose (the
   // rigid fuel's load without motion, toolkit/rigid_fuel_loads.hpp), since a structure balances
   // the physical weight and a scaled one would only tip the section over; or the load less the
   // whole rigid fuel's load, its sloshing.

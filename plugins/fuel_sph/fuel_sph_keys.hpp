@@ -73,7 +73,7 @@ inline const ChoiceKey loads = declared.add(ChoiceKey{
 inline const NumberKey load_scale =
     declared.add(NumberKey{.name = "load_scale",
                            .doc = "the loads handed on, times this: 1 is physical; mu (60 for Isogai's section) is "
-                                  "the scaling of the paper's printed S_f (README, About S_f)",
+                                  "the scaling of the paper's printed S_f (docs/fuelled-scenes.md, About S_f)",
                            .bounds = Bounds::closed(0, 1000),
                            .fallback = 1.0});
 inline const ChoiceKey load_scale_part =

@@ -66,7 +66,7 @@ def parse_args():
 
 
 # The settings every run takes besides the case's: the speed levers whose effect on the answer was
-# measured (README, "Time to an answer"), and a pitch limit above the cycles.
+# measured (docs/speed.md), and a pitch limit above the cycles.
 COMMON_SETS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2", "structure.limit_alpha_deg=25",
                "simulation.vtk_every=40", "simulation.restart_every=200"]
 

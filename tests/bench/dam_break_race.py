@@ -82,7 +82,7 @@ SPEED_FROM_T = 1.6                    # after the collapse's acceleration: a ste
 PLATEAU_RMS = 0.05                    # shifted rms dZ
 PLATEAU_SPEED_PERCENT = 3.0           # |front speed error|
 GOAL_RATIO = 1.0 / 3.0                # sloshwing wall / interFoam wall
-# The settings that reach the plateau fastest (README, "Speed"): 15 particles across the column,
+# The settings that reach the plateau fastest (docs/speed.md): 15 particles across the column,
 # h = 1.5 dx and substeps at Courant number 0.45 (tests/validation/sph_dam_break_test.cpp checks
 # them on cases/dam_break.toml).
 FAST_RESOLUTION = 15

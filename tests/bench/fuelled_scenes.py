@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The fuelled flutter scenes, run as the README documents them and summarised: for each case its
+"""The fuelled flutter scenes, run as docs/fuelled-scenes.md documents them and summarised: for each case its
 response (sloshwing analyze), coupling iterations per step, wall time, where a step's time goes,
 how much of the fuel's moment on the section is high-frequency noise rather than slosh, and one
 combined frame (flow, aerofoil, tank, fuel) rendered by viz/render_scene.py.

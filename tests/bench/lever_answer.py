@@ -40,7 +40,7 @@ from sloshwing_runs import run_case  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 # The settings every run shares: the decisive experiment's (docs/study/attractor.md), whose levers
-# Courant 0.45 and IQN-ILS reuse 2 were measured against the case as shipped (README, "Time to an
+# Courant 0.45 and IQN-ILS reuse 2 were measured against the case as shipped (docs/speed.md, "Time to an
 # answer").
 COMMON = ["reference.mach=0.825", "structure.speed_index=0.95", "fuel.fuel_sph.courant=0.45",
           "coupling.iqn_reuse_steps=2", "simulation.vtk_every=0", "structure.limit_alpha_deg=25"]

@@ -12,11 +12,11 @@
 Each setting is timed by `sloshwing check --trial-steps N` (the steps after the initialisation,
 from the case's small start, without outputs), one after the other, so that their ratios are
 measured on one machine at one time. The settings: "shipped" (the case as it is); "levers" (SPH
-Courant 0.45 and IQN-ILS reuse 2, the levers of README "Time to an answer"); "levers +
+Courant 0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "levers +
 rigid_inertia" ([coupling] fuel_in_iterations = "rigid_inertia": the fuel solver about twice per
 step); "+ kept pairs" ([fuel.fuel_sph] neighbour_skin = 0.1: the SPH pairs kept over substeps and summed
 once per pair). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
-times are not fair ones (README "Sharing the machine").
+times are not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
     /usr/bin/python3 tests/bench/speed_goals.py --steps 10 --no-2cm

@@ -21,9 +21,9 @@ the settings the code had before them ("before"), in one run of this script.
 
 Both settings of a scene run in one run of this script, one after the other on 2 threads
 (OMP_NUM_THREADS=2), so that their ratio is measured on one machine at one time: this machine's
-speed drifts between runs (README "Tests, benchmarks"). Run it on an otherwise idle machine. A run
+speed drifts between runs (docs/tests-and-benchmarks.md). Run it on an otherwise idle machine. A run
 beside another process is slowed far beyond its share, and one that finds the CPUs busy at its
-start waits passively (README "Sharing the machine"); the table's last column gives the CPUs other
+start waits passively (docs/tests-and-benchmarks.md, "Sharing the machine"); the table's last column gives the CPUs other
 processes kept busy during each run, and a warning names the runs whose times are not fair ones.
 
     /usr/bin/python3 tests/bench/time_to_answer.py

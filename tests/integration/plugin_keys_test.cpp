@@ -1,5 +1,5 @@
 // Plugin keys declared once (sloshwing/keys.hpp): `sloshwing plugins --keys NAME` prints what a
-// plugin declares, every plugin here declares its keys, the README's key tables are those lists
+// plugin declares, every plugin here declares its keys, the key tables of docs/ are those lists
 // (core/scripts/readme_keys.py --check), and a plugin that reads a key it does not declare is
 // stopped as a plugin defect (test_spring_mass reads undeclared_key when a case gives it).
 #include "test_support.hpp"

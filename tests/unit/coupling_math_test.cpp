@@ -127,7 +127,7 @@ TEST(Relaxation, GroupsThatContractAtDifferentRates) {
   // largest group does, and so on: a secant step per group in turn, 7 iterations here. Scaled by
   // each group's first residual, every group weighs alike and the factor is a compromise between
   // them: 13 iterations. (Which is better on the coupled problems is measured, not assumed: see
-  // the README's coupling table.)
+  // the coupling table of docs/fuelled-scenes.md.)
   const int unscaled = grouped_iterations(RelaxationKind::aitken, false);
   const int scaled = grouped_iterations(RelaxationKind::aitken, true);
   EXPECT_GE(unscaled, 4);

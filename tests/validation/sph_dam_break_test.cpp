@@ -123,7 +123,7 @@ TEST(SphDamBreak, SurgeFrontFollowsMartinMoyce) {
 }
 
 TEST(SphDamBreak, TheFastSettingsStayOnTheAccuracyPlateau) {
-  // The settings that reach the accuracy plateau fastest (README, "Speed"): 15 particles across
+  // The settings that reach the accuracy plateau fastest (docs/speed.md): 15 particles across
   // the column, h = 1.5 dx and substeps at Courant number 0.45, about a fifth of the case's cost.
   // The plateau is where finer runs no longer get closer to the data: rms dZ <= 0.05 after the
   // shift and the front speed within 3 % (measured at Martin & Moyce's scale by

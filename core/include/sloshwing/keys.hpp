@@ -2,7 +2,7 @@
 // A plugin's keys, declared once: each key is a constant that holds its name, type, default,
 // bounds, unit and a one-line description, and the plugin reads the key through it, so the value
 // it uses and the documentation cannot differ. `sloshwing plugins --keys NAME` prints a plugin's
-// list (its static keys(), exported by SLOSHWING_PLUGIN) and the README's key tables are checked
+// list (its static keys(), exported by SLOSHWING_PLUGIN) and the key tables of docs/case-files.md are checked
 // against it; after configure the core refuses a plugin that read a key it does not declare.
 //
 //   const NumberKey fill_key{.name = "fill", .unit = "", .doc = "liquid depth / tank height",

@@ -13,7 +13,7 @@
 namespace sloshwing::analysis {
 namespace {
 
-// Motion columns of /history/motion, as the README documents them.
+// Motion columns of /history/motion, as docs/output.md documents them.
 const std::vector<std::string> motion_columns{"x", "y", "theta", "vx", "vy", "omega", "ax", "ay", "alpha"};
 
 std::vector<std::string> available_quantities(hid_t history) {

@@ -95,7 +95,7 @@ ReferenceScales read_reference(const Params* table, const CaseFile& c) {
   auto optional = [&](const char* key, double& out, Bounds b) {
     if (p.has(key)) out = p.get_number(key, b);
   };
-  // Bounds that no real case leaves (README, "Errors and exit codes"): beyond them a case cannot
+  // Bounds that no real case leaves (docs/running.md, "Bad input is refused"): beyond them a case cannot
   // even be initialised, which is bad input rather than an unstable run.
   optional("semichord", r.semichord, Bounds{1e-4, 1e3, false, false});  // 0.1 mm to 1 km [m]
   optional("density", r.density, Bounds{1e-6, 1e4, false, false});      // [kg/m^3]

@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
   plugins
       ->add_option("--keys", keys_of, "print the keys plugin NAME declares: name, type, default, range, unit, meaning")
       ->type_name("NAME");
-  plugins->add_flag("--markdown", keys_markdown, "with --keys: as the Markdown table of the README");
+  plugins->add_flag("--markdown", keys_markdown, "with --keys: as the Markdown table of docs/case-files.md");
 
   flutter::FlutterOptions flutter_options;
   auto* flutter =

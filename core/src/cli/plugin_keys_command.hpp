@@ -1,7 +1,7 @@
 #pragma once
 // `sloshwing plugins --keys NAME`: the keys a plugin declares (sloshwing/keys.hpp), as a text
-// table or, with --markdown, as the Markdown table the README carries for it (a test compares
-// the two, so the README's tables cannot drift from the code).
+// table or, with --markdown, as the Markdown table docs/case-files.md carries for it (a test compares
+// the two, so the documented tables cannot drift from the code).
 #include "plugins/plugin_loader.hpp"
 
 #include <sloshwing/keys.hpp>

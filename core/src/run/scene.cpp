@@ -66,7 +66,7 @@ void hand_fuel_to_structure(Scene& scene) {
 }
 
 // A plugin that declares its keys (keys.hpp) must have read no other: its list is what
-// `sloshwing plugins --keys` and the README's tables show, so a key missing from it is a defect of
+// `sloshwing plugins --keys` and the tables of docs/case-files.md show, so a key missing from it is a defect of
 // the plugin, reported as a plugin error naming it, rather than left to drift.
 void check_keys_declared(const PluginInfo& plugin, const RoleSelection& selection, const std::string& who) {
   const std::optional<KeyList> declared = PluginLoader::keys(plugin);
