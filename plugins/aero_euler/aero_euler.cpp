@@ -93,8 +93,8 @@ class AeroEuler final : public Aerodynamics {
     g.max_stretching = keys::max_stretching.read(p);
 
     FlowSettings s;
-    s.steady_mode = keys::mode.read(p) == "steady";
-    s.steady_start = keys::initial.read(p) == "steady";
+    s.steady_mode = keys::mode.read(p);
+    s.steady_start = keys::initial.read(p);
     s.pseudo_time.cfl = keys::cfl.read(p);
     // The residual smoothing's strength is the CFL number over the largest the five-stage scheme
     // takes unsmoothed (about 3); it sets the local coefficients (residual_smoothing.hpp).
@@ -106,13 +106,13 @@ class AeroEuler final : public Aerodynamics {
     s.inner = read_convergence(p, keys::inner_iterations, keys::inner_residual_drop);
     // A step whose inner iterations stop at their cap passes its loads on ("warn", counted in the
     // scalar inner_converged) or stops the run ("error", exit 3).
-    stop_on_unconverged_ = keys::on_unconverged.read(p) == "error";
-    s.extrapolated_start = keys::inner_start.read(p) == "extrapolated";
-    s.warm_retrials = keys::retrial_start.read(p) == "last_trial";
+    stop_on_unconverged_ = keys::on_unconverged.read(p);
+    s.extrapolated_start = keys::inner_start.read(p);
+    s.warm_retrials = keys::retrial_start.read(p);
     s.steady = read_convergence(p, keys::steady_iterations, keys::steady_residual_drop);
     s.multigrid.levels = read_grid_levels(p, keys::multigrid_levels, g);
     s.inner_grids = read_grid_levels(p, keys::inner_multigrid_levels, g);
-    s.multigrid.gamma = keys::multigrid_cycle.read(p) == "W" ? 2 : 1;
+    s.multigrid.gamma = keys::multigrid_cycle.read(p);
     s.multigrid.coarse_eps2 = keys::multigrid_coarse_eps2.read(p);
 
     GridSource source;

@@ -47,16 +47,16 @@ inline const NumberKey max_stretching =
                            .fallback = GridParameters{}.max_stretching});
 
 // ---- the flow solution -------------------------------------------------------------------------
-inline const ChoiceKey mode =
-    declared.add(ChoiceKey{.name = "mode",
-                           .doc = "unsteady (BDF2 dual time), or steady: each step is the steady flow at its pose",
-                           .choices = {"unsteady", "steady"},
-                           .fallback = "unsteady"});
+inline const EnumKey<bool> mode =
+    declared.add(EnumKey<bool>{.name = "mode",
+                               .doc = "unsteady (BDF2 dual time), or steady: each step is the steady flow at its pose",
+                               .choices = {{"unsteady", false}, {"steady", true}},
+                               .fallback = false});
 // Steady mode always starts from the steady flow.
-inline const ChoiceKey initial = declared.add(ChoiceKey{.name = "initial",
-                                                        .doc = "flow at t = 0 in unsteady mode",
-                                                        .choices = {"free_stream", "steady"},
-                                                        .fallback = "free_stream"});
+inline const EnumKey<bool> initial = declared.add(EnumKey<bool>{.name = "initial",
+                                                                .doc = "flow at t = 0 in unsteady mode",
+                                                                .choices = {{"free_stream", false}, {"steady", true}},
+                                                                .fallback = false});
 inline const NumberKey cfl = declared.add(NumberKey{.name = "cfl",
                                                     .doc = "pseudo-time CFL number",
                                                     .bounds = Bounds::open(0, 20),
@@ -97,22 +97,22 @@ inline const NumberKey inner_residual_drop =
                            .doc = "orders of magnitude a step's residual drops below the committed flow's",
                            .bounds = Bounds::open(0, 15),
                            .fallback = 3.0});
-inline const ChoiceKey on_unconverged =
-    declared.add(ChoiceKey{.name = "on_unconverged",
-                           .doc = "a step whose inner iterations stop at their cap: warn, or stop the run",
-                           .choices = {"warn", "error"},
-                           .fallback = "warn"});
+inline const EnumKey<bool> on_unconverged =
+    declared.add(EnumKey<bool>{.name = "on_unconverged",
+                               .doc = "a step whose inner iterations stop at their cap: warn, or stop the run",
+                               .choices = {{"warn", false}, {"error", true}},
+                               .fallback = false});
 // U^n + w (U^n - U^{n-1}) needs fewer iterations to the same target than U^n.
-inline const ChoiceKey inner_start =
-    declared.add(ChoiceKey{.name = "inner_start",
-                           .doc = "where the inner iterations start: U^n extrapolated in time, or U^n",
-                           .choices = {"extrapolated", "previous"},
-                           .fallback = "extrapolated"});
-inline const ChoiceKey retrial_start =
-    declared.add(ChoiceKey{.name = "retrial_start",
-                           .doc = "a step's next coupling iteration starts where the last one ended, or as the first",
-                           .choices = {"last_trial", "committed"},
-                           .fallback = "last_trial"});
+inline const EnumKey<bool> inner_start =
+    declared.add(EnumKey<bool>{.name = "inner_start",
+                               .doc = "where the inner iterations start: U^n extrapolated in time, or U^n",
+                               .choices = {{"extrapolated", true}, {"previous", false}},
+                               .fallback = true});
+inline const EnumKey<bool> retrial_start = declared.add(
+    EnumKey<bool>{.name = "retrial_start",
+                  .doc = "a step's next coupling iteration starts where the last one ended, or as the first",
+                  .choices = {{"last_trial", true}, {"committed", false}},
+                  .fallback = true});
 
 // ---- steady solutions and multigrid ------------------------------------------------------------
 inline const IntegerKey steady_iterations = declared.add(IntegerKey{.name = "steady_iterations",
@@ -140,10 +140,10 @@ inline const IntegerKey inner_multigrid_levels =
                             .lo = 1,
                             .hi = 6,
                             .fallback = 1});
-inline const ChoiceKey multigrid_cycle = declared.add(ChoiceKey{.name = "multigrid_cycle",
-                                                                .doc = "coarse-grid visits per cycle: V 1, W 2",
-                                                                .choices = {"V", "W"},
-                                                                .fallback = "V"});
+inline const EnumKey<int> multigrid_cycle = declared.add(EnumKey<int>{.name = "multigrid_cycle",
+                                                                      .doc = "coarse-grid visits per cycle: V 1, W 2",
+                                                                      .choices = {{"V", 1}, {"W", 2}},
+                                                                      .fallback = 1});
 inline const NumberKey multigrid_coarse_eps2 =
     declared.add(NumberKey{.name = "multigrid_coarse_eps2",
                            .doc = "coarse grids' second-difference dissipation (< 0: the fine grid's JST)",

@@ -42,7 +42,7 @@ class AeroLinear final : public Aerodynamics {
     f.speed = r.require(r.speed, "speed", who);
     if (!(f.speed > 0)) throw InputError(who + " needs a free-stream [reference] speed > 0");
     f.elastic_axis = r.require(r.elastic_axis, "elastic_axis", who);
-    const bool compressible = keys::compressibility.read(p) != "none";
+    const bool compressible = keys::compressibility.read(p);
     if (compressible) {
       mach_ = f.speed / r.require(r.sound_speed, "sound_speed", who + " with compressibility");
       if (!(mach_ < 0.95))
@@ -50,7 +50,7 @@ class AeroLinear final : public Aerodynamics {
             p, "Prandtl-Glauert needs a subsonic Mach number well below 1, the case has M = " + std::to_string(mach_));
       f.beta = std::sqrt(1 - mach_ * mach_);
     }
-    steady_start_ = keys::initial_wake.read(p) == "steady";
+    steady_start_ = keys::initial_wake.read(p);
     model_ = IndicialLift(f, WagnerApproximation{});
     ctx.log->info("U = " + std::to_string(f.speed) + " m/s, M = " + std::to_string(mach_) +
                   (compressible ? " (Prandtl-Glauert)" : " (incompressible)"));

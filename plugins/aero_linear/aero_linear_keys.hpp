@@ -9,15 +9,15 @@ namespace sloshwing::aero_linear::keys {
 // Each key below joins this list as it is declared (sloshwing/keys.hpp).
 inline KeyDeclarations declared;
 
-inline const ChoiceKey compressibility = declared.add(ChoiceKey{
+inline const EnumKey<bool> compressibility = declared.add(EnumKey<bool>{
     .name = "compressibility",
     .doc = "Prandtl-Glauert correction of the circulatory lift and lag rates; needs [reference] sound_speed, M < 0.95",
-    .choices = {"none", "prandtl_glauert"},
-    .fallback = "none"});
-inline const ChoiceKey initial_wake = declared.add(ChoiceKey{
+    .choices = {{"none", false}, {"prandtl_glauert", true}},
+    .fallback = false});
+inline const EnumKey<bool> initial_wake = declared.add(EnumKey<bool>{
     .name = "initial_wake",
     .doc = "the wake at t = 0: settled around the initial state (steady) or none, an impulsive start (at_rest)",
-    .choices = {"steady", "at_rest"},
-    .fallback = "steady"});
+    .choices = {{"steady", true}, {"at_rest", false}},
+    .fallback = true});
 
 }  // namespace sloshwing::aero_linear::keys

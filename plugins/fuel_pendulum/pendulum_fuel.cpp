@@ -68,10 +68,10 @@ class PendulumFuel final : public Fuel {
                     "a full tank has no free surface to slosh; fuel_frozen is exact for it");
     const RectangularTank tank = fuel_tank_.equivalent_rectangle();
     const Params& model = p.model_table(keys::model);
-    if (fuel_tank_.kind != "rectangle") {
+    if (fuel_tank_.kind != TankShape::rectangle) {
       std::ostringstream s;
-      s << "the " << fuel_tank_.kind << " tank is modelled by its equivalent rectangle: " << tank.width
-        << " m wide (the "
+      s << "the " << fuel_tank::keys::kind.name_of(fuel_tank_.kind)
+        << " tank is modelled by its equivalent rectangle: " << tank.width << " m wide (the "
         << "free surface), " << tank.depth << " m deep, centred at x = " << tank.center_x << " m";
       ctx.log->info(s.str());
     }

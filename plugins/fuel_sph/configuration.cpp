@@ -96,8 +96,7 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
       throw keys::initial_wave_amplitude.error(m, "the tilted surface must stay inside the tank and above its floor");
     cfg.fill.wave_amplitude = a;
     // Level at the initial pose by default: fuel held at rest in a tilted tank has settled.
-    const std::string surface = keys::initial_surface.read(m);
-    cfg.fill.level_at_initial_pose = surface == "level";
+    cfg.fill.level_at_initial_pose = keys::initial_surface.read(m);
     if (a != 0 && keys::initial_surface.given(m))
       throw keys::initial_surface.error(m,
                                         "a fill with initial_wave_amplitude starts with that wave in the tank's frame");
@@ -127,18 +126,18 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   cfg.settings.physics.delta = keys::delta_sph.read(m);
   // Dynamic by default: it conserves energy exactly; wall_pressure.hpp says what it costs in
   // accuracy and what the extrapolated walls cost in energy.
-  cfg.settings.physics.walls = keys::walls.read(m) == "dynamic" ? WallModel::dynamic : WallModel::extrapolated;
+  cfg.settings.physics.walls = keys::walls.read(m);
 
-  cfg.settings.scheme = keys::integrator.read(m) == "newmark" ? Scheme::newmark : Scheme::symplectic;
+  cfg.settings.scheme = keys::integrator.read(m);
   // The paper states no tolerance. 1e-8 (of dx, and of rho0, per fixed-point pass) takes 3-4
   // passes per substep at the time step used here; in a tank 1 m wide and 0.3 m deep at rest,
   // 1e-6 (2 passes) let the total energy rise by 3e-5 J/m in a second, 1e-8 kept it falling.
   // Monaghan's 0.25 by default, validated with both integrators; the dam break on the accuracy
   // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
   cfg.settings.courant = keys::courant.read(m);
-  cfg.settings.step_average_loads = keys::loads.read(m) == "step_average";
+  cfg.settings.step_average_loads = keys::loads.read(m);
   cfg.load_scale = keys::load_scale.read(m);
-  cfg.scale_sloshing_only = keys::load_scale_part.read(m) == "sloshing";
+  cfg.scale_sloshing_only = keys::load_scale_part.read(m);
   // The kept pairs (pair_list.hpp) leave the cell lists of the extrapolated walls' search stale.
   cfg.settings.physics.skin = keys::neighbour_skin.read(m) * cfg.settings.physics.kernel.h();
   if (cfg.settings.physics.skin > 0 && cfg.settings.physics.walls == WallModel::extrapolated)

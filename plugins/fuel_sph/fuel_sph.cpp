@@ -54,7 +54,7 @@ class FuelSph final : public Fuel {
     SphConfiguration cfg = read_configuration(p, ctx);
     // A Newmark substep that ends at newmark_max_iterations passes its loads on ("warn", counted in
     // the scalar unconverged_substeps), or stops the run ("error", exit 3).
-    stop_on_unconverged_ = keys::on_unconverged.read(p.model_table(keys::model)) == "error";
+    stop_on_unconverged_ = keys::on_unconverged.read(p.model_table(keys::model));
     fill_ = cfg.fill_fraction;
     solver_ = std::make_unique<SphSolver>(cfg.settings, cfg.tank, cfg.fill);
     load_scale_ = cfg.load_scale;

@@ -5,6 +5,8 @@
 #include <sloshwing/keys.hpp>
 #include <sloshwing/toolkit/fuel_tank.hpp>
 
+#include "sph_solver.hpp"
+
 namespace sloshwing::fuel_sph::keys {
 
 inline const char* const model = "fuel_sph";  // the sub-table [fuel.fuel_sph]
@@ -25,11 +27,11 @@ inline const NumberKey initial_wave_amplitude =
                            .unit = "m",
                            .doc = "first-mode tilt of a level fill, a cos(pi (x - x_min) / width)",
                            .fallback = 0.0});
-inline const ChoiceKey initial_surface = declared.add(
-    ChoiceKey{.name = "initial_surface",
-              .doc = "a level fill at t = 0: level under gravity at the initial pose, or parallel to the tank floor",
-              .choices = {"level", "tank"},
-              .fallback = "level"});
+inline const EnumKey<bool> initial_surface = declared.add(EnumKey<bool>{
+    .name = "initial_surface",
+    .doc = "a level fill at t = 0: level under gravity at the initial pose, or parallel to the tank floor",
+    .choices = {{"level", true}, {"tank", false}},
+    .fallback = true});
 inline const NumberKey max_speed =
     declared.add(NumberKey{.name = "max_speed",
                            .unit = "m/s",
@@ -50,38 +52,38 @@ inline const NumberKey delta_sph = declared.add(NumberKey{.name = "delta_sph",
                                                           .doc = "density diffusion coefficient (0.1 is usual)",
                                                           .bounds = Bounds::closed(0, 1),
                                                           .fallback = 0.0});
-inline const ChoiceKey walls =
-    declared.add(ChoiceKey{.name = "walls",
-                           .doc = "wall-particle pressure from their own density, or extrapolated from the fluid",
-                           .choices = {"dynamic", "extrapolated"},
-                           .fallback = "dynamic"});
-inline const ChoiceKey integrator =
-    declared.add(ChoiceKey{.name = "integrator",
-                           .doc = "the paper's Newmark-beta with fixed-point passes, or kick-drift-kick",
-                           .choices = {"newmark", "symplectic"},
-                           .fallback = "newmark"});
+inline const EnumKey<WallModel> walls = declared.add(
+    EnumKey<WallModel>{.name = "walls",
+                       .doc = "wall-particle pressure from their own density, or extrapolated from the fluid",
+                       .choices = {{"dynamic", WallModel::dynamic}, {"extrapolated", WallModel::extrapolated}},
+                       .fallback = WallModel::dynamic});
+inline const EnumKey<Scheme> integrator =
+    declared.add(EnumKey<Scheme>{.name = "integrator",
+                                 .doc = "the paper's Newmark-beta with fixed-point passes, or kick-drift-kick",
+                                 .choices = {{"newmark", Scheme::newmark}, {"symplectic", Scheme::symplectic}},
+                                 .fallback = Scheme::newmark});
 inline const NumberKey courant =
     declared.add(NumberKey{.name = "courant",
                            .doc = "substep dt = courant min(h / (c + |v|max), sqrt(h / |a|max))",
                            .bounds = Bounds{0, 1, false, true},
                            .fallback = 0.25});
-inline const ChoiceKey loads = declared.add(ChoiceKey{
+inline const EnumKey<bool> loads = declared.add(EnumKey<bool>{
     .name = "loads",
     .doc = "the loads a coupled step hands on: the last substep's (the paper's), or the mean over the step's substeps",
-    .choices = {"last_substep", "step_average"},
-    .fallback = "last_substep"});
+    .choices = {{"last_substep", false}, {"step_average", true}},
+    .fallback = false});
 inline const NumberKey load_scale =
     declared.add(NumberKey{.name = "load_scale",
                            .doc = "the loads handed on, times this: 1 is physical; mu (60 for Isogai's section) is "
                                   "the scaling of the paper's printed S_f (docs/fuelled-scenes.md, About S_f)",
                            .bounds = Bounds::closed(0, 1000),
                            .fallback = 1.0});
-inline const ChoiceKey load_scale_part =
-    declared.add(ChoiceKey{.name = "load_scale_part",
-                           .doc = "what load_scale multiplies: the load less the fuel's weight (which the "
-                                  "structure balances), or its sloshing part (the load less the rigid fuel's)",
-                           .choices = {"dynamic", "sloshing"},
-                           .fallback = "dynamic"});
+inline const EnumKey<bool> load_scale_part =
+    declared.add(EnumKey<bool>{.name = "load_scale_part",
+                               .doc = "what load_scale multiplies: the load less the fuel's weight (which the "
+                                      "structure balances), or its sloshing part (the load less the rigid fuel's)",
+                               .choices = {{"dynamic", false}, {"sloshing", true}},
+                               .fallback = false});
 inline const NumberKey neighbour_skin =
     declared.add(NumberKey{.name = "neighbour_skin",
                            .doc = "> 0: the pairs within 2h + neighbour_skin h kept over substeps and summed "
@@ -94,11 +96,11 @@ inline const NumberKey newmark_tolerance = declared.add(NumberKey{.name = "newma
                                                                   .fallback = 1e-8});
 inline const IntegerKey newmark_max_iterations = declared.add(IntegerKey{
     .name = "newmark_max_iterations", .doc = "fixed-point passes per substep", .lo = 1, .hi = 1000, .fallback = 20});
-inline const ChoiceKey on_unconverged =
-    declared.add(ChoiceKey{.name = "on_unconverged",
-                           .doc = "a substep at newmark_max_iterations: warn and count it, or stop the run",
-                           .choices = {"warn", "error"},
-                           .fallback = "warn"});
+inline const EnumKey<bool> on_unconverged =
+    declared.add(EnumKey<bool>{.name = "on_unconverged",
+                               .doc = "a substep at newmark_max_iterations: warn and count it, or stop the run",
+                               .choices = {{"warn", false}, {"error", true}},
+                               .fallback = false});
 inline const NumberKey density_min_ratio = declared.add(NumberKey{.name = "density_min_ratio",
                                                                   .doc = "the run stops below this density / rho0",
                                                                   .bounds = Bounds::open(0, 1),

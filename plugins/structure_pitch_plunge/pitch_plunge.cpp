@@ -42,14 +42,14 @@ class PitchPlunge final : public Structure {
     // "dry": x_alpha and r_alpha^2 are the structure's own and f_s is given by hand; "with_fuel":
     // mu, x_alpha and r_alpha^2 are those of structure plus fuel at rest, the paper's choice
     // (section 5.3.1), and the dry section and f_s follow from the fuel the fuel plugins report.
-    with_fuel_ = keys::section_properties.read(p) == "with_fuel";
+    with_fuel_ = keys::section_properties.read(p);
     if (with_fuel_ && typical_section::keys::fuel_mass_factor.given(p))
       throw typical_section::keys::fuel_mass_factor.error(
           p, "is derived from the fuel's mass with section_properties = \"with_fuel\"; leave it out");
     // "loaded": the springs are measured from the equilibrium under the fuel's weight at rest, so
     // a fuelled section at rest stays at rest; "unloaded": the springs are relaxed at the reference
     // pose and the fuel's weight deflects the section.
-    loaded_ = keys::equilibrium.read(p) == "loaded";
+    loaded_ = keys::equilibrium.read(p);
 
     const Bounds& omega_alpha_range = keys::omega_alpha.bounds;
     const bool has_speed_index = keys::speed_index.given(p), has_omega = keys::omega_alpha.given(p);

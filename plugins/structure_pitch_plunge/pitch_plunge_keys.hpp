@@ -24,17 +24,17 @@ inline const NumberKey omega_alpha = declared.add(NumberKey{.name = "omega_alpha
                                                             .doc = "omega_alpha, the uncoupled pitch frequency",
                                                             .bounds = Bounds::closed(1e-3, 1e5),
                                                             .default_text = "or speed_index"});
-inline const ChoiceKey section_properties = declared.add(ChoiceKey{
+inline const EnumKey<bool> section_properties = declared.add(EnumKey<bool>{
     .name = "section_properties",
     .doc = "dry: x_alpha, r_alpha^2 of the structure alone, f_s by hand; with_fuel: mu, x_alpha, r_alpha^2 of "
            "structure plus fuel at rest",
-    .choices = {"dry", "with_fuel"},
-    .fallback = "dry"});
-inline const ChoiceKey equilibrium = declared.add(
-    ChoiceKey{.name = "equilibrium",
-              .doc = "loaded: the springs balance the fuel's weight at rest; unloaded: relaxed at the reference pose",
-              .choices = {"loaded", "unloaded"},
-              .fallback = "loaded"});
+    .choices = {{"dry", false}, {"with_fuel", true}},
+    .fallback = false});
+inline const EnumKey<bool> equilibrium = declared.add(EnumKey<bool>{
+    .name = "equilibrium",
+    .doc = "loaded: the springs balance the fuel's weight at rest; unloaded: relaxed at the reference pose",
+    .choices = {{"loaded", true}, {"unloaded", false}},
+    .fallback = true});
 inline const NumberKey fuel_density =
     declared.add(NumberKey{.name = "fuel_density",
                            .unit = "kg/m^3",

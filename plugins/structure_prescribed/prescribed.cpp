@@ -26,7 +26,7 @@ class Prescribed final : public Structure {
   static sloshwing::KeyList keys() { return prescribed::keys::declared.list(); }
 
   void configure(const Params& p, const Context& ctx) override {
-    harmonic_ = keys::kind.read(p) == "harmonic";
+    harmonic_ = keys::kind.read(p);
     if (!harmonic_) return;
     const bool has_f = keys::frequency.given(p), has_k = keys::reduced_frequency.given(p);
     if (has_f == has_k)

@@ -11,10 +11,10 @@ namespace sloshwing::prescribed::keys {
 // Each key below joins this list as it is declared (sloshwing/keys.hpp).
 inline KeyDeclarations declared;
 
-inline const ChoiceKey kind =
-    declared.add(ChoiceKey{.name = "kind",
-                           .doc = "fixed: at rest in the reference position; harmonic: pitch, plunge and sway sin(w t)",
-                           .choices = {"fixed", "harmonic"}});
+inline const EnumKey<bool> kind = declared.add(
+    EnumKey<bool>{.name = "kind",
+                  .doc = "fixed: at rest in the reference position; harmonic: pitch, plunge and sway sin(w t)",
+                  .choices = {{"fixed", false}, {"harmonic", true}}});
 // Exactly one of frequency and reduced_frequency.
 inline const NumberKey frequency = declared.add(NumberKey{.name = "frequency",
                                                           .unit = "Hz",

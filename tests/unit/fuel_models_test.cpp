@@ -130,7 +130,7 @@ TEST(RectangularTankModes, TheRigidPartHasAPositiveInertia) {
 // shared tank reader describes it; the frozen fuel is its liquid at rest.
 sloshwing::MassProperties frozen_fuel_of_the_tank() {
   sloshwing::FuelTank t;
-  t.kind = "rectangle";
+  t.kind = sloshwing::TankShape::rectangle;
   t.geometry = sloshwing::TankGeometry::rectangle(0.5, 0.3, {0.2, -0.1});
   t.density = 800.0;
   t.level = -0.1 - 0.15 + 0.12;

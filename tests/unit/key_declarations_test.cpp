@@ -1,6 +1,8 @@
 // Declaring a key is what lists it (sloshwing/keys.hpp, KeyDeclarations): the list holds every key
 // added, in the order declared, named in its sub-table, with the type, default and range the key
 // itself reads with.
+#include "case/case_file.hpp"
+
 #include <sloshwing/keys.hpp>
 
 #include <gtest/gtest.h>
@@ -37,6 +39,31 @@ TEST(KeyDeclarations, TheDeclaredKeyIsTheOneThatReads) {
   EXPECT_STREQ(width.name, "width");
   EXPECT_EQ(stations.hi, 400);
   EXPECT_EQ(kind.fallback.value(), "a");
+}
+
+enum class Walls { dynamic, extrapolated };
+const EnumKey<Walls> walls{.name = "walls",
+                           .choices = {{"dynamic", Walls::dynamic}, {"extrapolated", Walls::extrapolated}},
+                           .fallback = Walls::dynamic};
+
+TEST(EnumKey, ReadsTheValueTheTextNamesAndRefusesOtherTextListingTheNames) {
+  const CaseFile c = parse_case_text("[fuel]\nwalls = \"extrapolated\"\n[structure]\nwalls = \"dynamc\"\n", "w.toml");
+  EXPECT_EQ(walls.read(*c.table("fuel")), Walls::extrapolated);
+  const CaseFile empty = parse_case_text("[fuel]\n", "e.toml");
+  EXPECT_EQ(walls.read(*empty.table("fuel")), Walls::dynamic);  // the fallback
+  try {
+    walls.read(*c.table("structure"));
+    FAIL() << "a misspelt choice was read";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("w.toml:4"), std::string::npos) << m;
+    EXPECT_NE(m.find("walls"), std::string::npos) << m;
+    EXPECT_NE(m.find("dynamic"), std::string::npos) << m;
+  }
+  const KeyInfo info = walls.info();
+  EXPECT_EQ(info.type, "choice");
+  EXPECT_EQ(info.default_value, "\"dynamic\"");
+  EXPECT_EQ(info.range, "one of: \"dynamic\", \"extrapolated\"");
 }
 
 }  // namespace

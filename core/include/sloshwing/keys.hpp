@@ -21,6 +21,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sloshwing {
@@ -155,6 +156,50 @@ struct ChoiceKey {
     std::string range = "one of:";
     for (std::size_t i = 0; i < choices.size(); ++i) range += (i ? ", \"" : " \"") + choices[i] + "\"";
     return {name, "choice", fallback ? "\"" + *fallback + "\"" : "", range, "", doc};
+  }
+};
+
+// A choice read as the value it names, so that no code compares the text:
+//   const EnumKey<Walls> walls{.name = "walls", .choices = {{"dynamic", Walls::dynamic}, ...}};
+//   const Walls w = walls.read(p);
+// The error for another text lists the names, as ChoiceKey's does.
+template <class Value>
+struct EnumKey {
+  const char* name;
+  const char* doc = "";
+  std::vector<std::pair<const char*, Value>> choices = {};
+  std::optional<Value> fallback = std::nullopt;
+
+  Value read(const Params& p) const {
+    const std::string text =
+        fallback ? p.get_choice_or(name, names(), name_of(*fallback)) : p.get_choice(name, names());
+    for (const auto& [choice, value] : choices)
+      if (text == choice) return value;
+    throw p.error(name, "'" + text + "' names no value");  // get_choice has refused any other text
+  }
+  bool given(const Params& p) const { return p.has(name); }
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  // The case-file text of a value ("dynamic"), for messages and the default's column.
+  std::string name_of(Value v) const {
+    for (const auto& [choice, value] : choices)
+      if (value == v) return choice;
+    return "?";
+  }
+  KeyInfo info() const {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + string.
+    std::string range = "one of:";
+    for (std::size_t c = 0; c < choices.size(); ++c)
+      range.append(c ? ", \"" : " \"").append(choices[c].first).append("\"");
+    std::string fallback_text;
+    if (fallback) fallback_text.append("\"").append(name_of(*fallback)).append("\"");
+    return {name, "choice", fallback_text, range, "", doc};
+  }
+
+ private:
+  std::vector<std::string> names() const {
+    std::vector<std::string> n;
+    for (const auto& c : choices) n.emplace_back(c.first);
+    return n;
   }
 };
 

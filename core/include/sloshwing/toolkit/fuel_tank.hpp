@@ -36,17 +36,24 @@
 
 namespace sloshwing {
 
+// A tank's shape ([fuel.tank] kind) and where a rectangle or polygon must lie (placement).
+enum class TankShape { rectangle, polygon, aerofoil, pod };
+enum class Placement { free, internal, external };
+
 // The keys every fuel plugin reads the same way, declared once (keys.hpp): [fuel] and [fuel.tank].
 namespace fuel_tank::keys {
 // Each key below joins this list as it is declared (sloshwing/keys.hpp); the tank's shape keys are
 // named in the sub-table [fuel.tank].
 inline KeyDeclarations declared;
 inline const TableKey tank = declared.add(TableKey{.name = "tank", .doc = "the tank: kind and its shape's keys"});
-inline const ChoiceKey kind = declared.add(ChoiceKey{.name = "kind",
-                                                     .doc = "the tank's shape",
-                                                     .choices = {"rectangle", "polygon", "aerofoil", "pod"},
-                                                     .fallback = "rectangle"},
-                                           "tank");
+inline const EnumKey<TankShape> kind = declared.add(EnumKey<TankShape>{.name = "kind",
+                                                                       .doc = "the tank's shape",
+                                                                       .choices = {{"rectangle", TankShape::rectangle},
+                                                                                   {"polygon", TankShape::polygon},
+                                                                                   {"aerofoil", TankShape::aerofoil},
+                                                                                   {"pod", TankShape::pod}},
+                                                                       .fallback = TankShape::rectangle},
+                                                    "tank");
 // A tank from a tenth of a millimetre (a test's) to a kilometre (more than any vehicle's).
 inline const NumberKey width = declared.add(
     NumberKey{.name = "width", .unit = "m", .doc = "rectangle: inside width", .bounds = Bounds::closed(1e-4, 1e3)},
@@ -87,12 +94,13 @@ inline const NumberKey length_chord = declared.add(
     NumberKey{.name = "length_chord", .unit = "chords", .doc = "pod: length", .bounds = Bounds::positive()}, "tank");
 inline const NumberKey height_chord = declared.add(
     NumberKey{.name = "height_chord", .unit = "chords", .doc = "pod: height", .bounds = Bounds::positive()}, "tank");
-inline const ChoiceKey placement =
-    declared.add(ChoiceKey{.name = "placement",
-                           .doc = "rectangle, polygon: checked to lie inside or wholly outside the aerofoil",
-                           .choices = {"free", "internal", "external"},
-                           .fallback = "free"},
-                 "tank");
+inline const EnumKey<Placement> placement = declared.add(
+    EnumKey<Placement>{
+        .name = "placement",
+        .doc = "rectangle, polygon: checked to lie inside or wholly outside the aerofoil",
+        .choices = {{"free", Placement::free}, {"internal", Placement::internal}, {"external", Placement::external}},
+        .fallback = Placement::free},
+    "tank");
 inline const RowsKey baffles = declared.add(RowsKey{.name = "baffles",
                                                     .unit = "m",
                                                     .doc = "thin walls [[x1, y1, x2, y2], ...] inside the tank",
@@ -142,7 +150,7 @@ struct RectangularTank {
 };
 
 struct FuelTank {
-  std::string kind;       // "rectangle", "polygon", "aerofoil" or "pod"
+  TankShape kind = TankShape::rectangle;
   TankGeometry geometry;  // body coordinates [m]
   double density = 0;     // of the fuel [kg/m^3]
   // The fuel at rest with the body at its reference pose: below the level `level` (body y), or a
@@ -180,8 +188,8 @@ struct FuelTank {
     RectangularTank r;
     const double area = area_moments(liquid()).area;
     const TankGeometry::Chord surface = geometry.chord_at(std::min(level, b.y_max - 1e-12 * (b.y_max - b.y_min)));
-    r.width = kind == "rectangle" ? b.x_max - b.x_min : surface.length;
-    r.center_x = kind == "rectangle" ? 0.5 * (b.x_min + b.x_max) : surface.middle;
+    r.width = kind == TankShape::rectangle ? b.x_max - b.x_min : surface.length;
+    r.center_x = kind == TankShape::rectangle ? 0.5 * (b.x_min + b.x_max) : surface.middle;
     r.depth = area / r.width;
     const double floor = level - r.depth;
     r.height = std::max(b.y_max - floor, r.depth);
@@ -303,7 +311,7 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
   tank.kind = k::kind.read(t);
   const SymmetricAerofoil aerofoil = SymmetricAerofoil::naca64a010();
   std::string where_key = k::kind.name;
-  if (tank.kind == "rectangle") {
+  if (tank.kind == TankShape::rectangle) {
     const double width = k::width.read(t);
     const double height = k::height.read(t);
     Point centre;
@@ -314,7 +322,7 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
       where_key = k::centre.name;
     }
     tank.geometry = TankGeometry::rectangle(width, height, centre);
-  } else if (tank.kind == "polygon") {
+  } else if (tank.kind == TankShape::polygon) {
     for (const auto& row : k::points.read(t)) tank.geometry.outline.push_back({row[0], row[1]});
     auto& o = tank.geometry.outline;
     if (o.size() > 1 && o.front().x == o.back().x && o.front().y == o.back().y) o.pop_back();
@@ -325,18 +333,19 @@ inline FuelTank read_fuel_tank(const Params& p, const Context& ctx) {
       throw k::points.error(t, area < 0 ? "the outline runs clockwise; list the points counter-clockwise"
                                         : "the outline encloses no area");
     where_key = k::points.name;
-  } else if (tank.kind == "aerofoil") {
+  } else if (tank.kind == TankShape::aerofoil) {
     tank.geometry = inside_aerofoil(t, chord_frame(ctx, "a tank inside the aerofoil"), aerofoil);
   } else {
     const ChordFrame f = chord_frame(ctx, "a pod under the aerofoil");
     tank.geometry = pod(t, f);
     check_placement(t, k::centre_chord.name, tank.geometry, f, aerofoil, /*internal=*/false);
   }
-  if (tank.kind == "rectangle" || tank.kind == "polygon") {
-    const std::string placement = k::placement.read(t);
-    if (placement != "free")
-      check_placement(t, where_key, tank.geometry, chord_frame(ctx, "placement = \"" + placement + "\""), aerofoil,
-                      placement == "internal");
+  if (tank.kind == TankShape::rectangle || tank.kind == TankShape::polygon) {
+    const Placement placement = k::placement.read(t);
+    if (placement != Placement::free)
+      check_placement(t, where_key, tank.geometry,
+                      chord_frame(ctx, "placement = \"" + k::placement.name_of(placement) + "\""), aerofoil,
+                      placement == Placement::internal);
   }
   const Box box = tank.box();
   const double width = box.x_max - box.x_min, height = box.y_max - box.y_min;
