@@ -3,8 +3,11 @@
 shipped otherwise: SPH dx 4 cm) run with the reference settings and with each lever's, for
 --periods (30) periods, and compared as the speed issue's tolerances ask:
 
-- the growth rate over the first 10 periods, before the slams, within 1 % of the reference's:
-  the slope of a least-squares line through log(peak |pitch|) of periods 1 to 10;
+- the growth rate before the slams within 1 % of the reference's: the slope of a least-squares
+  line through log(peak |pitch|) of periods 1 to 5. At dx 4 cm the tank floor's downward
+  acceleration first passes gravity in period 5 and the amplitude saturates from period 7, so
+  periods 6 to 10 already hold slams, where runs part at round-off; the slope over periods 1 to 10
+  is printed beside it;
 - after the slams, where two runs part at round-off, the statistics of the amplitude envelope
   within 5 %: the mean and the largest peak |pitch| per period over periods 10 to 30.
 
@@ -82,10 +85,11 @@ def figures(directory):
             passes = history_file.series(h, "coupling/fuel_passes")[1:]
         except KeyError:
             passes = iterations  # a run from before the column: the fuel passed in every iteration
-    growth = np.polyfit(np.arange(1, 11), np.log(peaks[:10]), 1)[0] if len(peaks) >= 10 else float("nan")
+    growth = np.polyfit(np.arange(1, 6), np.log(peaks[:5]), 1)[0] if len(peaks) >= 5 else float("nan")
+    growth_10 = np.polyfit(np.arange(1, 11), np.log(peaks[:10]), 1)[0] if len(peaks) >= 10 else float("nan")
     late = peaks[10:30]
     wall = json.load(open(os.path.join(directory, "wall.json")))["wall_seconds"]
-    return {"growth": growth, "mean": late.mean() if len(late) else float("nan"),
+    return {"growth": growth, "growth_10": growth_10, "mean": late.mean() if len(late) else float("nan"),
             "largest": late.max() if len(late) else float("nan"), "periods": len(peaks), "steps": steps,
             "iterations": float(np.mean(iterations)), "passes": float(np.nanmean(passes)), "wall": wall}
 
@@ -112,12 +116,14 @@ def table(a, results):
     ref = results["reference"]
     lines = [f"40 % tank, M 0.825, V_f 0.95, dx {a.dx * 100:g} cm, {a.periods} periods, one thread per run, "
              f"{a.jobs} runs at a time ({time.strftime('%Y-%m-%d')})", "",
-             "| settings | growth, periods 1-10 [1/period] | vs reference (goal 1 %) | mean peak 10-30 [deg] | "
+             "| settings | growth, periods 1-5 [1/period] | vs reference (goal 1 %) | growth 1-10 | vs ref. | "
+             "mean peak 10-30 [deg] | "
              "vs ref. (5 %) | largest peak 10-30 [deg] | vs ref. (5 %) | iterations / step | fuel passes / step | "
              "wall [min] | wall vs ref. |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for lever, r in results.items():
         lines.append(f"| {lever} | {r['growth']:.5f} | {100 * relative(r['growth'], ref['growth']):+.2f} % | "
+                     f"{r['growth_10']:.5f} | {100 * relative(r['growth_10'], ref['growth_10']):+.2f} % | "
                      f"{r['mean']:.3f} | {100 * relative(r['mean'], ref['mean']):+.1f} % | {r['largest']:.3f} | "
                      f"{100 * relative(r['largest'], ref['largest']):+.1f} % | {r['iterations']:.2f} | "
                      f"{r['passes']:.2f} | {r['wall'] / 60:.1f} | {r['wall'] / ref['wall']:.2f} |")
