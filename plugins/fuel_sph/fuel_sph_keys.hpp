@@ -5,7 +5,7 @@
 #include <sloshwing/keys.hpp>
 #include <sloshwing/toolkit/fuel_tank.hpp>
 
-#include "sph_solver.hpp"
+#include "model_choices.hpp"
 
 namespace sloshwing::fuel_sph::keys {
 

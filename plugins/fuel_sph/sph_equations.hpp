@@ -39,6 +39,7 @@
 // against 2.3 ms reading the particle arrays through the cell list's index in cells of 2h.
 #include "cell_list.hpp"
 #include "equation_of_state.hpp"
+#include "fuel_sph_keys.hpp"
 #include "kernel.hpp"
 #include "packed_particles.hpp"
 #include "pair_list.hpp"
@@ -59,19 +60,14 @@
 
 namespace sloshwing::fuel_sph {
 
-// Where a wall particle's pressure comes from: its own density, integrating the continuity
-// equation like the fluid's (dynamic, Crespo et al. 2007), or the fluid next to it (extrapolated,
-// wall_pressure.hpp, which says what each costs).
-enum class WallModel { dynamic, extrapolated };
-
 struct SphPhysics {
   WendlandKernel kernel;
   TaitEquation eos;
-  double particle_mass = 0;              // rho0 dx^2 (per unit span) for every particle
-  double viscosity = 0;                  // kinematic nu [m^2/s]
-  double gravity = 9.80665;              // along -y of the inertial frame
-  double delta = 0;                      // density diffusion coefficient (0: off)
-  WallModel walls = WallModel::dynamic;  // see wall_pressure.hpp
+  double particle_mass = 0;                         // rho0 dx^2 (per unit span) for every particle
+  double viscosity = 0;                             // kinematic nu [m^2/s]
+  double gravity = 9.80665;                         // along -y of the inertial frame
+  double delta = keys::delta_sph.fallback.value();  // density diffusion coefficient (0: off)
+  WallModel walls = keys::walls.fallback.value();   // see wall_pressure.hpp
   // > 0: the pairs within the support plus this skin [m] are kept over evaluations and summed once
   // per pair (pair_list.hpp; dynamic walls only); 0: every evaluation gathers each particle's
   // neighbours from a new cell list, below.

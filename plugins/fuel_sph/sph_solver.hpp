@@ -9,6 +9,7 @@
 // interpolated pose at the substep's end. The loads are those of the last substep.
 #include "cell_list.hpp"
 #include "diagnostics.hpp"
+#include "fuel_sph_keys.hpp"
 #include "particle_layout.hpp"
 #include "sph_equations.hpp"
 #include "stability_checks.hpp"
@@ -28,21 +29,21 @@
 
 namespace sloshwing::fuel_sph {
 
-enum class Scheme { newmark, symplectic };
-
 struct SolverSettings {
   SphPhysics physics;
   double dx = 0.01;     // lattice spacing of the initial particles [m]
   int wall_layers = 4;  // ceil(2h / dx): the kernel support
-  Scheme scheme = Scheme::newmark;
-  double courant = 0.25;  // the acoustic and force criteria's constant (stable_dt)
+  // The defaults are the keys' (fuel_sph_keys.hpp), so that each stands in one place.
+  Scheme scheme = keys::integrator.fallback.value();
+  double courant = keys::courant.fallback.value();  // the acoustic and force criteria's constant (stable_dt)
   // The loads a coupled step returns: the wall loads after its last substep (the paper's), or
   // their mean over the ends of its substeps, which does not alias the short spikes of a slam
   // onto whichever substep ends the step.
-  bool step_average_loads = false;
-  double newmark_tolerance = 1e-8;  // see configuration.cpp
-  int newmark_max_iterations = 20;
-  double density_min_ratio = 0.5, density_max_ratio = 2.0;
+  bool step_average_loads = keys::loads.fallback.value();
+  double newmark_tolerance = keys::newmark_tolerance.fallback.value();  // see configuration.cpp
+  int newmark_max_iterations = static_cast<int>(keys::newmark_max_iterations.fallback.value());
+  double density_min_ratio = keys::density_min_ratio.fallback.value();
+  double density_max_ratio = keys::density_max_ratio.fallback.value();
   double sloshing_speed = 0.01;  // threshold of the sloshing mass [m/s]
 };
 
