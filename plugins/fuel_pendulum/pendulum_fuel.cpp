@@ -3,12 +3,12 @@
 // dynamics): one spring-mass oscillator per lateral slosh mode, equivalent for small motions to a
 // pendulum of length g / omega_n^2, plus the liquid that moves with the tank.
 //
-// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/toolkit/fuel_tank.hpp);
-// in [fuel.fuel_pendulum]: modes (default 3), damping_ratio (default 0.01), initial_displacement
-// (mode 1, [m], default 0).
+// Keys: the tank and its fill as every fuel plugin reads them (sloshwing/toolkit/fuel_tank.hpp),
+// and this model's own in [fuel.fuel_pendulum] (fuel_pendulum_keys.hpp).
 // A tank that is not a rectangle is modelled by its equivalent rectangle (same liquid area, the
 // free surface's width and height), which the log states; a full tank or a dam-break column has
 // no linear slosh modes and is refused.
+#include "fuel_pendulum_keys.hpp"
 #include "rectangular_tank_modes.hpp"
 #include "sloshing_tank.hpp"
 
@@ -29,26 +29,6 @@ namespace {
 // Newmark-beta's relative period error is (omega dt)^2 / 12 (trapezoidal rule; Hughes, The Finite
 // Element Method, 2000, ch. 9): 20 substeps per period of a mode keep it under 1 %.
 constexpr double substeps_per_period_wanted = 20;
-
-// This model's own keys, in [fuel.fuel_pendulum] (Params::model_table).
-namespace keys {
-const char* const model = "fuel_pendulum";
-// Each key below joins this list as it is declared (sloshwing/keys.hpp), named in the sub-table.
-KeyDeclarations declared{model};
-// Mode masses fall like (2n - 1)^-3: mode 50 carries 1e-6 of mode 1's mass, on a wave 1 % of
-// the tank wide. More modes add nothing but cost.
-const IntegerKey modes = declared.add(
-    IntegerKey{.name = "modes", .doc = "lateral slosh modes, one spring-mass each", .lo = 1, .hi = 50, .fallback = 3});
-// Viscous damping of sloshing in a smooth-walled tank is of order 1e-3 (boundary-layer theory,
-// Abramson, NASA SP-106, ch. 4); ribs and baffles of wing tanks raise it by about an order of
-// magnitude. 0.01 lies between and lets start-up transients die out; set it for a given tank.
-const NumberKey damping_ratio = declared.add(NumberKey{.name = "damping_ratio",
-                                                       .doc = "linear damping ratio of every mode",
-                                                       .bounds = Bounds::closed(0, 1),
-                                                       .fallback = 0.01});
-const NumberKey initial_displacement = declared.add(
-    NumberKey{.name = "initial_displacement", .unit = "m", .doc = "mode 1's displacement at t = 0", .fallback = 0.0});
-}  // namespace keys
 
 class PendulumFuel final : public Fuel {
  public:

@@ -1,28 +1,8 @@
-// Keys of the fuel_sph plugin (all lengths in metres, body coordinates from the reference point):
-//
-//   the tank, its fill and the fuel's density as every fuel plugin reads them
-//                (sloshwing/toolkit/fuel_tank.hpp: [fuel.tank] kind = "rectangle" | "polygon" |
-//                "aerofoil" | "pod", baffles; fill | fill_volume | column; fuel_density | density_ratio)
-// and in [fuel.fuel_sph], the settings of this model only:
-//   initial_wave_amplitude  [m] first-mode tilt of a level fill: a cos(pi (x - x_min) / width)
-//   initial_surface = "level" | "tank"   a level fill's surface at t = 0: level under gravity at
-//                              the initial pose (same volume), or parallel to the tank's floor
-//   dx [m] | particles_across = 40   lattice spacing, or particles across the tank's width
-//   h_factor = 2               h / dx
-//   viscosity = 1e-6           kinematic nu [m^2/s] in Morris's term
-//   sound_speed | max_speed    c0 directly, or the largest fluid speed expected besides free fall
-//   walls = "dynamic" | "extrapolated"   wall-particle pressure from their own density, or from the fluid
-//   integrator = "newmark" | "symplectic";  newmark_tolerance = 1e-8, newmark_max_iterations = 20
-//   courant = 0.25             the substep's Courant number (acoustic and force criteria)
-//   loads = "last_substep" | "step_average"   the loads a coupled step hands on: the last substep's
-//                              (the paper's) or the mean over the step's substeps
-//   on_unconverged = "warn" | "error"   a Newmark substep at newmark_max_iterations: warn (counted in
-//                                       the scalar unconverged_substeps) or stop the run (exit 3)
-//   delta_sph = 0              density diffusion coefficient (0.1 is usual)
-//   density_min_ratio = 0.5, density_max_ratio = 2   the run stops outside these (times rho0)
-//   sloshing_speed             threshold of the sloshing-mass scalar [m/s], default c0 / 1000
-//   pressure_probes = [[x, y], ...]   body-frame points: history scalars pressure_probe_1, ...
-//   level_probes = [x, ...]           body-frame abscissae: history scalars level_probe_1, ...
+// The fuel_sph plugin's configuration read from its keys: the tank, fill and fuel density as every
+// fuel plugin reads them ([fuel], [fuel.tank]: sloshwing/toolkit/fuel_tank.hpp) and this model's
+// own settings in [fuel.fuel_sph]. The keys are declared once, in fuel_sph_keys.hpp; `sloshwing
+// plugins --keys fuel_sph` lists them and plugins/fuel_sph/README.md carries their table. Lengths
+// are in metres, in body coordinates from the reference point.
 #include "configuration.hpp"
 #include "fuel_sph_keys.hpp"
 
