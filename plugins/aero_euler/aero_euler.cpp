@@ -173,6 +173,10 @@ class AeroEuler final : public Aerodynamics {
 
   // Implicit in real time: any step is stable (accuracy is the case's business).
   double stable_dt() const override { return std::numeric_limits<double>::infinity(); }
+  // retrial_start = "last_trial" (the default): a retrial's inner iterations start from the last
+  // trial's flow (section_flow.cpp), so its loads agree with a start from the committed flow to the
+  // inner tolerance.
+  bool warm_retrials() const override { return flow_ && flow_->settings().warm_retrials; }
 
   void parameters(ScalarSink& out) const override { out.add("cells", cells_); }
 

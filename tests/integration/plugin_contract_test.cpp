@@ -2,6 +2,8 @@
 // passes a plugin that keeps the contract of plugin.hpp and fails, with exit code 4 and the
 // check named, one that does not (test_tuned_mass with leaky_trial: each trial starts from the
 // last trial instead of the committed state). Case: tests/integration/cases/two_mass_exact.toml.
+// A plugin that declares warm retrials (aero_euler's retrial_start = "last_trial") is said not to
+// be checked bit for bit (cases/isogai_flutter.toml on a coarse grid).
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -26,6 +28,17 @@ TEST(PluginContract, PassesAPluginThatKeepsItAndFailsOneThatLeaksItsTrials) {
 
   r = run_sloshwing("contract " + two_mass + " --steps 1");
   EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+TEST(PluginContract, AWarmRetrialIsDeclaredAndNotCheckedBitForBit) {
+  const std::string flutter =
+      quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_flutter.toml") +
+      " --steps 2 --set aerodynamics.cells_around=64 --set aerodynamics.cells_normal=24"
+      " --set aerodynamics.far_field_radius_chords=8 --set aerodynamics.wall_spacing_chords=0.01";
+  auto r = run_sloshwing("contract " + flutter);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("not checked bit for bit: the plugin declares warm_retrials()"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace

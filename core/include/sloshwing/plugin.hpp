@@ -4,7 +4,8 @@
 //   initialize(...)             build state at the initial pose
 //   advance(...)                a *trial* step from the last committed state; called again in the
 //                               same step with a better guess, it starts from the same committed
-//                               state (nothing it does before commit() may leak into the next try)
+//                               state (nothing it does before commit() may leak into the next try),
+//                               except in a load model that declares warm_retrials()
 //   commit()                    accept the last trial step
 // plus optional hooks. Their defaults: stable_dt infinity (no limit); fields, scalars, profiles,
 // parameters and convergence_quantities report nothing; carry_fuel ignores the fuel; prescribed
@@ -195,6 +196,14 @@ class SLOSHWING_VISIBLE LoadModel : public Plugin {
   // every initialize and the restart's load_state, with the same length every time. Default none
   // (the motion alone decides).
   virtual std::vector<double> convergence_quantities() const { return {}; }
+  // True when a retrial of a step starts its own iterations from the last trial's solution instead
+  // of the committed state (aero_euler's retrial_start = "last_trial": the flow of the last guess
+  // is next to the answer, so the inner iterations are fewer). What it returns then depends on the
+  // trials before it, to within the plugin's own convergence tolerance: the run is the same on
+  // every repetition, but a trial repeated, or a run after extra trials, agrees with it to that
+  // tolerance rather than bit for bit, and `sloshwing contract` says so instead of checking it.
+  // Default false: every trial starts from the committed state.
+  virtual bool warm_retrials() const { return false; }
 };
 
 // The external flow around the section.

@@ -232,7 +232,11 @@ Verdicts repeat_trials(const Run& run) {
     try {
       const Loads first = m.model->advance(step);
       const Loads second = m.model->advance(step);
-      verdicts[i] = compare_trials(load_values(first), load_values(second));
+      verdicts[i] = m.model->warm_retrials()
+                        ? note(
+                              "not checked bit for bit: the plugin declares warm_retrials() (a retrial starts from its "
+                              "last trial, so its loads agree to its own tolerance)")
+                        : compare_trials(load_values(first), load_values(second));
       total += first;
     } catch (const std::exception& e) { verdicts[i] = fail(std::string("advance threw: ") + e.what()); }
   }
@@ -261,8 +265,17 @@ Verdicts check_repeated_trials(const ContractOptions& options, const Plan& plan,
     }
     const auto now = snapshot(run);
     const auto& then = reference.values[static_cast<std::size_t>(plan.steps)];
+    // A load model that starts its retrials warm carries the extra trials into the run after them,
+    // so that run agrees with the uninterrupted one only to that model's tolerance, for every plugin.
+    std::string warm;
+    for (const auto& m : run.scheduler->models())
+      if (m.model->warm_retrials()) warm = m.who();
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
       if (verdicts[i].outcome != Outcome::pass) continue;
+      if (!warm.empty()) {
+        verdicts[i] = note("trace of the trials not checked: " + warm + " declares warm_retrials()");
+        continue;
+      }
       const std::string d = first_difference(then[i], now[i], same_run, "uninterrupted", "after the trials");
       if (!d.empty())
         verdicts[i] = fail("the uncommitted trials after step " + std::to_string(plan.trial_step) +
