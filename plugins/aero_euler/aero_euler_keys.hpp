@@ -1,13 +1,15 @@
 #pragma once
 // The keys of the aero_euler plugin, in [aerodynamics], declared once (sloshwing/keys.hpp); every
 // one has a default. Where the solver's own structs hold a default (GridParameters,
-// DissipationSettings, PseudoTimeSettings, MultigridSettings) the key takes it from them, so the
-// plugin and a test that fills the struct itself start from the same value. The grid generator
-// relies on the bounds of the grid keys, which configure checks (o_grid.cpp).
+// DissipationSettings, PseudoTimeSettings, MultigridSettings, ConvergenceControl, FlowSettings)
+// the key takes it from them, so the plugin and a test that fills the struct itself start from
+// the same value. The grid generator relies on the bounds of the grid keys, which configure
+// checks (o_grid.cpp).
 #include "jst_scheme.hpp"
 #include "multigrid.hpp"
 #include "o_grid.hpp"
 #include "pseudo_time_solver.hpp"
+#include "section_flow.hpp"
 
 #include <sloshwing/keys.hpp>
 
@@ -51,12 +53,12 @@ inline const EnumKey<bool> mode =
     declared.add(EnumKey<bool>{.name = "mode",
                                .doc = "unsteady (BDF2 dual time), or steady: each step is the steady flow at its pose",
                                .choices = {{"unsteady", false}, {"steady", true}},
-                               .fallback = false});
+                               .fallback = FlowSettings{}.steady_mode});
 // Steady mode always starts from the steady flow.
 inline const EnumKey<bool> initial = declared.add(EnumKey<bool>{.name = "initial",
                                                                 .doc = "flow at t = 0 in unsteady mode",
                                                                 .choices = {{"free_stream", false}, {"steady", true}},
-                                                                .fallback = false});
+                                                                .fallback = FlowSettings{}.steady_start});
 inline const NumberKey cfl = declared.add(NumberKey{.name = "cfl",
                                                     .doc = "pseudo-time CFL number",
                                                     .bounds = Bounds::open(0, 20),
@@ -91,12 +93,12 @@ inline const IntegerKey inner_iterations = declared.add(IntegerKey{.name = "inne
                                                                    .doc = "most pseudo-time iterations per real step",
                                                                    .lo = 1,
                                                                    .hi = 10'000'000,
-                                                                   .fallback = 100});
+                                                                   .fallback = ConvergenceControl{}.max_iterations});
 inline const NumberKey inner_residual_drop =
     declared.add(NumberKey{.name = "inner_residual_drop",
                            .doc = "orders of magnitude a step's residual drops below the committed flow's",
                            .bounds = Bounds::open(0, 15),
-                           .fallback = 3.0});
+                           .fallback = ConvergenceControl{}.drop_orders});
 inline const EnumKey<bool> on_unconverged =
     declared.add(EnumKey<bool>{.name = "on_unconverged",
                                .doc = "a step whose inner iterations stop at their cap: warn, or stop the run",
@@ -107,12 +109,12 @@ inline const EnumKey<bool> inner_start =
     declared.add(EnumKey<bool>{.name = "inner_start",
                                .doc = "where the inner iterations start: U^n extrapolated in time, or U^n",
                                .choices = {{"extrapolated", true}, {"previous", false}},
-                               .fallback = true});
+                               .fallback = FlowSettings{}.extrapolated_start});
 inline const EnumKey<bool> retrial_start = declared.add(
     EnumKey<bool>{.name = "retrial_start",
                   .doc = "a step's next coupling iteration starts where the last one ended, or as the first",
                   .choices = {{"last_trial", true}, {"committed", false}},
-                  .fallback = true});
+                  .fallback = FlowSettings{}.warm_retrials});
 
 // ---- steady solutions and multigrid ------------------------------------------------------------
 inline const IntegerKey steady_iterations = declared.add(IntegerKey{.name = "steady_iterations",
@@ -139,11 +141,11 @@ inline const IntegerKey inner_multigrid_levels =
                             .doc = "grids of the multigrid for the dual-time inner iterations",
                             .lo = 1,
                             .hi = 6,
-                            .fallback = 1});
+                            .fallback = FlowSettings{}.inner_grids});
 inline const EnumKey<int> multigrid_cycle = declared.add(EnumKey<int>{.name = "multigrid_cycle",
                                                                       .doc = "coarse-grid visits per cycle: V 1, W 2",
                                                                       .choices = {{"V", 1}, {"W", 2}},
-                                                                      .fallback = 1});
+                                                                      .fallback = MultigridSettings{}.gamma});
 inline const NumberKey multigrid_coarse_eps2 =
     declared.add(NumberKey{.name = "multigrid_coarse_eps2",
                            .doc = "coarse grids' second-difference dissipation (< 0: the fine grid's JST)",

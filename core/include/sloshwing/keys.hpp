@@ -57,6 +57,14 @@ inline KeyList& append(KeyList& to, const KeyList& more) {
   return to;
 }
 
+// What every key below does with its name alike: given(p) says whether the case gives the key,
+// error(p, what) is an InputError naming the file, line and key. A macro rather than a base class,
+// so that the keys stay aggregates that take designated initializers (`.name = ...`), which a
+// base class would forbid.
+#define SLOSHWING_KEY_NAMED                                 \
+  bool given(const Params& p) const { return p.has(name); } \
+  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+
 struct NumberKey {
   const char* name;
   const char* unit = "";
@@ -72,8 +80,7 @@ struct NumberKey {
   std::optional<double> read_optional(const Params& p) const {
     return p.has(name) ? std::optional<double>(p.get_number(name, bounds)) : std::nullopt;
   }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const {
     return {name,
             "number",
@@ -101,8 +108,7 @@ struct IntegerKey {
   std::int64_t read(const Params& p, std::int64_t computed_fallback) const {
     return p.get_integer_or(name, computed_fallback, lo, hi);
   }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const {
     const bool any_lo = lo == std::numeric_limits<std::int64_t>::min(),
                any_hi = hi == std::numeric_limits<std::int64_t>::max();
@@ -124,8 +130,7 @@ struct BoolKey {
   std::optional<bool> fallback = std::nullopt;
 
   bool read(const Params& p) const { return fallback ? p.get_bool_or(name, *fallback) : p.get_bool(name); }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const { return {name, "boolean", fallback ? (*fallback ? "true" : "false") : "", "", "", doc}; }
 };
 
@@ -135,8 +140,7 @@ struct StringKey {
   std::optional<std::string> fallback = std::nullopt;
 
   std::string read(const Params& p) const { return fallback ? p.get_string_or(name, *fallback) : p.get_string(name); }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const { return {name, "string", fallback ? "\"" + *fallback + "\"" : "", "", "", doc}; }
 };
 
@@ -150,8 +154,7 @@ struct ChoiceKey {
   std::string read(const Params& p) const {
     return fallback ? p.get_choice_or(name, choices, *fallback) : p.get_choice(name, choices);
   }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const {
     std::string range = "one of:";
     for (std::size_t i = 0; i < choices.size(); ++i) range += (i ? ", \"" : " \"") + choices[i] + "\"";
@@ -177,8 +180,7 @@ struct EnumKey {
       if (text == choice) return value;
     throw p.error(name, "'" + text + "' names no value");  // get_choice has refused any other text
   }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   // The case-file text of a value ("dynamic"), for messages and the default's column.
   std::string name_of(Value v) const {
     for (const auto& [choice, value] : choices)
@@ -221,8 +223,7 @@ struct VectorKey {
   std::optional<std::vector<double>> read_optional(const Params& p) const {
     return p.has(name) ? std::optional<std::vector<double>>(read(p)) : std::nullopt;
   }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const {
     const std::string type = size > 0 ? "array of " + std::to_string(size) : "array";
     return {name, type, default_text ? default_text : "", detail::bounds_text(bounds), unit, doc};
@@ -241,8 +242,7 @@ struct RowsKey {
   std::vector<std::vector<double>> read_or_none(const Params& p) const {
     return p.has(name) ? read(p) : std::vector<std::vector<double>>{};
   }
-  bool given(const Params& p) const { return p.has(name); }
-  InputError error(const Params& p, const std::string& what) const { return p.error(name, what); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const {
     return {name, "rows of " + std::to_string(columns), default_text ? default_text : "", "", unit, doc};
   }
@@ -253,7 +253,7 @@ struct TableKey {
   const char* doc = "";
 
   const Params& read(const Params& p) const { return p.get_table(name); }
-  bool given(const Params& p) const { return p.has(name); }
+  SLOSHWING_KEY_NAMED
   KeyInfo info() const { return {name, "table", "", "", "", doc}; }
 };
 
