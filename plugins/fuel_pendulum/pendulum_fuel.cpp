@@ -32,10 +32,7 @@ constexpr double substeps_per_period_wanted = 20;
 
 class PendulumFuel final : public Fuel {
  public:
-  static KeyList keys() {
-    KeyList list = fuel_tank::keys::declared.list();
-    return append(list, keys::declared.list());
-  }
+  static KeyList keys() { return joined(fuel_tank::keys::declared.list(), keys::declared.list()); }
 
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;

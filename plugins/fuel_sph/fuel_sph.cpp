@@ -44,10 +44,7 @@ auto restart_arrays(P& s) {
 
 class FuelSph final : public Fuel {
  public:
-  static KeyList keys() {
-    KeyList list = fuel_tank::keys::declared.list();
-    return append(list, keys::declared.list());
-  }
+  static KeyList keys() { return joined(fuel_tank::keys::declared.list(), keys::declared.list()); }
 
   void configure(const Params& p, const Context& ctx) override {
     log_ = ctx.log;

@@ -27,8 +27,7 @@ std::string str(double v) {
 class PitchPlunge final : public Structure {
  public:
   static sloshwing::KeyList keys() {
-    KeyList list = typical_section::keys::declared.list();
-    return append(list, pitch_plunge::keys::declared.list());
+    return joined(typical_section::keys::declared.list(), pitch_plunge::keys::declared.list());
   }
 
   void configure(const Params& p, const Context& ctx) override {

@@ -76,6 +76,13 @@ def peaks_per_period(h):
     return np.array([pitch[(t > k * period) & (t <= (k + 1) * period)].max() for k in range(whole)])
 
 
+def growth_over(peaks, periods):
+    """Slope of the least-squares line through log(peak) of periods 1 to `periods` [1/period]."""
+    if len(peaks) < periods:
+        return float("nan")
+    return np.polyfit(np.arange(1, periods + 1), np.log(peaks[:periods]), 1)[0]
+
+
 def figures(directory):
     with h5py.File(os.path.join(directory, "history.h5"), "r") as h:
         peaks = peaks_per_period(h)
@@ -85,8 +92,7 @@ def figures(directory):
             passes = history_file.series(h, "coupling/fuel_passes")[1:]
         except KeyError:
             passes = iterations  # a run from before the column: the fuel passed in every iteration
-    growth = np.polyfit(np.arange(1, 6), np.log(peaks[:5]), 1)[0] if len(peaks) >= 5 else float("nan")
-    growth_10 = np.polyfit(np.arange(1, 11), np.log(peaks[:10]), 1)[0] if len(peaks) >= 10 else float("nan")
+    growth, growth_10 = growth_over(peaks, 5), growth_over(peaks, 10)
     late = peaks[10:30]
     wall = json.load(open(os.path.join(directory, "wall.json")))["wall_seconds"]
     return {"growth": growth, "growth_10": growth_10, "mean": late.mean() if len(late) else float("nan"),

@@ -52,9 +52,10 @@ inline std::string bounds_text(const Bounds& b) {
 }
 }  // namespace detail
 
-inline KeyList& append(KeyList& to, const KeyList& more) {
-  to.insert(to.end(), more.begin(), more.end());
-  return to;
+// One list after the other: a fuel plugin's keys are the tank's and then its model's own.
+inline KeyList joined(KeyList first, const KeyList& then) {
+  first.insert(first.end(), then.begin(), then.end());
+  return first;
 }
 
 // What every key below does with its name alike: given(p) says whether the case gives the key,

@@ -1,7 +1,5 @@
 #include "run/scene.hpp"
 
-#include <sloshwing/toolkit/memory_limit.hpp>
-
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -145,7 +143,7 @@ std::unique_ptr<Scene> load_scene(const SceneOptions& options) {
   // The plugins' memory limit (Context::memory_limit_bytes): the command line's wins over the case's.
   const double limit_gb =
       options.memory_limit_gb > 0 ? options.memory_limit_gb : scene->settings.simulation.memory_limit_gb;
-  const double limit_bytes = limit_gb > 0 ? limit_gb * 1024.0 * 1024.0 * 1024.0 : toolkit::machine_memory_bytes();
+  const double limit_bytes = limit_gb * 1024.0 * 1024.0 * 1024.0;  // 0: none given, the machine's (memory_limit.hpp)
 
   std::map<std::string, PluginInfo> infos;
   const PluginLoader loader = loader_for(options.plugin_path, scene->settings.plugin_path, infos);
@@ -164,8 +162,7 @@ std::unique_ptr<Scene> load_structure(CaseFile case_file, const std::vector<std:
   scene->settings.plugin_path = read_plugin_path(c);
   std::map<std::string, PluginInfo> infos;
   const PluginLoader loader = loader_for(plugin_path, scene->settings.plugin_path, infos);
-  add_plugin(*scene, loader, infos, scene->settings.roles.front(), scene->settings.reference,
-             toolkit::machine_memory_bytes());
+  add_plugin(*scene, loader, infos, scene->settings.roles.front(), scene->settings.reference, 0);
   return scene;
 }
 
