@@ -186,10 +186,11 @@ class AeroEuler final : public Aerodynamics {
     out.add("cd", k.cd);
     out.add("cm", k.cm);  // nose-up about the elastic axis, on the chord
     out.add("inner_iterations", flow_->report().iterations);
-    out.add("inner_iterations_step", flow_->step_iterations());  // what the step cost
-    // Cell updates whose increment the positivity safeguard shortened in the step (0 in smooth flow).
-    out.add("positivity_limited", double(flow_->step_limited_updates()));
-    out.add("retried_solves", double(flow_->retried_solves()));  // in the run so far: smaller pseudo-time steps
+    out.add_work("inner_iterations_step", flow_->step_iterations());  // what the step's trials cost
+    // Cell updates whose increment the positivity safeguard shortened in the step's trials (0 in
+    // smooth flow).
+    out.add_work("positivity_limited", double(flow_->step_limited_updates()));
+    out.add_work("retried_solves", double(flow_->retried_solves()));  // in the run so far: smaller pseudo-time steps
     out.add("inner_residual", flow_->report().final_residual);
     out.add("inner_converged", flow_->report().converged ? 1.0 : 0.0);
     out.add("entropy_error", entropy_error(flow_->metrics(), flow_->state()));  // rms of s / s_inf - 1

@@ -41,4 +41,19 @@ TEST(PluginContract, AWarmRetrialIsDeclaredAndNotCheckedBitForBit) {
       << r.output;
 }
 
+// With retrials from the committed flow the Euler plugin is checked bit for bit, and passes: the
+// step's work counts (inner_iterations_step, which the trials add to) are the only values the trace
+// check leaves out, because the plugin reports them with ScalarSink::add_work.
+TEST(PluginContract, ColdRetrialsPassBitForBitWithTheWorkCountsLeftOutOfTheTrace) {
+  const std::string flutter =
+      quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_flutter.toml") +
+      " --steps 2 --set aerodynamics.cells_around=64 --set aerodynamics.cells_normal=24"
+      " --set aerodynamics.far_field_radius_chords=8 --set aerodynamics.wall_spacing_chords=0.01"
+      " --set 'aerodynamics.retrial_start=\"committed\"'";
+  auto r = run_sloshwing("contract " + flutter);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("FAIL"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("not checked"), std::string::npos) << r.output;
+}
+
 }  // namespace

@@ -59,6 +59,11 @@ class ScalarSink {
  public:
   virtual ~ScalarSink() = default;
   virtual void add(const std::string& name, double value) = 0;
+  // A count of the work the step took (its inner iterations over all trials, solves retried),
+  // which a repeated trial of the step adds to by design. Written to the history like any scalar;
+  // `sloshwing contract` leaves it out where it checks that uncommitted trials leave no trace (and
+  // compares it everywhere else: a restart or another thread count must give the same count).
+  virtual void add_work(const std::string& name, double value) { add(name, value); }
 };
 
 // Receives a plugin's profiles at every output step: named arrays along a line of the model

@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <set>
 #include <map>
 #include <memory>
 #include <optional>
@@ -124,13 +125,14 @@ std::size_t plugin_index(const Scene& scene, Role role) {
   throw std::logic_error(std::string("the scene has no ") + role_name(role) + " plugin");
 }
 
-// Every plugin's values at the run's committed step, in the scene's order.
-std::vector<Values> snapshot(const Run& run) {
+// Every plugin's values at the run's committed step, in the scene's order; the names of the
+// scalars reported as work counts go to `work`, when given.
+std::vector<Values> snapshot(const Run& run, std::set<std::string>* work = nullptr) {
   const CommittedState& c = run.scheduler->committed();
   std::vector<Values> out;
   for (const auto& p : run.scene->plugins) {
     Values v = p.role == Role::structure ? motion_values(c.motion) : Values{};
-    ValueCollector sink(v);
+    ValueCollector sink(v, work);
     p.object->scalars(sink);
     out.push_back(std::move(v));
   }
@@ -263,7 +265,9 @@ Verdicts check_repeated_trials(const ContractOptions& options, const Plan& plan,
                                  std::to_string(run.scheduler->committed().step + 1) + ": " + e.what());
       return verdicts;
     }
-    const auto now = snapshot(run);
+    // The work counts of the step (ScalarSink::add_work) include the trials' work by design.
+    std::set<std::string> work;
+    const auto now = snapshot(run, &work);
     const auto& then = reference.values[static_cast<std::size_t>(plan.steps)];
     // A load model that starts its retrials warm carries the extra trials into the run after them,
     // so that run agrees with the uninterrupted one only to that model's tolerance, for every plugin.
@@ -276,7 +280,8 @@ Verdicts check_repeated_trials(const ContractOptions& options, const Plan& plan,
         verdicts[i] = note("trace of the trials not checked: " + warm + " declares warm_retrials()");
         continue;
       }
-      const std::string d = first_difference(then[i], now[i], same_run, "uninterrupted", "after the trials");
+      const std::string d =
+          first_difference(without(then[i], work), without(now[i], work), same_run, "uninterrupted", "after the trials");
       if (!d.empty())
         verdicts[i] = fail("the uncommitted trials after step " + std::to_string(plan.trial_step) +
                            " left a trace: at step " + std::to_string(plan.steps) + " " + d);

@@ -48,4 +48,9 @@ std::string first_difference(const Values& expected, const Values& got, Toleranc
   return {};
 }
 
+Values without(Values v, const std::set<std::string>& left_out) {
+  for (const auto& name : left_out) v.erase(name);
+  return v;
+}
+
 }  // namespace sloshwing::contract

@@ -6,6 +6,7 @@
 #include <sloshwing/output.hpp>
 
 #include <map>
+#include <set>
 #include <string>
 
 namespace sloshwing::contract {
@@ -33,14 +34,24 @@ std::string number(double v);
 // What one plugin shows of the committed state, by name: its scalars and what it hands the coupling.
 using Values = std::map<std::string, double>;
 
+// Collects a plugin's scalars; the names of those it reports as work counts (ScalarSink::add_work)
+// also go to `work`, when given.
 class ValueCollector final : public ScalarSink {
  public:
-  explicit ValueCollector(Values& values) : values_(values) {}
+  explicit ValueCollector(Values& values, std::set<std::string>* work = nullptr) : values_(values), work_(work) {}
   void add(const std::string& name, double value) override { values_[name] = value; }
+  void add_work(const std::string& name, double value) override {
+    values_[name] = value;
+    if (work_) work_->insert(name);
+  }
 
  private:
   Values& values_;
+  std::set<std::string>* work_;
 };
+
+// `v` without the names in `left_out`.
+Values without(Values v, const std::set<std::string>& left_out);
 
 Values motion_values(const Motion& m);
 Values load_values(const Loads& l);
