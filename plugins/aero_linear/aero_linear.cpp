@@ -100,7 +100,7 @@ class AeroLinear final : public Aerodynamics {
   IndicialLift model_;
   IndicialLift::Lag committed_{0, 0}, trial_{0, 0};
   Motion committed_motion_, trial_motion_;
-  bool steady_start_ = true;
+  bool steady_start_ = *keys::initial_wake.fallback;
   double mach_ = 0;
 };
 

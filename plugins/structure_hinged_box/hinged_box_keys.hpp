@@ -2,6 +2,8 @@
 // The keys of structure plugin "hinged_box", declared once (sloshwing/keys.hpp). SI per unit
 // span; body coordinates from the hinge, which is the reference point and does not move; angles
 // nose-up (clockwise) positive. Gravity is [reference] gravity.
+#include "hinged_box_model.hpp"
+
 #include <sloshwing/keys.hpp>
 #include <sloshwing/params.hpp>
 
@@ -31,12 +33,12 @@ inline const NumberKey bearing_damping = declared.add(NumberKey{.name = "bearing
                                                                 .unit = "N m s/rad per m",
                                                                 .doc = "c, viscous bearing moment per rate",
                                                                 .bounds = Bounds::non_negative(),
-                                                                .fallback = 0.0});
+                                                                .fallback = BoxParameters{}.viscous_damping});
 inline const NumberKey bearing_friction = declared.add(NumberKey{.name = "bearing_friction",
                                                                  .unit = "N m/m",
                                                                  .doc = "M_c, Coulomb friction moment of the bearing",
                                                                  .bounds = Bounds::non_negative(),
-                                                                 .fallback = 0.0});
+                                                                 .fallback = BoxParameters{}.friction_moment});
 inline const NumberKey initial_angle_deg = declared.add(NumberKey{.name = "initial_angle_deg",
                                                                   .unit = "deg",
                                                                   .doc = "release angle, nose-up (clockwise) positive",

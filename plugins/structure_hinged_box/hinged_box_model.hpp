@@ -28,6 +28,7 @@
 //     bounds the weight's moment (bisection when a Newton step leaves it).
 // Without friction and damping the discrete energy is not conserved exactly (the weight's moment
 // is nonlinear), but its error is bounded and of order (omega dt)^2; there is no drift.
+#include <sloshwing/context.hpp>
 #include <sloshwing/motion.hpp>
 
 #include <algorithm>
@@ -41,7 +42,7 @@ struct BoxParameters {
   double dry_mass = 1;             // m [kg/m]
   double cg_x = 0, cg_y = -1;      // CG of the dry box from the hinge, body coordinates [m]
   double inertia_about_hinge = 1;  // I_h = I_cg + m |cg|^2 [kg m^2/m]
-  double gravity = 9.80665;        // [m/s^2], acting in -y
+  double gravity = ReferenceScales{}.gravity;  // [m/s^2], acting in -y: the case's [reference] gravity
   double viscous_damping = 0;      // c [N m s/rad per m]
   double friction_moment = 0;      // M_c [N m/m]
 };

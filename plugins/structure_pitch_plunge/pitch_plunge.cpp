@@ -237,9 +237,9 @@ class PitchPlunge final : public Structure {
   SectionParameters params_;  // as the case gives them
   const Log* log_ = nullptr;
   SourceLocation section_where_;
-  bool with_fuel_ = false, loaded_ = true;
+  bool with_fuel_ = *keys::section_properties.fallback, loaded_ = *keys::equilibrium.fallback;
   double b_ = 0, rho_ = 0, gravity_ = 0, omega_alpha_ = 0, total_mass_ = 0;
-  double fuel_mass_ = 0, fuel_mass_factor_ = 1;
+  double fuel_mass_ = 0, fuel_mass_factor_ = SectionParameters{}.fuel_mass_factor;
   double fuel_density_ = std::numeric_limits<double>::quiet_NaN();  // for S_f: the fuel's, or fuel_density
   SectionMatrices dry_;  // with_fuel: the dry section derived from the totals
   Loads preload_;        // the springs' preload that balances the fuel's weight at rest

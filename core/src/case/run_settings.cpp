@@ -1,7 +1,16 @@
 #include "case/run_settings.hpp"
 
+#include <sloshwing/keys.hpp>
+
 namespace sloshwing {
 namespace {
+
+// A choice key read as its value, with the settings struct's value as the default: each default
+// stands in the struct alone.
+template <class Value>
+Value choice(const Params& p, const char* key, std::vector<std::pair<const char*, Value>> choices, Value fallback) {
+  return EnumKey<Value>{.name = key, .choices = std::move(choices), .fallback = fallback}.read(p);
+}
 
 SimulationSettings read_simulation(const Params& p, const CaseFile& c) {
   SimulationSettings s;
@@ -20,10 +29,10 @@ SimulationSettings read_simulation(const Params& p, const CaseFile& c) {
     s.steps = p.get_integer("steps", 1);
     ++lengths;
   }
-  s.output_dir = p.get_string_or("output_dir", "");
-  s.vtk_every = p.get_integer_or("vtk_every", 10, 0);
-  s.restart_every = p.get_integer_or("restart_every", 0, 0);
-  s.memory_limit_gb = p.get_number("memory_limit_gb", 0.0, Bounds::closed(0, 1e6));
+  s.output_dir = p.get_string_or("output_dir", s.output_dir.string());
+  s.vtk_every = p.get_integer_or("vtk_every", s.vtk_every, 0);
+  s.restart_every = p.get_integer_or("restart_every", s.restart_every, 0);
+  s.memory_limit_gb = p.get_number("memory_limit_gb", s.memory_limit_gb, Bounds::closed(0, 1e6));
   s.name = p.get_string_or("name", std::filesystem::path(c.path).stem().string());
   if (s.name.empty() || s.name.find('/') != std::string::npos)
     throw p.error("name", "must be a plain name without '/'");
@@ -52,16 +61,18 @@ CouplingSettings read_coupling(const Params* table) {
   s.max_iterations = p.get_integer_or("max_iterations", s.max_iterations, 1, 100000);
   s.tolerance = p.get_number("tolerance", s.tolerance, Bounds::open(0, 1));
   s.absolute_tolerance = p.get_number("absolute_tolerance", s.absolute_tolerance, Bounds::non_negative());
-  const std::string relax = p.get_choice_or("relaxation", {"aitken", "iqn_ils", "constant", "none"}, "aitken");
-  s.relaxation = relax == "aitken"     ? RelaxationKind::aitken
-                 : relax == "iqn_ils"  ? RelaxationKind::iqn_ils
-                 : relax == "constant" ? RelaxationKind::constant
-                                       : RelaxationKind::none;
-  s.group_scaling = p.get_choice_or("relaxation_scaling", {"groups", "none"}, "groups") == "groups";
+  s.relaxation = choice(p, "relaxation",
+                        {{"aitken", RelaxationKind::aitken},
+                         {"iqn_ils", RelaxationKind::iqn_ils},
+                         {"constant", RelaxationKind::constant},
+                         {"none", RelaxationKind::none}},
+                        s.relaxation);
+  s.group_scaling = choice(p, "relaxation_scaling", {{"groups", true}, {"none", false}}, s.group_scaling);
   s.iqn_reuse_steps = p.get_integer_or("iqn_reuse_steps", s.iqn_reuse_steps, 0, 100);
-  s.load_models_side_by_side = p.get_choice_or("load_models", {"in_turn", "side_by_side"}, "in_turn") == "side_by_side";
+  s.load_models_side_by_side =
+      choice(p, "load_models", {{"in_turn", false}, {"side_by_side", true}}, s.load_models_side_by_side);
   s.relaxation_factor = p.get_number("relaxation_factor", s.relaxation_factor, Bounds{0, 2, true, false});
-  s.aitken_carry_over = p.get_choice_or("aitken_start", {"previous", "factor"}, "previous") == "previous";
+  s.aitken_carry_over = choice(p, "aitken_start", {{"previous", true}, {"factor", false}}, s.aitken_carry_over);
   if (p.has("fuel_substeps")) {
     if (std::holds_alternative<std::string>(p.entries().at("fuel_substeps").value))
       p.get_choice("fuel_substeps", {"auto"});
@@ -69,18 +80,21 @@ CouplingSettings read_coupling(const Params* table) {
       s.fuel_substeps = p.get_integer("fuel_substeps", 1, 1000000);
   }
   s.fuel_dt_safety = p.get_number("fuel_dt_safety", s.fuel_dt_safety, Bounds{0, 1, true, false});
-  s.fail_on_max_iterations = p.get_choice_or("on_max_iterations", {"warn", "error"}, "warn") == "error";
-  const std::string pred = p.get_choice_or("predictor", {"quadratic", "structure", "linear", "constant"}, "quadratic");
-  s.predictor = pred == "structure"   ? Predictor::structure
-                : pred == "quadratic" ? Predictor::quadratic
-                : pred == "linear"    ? Predictor::linear
-                                      : Predictor::constant;
-  s.measure =
-      p.get_choice_or("measure", {"paper", "interface"}, "paper") == "interface" ? ConvergenceMeasureKind::interface : ConvergenceMeasureKind::paper;
-  if (p.get_choice_or("fuel_in_iterations", {"full", "rigid_inertia"}, "full") == "rigid_inertia") {
-    s.fuel_in_iterations = FuelInIterations::rigid_inertia;
-    s.fuel_in_iterations_where = p.where("fuel_in_iterations");
-  }
+  s.fail_on_max_iterations =
+      choice(p, "on_max_iterations", {{"warn", false}, {"error", true}}, s.fail_on_max_iterations);
+  s.predictor = choice(p, "predictor",
+                       {{"quadratic", Predictor::quadratic},
+                        {"structure", Predictor::structure},
+                        {"linear", Predictor::linear},
+                        {"constant", Predictor::constant}},
+                       s.predictor);
+  s.measure = choice(p, "measure",
+                     {{"paper", ConvergenceMeasureKind::paper}, {"interface", ConvergenceMeasureKind::interface}},
+                     s.measure);
+  s.fuel_in_iterations = choice(
+      p, "fuel_in_iterations",
+      {{"full", FuelInIterations::full}, {"rigid_inertia", FuelInIterations::rigid_inertia}}, s.fuel_in_iterations);
+  if (p.has("fuel_in_iterations")) s.fuel_in_iterations_where = p.where("fuel_in_iterations");
   p.reject_unused("[coupling]");
   return s;
 }

@@ -12,7 +12,7 @@ FlutterProblem read_flutter_problem(CaseFile c, const std::vector<std::filesyste
                      "required by sloshwing flutter but not given");
   problem.section.elastic_axis = reference->get_number("elastic_axis");
   // Prandtl-Glauert's 1/beta has no meaning at and above Mach 1.
-  problem.mach = reference->get_number("mach", 0.0, Bounds{0.0, 1.0, false, true});
+  problem.mach = reference->get_number("mach", problem.mach, Bounds{0.0, 1.0, false, true});
   // The analysis is non-dimensional: a Mach number needs no speed of sound, but the shared reader
   // of [reference] (and a structure given speed_index) derives the speed from one.
   if (reference->has("mach") && !reference->has("sound_speed")) {

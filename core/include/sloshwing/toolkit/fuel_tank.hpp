@@ -150,7 +150,7 @@ struct RectangularTank {
 };
 
 struct FuelTank {
-  TankShape kind = TankShape::rectangle;
+  TankShape kind = *fuel_tank::keys::kind.fallback;
   TankGeometry geometry;  // body coordinates [m]
   double density = 0;     // of the fuel [kg/m^3]
   // The fuel at rest with the body at its reference pose: below the level `level` (body y), or a

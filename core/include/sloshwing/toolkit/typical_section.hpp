@@ -18,6 +18,8 @@
 
 namespace sloshwing {
 
+// The four required values start at Isogai's case A (a section built in code, as the tests do);
+// the optional ones' values here are their keys' defaults.
 struct SectionParameters {
   double mass_ratio = 60;               // mu = (m_d + m_f) / (pi rho b^2)
   double static_imbalance = 1.8;        // x_alpha = S / (m_d b), centre of mass aft of the elastic axis > 0
@@ -50,17 +52,17 @@ inline const NumberKey fuel_mass_factor =
     declared.add(NumberKey{.name = "fuel_mass_factor",
                            .doc = "f_s = (m_d + m_f) / m_d, which scales the stiffness",
                            .bounds = Bounds::closed(1.0, 1e6),
-                           .fallback = 1.0});
+                           .fallback = SectionParameters{}.fuel_mass_factor});
 inline const NumberKey damping_ratio_h =
     declared.add(NumberKey{.name = "damping_ratio_h",
                            .doc = "structural damping ratio of the uncoupled plunge mode",
                            .bounds = Bounds::closed(0, 10),
-                           .fallback = 0.0});
+                           .fallback = SectionParameters{}.damping_ratio_h});
 inline const NumberKey damping_ratio_alpha =
     declared.add(NumberKey{.name = "damping_ratio_alpha",
                            .doc = "structural damping ratio of the uncoupled pitch mode",
                            .bounds = Bounds::closed(0, 10),
-                           .fallback = 0.0});
+                           .fallback = SectionParameters{}.damping_ratio_alpha});
 }  // namespace typical_section::keys
 
 // Keys mass_ratio, static_imbalance, radius_of_gyration_sq, frequency_ratio (required) and
