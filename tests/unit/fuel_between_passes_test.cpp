@@ -12,6 +12,7 @@
 #include <sloshwing/toolkit/rigid_fuel_loads.hpp>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <array>
 #include <cmath>
@@ -231,6 +232,47 @@ TEST(FuelBetweenPasses, ConvergedStepsAreTheMonolithicOnesWithTwoPassesAStep) {
   }
   EXPECT_LE(estimated.passes_per_step_after_warmup, 2.0);
   EXPECT_GT(full.passes_per_step_after_warmup, estimated.passes_per_step_after_warmup);
+}
+
+// With [coupling] load_models = "side_by_side", the flow advancing alone between the fuel's passes
+// keeps every thread (it is called outside a parallel region); only an iteration in which both
+// pass runs them on a thread each.
+TEST(FuelBetweenPasses, AFlowAdvancingAloneIsNotPutOnAThreadOfItsOwn) {
+  class ThreadWatcher : public Aerodynamics {
+   public:
+    int alone = 0, beside = 0;
+    void configure(const Params&, const Context&) override {}
+    Loads initialize(const Motion&) override { return {}; }
+    Loads advance(const Step&) override {
+      ++(omp_in_parallel() ? beside : alone);
+      return {};
+    }
+    void commit() override {}
+  };
+  QuietLog log;
+  auto fuel = std::make_shared<LaggingFuel>(0.27);
+  auto flow = std::make_shared<ThreadWatcher>();
+  CoupledLoadModel fuel_model{Role::fuel, "lagging", fuel};
+  fuel_model.at_rest = fuel->mass_at_rest();
+  fuel_model.gravity = kGravity;
+  CouplingSettings s;
+  s.tolerance = 1e-6;
+  s.absolute_tolerance = 1e-14;
+  s.relaxation = RelaxationKind::iqn_ils;
+  s.fuel_in_iterations = FuelInIterations::rigid_inertia;
+  s.load_models_side_by_side = true;
+  Scheduler scheduler(std::make_shared<Column>(0.1), "column",
+                      {fuel_model, CoupledLoadModel{Role::aerodynamics, "watcher", flow}}, s, log);
+  scheduler.initialize();
+  int iterations = 0, passes = 0;
+  for (int k = 0; k < 10; ++k) {
+    const StepReport r = scheduler.step(0.05);
+    iterations += r.iterations;
+    passes += r.fuel_passes;
+  }
+  EXPECT_EQ(flow->alone + flow->beside, iterations);
+  EXPECT_EQ(flow->beside, passes);  // the fuel's passes, on a thread each
+  EXPECT_GT(flow->alone, 0);
 }
 
 TEST(FuelBetweenPasses, AFuelThatDoesNotReportItsMassIsRefusedNamingTheKey) {

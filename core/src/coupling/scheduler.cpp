@@ -4,6 +4,7 @@
 
 #include "coupling/predictor.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -41,7 +42,10 @@ void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<
     loads[i] = attributed_to(role_name(models_[i].role), [&] { return models_[i].model->advance(steps[i]); });
     cost_.models[i] += seconds_since(start);
   };
-  if (cost_.side_by_side) {
+  // Side by side only when two or more models pass: a model advancing alone (the flow in the
+  // iterations between a fuel's passes) keeps every thread for its own regions.
+  const auto passing = std::count(passes.begin(), passes.end(), true);
+  if (cost_.side_by_side && passing > 1) {
     // One thread per load model; the plugins' own OpenMP regions inside run on that thread alone
     // (nested parallelism is off), so two models share the cores instead of each taking both in
     // turn. An exception on either thread is carried out and rethrown here.
