@@ -133,8 +133,11 @@ void Scheduler::resume(const CommittedState& state) {
   relaxation_.set_carried(state.relaxation);
   relaxation_.load_columns(state.relaxation_columns);
   // A restart file without the estimates (written by a run of fuel_in_iterations = "full")
-  // starts them afresh: a pass at each of the next two steps' first iterations.
-  if (state.fuel_estimates.empty()) return;
+  // starts them afresh: a pass at each of the next two steps' first iterations. A case that
+  // estimates no fuel (a run of "full" going on from one of "rigid_inertia") has no use for them:
+  // they only shorten the iterations, and the committed state is whole without them.
+  const bool estimates = std::any_of(between_passes_.begin(), between_passes_.end(), [](const auto& b) { return b.has_value(); });
+  if (state.fuel_estimates.empty() || !estimates) return;
   std::size_t at = 0;
   for (auto& b : between_passes_) {
     if (!b) continue;
