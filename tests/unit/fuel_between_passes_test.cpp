@@ -184,9 +184,11 @@ class QuietLog : public Log {
 struct Outcome {
   std::vector<double> y;
   double passes_per_step_after_warmup = 0;
+  int steps_with_every_pass = 0;
+  std::vector<int> iterations;
 };
 
-Outcome run(FuelInIterations mode, int steps, double dt) {
+Outcome run(FuelInIterations mode, int steps, double dt, int max_iterations = 50) {
   QuietLog log;
   auto structure = std::make_shared<Column>(0.1);
   auto fuel = std::make_shared<LaggingFuel>(0.27);
@@ -198,6 +200,7 @@ Outcome run(FuelInIterations mode, int steps, double dt) {
   s.absolute_tolerance = 1e-14;
   s.relaxation = RelaxationKind::iqn_ils;
   s.fuel_in_iterations = mode;
+  s.max_iterations = max_iterations;
   Scheduler scheduler(structure, "column", {model}, s, log);
   scheduler.initialize();
   Outcome out;
@@ -209,7 +212,10 @@ Outcome run(FuelInIterations mode, int steps, double dt) {
     EXPECT_EQ(r.fuel_passes, fuel->passes - before) << "step " << k;
     if (k >= 5) passes_after_warmup += r.fuel_passes;
     out.y.push_back(scheduler.committed().motion.y);
+    out.steps_with_every_pass += r.every_pass ? 1 : 0;
+    out.iterations.push_back(r.iterations);
   }
+  EXPECT_EQ(scheduler.steps_with_every_pass(), out.steps_with_every_pass);
   out.passes_per_step_after_warmup = double(passes_after_warmup) / double(steps - 5);
   return out;
 }
@@ -273,6 +279,21 @@ TEST(FuelBetweenPasses, AFlowAdvancingAloneIsNotPutOnAThreadOfItsOwn) {
   EXPECT_EQ(flow->alone + flow->beside, iterations);
   EXPECT_EQ(flow->beside, passes);  // the fuel's passes, on a thread each
   EXPECT_GT(flow->alone, 0);
+}
+
+// Iterations on the estimate that reach their cap take the step again with every pass, and the
+// step converges as with "full": a cap of 5 leaves the estimate's rounds (estimated iterations, a
+// confirming pass, more estimated iterations, another pass) too few, but not "full"'s iterations.
+TEST(FuelBetweenPasses, AStepWhoseEstimateReachesTheCapIsTakenAgainWithEveryPass) {
+  const double dt = 0.05;
+  const int steps = 20, cap = 5;
+  const Outcome full = run(FuelInIterations::full, steps, dt, cap);
+  const Outcome estimated = run(FuelInIterations::rigid_inertia, steps, dt, cap);
+  for (int k = 0; k < steps; ++k) EXPECT_LE(full.iterations[std::size_t(k)], cap) << "step " << k;
+  EXPECT_GT(estimated.steps_with_every_pass, 0);
+  EXPECT_EQ(full.steps_with_every_pass, 0);
+  for (int k = 0; k < steps; ++k)
+    EXPECT_NEAR(estimated.y[std::size_t(k)], full.y[std::size_t(k)], 1e-8) << "step " << k;
 }
 
 TEST(FuelBetweenPasses, AFuelThatDoesNotReportItsMassIsRefusedNamingTheKey) {

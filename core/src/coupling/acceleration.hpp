@@ -30,6 +30,9 @@ class Acceleration {
   // before it, while what was learnt of the function's slope (IQN-ILS's columns, Aitken's
   // factor) stands.
   virtual void forget_previous() {}
+  // The step is taken again from its first iteration: what this step's iterations taught is
+  // dropped (that of earlier steps stands).
+  virtual void discard_step() { restart(); }
   // The step has converged (or reached its cap) and is committed.
   virtual void end_step() {}
   // The relaxation factor of the last iteration (1 where there is none).

@@ -63,6 +63,14 @@ MotionVector IqnIls::next(const MotionVector& guess, const MotionVector& result,
   return out;
 }
 
+void IqnIls::discard_step() {
+  for (int k = 0; k < columns_this_step_; ++k) {
+    v_.pop_front();
+    w_.pop_front();
+  }
+  restart();
+}
+
 void IqnIls::end_step() {
   if (reuse_steps_ > 0 && columns_this_step_ > 0) {
     columns_per_step_.push_front(columns_this_step_);

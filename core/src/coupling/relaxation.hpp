@@ -32,6 +32,11 @@ class Relaxation {
   void restart();
   // The function changed by an offset since the last next() (see Acceleration::forget_previous).
   void forget_previous() { acceleration_->forget_previous(); }
+  // The step is taken again from its first iteration (Acceleration::discard_step).
+  void discard_step() {
+    have_previous_ = false;
+    acceleration_->discard_step();
+  }
   // Call when a step has converged: what the acceleration learnt carries over to the next steps.
   void end_step() { acceleration_->end_step(); }
   // The factor the next step starts from (0: the case's), for restart files.

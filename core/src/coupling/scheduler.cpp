@@ -136,8 +136,7 @@ void Scheduler::resume(const CommittedState& state) {
   // starts them afresh: a pass at each of the next two steps' first iterations. A case that
   // estimates no fuel (a run of "full" going on from one of "rigid_inertia") has no use for them:
   // they only shorten the iterations, and the committed state is whole without them.
-  const bool estimates = std::any_of(between_passes_.begin(), between_passes_.end(), [](const auto& b) { return b.has_value(); });
-  if (state.fuel_estimates.empty() || !estimates) return;
+  if (state.fuel_estimates.empty() || !has_estimates()) return;
   std::size_t at = 0;
   for (auto& b : between_passes_) {
     if (!b) continue;
@@ -158,6 +157,10 @@ std::vector<double> Scheduler::measured_quantities(std::size_t i, const Loads& l
   if (between_passes_[i] || settings_.measure == ConvergenceMeasureKind::interface)
     return {loads.fx, loads.fy, loads.mz};
   return models_[i].model->convergence_quantities();
+}
+
+bool Scheduler::has_estimates() const {
+  return std::any_of(between_passes_.begin(), between_passes_.end(), [](const auto& b) { return b.has_value(); });
 }
 
 Loads Scheduler::total_loads() const {
@@ -235,6 +238,13 @@ StepReport Scheduler::step(double dt) {
   // only to confirm what the others converged on (fuel_between_passes.hpp); every other model, and
   // every model otherwise, passes in every iteration.
   bool confirming = false;
+  // Once the iterations on the estimate reach their cap, the step is taken again from its first
+  // guess with every model passing in every iteration (as fuel_in_iterations = "full" does): an
+  // estimate that does not converge (violent slams) must not leave a step unconverged that the
+  // passes would converge.
+  bool every_pass = false;
+  int cap = settings_.max_iterations;
+  const Motion first_guess = guess;
   for (std::size_t i = 0; i < models_.size(); ++i)
     if (between_passes_[i]) between_passes_[i]->start_step(committed_.motion, committed_.model_loads[i]);
   for (int k = 1;; ++k) {
@@ -246,7 +256,7 @@ StepReport Scheduler::step(double dt) {
     std::vector<bool> passes(models_.size());
     bool all_passed = true;
     for (std::size_t i = 0; i < models_.size(); ++i) {
-      passes[i] = confirm || !between_passes_[i] || (k == 1 && !between_passes_[i]->estimates_before_pass());
+      passes[i] = every_pass || confirm || !between_passes_[i] || (k == 1 && !between_passes_[i]->estimates_before_pass());
       all_passed = all_passed && passes[i];
       steps.push_back(Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
     }
@@ -286,12 +296,26 @@ StepReport Scheduler::step(double dt) {
     // A step ends on an iteration in which every model passed, so that what is committed is the
     // plugins' own answer to the last guess: converging on the estimate calls for a pass at the
     // same guess; so does reaching the iteration cap on it.
-    if (convergence_.converged() || k >= settings_.max_iterations) {
+    if (convergence_.converged() || k >= cap) {
       if (!all_passed) {
         confirming = true;
         continue;
       }
       if (convergence_.converged()) break;
+      if (!every_pass && report.fuel_passes > 0 && has_estimates()) {
+        log_.debug("step " + std::to_string(committed_.step + 1) + ": the iterations on the fuel's estimate did not " +
+                   "converge in " + std::to_string(k) + "; the step again with every fuel pass");
+        every_pass = true;
+        ++steps_with_every_pass_;
+        report.every_pass = true;
+        cap = k + settings_.max_iterations;
+        guess = first_guess;
+        // The step's secants are of the estimated problem, which misled the iterations: dropped.
+        relaxation_.discard_step();
+        convergence_.restart();
+        previous_quantities = committed_.model_quantities;
+        continue;
+      }
       report.converged = false;
       ++not_converged_;
       std::ostringstream s;

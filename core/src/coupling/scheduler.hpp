@@ -37,6 +37,9 @@ struct StepReport {
   bool converged = true;
   int fuel_substeps = 1;
   int fuel_passes = 0;  // advance calls of the fuel (the first fuel's) in this step
+  // The iterations on a fuel's estimate reached their cap and the step was taken again with every
+  // fuel pass (fuel_in_iterations = "rigid_inertia").
+  bool every_pass = false;
 };
 
 // Wall time spent in each part of the coupled steps so far [s].
@@ -92,6 +95,9 @@ class Scheduler {
   // its own quantities, or its loads (always its loads when it is estimated between passes).
   std::vector<double> measured_quantities(std::size_t i, const Loads& loads) const;
   long steps_not_converged() const { return not_converged_; }
+  // Steps whose iterations on a fuel's estimate reached their cap and were taken again with every
+  // fuel pass.
+  long steps_with_every_pass() const { return steps_with_every_pass_; }
   const CostBreakdown& cost() const { return cost_; }
   // Substeps a subcycled (fuel) model takes per step of size dt: [coupling] fuel_substeps, or
   // enough for its stable_dt at the committed state.
@@ -99,6 +105,8 @@ class Scheduler {
 
  private:
   Motion predict(double dt);
+  // Whether some fuel's load is estimated between its passes.
+  bool has_estimates() const;
   // Every load model's trial step under `guess`, in turn or side by side; loads[i] and the time
   // each took. Models with passes[i] false are not advanced (their load is estimated instead).
   void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads, const std::vector<bool>& passes);
@@ -112,6 +120,7 @@ class Scheduler {
   ConvergenceMeasure convergence_;
   CommittedState committed_;
   long not_converged_ = 0;
+  long steps_with_every_pass_ = 0;
   CostBreakdown cost_;
   // Per load model: how its load is estimated between its passes, for the fuels when [coupling]
   // fuel_in_iterations = "rigid_inertia" (empty: it passes in every iteration).
