@@ -24,14 +24,14 @@ struct StateLimits {
 namespace detail {
 // Whether particle i breaks a limit, and b its body-frame position (for fluid particles).
 inline bool out_of_bounds(const Particles& s, std::size_t i, const StateLimits& limits, const Box& allowed,
-                          const Motion& tank, Arm& b) {
+                          const Motion& tank, const NoseUpRotation& to_body, Arm& b) {
   const double ratio = s.rho[i] / limits.rho0;
   if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
       !(ratio >= limits.density_min_ratio && ratio <= limits.density_max_ratio))
     return true;
   if (!s.is_fluid(i)) return false;
   // Body-frame position: the offset from the reference point turned back by the pitch.
-  b = rotate_nose_up(-tank.theta, s.x[i] - tank.x, s.y[i] - tank.y);
+  b = to_body(s.x[i] - tank.x, s.y[i] - tank.y);
   return !allowed.contains(b.x, b.y);
 }
 }  // namespace detail
@@ -41,11 +41,13 @@ inline bool out_of_bounds(const Particles& s, std::size_t i, const StateLimits& 
 // whatever their count.
 inline void check_state(const Particles& s, const StateLimits& limits, const Motion& tank, double t) {
   const Box allowed = limits.tank_box.expanded(limits.margin);
+  // Every substep visits every particle: the turn's cosine and sine once, not per particle.
+  const NoseUpRotation to_body(-tank.theta);
   std::size_t first = s.size();
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < s.size(); ++i) {
     Arm b{};
-    if (i < first && detail::out_of_bounds(s, i, limits, allowed, tank, b)) first = i;
+    if (i < first && detail::out_of_bounds(s, i, limits, allowed, tank, to_body, b)) first = i;
   }
   if (first == s.size()) return;
 
@@ -63,7 +65,7 @@ inline void check_state(const Particles& s, const StateLimits& limits, const Mot
     m << "has density " << s.rho[i] << " kg/m^3, " << ratio << " rho0, outside [" << limits.density_min_ratio << ", "
       << limits.density_max_ratio << "] rho0";
   } else {
-    detail::out_of_bounds(s, i, limits, allowed, tank, b);
+    detail::out_of_bounds(s, i, limits, allowed, tank, to_body, b);
     m << "has left the tank: body-frame position (" << b.x << ", " << b.y << ") m is more than 2h = " << limits.margin
       << " m outside the tank's bounding box";
   }

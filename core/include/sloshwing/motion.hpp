@@ -61,10 +61,13 @@ inline Motion interpolate(const Motion& a, const Motion& b, double s) {
 struct Arm {
   double x, y;
 };
-inline Arm rotate_nose_up(double theta, double bx, double by) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  return {c * bx + s * by, -s * bx + c * by};
-}
+// The same turn for many points: the cosine and sine of theta taken once.
+struct NoseUpRotation {
+  explicit NoseUpRotation(double theta) : c(std::cos(theta)), s(std::sin(theta)) {}
+  Arm operator()(double bx, double by) const { return {c * bx + s * by, -s * bx + c * by}; }
+  double c, s;
+};
+inline Arm rotate_nose_up(double theta, double bx, double by) { return NoseUpRotation(theta)(bx, by); }
 
 // Where a point fixed in the body is in the inertial frame, its velocity and acceleration. (bx, by)
 // are its body-frame coordinates: measured from the reference point, equal to inertial coordinates
