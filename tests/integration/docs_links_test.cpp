@@ -1,5 +1,6 @@
 // The documentation's links: every relative link, image and #anchor of README.md, docs/ and plugins/*/README.md
-// resolves (core/scripts/check_links.py), and the README stays a guide of at most 300 lines.
+// resolves (core/scripts/check_links.py), the README stays a guide of at most 300 lines, and the layout
+// page's claims that can be checked hold (core/scripts/check_layout.py).
 #include "test_support.hpp"
 
 #include <fstream>
@@ -16,6 +17,13 @@ TEST(DocsLinks, EveryLinkInTheReadmeAndDocsResolves) {
                            quote(std::string(SLOSHWING_SOURCE_DIR) + "/core/scripts/check_links.py"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("resolve"), std::string::npos) << r.output;
+}
+
+TEST(DocsLinks, TheLayoutPageNamesFoldersThatExistEveryPluginAndWhereItsKeysAre) {
+  const auto r = run_shell(std::string(SLOSHWING_PYTHON) + " " +
+                           quote(std::string(SLOSHWING_SOURCE_DIR) + "/core/scripts/check_layout.py"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("as docs/layout.md says"), std::string::npos) << r.output;
 }
 
 TEST(DocsLinks, TheReadmeIsAGuideOfAtMost300Lines) {
