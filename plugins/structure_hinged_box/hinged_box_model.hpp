@@ -39,12 +39,12 @@
 namespace sloshwing::hinged_box {
 
 struct BoxParameters {
-  double dry_mass = 1;             // m [kg/m]
-  double cg_x = 0, cg_y = -1;      // CG of the dry box from the hinge, body coordinates [m]
-  double inertia_about_hinge = 1;  // I_h = I_cg + m |cg|^2 [kg m^2/m]
+  double dry_mass = 1;                         // m [kg/m]
+  double cg_x = 0, cg_y = -1;                  // CG of the dry box from the hinge, body coordinates [m]
+  double inertia_about_hinge = 1;              // I_h = I_cg + m |cg|^2 [kg m^2/m]
   double gravity = ReferenceScales{}.gravity;  // [m/s^2], acting in -y: the case's [reference] gravity
-  double viscous_damping = 0;      // c [N m s/rad per m]
-  double friction_moment = 0;      // M_c [N m/m]
+  double viscous_damping = 0;                  // c [N m s/rad per m]
+  double friction_moment = 0;                  // M_c [N m/m]
 };
 
 struct BoxState {

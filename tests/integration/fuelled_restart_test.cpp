@@ -32,12 +32,13 @@ std::string case_file() { return quote(std::string(SLOSHWING_SOURCE_DIR) + "/cas
 // there from its step-10 restart file with `then_sets`.
 void run_and_resume(const fs::path& whole, const fs::path& resumed, const std::string& first_sets,
                     const std::string& then_sets) {
-  const auto first = run_sloshwing("run " + case_file() + " --out " + quote(whole.string()) + kCoarseScene + first_sets);
+  const auto first =
+      run_sloshwing("run " + case_file() + " --out " + quote(whole.string()) + kCoarseScene + first_sets);
   ASSERT_EQ(first.exit_code, 0) << first.output;
   fs::copy(whole, resumed, fs::copy_options::recursive);
-  const auto second = run_sloshwing("run " + case_file() + " --out " + quote(resumed.string()) + " --restart " +
-                                    quote((resumed / "restart" / "restart_000010.h5").string()) + kCoarseScene +
-                                    then_sets);
+  const auto second =
+      run_sloshwing("run " + case_file() + " --out " + quote(resumed.string()) + " --restart " +
+                    quote((resumed / "restart" / "restart_000010.h5").string()) + kCoarseScene + then_sets);
   ASSERT_EQ(second.exit_code, 0) << second.output;
 }
 

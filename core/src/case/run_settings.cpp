@@ -88,12 +88,12 @@ CouplingSettings read_coupling(const Params* table) {
                         {"linear", Predictor::linear},
                         {"constant", Predictor::constant}},
                        s.predictor);
-  s.measure = choice(p, "measure",
-                     {{"paper", ConvergenceMeasureKind::paper}, {"interface", ConvergenceMeasureKind::interface}},
-                     s.measure);
-  s.fuel_in_iterations = choice(
-      p, "fuel_in_iterations",
-      {{"full", FuelInIterations::full}, {"rigid_inertia", FuelInIterations::rigid_inertia}}, s.fuel_in_iterations);
+  s.measure =
+      choice(p, "measure", {{"paper", ConvergenceMeasureKind::paper}, {"interface", ConvergenceMeasureKind::interface}},
+             s.measure);
+  s.fuel_in_iterations = choice(p, "fuel_in_iterations",
+                                {{"full", FuelInIterations::full}, {"rigid_inertia", FuelInIterations::rigid_inertia}},
+                                s.fuel_in_iterations);
   if (p.has("fuel_in_iterations")) s.fuel_in_iterations_where = p.where("fuel_in_iterations");
   p.reject_unused("[coupling]");
   return s;

@@ -23,10 +23,10 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <set>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -280,8 +280,8 @@ Verdicts check_repeated_trials(const ContractOptions& options, const Plan& plan,
         verdicts[i] = note("trace of the trials not checked: " + warm + " declares warm_retrials()");
         continue;
       }
-      const std::string d =
-          first_difference(without(then[i], work), without(now[i], work), same_run, "uninterrupted", "after the trials");
+      const std::string d = first_difference(without(then[i], work), without(now[i], work), same_run, "uninterrupted",
+                                             "after the trials");
       if (!d.empty())
         verdicts[i] = fail("the uncommitted trials after step " + std::to_string(plan.trial_step) +
                            " left a trace: at step " + std::to_string(plan.steps) + " " + d);

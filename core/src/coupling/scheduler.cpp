@@ -256,7 +256,8 @@ StepReport Scheduler::step(double dt) {
     std::vector<bool> passes(models_.size());
     bool all_passed = true;
     for (std::size_t i = 0; i < models_.size(); ++i) {
-      passes[i] = every_pass || confirm || !between_passes_[i] || (k == 1 && !between_passes_[i]->estimates_before_pass());
+      passes[i] =
+          every_pass || confirm || !between_passes_[i] || (k == 1 && !between_passes_[i]->estimates_before_pass());
       all_passed = all_passed && passes[i];
       steps.push_back(Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
     }
