@@ -188,20 +188,30 @@ struct Outcome {
   std::vector<int> iterations;
 };
 
-Outcome run(FuelInIterations mode, int steps, double dt, int max_iterations = 50) {
-  QuietLog log;
-  auto structure = std::make_shared<Column>(0.1);
-  auto fuel = std::make_shared<LaggingFuel>(0.27);
+// The lagging fuel as the coupling sees it, with its mass at rest for the estimate.
+CoupledLoadModel lagging_fuel_model(const std::shared_ptr<LaggingFuel>& fuel) {
   CoupledLoadModel model{Role::fuel, "lagging", fuel};
   model.at_rest = fuel->mass_at_rest();
   model.gravity = kGravity;
+  return model;
+}
+
+// IQN-ILS converged tightly, the fuel in the iterations as `mode` says.
+CouplingSettings tight_settings(FuelInIterations mode) {
   CouplingSettings s;
   s.tolerance = 1e-6;
   s.absolute_tolerance = 1e-14;
   s.relaxation = RelaxationKind::iqn_ils;
   s.fuel_in_iterations = mode;
+  return s;
+}
+
+Outcome run(FuelInIterations mode, int steps, double dt, int max_iterations = 50) {
+  QuietLog log;
+  auto fuel = std::make_shared<LaggingFuel>(0.27);
+  CouplingSettings s = tight_settings(mode);
   s.max_iterations = max_iterations;
-  Scheduler scheduler(structure, "column", {model}, s, log);
+  Scheduler scheduler(std::make_shared<Column>(0.1), "column", {lagging_fuel_model(fuel)}, s, log);
   scheduler.initialize();
   Outcome out;
   int passes_after_warmup = 0;
@@ -256,19 +266,13 @@ TEST(FuelBetweenPasses, AFlowAdvancingAloneIsNotPutOnAThreadOfItsOwn) {
     void commit() override {}
   };
   QuietLog log;
-  auto fuel = std::make_shared<LaggingFuel>(0.27);
   auto flow = std::make_shared<ThreadWatcher>();
-  CoupledLoadModel fuel_model{Role::fuel, "lagging", fuel};
-  fuel_model.at_rest = fuel->mass_at_rest();
-  fuel_model.gravity = kGravity;
-  CouplingSettings s;
-  s.tolerance = 1e-6;
-  s.absolute_tolerance = 1e-14;
-  s.relaxation = RelaxationKind::iqn_ils;
-  s.fuel_in_iterations = FuelInIterations::rigid_inertia;
+  CouplingSettings s = tight_settings(FuelInIterations::rigid_inertia);
   s.load_models_side_by_side = true;
-  Scheduler scheduler(std::make_shared<Column>(0.1), "column",
-                      {fuel_model, CoupledLoadModel{Role::aerodynamics, "watcher", flow}}, s, log);
+  Scheduler scheduler(
+      std::make_shared<Column>(0.1), "column",
+      {lagging_fuel_model(std::make_shared<LaggingFuel>(0.27)), CoupledLoadModel{Role::aerodynamics, "watcher", flow}},
+      s, log);
   scheduler.initialize();
   int iterations = 0, passes = 0;
   for (int k = 0; k < 10; ++k) {

@@ -303,7 +303,7 @@ StepReport Scheduler::step(double dt) {
         continue;
       }
       if (convergence_.converged()) break;
-      if (!every_pass && report.fuel_passes > 0 && has_estimates()) {
+      if (!every_pass && has_estimates()) {
         log_.debug("step " + std::to_string(committed_.step + 1) + ": the iterations on the fuel's estimate did not " +
                    "converge in " + std::to_string(k) + "; the step again with every fuel pass");
         every_pass = true;
