@@ -2,7 +2,7 @@
 // whose kind is known by construction: decay, growth, a linear system at its boundary (neutral), a
 // limit cycle grown from rest, a steady amplitude reached from above (quickly, or slowly enough that
 // the window decays), exponential decay and slow growth that must not be taken for settling, growth
-// that settles inside the window, a stopped run, a beating limit cycle (two close frequencies), an
+// that settles inside the window, early or late, a stopped run, a beating limit cycle (two close frequencies), an
 // irregular one (amplitude scattered from cycle to cycle), and a beating record too short to judge.
 #include "analysis/response_analysis.hpp"
 #include "constructed_records.hpp"
@@ -81,6 +81,30 @@ TEST(ResponseAnalysis, GrowthThatSettlesInTheWindowIsALimitCycleFromBelow) {
   EXPECT_GT(r.log_change, 0.1);
   EXPECT_EQ(r.kind, ResponseKind::limit_cycle) << r.early_log_change << " " << r.late_log_change;
   EXPECT_EQ(r.approach, Approach::from_below);
+}
+
+TEST(ResponseAnalysis, GrowthThatSettlesLateInTheWindowIsALimitCycleFromBelow) {
+  // A plateau at 0.4 to t = 100 s, growth to 0.63 by t = 125 s, then 0.63 held for the last 75 s,
+  // the last 37 % of the window (50-200 s): the second half still holds the growth, so the halves
+  // alone call it growing; the stretch that holds still is found at the window's end.
+  const auto r = classify([](double t) {
+    const double rise = 1 / (1 + std::exp(-(t - 112) / 3));
+    return (0.4 + 0.23 * rise) * std::sin(3 * t);
+  });
+  EXPECT_GT(r.log_change, 0.1);
+  EXPECT_EQ(r.kind, ResponseKind::limit_cycle) << r.early_log_change << " " << r.late_log_change;
+  EXPECT_EQ(r.approach, Approach::from_below);
+  EXPECT_NEAR(r.amplitude, 0.63, 0.01);
+  EXPECT_GT(r.settled_from, 110);
+  EXPECT_LT(r.settled_from, 135);
+  // The same growth ending later, so that the part held still is a sixth of the window: too short
+  // to tell from growth that goes on.
+  const auto late = classify([](double t) {
+    const double rise = 1 / (1 + std::exp(-(t - 162) / 3));
+    return (0.4 + 0.23 * rise) * std::sin(3 * t);
+  });
+  EXPECT_EQ(late.kind, ResponseKind::growing) << late.early_log_change << " " << late.late_log_change;
+  EXPECT_TRUE(std::isnan(late.settled_from));
 }
 
 TEST(ResponseAnalysis, AStoppedRunIsStoppedNotGrowing) {

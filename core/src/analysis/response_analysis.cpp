@@ -208,17 +208,28 @@ QuantityResponse analyze_series(const std::string& name, const std::vector<doubl
   // amplitude.
   const double threshold = std::max(options.bounded_log_change,
                                     std::isfinite(trend.standard_error) ? 2 * trend.standard_error * window : 0.0);
-  // 3. The halves: has the amplitude settled?
+  // 3. Has the amplitude settled? The window's second half first, then shorter stretches at its end
+  // down to min_settled_fraction of it: the longest that holds still, against a change of at least
+  // settle_ratio times as much over the part of the window before it.
   bool settled = false;
   if (!r.beating.beating) {
-    const double middle = 0.5 * (trend_window.skip_fraction + trend_window.end_fraction);
-    const RmsTrend early = rms_trend(t, y, FitWindow{trend_window.skip_fraction, middle}, 4);
-    const RmsTrend late = rms_trend(t, y, FitWindow{middle, trend_window.end_fraction}, 4);
-    const double half = 0.5 * (trend_window.end_fraction - trend_window.skip_fraction) * duration;
-    r.early_log_change = early.slope * half;
-    r.late_log_change = late.slope * half;
-    settled = std::abs(r.late_log_change) <= options.bounded_log_change &&
-              options.settle_ratio * std::abs(r.late_log_change) <= std::abs(r.early_log_change);
+    const double from = trend_window.skip_fraction, to = trend_window.end_fraction;
+    constexpr int kSplits = 24;  // candidate stretches: whole 24ths of the window
+    const int shortest = int(std::ceil(options.min_settled_fraction * kSplits - 1e-9));
+    for (int k = kSplits / 2; k >= std::max(shortest, 1) && !settled; --k) {
+      const double split = to - (to - from) * double(k) / kSplits;
+      const RmsTrend early = rms_trend(t, y, FitWindow{from, split}, 4);
+      const RmsTrend late = rms_trend(t, y, FitWindow{split, to}, 4);
+      const double early_change = early.slope * (split - from) * duration;
+      const double late_change = late.slope * (to - split) * duration;
+      settled = std::abs(late_change) <= options.bounded_log_change &&
+                options.settle_ratio * std::abs(late_change) <= std::abs(early_change);
+      if (k == kSplits / 2 || settled) {
+        r.early_log_change = early_change;
+        r.late_log_change = late_change;
+      }
+      if (settled) r.settled_from = t.front() + split * duration;
+    }
   }
   const double largest = largest_excursion(y, {0, t.size()}, mean);
   const bool above_zero = r.amplitude > options.zero_fraction * largest;

@@ -16,7 +16,9 @@
 //      envelope then reads as a trend, so a record must be long against the beating it may hold.
 //   3. The trend of each half of the window (ln(rms) over four spans each): a record whose amplitude
 //      changed over the first half and holds still over the second (its change there within
-//      bounded_log_change, and at most a `settle_ratio`-th of the first half's) has settled. A
+//      bounded_log_change, and at most a `settle_ratio`-th of the first half's) has settled. One
+//      that settled late is found on shorter stretches at the window's end, down to a third of it
+//      (`min_settled_fraction`), each against the part of the window before it. A
 //      growing record that settled is a limit cycle reached from below; a decaying one that settled
 //      onto an amplitude above `zero_fraction` of its largest excursion is a limit cycle reached from
 //      above: it decays onto a non-zero amplitude, not to zero. (Beating records are judged on the
@@ -71,7 +73,10 @@ struct QuantityResponse {
   double amplitude_spread = 0;      // coefficient of variation of the window's extrema magnitudes
   std::vector<SpectralPeak> peaks;  // of the window, largest first
   Beating beating;
-  double early_log_change = NAN, late_log_change = NAN;  // over the window's halves (rule 3)
+  // Rule 3: the changes before and over the stretch that held still (the window's halves when none
+  // did), and where that stretch began (NaN: the record did not settle).
+  double early_log_change = NAN, late_log_change = NAN;
+  double settled_from = NAN;
   ResponseKind kind = ResponseKind::undetermined;
   Approach approach = Approach::none;
   CycleShape shape = CycleShape::none;
@@ -92,6 +97,10 @@ struct ResponseOptions {
   // Rule 3: the second half's change at most this fraction of the first half's; an amplitude below
   // zero_fraction of the largest excursion is zero.
   double settle_ratio = 3;
+  // Rule 3: the shortest stretch at the window's end that can show a record settled, as a fraction of
+  // the window. A constant rate never passes with a stretch of a third or more: the part before it
+  // would change at most twice as much, not settle_ratio times.
+  double min_settled_fraction = 1.0 / 3;
   double zero_fraction = 0.02;
   double irregular_spread = 0.15;
   BeatingOptions beating;

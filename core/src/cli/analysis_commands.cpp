@@ -258,6 +258,12 @@ void print_responses(const analysis::ResponseSummary& summary) {
     if (q.kind == analysis::ResponseKind::stopped)
       std::printf("  %s; up to the stop the record was %s\n", analysis::describe_stop(q, summary).c_str(),
                   analysis::response_kind_name(q.before_stop));
+    if (std::isfinite(q.settled_from)) {
+      std::printf("  %s: holds still from t = %.4g s", q.name.c_str(), q.settled_from);
+      if (std::isfinite(summary.reference_period) && summary.reference_period > 0)
+        std::printf(" (period %.3g)", q.settled_from / summary.reference_period);
+      std::printf(" to the end\n");
+    }
     if (!q.problem.empty()) std::printf("  (%s)\n", q.problem.c_str());
     if (!q.fit.valid) std::printf("  (extrema fit: %s)\n", q.fit.problem.c_str());
   }
