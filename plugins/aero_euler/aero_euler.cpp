@@ -151,6 +151,10 @@ class AeroEuler final : public Aerodynamics {
   Loads advance(const Step& step) override {
     const ForceCoefficients k = flow_->trial(step);
     const SolveReport& r = flow_->trial_report();
+    if (log_ && r.iterations > 0)  // a retrial at the motion of the last takes none: not logged
+      log_->debug("t = " + std::to_string(step.t + step.dt) + " s: " + std::to_string(r.iterations) +
+                  " inner iterations, residual " + std::to_string(r.first_residual) + " to " +
+                  std::to_string(r.final_residual));
     if (log_ && !r.converged && unconverged_warnings_ < 5) {
       std::ostringstream s;
       s << "t = " << step.t + step.dt << " s: the inner iterations stopped at " << r.iterations

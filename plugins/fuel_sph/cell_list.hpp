@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -106,6 +107,11 @@ class CellList {
 
   int columns() const { return nx_; }
   int rows() const { return ny_; }
+  int reach() const { return reach_; }
+  // Positions in order() of the particles in the cells c_lo to c_hi (inclusive) of row r.
+  std::pair<std::uint32_t, std::uint32_t> row_range(int c_lo, int c_hi, int r) const {
+    return {cell_start_[cell_index(c_lo, r)], cell_start_[cell_index(c_hi, r) + 1]};
+  }
 
  private:
   int column_of(double x) const { return clamp_cell((x - x0_) * inv_cell_, nx_); }

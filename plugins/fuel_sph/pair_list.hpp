@@ -11,15 +11,20 @@
 // tank's own translation, which moves every particle alike, never calls for a new list.
 //
 // One evaluation computes each pair's terms once (pair_terms.hpp): particle k adds them to its own
-// sums as it walks its partners, and keeps what they add to partner j in the pair's slot; a second
-// pass then adds, for each particle, the slots of the pairs it is the partner of, in the order of
-// k. Every particle's sum therefore runs in one fixed order, its own partners first and then the
-// others, whatever the number of threads, so the result is the same bit for bit on any number of
-// threads (as the gather's in SphEquations::sum is), though not the same as the gather's: the
-// terms are added in another order.
+// sum and its partner j's at once. Two threads must then never add to one particle at the same
+// time, so the first particles are taken in blocks of the cells of the build, in four colours:
+// a block is `reach` rows of cells by 2 reach columns, and its pairs reach at most `reach` rows up
+// and `reach` columns either side (partners j > k lie in k's row to the right or in the rows above,
+// packed row by row), so two blocks of one colour, two bands or two block widths apart, add to
+// disjoint sets of particles. The colours run one after the other and a block's particles in
+// their order, so each particle's sum runs in one fixed order (set by the blocks, not by the
+// threads): the result is the same bit for bit on any number of threads (as the gather's in
+// SphEquations::sum is), though not the same as the gather's: the terms are added in another
+// order.
 #include "cell_list.hpp"
 #include "packed_particles.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -60,14 +65,7 @@ class PairList {
       std::uint32_t at = first_[k];
       partners(k, [&](std::uint32_t j) { partner_[at++] = j; });
     }
-    // The pairs each particle is the partner of, in the order of k (a stable counting sort).
-    incoming_first_.assign(n + 1, 0);
-    for (std::uint32_t j : partner_) ++incoming_first_[j + 1];
-    for (std::size_t k = 0; k < n; ++k) incoming_first_[k + 1] += incoming_first_[k];
-    incoming_.resize(partner_.size());
-    std::vector<std::uint32_t> fill(incoming_first_.begin(), incoming_first_.end() - 1);
-    for (std::size_t k = 0; k < n; ++k)
-      for (std::uint32_t e = first_[k]; e < first_[k + 1]; ++e) incoming_[fill[partner_[e]]++] = e;
+    colour_blocks(cells);
     // Where the list was built, for moved_too_far().
     x0_.assign(p.x.begin(), p.x.end());
     y0_.assign(p.y.begin(), p.y.end());
@@ -93,14 +91,56 @@ class PairList {
   // Partners of packed particle k: partner()[first()[k], first()[k + 1]).
   const std::vector<std::uint32_t>& first() const { return first_; }
   const std::vector<std::uint32_t>& partner() const { return partner_; }
-  // The pairs (slots into partner()) that packed particle j is the partner of: incoming()[
-  // incoming_first()[j], incoming_first()[j + 1]), in ascending order of their first particle.
-  const std::vector<std::uint32_t>& incoming_first() const { return incoming_first_; }
-  const std::vector<std::uint32_t>& incoming() const { return incoming_; }
+
+  // The blocks of first particles, colour by colour: colour c's blocks are block_first()[c] to
+  // block_first()[c + 1], block b's particles the packed ranges ranges()[range_first()[b],
+  // range_first()[b + 1]) (one per row of cells, empty rows left out).
+  static constexpr int kColours = 4;
+  struct Range {
+    std::uint32_t begin, end;
+  };
+  const std::vector<std::uint32_t>& block_first() const { return block_first_; }
+  // The pairs of the blocks before block b (all colours, in their order): a thread's share of a
+  // colour is a run of its blocks carrying an equal part of the colour's pairs.
+  const std::vector<std::uint64_t>& pairs_before_block() const { return pairs_before_block_; }
+  const std::vector<std::uint32_t>& range_first() const { return range_first_; }
+  const std::vector<Range>& ranges() const { return ranges_; }
 
  private:
-  std::vector<std::uint32_t> first_, partner_, incoming_first_, incoming_;
+  std::vector<std::uint32_t> first_, partner_;
+  std::vector<std::uint32_t> block_first_, range_first_;
+  std::vector<Range> ranges_;
+  std::vector<std::uint64_t> pairs_before_block_;
   std::vector<double> x0_, y0_;
+
+  // Colour (band parity, block parity) of bands of `reach` rows and blocks of 2 reach columns.
+  void colour_blocks(const CellList& cells) {
+    const int reach = cells.reach(), width = 2 * reach;
+    const int bands = (cells.rows() + reach - 1) / reach, columns = (cells.columns() + width - 1) / width;
+    block_first_.assign(1, 0);
+    range_first_.assign(1, 0);
+    ranges_.clear();
+    for (int colour = 0; colour < kColours; ++colour) {
+      for (int band = colour / 2; band < bands; band += 2)
+        for (int column = colour % 2; column < columns; column += 2) {
+          const int c_lo = column * width, c_hi = std::min(cells.columns(), c_lo + width) - 1;
+          for (int r = band * reach; r < std::min(cells.rows(), (band + 1) * reach); ++r) {
+            const auto [begin, end] = cells.row_range(c_lo, c_hi, r);
+            if (begin < end) ranges_.push_back({begin, end});
+          }
+          if (ranges_.size() > range_first_.back()) range_first_.push_back(static_cast<std::uint32_t>(ranges_.size()));
+        }
+      block_first_.push_back(static_cast<std::uint32_t>(range_first_.size() - 1));
+    }
+    const std::size_t blocks = range_first_.size() - 1;
+    pairs_before_block_.assign(blocks + 1, 0);
+    for (std::size_t b = 0; b < blocks; ++b) {
+      std::uint64_t pairs = 0;
+      for (std::uint32_t r = range_first_[b]; r < range_first_[b + 1]; ++r)
+        pairs += first_[ranges_[r].end] - first_[ranges_[r].begin];
+      pairs_before_block_[b + 1] = pairs_before_block_[b] + pairs;
+    }
+  }
 };
 
 }  // namespace sloshwing::fuel_sph

@@ -256,8 +256,10 @@ class SphEquations {
     return {};
   }
 
-  // Each pair's terms once: its first particle takes its share at once, its partner's waits in
-  // the pair's slot, and a second pass adds each particle's waiting shares in a fixed order.
+  // Each pair's terms once, added to both of its particles at once, the first particles taken in
+  // the pair list's colour blocks (pair_list.hpp): the blocks of one colour on all threads, then
+  // the next colour, so that no two threads add to one particle and every sum runs in the blocks'
+  // order.
   template <bool momentum, bool continuity>
   PairCounts sum_pairs(Rates& out) {
     const std::size_t n = packed_.size();
@@ -272,76 +274,101 @@ class SphEquations {
     // side by side in one 64-byte record are one cache line a partner, against eight in the packed
     // arrays.
     records_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k)
-      records_[k] = PairParticle{X[k], Y[k], U[k], V[k], RHO[k], IR[k], momentum ? PT[k] : 0.0, FLUID[k] != 0.0};
+    for (std::vector<double>* a : {&sum_ax_, &sum_ay_, &sum_drho_, &sum_diffusion_}) a->resize(n);
     const PairParticle* record = records_.data();
     const std::uint32_t *first = pair_list_.first().data(), *partner = pair_list_.partner().data();
-    const std::size_t pairs = pair_list_.pairs();
-    for (std::vector<double>* a : {&share_ax_, &share_ay_, &share_drho_, &own_diffusion_}) a->resize(n);
-    slot_ax_.resize(pairs);
-    slot_ay_.resize(pairs);
-    slot_drho_.resize(pairs);
-    slot_diffusion_.resize(pairs);
+    const std::uint32_t* range_first = pair_list_.range_first().data();
+    const PairList::Range* ranges = pair_list_.ranges().data();
+    double *AX = sum_ax_.data(), *AY = sum_ay_.data(), *DRHO = sum_drho_.data(), *DIFFUSION = sum_diffusion_.data();
+    // Each share of a colour is a run of its blocks (neighbouring cells stay in one core's cache)
+    // with an equal part of the colour's pairs; one share a thread.
+    int shares = 1;
+#ifdef _OPENMP
+    shares = omp_get_max_threads();
+#endif
+    const std::vector<std::uint32_t>& share_first = colour_shares(shares);
     std::int64_t ff = 0, fw = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : ff, fw)
-    for (std::size_t k = 0; k < n; ++k) {
-      const PairParticle i = record[k];
-      double ax = 0, ay = 0, drho = 0, diffusion = 0;
-      for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
-        const PairParticle& pj = record[partner[e]];
-        PairTerm t;
-        if (!pair_term<momentum, continuity>(c, i, pj, t)) {
-          slot_ax_[e] = slot_ay_[e] = slot_drho_[e] = slot_diffusion_[e] = 0.0;
-          continue;
-        }
-        if (i.fluid && pj.fluid)
-          ++ff;
-        else
-          ++fw;
+#pragma omp parallel reduction(+ : ff, fw)
+    {
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) {
+        records_[k] = PairParticle{X[k], Y[k], U[k], V[k], RHO[k], IR[k], momentum ? PT[k] : 0.0, FLUID[k] != 0.0};
+        AX[k] = AY[k] = DRHO[k] = DIFFUSION[k] = 0.0;
+      }
+      for (int colour = 0; colour < PairList::kColours; ++colour) {
+        const std::uint32_t* colour_share = share_first.data() + colour * (shares + 1);
+#pragma omp for schedule(static, 1)
+        for (int share = 0; share < shares; ++share)
+          for (std::uint32_t b = colour_share[share]; b < colour_share[share + 1]; ++b)
+            for (std::uint32_t r = range_first[b]; r < range_first[b + 1]; ++r)
+              for (std::uint32_t k = ranges[r].begin; k < ranges[r].end; ++k) {
+                const PairParticle i = record[k];
+                double ax = 0, ay = 0, drho = 0, diffusion = 0;
+                for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
+                  const std::uint32_t j = partner[e];
+                  PairTerm t;
+                  if (!pair_term<momentum, continuity>(c, i, record[j], t)) continue;
+                  if (i.fluid && record[j].fluid)
+                    ++ff;
+                  else
+                    ++fw;
+                  if constexpr (momentum) {
+                    ax += t.ax;
+                    ay += t.ay;
+                    AX[j] -= t.ax;
+                    AY[j] -= t.ay;
+                  }
+                  if constexpr (continuity) {
+                    drho += t.drho;
+                    diffusion += t.diffusion_i;
+                    DRHO[j] += t.drho;
+                    DIFFUSION[j] += t.diffusion_j;
+                  }
+                }
+                if constexpr (momentum) {
+                  AX[k] += ax;
+                  AY[k] += ay;
+                }
+                if constexpr (continuity) {
+                  DRHO[k] += drho;
+                  DIFFUSION[k] += diffusion;
+                }
+              }
+      }
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) {
+        const bool fluid = FLUID[k] != 0.0;
         if constexpr (momentum) {
-          ax += t.ax;
-          ay += t.ay;
-          slot_ax_[e] = -t.ax;
-          slot_ay_[e] = -t.ay;
+          packed_rates_.ax[k] = AX[k];
+          packed_rates_.ay[k] = fluid ? AY[k] - g : AY[k];
         }
-        if constexpr (continuity) {
-          drho += t.drho;
-          diffusion += t.diffusion_i;
-          slot_drho_[e] = t.drho;
-          slot_diffusion_[e] = t.diffusion_j;
-        }
+        if constexpr (continuity)
+          packed_rates_.drho[k] = fluid ? DRHO[k] + delta_factor * DIFFUSION[k] : (wall_continuity ? DRHO[k] : 0.0);
       }
-      share_ax_[k] = ax;
-      share_ay_[k] = ay;
-      share_drho_[k] = drho;
-      own_diffusion_[k] = diffusion;
-    }
-    const std::uint32_t *in_first = pair_list_.incoming_first().data(), *incoming = pair_list_.incoming().data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) {
-      double ax = share_ax_[k], ay = share_ay_[k], drho = share_drho_[k], diffusion = own_diffusion_[k];
-      for (std::uint32_t q = in_first[k]; q < in_first[k + 1]; ++q) {
-        const std::uint32_t e = incoming[q];
-        if constexpr (momentum) {
-          ax += slot_ax_[e];
-          ay += slot_ay_[e];
-        }
-        if constexpr (continuity) {
-          drho += slot_drho_[e];
-          diffusion += slot_diffusion_[e];
-        }
-      }
-      const bool fluid = FLUID[k] != 0.0;
-      if constexpr (momentum) {
-        packed_rates_.ax[k] = ax;
-        packed_rates_.ay[k] = fluid ? ay - g : ay;
-      }
-      if constexpr (continuity)
-        packed_rates_.drho[k] = fluid ? drho + delta_factor * diffusion : (wall_continuity ? drho : 0.0);
     }
     unpack<momentum, continuity>(out);
     return {ff, fw};
+  }
+
+  // For each colour, the first block of each of `shares` shares and the colour's end:
+  // kColours x (shares + 1) block numbers, each share a run of blocks with an equal part of the
+  // colour's pairs.
+  const std::vector<std::uint32_t>& colour_shares(int shares) {
+    const std::vector<std::uint32_t>& block_first = pair_list_.block_first();
+    const std::vector<std::uint64_t>& before = pair_list_.pairs_before_block();
+    share_first_.resize(static_cast<std::size_t>(PairList::kColours * (shares + 1)));
+    for (int colour = 0; colour < PairList::kColours; ++colour) {
+      const std::uint32_t lo = block_first[colour], hi = block_first[colour + 1];
+      for (int t = 0; t <= shares; ++t) {
+        const std::uint64_t target =
+            before[lo] + (before[hi] - before[lo]) * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(shares);
+        share_first_[colour * (shares + 1) + t] =
+            t == shares ? hi
+                        : static_cast<std::uint32_t>(
+                              std::lower_bound(before.begin() + lo, before.begin() + hi, target) - before.begin());
+      }
+    }
+    return share_first_;
   }
 
   // The running work estimate over the packed particles: each particle costs its candidates (the
@@ -385,12 +412,12 @@ class SphEquations {
   std::array<ThreadShares, 3> shares_;
   std::vector<double> seconds_;
   PackedParticles packed_;
-  // The kept pairs (skin > 0), each pair's share for its partner, and each particle's own sums.
+  // The kept pairs (skin > 0) and each particle's sums over them.
   PairList pair_list_;
   bool pairs_valid_ = false;
   long pair_list_builds_ = 0;
-  std::vector<double> slot_ax_, slot_ay_, slot_drho_, slot_diffusion_;
-  std::vector<double> share_ax_, share_ay_, share_drho_, own_diffusion_;
+  std::vector<double> sum_ax_, sum_ay_, sum_drho_, sum_diffusion_;
+  std::vector<std::uint32_t> share_first_;  // colour_shares()
   std::vector<PairParticle> records_;
   // The sums are written in packed order and copied back: written straight into particle order,
   // two threads would keep writing into the same cache lines (a particle's neighbours in the

@@ -52,6 +52,13 @@ LEVERS = {
     "rigid_inertia": ['coupling.fuel_in_iterations="rigid_inertia"'],
     "kept_pairs": ["fuel.fuel_sph.neighbour_skin=0.1"],
     "rigid_inertia+kept_pairs": ['coupling.fuel_in_iterations="rigid_inertia"', "fuel.fuel_sph.neighbour_skin=0.1"],
+    "rigid_inertia+kept_pairs+structure_predictor": ['coupling.fuel_in_iterations="rigid_inertia"',
+                                                     "fuel.fuel_sph.neighbour_skin=0.1",
+                                                     'coupling.predictor="structure"'],
+    "rigid_inertia+kept_pairs+structure_predictor+inner_drop_2.5": ['coupling.fuel_in_iterations="rigid_inertia"',
+                                                                    "fuel.fuel_sph.neighbour_skin=0.1",
+                                                                    'coupling.predictor="structure"',
+                                                                    "aerodynamics.inner_residual_drop=2.5"],
 }
 
 

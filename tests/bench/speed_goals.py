@@ -15,7 +15,9 @@ measured on one machine at one time. The settings: "shipped" (the case as it is)
 Courant 0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "levers +
 rigid_inertia" ([coupling] fuel_in_iterations = "rigid_inertia": the fuel solver about twice per
 step); "+ kept pairs" ([fuel.fuel_sph] neighbour_skin = 0.1: the SPH pairs kept over substeps and summed
-once per pair). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
+once per pair); "+ structure predictor" ([coupling] predictor = "structure": the step's first guess
+is the structure's own answer to the loads extrapolated in time, so that the flow's second trial
+starts near the step's answer). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
 times are not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
@@ -36,6 +38,7 @@ SCENE = ["reference.mach=0.825", "structure.speed_index=0.95"]
 LEVERS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2"]
 RIGID = LEVERS + ['coupling.fuel_in_iterations="rigid_inertia"']
 KEPT = RIGID + ["fuel.fuel_sph.neighbour_skin=0.1"]
+PREDICTED = KEPT + ['coupling.predictor="structure"']
 STEPS_50_PERIODS = 2000  # 40 steps per period
 GOAL_STEP_4CM = 0.09     # s per coupled step, 2 cores
 GOAL_50_PERIODS_2CM = 15 * 60.0
@@ -94,13 +97,14 @@ def main():
     a = parse_args()
     with open("/proc/loadavg") as f:
         print(f"machine: nproc {os.cpu_count()}, /proc/loadavg {f.read().strip()}, {time.strftime('%Y-%m-%d %H:%M')}")
-    best_name = "levers + rigid_inertia + kept pairs"
+    best_name = "levers + rigid_inertia + kept pairs + structure predictor"
     runs = [("shipped, 2 threads", [], 2, a.steps), ("levers, 2 threads", LEVERS, 2, a.steps),
             ("levers, 1 thread", LEVERS, 1, a.steps), ("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
-            (best_name + ", 2 threads", KEPT, 2, a.steps), (best_name + ", 1 thread", KEPT, 1, a.steps)]
+            ("levers + rigid_inertia + kept pairs, 2 threads", KEPT, 2, a.steps),
+            (best_name + ", 2 threads", PREDICTED, 2, a.steps), (best_name + ", 1 thread", PREDICTED, 1, a.steps)]
     if not a.no_2cm:
         runs += [("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm),
-                 (best_name + ", dx 2 cm, 2 threads", KEPT + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm)]
+                 (best_name + ", dx 2 cm, 2 threads", PREDICTED + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm)]
     results = {}
     print("\n| settings (40 % tank, M 0.825, V_f 0.95) | s / step | coupling iterations / step | fuel passes / step | "
           "50 periods [min] | other CPUs busy |")

@@ -2,7 +2,7 @@
 // give the right-hand sides of the gather that searches anew every evaluation, to round-off (they
 // add the same terms in another order); the same bit for bit on 1 and 2 threads; found again when
 // the particles have moved by half the skin relative to each other, and not for a translation of
-// the whole tank.
+// the whole tank. The blocks of one colour add to disjoint sets of particles.
 #include "fuel_sph/sph_equations.hpp"
 
 #include <gtest/gtest.h>
@@ -149,6 +149,43 @@ TEST(SphPairList, PairsAreFoundAgainOnlyWhenParticlesMoveApartByHalfTheSkin) {
   kept.forget_pairs();
   kept.evaluate(s, kDomain, r);
   EXPECT_EQ(kept.pair_list_builds(), 3);
+}
+
+TEST(SphPairList, BlocksOfOneColourAddToDisjointParticles) {
+  // What lets the threads add each pair to both of its particles at once: within a colour, no
+  // particle is a first particle or a partner in two blocks.
+  const Particles s = block(4);
+  const SphPhysics ph = physics(0.1);
+  const double reach = ph.kernel.support() + ph.skin;
+  CellList cells;
+  cells.build(s.x.data(), s.y.data(), s.size(), 0.5 * reach, kDomain, 2);
+  PackedParticles packed;
+  packed.pack(s, cells, ph.eos, true);
+  PairList list;
+  list.build(packed, cells, reach);
+  const auto& block_first = list.block_first();
+  ASSERT_EQ(block_first.size(), std::size_t(PairList::kColours + 1));
+  std::size_t pairs_seen = 0, particles_seen = 0;
+  for (int colour = 0; colour < PairList::kColours; ++colour) {
+    std::vector<int> owner(packed.size(), -1);
+    EXPECT_GT(block_first[colour + 1], block_first[colour]) << "colour " << colour << " has no blocks";
+    for (std::uint32_t b = block_first[colour]; b < block_first[colour + 1]; ++b)
+      for (std::uint32_t r = list.range_first()[b]; r < list.range_first()[b + 1]; ++r)
+        for (std::uint32_t k = list.ranges()[r].begin; k < list.ranges()[r].end; ++k) {
+          ++particles_seen;
+          std::vector<std::uint32_t> touched{k};
+          for (std::uint32_t e = list.first()[k]; e < list.first()[k + 1]; ++e) touched.push_back(list.partner()[e]);
+          pairs_seen += touched.size() - 1;
+          for (std::uint32_t j : touched) {
+            EXPECT_TRUE(owner[j] == -1 || owner[j] == int(b))
+                << "particle " << j << " in blocks " << owner[j] << " and " << b;
+            owner[j] = int(b);
+          }
+        }
+  }
+  // Every particle is a first particle once, and every pair is summed once.
+  EXPECT_EQ(particles_seen, packed.size());
+  EXPECT_EQ(pairs_seen, list.pairs());
 }
 
 }  // namespace
