@@ -11,13 +11,15 @@
 
 Each setting is timed by `sloshwing check --trial-steps N` (the steps after the initialisation,
 from the case's small start, without outputs), one after the other, so that their ratios are
-measured on one machine at one time. The settings: "shipped" (the case as it is); "levers" (SPH
-Courant 0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "levers +
-rigid_inertia" ([coupling] fuel_in_iterations = "rigid_inertia": the fuel solver about twice per
-step); "+ kept pairs" ([fuel.fuel_sph] neighbour_skin = 0.1: the SPH pairs kept over substeps and summed
-once per pair); "+ structure predictor" ([coupling] predictor = "structure": the step's first guess
-is the structure's own answer to the loads extrapolated in time, so that the flow's second trial
-starts near the step's answer). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
+measured on one machine at one time (the machine's own speed drifts by up to twice between hours:
+compare rows of one run, not runs). The settings: "the case as the issue found it" (the gather:
+[fuel.fuel_sph] neighbour_skin = 0), the yardstick of the title's "five times cheaper"; "shipped"
+(the case as it is, whose SPH keeps its pairs over substeps, neighbour_skin = 0.1); "levers" (SPH
+Courant 0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "+ rigid_inertia" ([coupling]
+fuel_in_iterations = "rigid_inertia": the fuel solver about twice per step); "+ structure
+predictor" ([coupling] predictor = "structure": the step's first guess is the structure's own
+answer to the loads extrapolated in time, so that the flow's second trial starts near the step's
+answer). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
 times are not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
@@ -35,12 +37,13 @@ from sloshwing_runs import OtherLoad  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 SCENE = ["reference.mach=0.825", "structure.speed_index=0.95"]
+GATHER = ["fuel.fuel_sph.neighbour_skin=0"]
 LEVERS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2"]
 RIGID = LEVERS + ['coupling.fuel_in_iterations="rigid_inertia"']
-KEPT = RIGID + ["fuel.fuel_sph.neighbour_skin=0.1"]
-PREDICTED = KEPT + ['coupling.predictor="structure"']
+PREDICTED = RIGID + ['coupling.predictor="structure"']
 STEPS_50_PERIODS = 2000  # 40 steps per period
 GOAL_STEP_4CM = 0.09     # s per coupled step, 2 cores
+GOAL_CHEAPER = 5.0       # the title: the fuelled step five times cheaper than the issue found it
 GOAL_50_PERIODS_2CM = 15 * 60.0
 GOAL_PASSES = 2.0
 GOAL_THREAD_SPEED_UP = 1.8
@@ -55,6 +58,7 @@ def parse_args():
     p.add_argument("--steps", type=int, default=30, help="trial steps at dx 4 cm")
     p.add_argument("--steps-2cm", type=int, default=6)
     p.add_argument("--no-2cm", action="store_true", help="leave out the dx 2 cm trial (about a minute)")
+    p.add_argument("--rounds", type=int, default=3, help="times the list is timed, each row's median kept")
     return p.parse_args()
 
 
@@ -97,22 +101,31 @@ def main():
     a = parse_args()
     with open("/proc/loadavg") as f:
         print(f"machine: nproc {os.cpu_count()}, /proc/loadavg {f.read().strip()}, {time.strftime('%Y-%m-%d %H:%M')}")
-    best_name = "levers + rigid_inertia + kept pairs + structure predictor"
-    runs = [("shipped, 2 threads", [], 2, a.steps), ("levers, 2 threads", LEVERS, 2, a.steps),
+    best_name = "levers + rigid_inertia + structure predictor"
+    runs = [("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps),
+            ("shipped (kept pairs), 2 threads", [], 2, a.steps), ("levers, 2 threads", LEVERS, 2, a.steps),
             ("levers, 1 thread", LEVERS, 1, a.steps), ("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
-            ("levers + rigid_inertia + kept pairs, 2 threads", KEPT, 2, a.steps),
             (best_name + ", 2 threads", PREDICTED, 2, a.steps), (best_name + ", 1 thread", PREDICTED, 1, a.steps)]
     if not a.no_2cm:
         runs += [("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm),
                  (best_name + ", dx 2 cm, 2 threads", PREDICTED + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm)]
     results = {}
-    print("\n| settings (40 % tank, M 0.825, V_f 0.95) | s / step | coupling iterations / step | fuel passes / step | "
+    print("\n| settings (40 % tank, M 0.825, V_f 0.95) | s / step (median, range) | coupling iterations / step | fuel passes / step | "
           "50 periods [min] | other CPUs busy |")
     print("|---|---|---|---|---|---|")
-    for name, sets, threads, steps in runs:
-        results[name] = trial(a, sets, threads, steps)
-        each, iterations, passes, other = results[name]
-        print(f"| {name} | {each:.3f} | {iterations:.2f} | {passes:.2f} | {each * STEPS_50_PERIODS / 60:.1f} | "
+    # The whole list again and again, each row's median taken: the machine's speed drifts within
+    # minutes, and rounds that take every row in turn let the drift reach all rows alike.
+    rounds = {name: [] for name, _, _, _ in runs}
+    for _ in range(a.rounds):
+        for name, sets, threads, steps in runs:
+            rounds[name].append(trial(a, sets, threads, steps))
+    for name, _, _, _ in runs:
+        times = sorted(r[0] for r in rounds[name])
+        _, iterations, passes, _ = rounds[name][-1]
+        results[name] = (times[len(times) // 2], iterations, passes, max(r[3] for r in rounds[name]))
+        each, other = results[name][0], results[name][3]
+        spread = f" ({times[0]:.3f}-{times[-1]:.3f})" if len(times) > 1 else ""
+        print(f"| {name} | {each:.3f}{spread} | {iterations:.2f} | {passes:.2f} | {each * STEPS_50_PERIODS / 60:.1f} | "
               f"{other:.2f} |", flush=True)
     (rate, kept_rate), why = pair_rates(a)
     today, best = results["levers, 2 threads"], results[best_name + ", 2 threads"]
@@ -122,6 +135,9 @@ def main():
     print("|---|---|---|---|---|")
     print(f"| 1. s per step at 4 cm, 2 cores | {today[0]:.3f} | {best[0]:.3f} | "
           f"<= {GOAL_STEP_4CM} | {mark(best[0] <= GOAL_STEP_4CM)} |")
+    found = results["the case as the issue found it (gather), 2 threads"][0]
+    print(f"| 1. times cheaper than the case as the issue found it | {found / today[0]:.2f} | {found / best[0]:.2f} | "
+          f">= {GOAL_CHEAPER:g} | {mark(found / best[0] >= GOAL_CHEAPER)} |")
     if not a.no_2cm:
         two = results[best_name + ", dx 2 cm, 2 threads"][0] * STEPS_50_PERIODS
         print(f"| 1. 50 periods at 2 cm [min] | "
