@@ -156,9 +156,13 @@ def analyze(a, small, high):
     decide = re.search(r"to decide: (.*)", text)
     out = {"text": text}
     if rows:
-        for label, row in zip(("small", "high"), rows[:2]):
+        # Each start's block of the text (the high start's follows "with the high start"), for
+        # where its record began to hold still.
+        blocks = text.split("with the high start", 1)
+        for label, row, block in zip(("small", "high"), rows[:2], blocks):
+            held = re.search(r"structure/alpha: holds still from t = \S+ s \(period (\S+)\)", block)
             out[label] = {"kind": row[0] + ("" if row[1] == "-" else " " + row[1]), "growth": float(row[3]),
-                          "amplitude": float(row[4])}
+                          "amplitude": float(row[4]), "held_from": float(held.group(1)) if held else None}
     if verdict:
         out["verdict"] = verdict.group(1)
         if verdict.group(2):
@@ -250,7 +254,10 @@ def report(a):
         v.setdefault("high", {"kind": "not run", "amplitude": float("nan"), "growth": float("nan")})
         def start(label):
             r = v[label]
-            return "not run" if r["kind"] == "not run" else f"{r['kind']}, {r['amplitude'] / DEGREE:.2f} deg"
+            if r["kind"] == "not run":
+                return "not run"
+            held = f", still from period {r['held_from']:.0f}" if r.get("held_from") else ""
+            return f"{r['kind']}, {r['amplitude'] / DEGREE:.2f} deg{held}"
 
         growth = " / ".join("-" if math.isnan(v[k]["growth"]) else "%.3g" % v[k]["growth"] for k in ("small", "high"))
         wall = " / ".join("-" if math.isnan(w) else "%.1f" % w for w in walls)
