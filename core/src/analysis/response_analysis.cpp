@@ -216,14 +216,22 @@ QuantityResponse analyze_series(const std::string& name, const std::vector<doubl
     const double from = trend_window.skip_fraction, to = trend_window.end_fraction;
     constexpr int kSplits = 24;  // candidate stretches: whole 24ths of the window
     const int shortest = int(std::ceil(options.min_settled_fraction * kSplits - 1e-9));
+    // A stretch shorter than the halves must also hold min_settled_periods of the response, or
+    // its four spans of rms would be fractions of a cycle.
+    const double period = r.peaks.empty() ? INFINITY : 2 * std::numbers::pi / r.peaks.front().frequency;
     for (int k = kSplits / 2; k >= std::max(shortest, 1) && !settled; --k) {
       const double split = to - (to - from) * double(k) / kSplits;
+      if (k < kSplits / 2 && (to - split) * duration < options.min_settled_periods * period) break;
       const RmsTrend early = rms_trend(t, y, FitWindow{from, split}, 4);
       const RmsTrend late = rms_trend(t, y, FitWindow{split, to}, 4);
       const double early_change = early.slope * (split - from) * duration;
       const double late_change = late.slope * (to - split) * duration;
-      settled = std::abs(late_change) <= options.bounded_log_change &&
-                options.settle_ratio * std::abs(late_change) <= std::abs(early_change);
+      // Holding still is judged at the halves' resolution of rate: a shorter stretch may change
+      // only its share of bounded_log_change, or a slow steady decay or growth after a fast
+      // transient would pass over a short enough end.
+      const double still = options.bounded_log_change * double(k) / (kSplits / 2);
+      settled =
+          std::abs(late_change) <= still && options.settle_ratio * std::abs(late_change) <= std::abs(early_change);
       if (k == kSplits / 2 || settled) {
         r.early_log_change = early_change;
         r.late_log_change = late_change;

@@ -18,7 +18,9 @@
 //      changed over the first half and holds still over the second (its change there within
 //      bounded_log_change, and at most a `settle_ratio`-th of the first half's) has settled. One
 //      that settled late is found on shorter stretches at the window's end, down to a third of it
-//      (`min_settled_fraction`), each against the part of the window before it. A
+//      (`min_settled_fraction`), each against the part of the window before it and each allowed
+//      only its share of bounded_log_change (the halves' resolution of rate) and at least
+//      `min_settled_periods` long. A
 //      growing record that settled is a limit cycle reached from below; a decaying one that settled
 //      onto an amplitude above `zero_fraction` of its largest excursion is a limit cycle reached from
 //      above: it decays onto a non-zero amplitude, not to zero. (Beating records are judged on the
@@ -101,6 +103,9 @@ struct ResponseOptions {
   // the window. A constant rate never passes with a stretch of a third or more: the part before it
   // would change at most twice as much, not settle_ratio times.
   double min_settled_fraction = 1.0 / 3;
+  // ... and at least this many periods of the dominant frequency: a short record (a 10-period
+  // flutter run whose decay slows as a faster mode dies out) is judged on its halves alone.
+  double min_settled_periods = 8;
   double zero_fraction = 0.02;
   double irregular_spread = 0.15;
   BeatingOptions beating;
