@@ -100,17 +100,39 @@ class PairList {
     std::uint32_t begin, end;
   };
   const std::vector<std::uint32_t>& block_first() const { return block_first_; }
-  // The pairs of the blocks before block b (all colours, in their order): a thread's share of a
-  // colour is a run of its blocks carrying an equal part of the colour's pairs.
-  const std::vector<std::uint64_t>& pairs_before_block() const { return pairs_before_block_; }
   const std::vector<std::uint32_t>& range_first() const { return range_first_; }
   const std::vector<Range>& ranges() const { return ranges_; }
+
+  // The colours dealt into `shares` shares, one a thread: share s of colour c is ranges()[f[i],
+  // f[i + 1]) with i = c (shares + 1) + s, a run of the colour's blocks (neighbouring cells stay
+  // in one core's cache) carrying an equal part of its pairs. Kept until the next build.
+  const std::vector<std::uint32_t>& share_ranges(int shares) {
+    if (shares == shares_dealt_) return share_first_;
+    share_first_.resize(static_cast<std::size_t>(kColours * (shares + 1)));
+    const std::vector<std::uint64_t>& before = pairs_before_block_;
+    for (int colour = 0; colour < kColours; ++colour) {
+      const std::uint32_t lo = block_first_[colour], hi = block_first_[colour + 1];
+      for (int t = 0; t <= shares; ++t) {
+        const std::uint64_t target =
+            before[lo] + (before[hi] - before[lo]) * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(shares);
+        const auto block =
+            t == shares ? hi
+                        : static_cast<std::uint32_t>(
+                              std::lower_bound(before.begin() + lo, before.begin() + hi, target) - before.begin());
+        share_first_[colour * (shares + 1) + t] = range_first_[block];
+      }
+    }
+    shares_dealt_ = shares;
+    return share_first_;
+  }
 
  private:
   std::vector<std::uint32_t> first_, partner_;
   std::vector<std::uint32_t> block_first_, range_first_;
   std::vector<Range> ranges_;
-  std::vector<std::uint64_t> pairs_before_block_;
+  std::vector<std::uint64_t> pairs_before_block_;  // the pairs of the blocks before block b
+  std::vector<std::uint32_t> share_first_;         // share_ranges() for shares_dealt_ shares
+  int shares_dealt_ = 0;
   std::vector<double> x0_, y0_;
 
   // Colour (band parity, block parity) of bands of `reach` rows and blocks of 2 reach columns.
@@ -132,6 +154,7 @@ class PairList {
         }
       block_first_.push_back(static_cast<std::uint32_t>(range_first_.size() - 1));
     }
+    shares_dealt_ = 0;
     const std::size_t blocks = range_first_.size() - 1;
     pairs_before_block_.assign(blocks + 1, 0);
     for (std::size_t b = 0; b < blocks; ++b) {

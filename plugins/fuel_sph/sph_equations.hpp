@@ -277,16 +277,13 @@ class SphEquations {
     for (std::vector<double>* a : {&sum_ax_, &sum_ay_, &sum_drho_, &sum_diffusion_}) a->resize(n);
     const PairParticle* record = records_.data();
     const std::uint32_t *first = pair_list_.first().data(), *partner = pair_list_.partner().data();
-    const std::uint32_t* range_first = pair_list_.range_first().data();
     const PairList::Range* ranges = pair_list_.ranges().data();
     double *AX = sum_ax_.data(), *AY = sum_ay_.data(), *DRHO = sum_drho_.data(), *DIFFUSION = sum_diffusion_.data();
-    // Each share of a colour is a run of its blocks (neighbouring cells stay in one core's cache)
-    // with an equal part of the colour's pairs; one share a thread.
     int shares = 1;
 #ifdef _OPENMP
     shares = omp_get_max_threads();
 #endif
-    const std::vector<std::uint32_t>& share_first = colour_shares(shares);
+    const std::uint32_t* share_first = pair_list_.share_ranges(shares).data();
     std::int64_t ff = 0, fw = 0;
 #pragma omp parallel reduction(+ : ff, fw)
     {
@@ -295,45 +292,46 @@ class SphEquations {
         records_[k] = PairParticle{X[k], Y[k], U[k], V[k], RHO[k], IR[k], momentum ? PT[k] : 0.0, FLUID[k] != 0.0};
         AX[k] = AY[k] = DRHO[k] = DIFFUSION[k] = 0.0;
       }
+      // Particle k's pairs: its own sums at once, its partners' straight into theirs.
+      auto sum_particle = [&](std::uint32_t k) {
+        const PairParticle i = record[k];
+        double ax = 0, ay = 0, drho = 0, diffusion = 0;
+        for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
+          const std::uint32_t j = partner[e];
+          PairTerm t;
+          if (!pair_term<momentum, continuity>(c, i, record[j], t)) continue;
+          if (i.fluid && record[j].fluid)
+            ++ff;
+          else
+            ++fw;
+          if constexpr (momentum) {
+            ax += t.ax;
+            ay += t.ay;
+            AX[j] -= t.ax;
+            AY[j] -= t.ay;
+          }
+          if constexpr (continuity) {
+            drho += t.drho;
+            diffusion += t.diffusion_i;
+            DRHO[j] += t.drho;
+            DIFFUSION[j] += t.diffusion_j;
+          }
+        }
+        if constexpr (momentum) {
+          AX[k] += ax;
+          AY[k] += ay;
+        }
+        if constexpr (continuity) {
+          DRHO[k] += drho;
+          DIFFUSION[k] += diffusion;
+        }
+      };
       for (int colour = 0; colour < PairList::kColours; ++colour) {
-        const std::uint32_t* colour_share = share_first.data() + colour * (shares + 1);
+        const std::uint32_t* colour_share = share_first + colour * (shares + 1);
 #pragma omp for schedule(static, 1)
         for (int share = 0; share < shares; ++share)
-          for (std::uint32_t b = colour_share[share]; b < colour_share[share + 1]; ++b)
-            for (std::uint32_t r = range_first[b]; r < range_first[b + 1]; ++r)
-              for (std::uint32_t k = ranges[r].begin; k < ranges[r].end; ++k) {
-                const PairParticle i = record[k];
-                double ax = 0, ay = 0, drho = 0, diffusion = 0;
-                for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
-                  const std::uint32_t j = partner[e];
-                  PairTerm t;
-                  if (!pair_term<momentum, continuity>(c, i, record[j], t)) continue;
-                  if (i.fluid && record[j].fluid)
-                    ++ff;
-                  else
-                    ++fw;
-                  if constexpr (momentum) {
-                    ax += t.ax;
-                    ay += t.ay;
-                    AX[j] -= t.ax;
-                    AY[j] -= t.ay;
-                  }
-                  if constexpr (continuity) {
-                    drho += t.drho;
-                    diffusion += t.diffusion_i;
-                    DRHO[j] += t.drho;
-                    DIFFUSION[j] += t.diffusion_j;
-                  }
-                }
-                if constexpr (momentum) {
-                  AX[k] += ax;
-                  AY[k] += ay;
-                }
-                if constexpr (continuity) {
-                  DRHO[k] += drho;
-                  DIFFUSION[k] += diffusion;
-                }
-              }
+          for (std::uint32_t r = colour_share[share]; r < colour_share[share + 1]; ++r)
+            for (std::uint32_t k = ranges[r].begin; k < ranges[r].end; ++k) sum_particle(k);
       }
 #pragma omp for schedule(static)
       for (std::size_t k = 0; k < n; ++k) {
@@ -348,27 +346,6 @@ class SphEquations {
     }
     unpack<momentum, continuity>(out);
     return {ff, fw};
-  }
-
-  // For each colour, the first block of each of `shares` shares and the colour's end:
-  // kColours x (shares + 1) block numbers, each share a run of blocks with an equal part of the
-  // colour's pairs.
-  const std::vector<std::uint32_t>& colour_shares(int shares) {
-    const std::vector<std::uint32_t>& block_first = pair_list_.block_first();
-    const std::vector<std::uint64_t>& before = pair_list_.pairs_before_block();
-    share_first_.resize(static_cast<std::size_t>(PairList::kColours * (shares + 1)));
-    for (int colour = 0; colour < PairList::kColours; ++colour) {
-      const std::uint32_t lo = block_first[colour], hi = block_first[colour + 1];
-      for (int t = 0; t <= shares; ++t) {
-        const std::uint64_t target =
-            before[lo] + (before[hi] - before[lo]) * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(shares);
-        share_first_[colour * (shares + 1) + t] =
-            t == shares ? hi
-                        : static_cast<std::uint32_t>(
-                              std::lower_bound(before.begin() + lo, before.begin() + hi, target) - before.begin());
-      }
-    }
-    return share_first_;
   }
 
   // The running work estimate over the packed particles: each particle costs its candidates (the
@@ -417,7 +394,6 @@ class SphEquations {
   bool pairs_valid_ = false;
   long pair_list_builds_ = 0;
   std::vector<double> sum_ax_, sum_ay_, sum_drho_, sum_diffusion_;
-  std::vector<std::uint32_t> share_first_;  // colour_shares()
   std::vector<PairParticle> records_;
   // The sums are written in packed order and copied back: written straight into particle order,
   // two threads would keep writing into the same cache lines (a particle's neighbours in the
