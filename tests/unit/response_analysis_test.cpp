@@ -2,8 +2,9 @@
 // whose kind is known by construction: decay, growth, a linear system at its boundary (neutral), a
 // limit cycle grown from rest, a steady amplitude reached from above (quickly, or slowly enough that
 // the window decays), exponential decay and slow growth that must not be taken for settling, growth
-// that settles inside the window, early or late, a stopped run, a beating limit cycle (two close frequencies), an
-// irregular one (amplitude scattered from cycle to cycle), and a beating record too short to judge.
+// that settles inside the window, early or late, a short record judged on its halves, a stopped
+// run, a beating limit cycle (two close frequencies), an irregular one (amplitude scattered from
+// cycle to cycle), and a beating record too short to judge.
 #include "analysis/response_analysis.hpp"
 #include "constructed_records.hpp"
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <random>
 
 namespace {
@@ -84,19 +86,19 @@ TEST(ResponseAnalysis, GrowthThatSettlesInTheWindowIsALimitCycleFromBelow) {
 }
 
 TEST(ResponseAnalysis, GrowthThatSettlesLateInTheWindowIsALimitCycleFromBelow) {
-  // A plateau at 0.4 to t = 100 s, growth to 0.63 by t = 125 s, then 0.63 held for the last 75 s,
-  // the last 37 % of the window (50-200 s): the second half still holds the growth, so the halves
-  // alone call it growing; the stretch that holds still is found at the window's end.
+  // A plateau at 0.4 to t = 125 s, growth to 0.63 by t = 145 s, then 0.63 held for the last 55 s,
+  // the last 37 % of the window (50-200 s): the second half (125-200 s) still holds the growth, so
+  // the halves alone call it growing; the stretch that holds still is found at the window's end.
   const auto r = classify([](double t) {
-    const double rise = 1 / (1 + std::exp(-(t - 112) / 3));
+    const double rise = 1 / (1 + std::exp(-(t - 135) / 3));
     return (0.4 + 0.23 * rise) * std::sin(3 * t);
   });
   EXPECT_GT(r.log_change, 0.1);
   EXPECT_EQ(r.kind, ResponseKind::limit_cycle) << r.early_log_change << " " << r.late_log_change;
   EXPECT_EQ(r.approach, Approach::from_below);
   EXPECT_NEAR(r.amplitude, 0.63, 0.01);
-  EXPECT_GT(r.settled_from, 110);
-  EXPECT_LT(r.settled_from, 135);
+  EXPECT_GT(r.settled_from, 135);
+  EXPECT_LT(r.settled_from, 155);
   // The same growth ending later, so that the part held still is a sixth of the window: too short
   // to tell from growth that goes on.
   const auto late = classify([](double t) {
@@ -105,6 +107,24 @@ TEST(ResponseAnalysis, GrowthThatSettlesLateInTheWindowIsALimitCycleFromBelow) {
   });
   EXPECT_EQ(late.kind, ResponseKind::growing) << late.early_log_change << " " << late.late_log_change;
   EXPECT_TRUE(std::isnan(late.settled_from));
+}
+
+TEST(ResponseAnalysis, AShortRecordIsJudgedOnItsHalvesAlone) {
+  // Ten periods whose amplitude falls from 1 to 0.4 around 65 % of the record and then holds: the
+  // last third of the window holds still but spans 2.5 periods, too few to tell holding from a
+  // slowing decay, so the halves decide (the second half still holds the fall): decaying. Without
+  // the periods' floor the short end would call it a limit cycle.
+  const double period = 2 * std::numbers::pi / 3, duration = 10 * period;
+  auto signal = [&](double t) {
+    const double fall = 1 / (1 + std::exp(-(t - 0.65 * duration) / (0.03 * duration)));
+    return (1 - 0.6 * fall) * std::sin(3 * t);
+  };
+  const auto r = sloshwing::test::sampled(signal, duration, 0.01);
+  const auto judged = analyze_series("x", r.t, r.y, ResponseOptions{});
+  EXPECT_EQ(judged.kind, ResponseKind::decaying) << judged.early_log_change << " " << judged.late_log_change;
+  ResponseOptions no_floor;
+  no_floor.min_settled_periods = 0;
+  EXPECT_EQ(analyze_series("x", r.t, r.y, no_floor).kind, ResponseKind::limit_cycle);
 }
 
 TEST(ResponseAnalysis, AStoppedRunIsStoppedNotGrowing) {
