@@ -66,8 +66,13 @@ long JstScheme::update_primitives(const std::vector<Conserved>& U) {
 }
 
 void JstScheme::update_spectral_radii() {
+#pragma omp parallel
+  update_spectral_radii_in_team();
+}
+
+void JstScheme::update_spectral_radii_in_team() {
   const int ni = m_.ni, nj = m_.nj;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) {
       const std::size_t c = m_.cell(i, j);
@@ -114,38 +119,40 @@ double JstScheme::wall_pressure_at(int i) const {
 }
 
 void JstScheme::convective_fluxes(const std::vector<Conserved>& U) {
-  const int ni = m_.ni, nj = m_.nj;
-  // One parallel region for both directions: the two loops write different arrays, so the
-  // threads go on to the j-faces without waiting for each other.
 #pragma omp parallel
-  {
+  convective_fluxes_in_team(U);
+}
+
+void JstScheme::convective_fluxes_in_team(const std::vector<Conserved>& U) {
+  const int ni = m_.ni, nj = m_.nj;
+  // The two loops write different arrays, so the threads go on to the j-faces without waiting
+  // for each other.
 #pragma omp for schedule(static) nowait
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const MovingFace& f = geometry_.i_faces[i + ni * j];
-        const std::size_t l = m_.cell(i - 1, j), r = m_.cell(i, j);
-        flux_i_[i + ni * j] =
-            mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const MovingFace& f = geometry_.i_faces[i + ni * j];
+      const std::size_t l = m_.cell(i - 1, j), r = m_.cell(i, j);
+      flux_i_[i + ni * j] =
+          mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
+    }
+#pragma omp for schedule(static) nowait
+  for (int j = 0; j <= nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const MovingFace& f = geometry_.j_faces[i + ni * j];
+      Conserved& out = flux_j_[i + ni * j];
+      if (j == 0 && inner_ == InnerBoundary::slip_wall) {
+        out = wall_flux(wall_pressure_at(i), f.sx, f.sy, f.vg);
+      } else if (j == 0) {
+        // The domain's outward normal here is -S; the face flux is along +S.
+        const Conserved o = far_field_flux({-f.sx, -f.sy, -f.vg}, m_.cell(i, 0));
+        out = {-o[0], -o[1], -o[2], -o[3]};
+      } else if (j == nj) {
+        out = far_field_flux(f, m_.cell(i, nj - 1));
+      } else {
+        const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
+        out = mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
       }
-#pragma omp for schedule(static)
-    for (int j = 0; j <= nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const MovingFace& f = geometry_.j_faces[i + ni * j];
-        Conserved& out = flux_j_[i + ni * j];
-        if (j == 0 && inner_ == InnerBoundary::slip_wall) {
-          out = wall_flux(wall_pressure_at(i), f.sx, f.sy, f.vg);
-        } else if (j == 0) {
-          // The domain's outward normal here is -S; the face flux is along +S.
-          const Conserved o = far_field_flux({-f.sx, -f.sy, -f.vg}, m_.cell(i, 0));
-          out = {-o[0], -o[1], -o[2], -o[3]};
-        } else if (j == nj) {
-          out = far_field_flux(f, m_.cell(i, nj - 1));
-        } else {
-          const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
-          out = mean(ale_flux(prim_[l], U[l][3], f.sx, f.sy, f.vg), ale_flux(prim_[r], U[r][3], f.sx, f.sy, f.vg));
-        }
-      }
-  }
+    }
 }
 
 void JstScheme::gather(const std::vector<Conserved>& fi, const std::vector<Conserved>& fj,
@@ -168,36 +175,38 @@ void JstScheme::dissipative_residual(const std::vector<Conserved>& U, std::vecto
 }
 
 void JstScheme::dissipative_fluxes(const std::vector<Conserved>& U) {
+#pragma omp parallel
+  dissipative_fluxes_in_team(U);
+}
+
+void JstScheme::dissipative_fluxes_in_team(const std::vector<Conserved>& U) {
   const int ni = m_.ni, nj = m_.nj;
   const double k2 = d_.kappa2, k4 = d_.kappa4;
   const bool constant = d_.constant_eps2 >= 0;
-#pragma omp parallel
-  {
 #pragma omp for schedule(static) nowait
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const std::size_t ll = m_.cell(i - 2, j), l = m_.cell(i - 1, j), r = m_.cell(i, j), rr = m_.cell(i + 1, j);
-        const double eps2 = constant ? d_.constant_eps2 : k2 * std::max(sensor_i_[l], sensor_i_[r]);
-        const double eps4 = constant ? 0.0 : std::max(0.0, k4 - eps2);
-        dissipation_i_[i + ni * j] =
-            dissipation(U[ll], U[l], U[r], U[rr], 0.5 * (scaled_i_[l] + scaled_i_[r]), eps2, eps4);
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const std::size_t ll = m_.cell(i - 2, j), l = m_.cell(i - 1, j), r = m_.cell(i, j), rr = m_.cell(i + 1, j);
+      const double eps2 = constant ? d_.constant_eps2 : k2 * std::max(sensor_i_[l], sensor_i_[r]);
+      const double eps4 = constant ? 0.0 : std::max(0.0, k4 - eps2);
+      dissipation_i_[i + ni * j] =
+          dissipation(U[ll], U[l], U[r], U[rr], 0.5 * (scaled_i_[l] + scaled_i_[r]), eps2, eps4);
+    }
+#pragma omp for schedule(static) nowait
+  for (int j = 0; j <= nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      Conserved& out = dissipation_j_[i + ni * j];
+      if (j == 0 || j == nj) {
+        out = {0, 0, 0, 0};
+        continue;
       }
-#pragma omp for schedule(static)
-    for (int j = 0; j <= nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        Conserved& out = dissipation_j_[i + ni * j];
-        if (j == 0 || j == nj) {
-          out = {0, 0, 0, 0};
-          continue;
-        }
-        const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
-        const Conserved ll = j >= 2 ? U[m_.cell(i, j - 2)] : extrapolated(U[l], U[r]);
-        const Conserved rr = j + 1 <= nj - 1 ? U[m_.cell(i, j + 1)] : extrapolated(U[r], U[l]);
-        const double eps2 = constant ? d_.constant_eps2 : k2 * std::max(sensor_j_[l], sensor_j_[r]);
-        const double eps4 = constant ? 0.0 : std::max(0.0, k4 - eps2);
-        out = dissipation(ll, U[l], U[r], rr, 0.5 * (scaled_j_[l] + scaled_j_[r]), eps2, eps4);
-      }
-  }
+      const std::size_t l = m_.cell(i, j - 1), r = m_.cell(i, j);
+      const Conserved ll = j >= 2 ? U[m_.cell(i, j - 2)] : extrapolated(U[l], U[r]);
+      const Conserved rr = j + 1 <= nj - 1 ? U[m_.cell(i, j + 1)] : extrapolated(U[r], U[l]);
+      const double eps2 = constant ? d_.constant_eps2 : k2 * std::max(sensor_j_[l], sensor_j_[r]);
+      const double eps4 = constant ? 0.0 : std::max(0.0, k4 - eps2);
+      out = dissipation(ll, U[l], U[r], rr, 0.5 * (scaled_j_[l] + scaled_j_[r]), eps2, eps4);
+    }
 }
 
 }  // namespace sloshwing::aero_euler

@@ -76,6 +76,16 @@ class JstScheme {
   // the face fluxes (each face once), then per cell the sum of its faces.
   void convective_fluxes(const std::vector<Conserved>& U);
   void dissipative_fluxes(const std::vector<Conserved>& U);
+
+  // The three above as parts of a parallel region that the caller has opened: every thread of it
+  // calls them, and they share the cells out as the versions above do (the same static schedule,
+  // so the same results on any number of threads). They end without a barrier: the caller waits
+  // (`#pragma omp barrier`) before it reads what they wrote. A pseudo-time step runs all its
+  // stages in one region so that its threads meet at about four barriers a stage instead of
+  // starting and joining six regions (PseudoTimeSolver::step).
+  void update_spectral_radii_in_team();
+  void convective_fluxes_in_team(const std::vector<Conserved>& U);
+  void dissipative_fluxes_in_team(const std::vector<Conserved>& U);
   Conserved convective_sum(int i, int j) const { return face_sum(flux_i_, flux_j_, i, j); }
   Conserved dissipative_sum(int i, int j) const { return face_sum(dissipation_i_, dissipation_j_, i, j); }
 

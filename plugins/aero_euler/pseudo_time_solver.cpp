@@ -1,6 +1,7 @@
 #include "pseudo_time_solver.hpp"
 
 #include <algorithm>
+#include <exception>
 
 namespace sloshwing::aero_euler {
 namespace {
@@ -59,13 +60,13 @@ void PseudoTimeSolver::check(const std::vector<Conserved>& U) {
   if (bad >= 0) throw FlowDiverged(bad, U[bad]);
 }
 
-double PseudoTimeSolver::assemble(const std::vector<Conserved>& start, const UnsteadyTerm& term,
-                                  const std::vector<Conserved>* forcing, double w, bool want_norm) {
+void PseudoTimeSolver::assemble_in_team(const std::vector<Conserved>& start, const UnsteadyTerm& term,
+                                        const std::vector<Conserved>* forcing, double w, bool want_norm) {
   const BodyMetrics& m = scheme_.metrics();
   const int ni = m.ni, nj = m.nj;
   // One pass over the cells per stage: gathering, blending, the source terms, the norm and the
   // scaling all touch a cell while it is in cache.
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int j = 0; j < nj; ++j) {
     double sum = 0;
     for (int i = 0; i < ni; ++i) {
@@ -88,10 +89,12 @@ double PseudoTimeSolver::assemble(const std::vector<Conserved>& start, const Uns
     }
     row_sums_[j] = sum;
   }
-  if (!want_norm) return 0;
+}
+
+double PseudoTimeSolver::assembled_norm() const {
   double total = 0;
   for (double s : row_sums_) total += s;  // in row order: the same for any number of threads
-  return std::sqrt(total / static_cast<double>(m.cell_count()));
+  return std::sqrt(total / static_cast<double>(scheme_.metrics().cell_count()));
 }
 
 void PseudoTimeSolver::residual(const std::vector<Conserved>& U, const UnsteadyTerm& term,
@@ -128,62 +131,90 @@ double PseudoTimeSolver::residual_norm(const std::vector<Conserved>& U, const Un
 bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term, const std::vector<Conserved>* forcing,
                             const std::function<bool(double)>& stop) {
   const BodyMetrics& m = scheme_.metrics();
-  const std::size_t n = m.cell_count();
-  start_ = U;
+  const long cells = static_cast<long>(m.cell_count());
   check(U);
-  for (int s = 0; s < stages; ++s) {
-    if (s == 0) {
-      scheme_.update_spectral_radii();
-      if (steps_taken_ % refresh_every_ == 0) {
-        const std::vector<double>& li = scheme_.radius_i();
-        const std::vector<double>& lj = scheme_.radius_j();
-        const double cfl = settings_.cfl * cfl_scale_;
-#pragma omp parallel for schedule(static)
-        for (std::size_t c = 0; c < n; ++c) dtau_[c] = cfl * m.area[c] / (li[c] + lj[c]);
-        smoother_.set_coefficients(li, lj);
-      }
+  const bool refresh = steps_taken_ % refresh_every_ == 0;
+  // Shared by the team below: what its threads decide together.
+  bool stopped = false;
+  std::exception_ptr failure;  // from `stop`, carried out of the region
+  long first_bad = cells;      // the lowest unphysical cell of the stage that had one
+  long limited = 0;
+  // The five stages in one parallel region: the threads meet at a barrier where a stage reads
+  // what another thread wrote, instead of starting and joining a region for every loop. Every
+  // loop keeps the static schedule it had as a region of its own, so the results do not change.
+#pragma omp parallel
+  {
+#pragma omp for schedule(static) nowait
+    for (long c = 0; c < cells; ++c) start_[c] = U[c];
+    scheme_.update_spectral_radii_in_team();
+    if (refresh) {
+      const std::vector<double>& li = scheme_.radius_i();
+      const std::vector<double>& lj = scheme_.radius_j();
+      const double cfl = settings_.cfl * cfl_scale_;
+#pragma omp barrier
+#pragma omp for schedule(static) nowait
+      for (long c = 0; c < cells; ++c) dtau_[c] = cfl * m.area[c] / (li[c] + lj[c]);
+      smoother_.set_coefficients_in_team(li, lj);
     }
-    scheme_.convective_fluxes(U);
-    const double w = dissipation_weight[s];
-    if (w > 0) scheme_.dissipative_fluxes(U);
-    const double norm = assemble(start_, term, forcing, w, s == 0);
-    // The residual of the state the step starts from: decide before changing it.
-    if (s == 0 && stop(norm)) return false;
-    // The increment dtau/A R is smoothed rather than R: neighbours with very different cell sizes
-    // would otherwise pass large extensive residuals into small cells.
-    smoother_.smooth(residual_);
-    // The update, and the primitives of the next stage while each cell is at hand.
-    const double alpha = stage_coefficient[s];
-    const long cells = static_cast<long>(n);
-    long first_bad = cells;
-    long limited = 0;
-#pragma omp parallel for schedule(static) reduction(min : first_bad) reduction(+ : limited)
-    for (long c = 0; c < cells; ++c) {
-      const double f = alpha / (1 + alpha * dtau_[c] * term.a0);
-      Conserved& u = U[static_cast<std::size_t>(c)];
-      for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - f * residual_[c][k];
-      if (scheme_.set_primitive(static_cast<std::size_t>(c), u) && kept_positive(start_[c], scheme_.primitives()[c]))
-        continue;
-      // Positivity: an increment that would leave the cell without density or pressure is halved
-      // until it does not, which is this cell's pseudo-time step shortened for this stage. The
-      // step's start is physical, so a short enough step always is; the converged solution,
-      // where the increments vanish, is not changed by it.
-      bool physical = false;
-      double share = 1;
-      for (int halving = 0; halving < max_positivity_halvings && !physical; ++halving) {
-        share *= 0.5;
-        for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - share * f * residual_[c][k];
-        physical =
-            scheme_.set_primitive(static_cast<std::size_t>(c), u) && kept_positive(start_[c], scheme_.primitives()[c]);
+#pragma omp barrier
+    for (int s = 0; s < stages; ++s) {
+      scheme_.convective_fluxes_in_team(U);
+      const double w = dissipation_weight[s];
+      if (w > 0) scheme_.dissipative_fluxes_in_team(U);
+#pragma omp barrier
+      assemble_in_team(start_, term, forcing, w, s == 0);
+      if (s == 0) {
+        // The residual of the state the step starts from: decide before changing it.
+#pragma omp barrier
+#pragma omp single
+        try {
+          stopped = stop(assembled_norm());
+        } catch (...) {
+          failure = std::current_exception();
+          stopped = true;
+        }
+        if (stopped) break;  // every thread: the single's barrier made `stopped` the same for all
+      } else if (!smoother_.active()) {
+#pragma omp barrier
       }
-      if (physical)
-        ++limited;
-      else if (c < first_bad)
-        first_bad = c;
+      // The increment dtau/A R is smoothed rather than R: neighbours with very different cell
+      // sizes would otherwise pass large extensive residuals into small cells. Its first sweep
+      // takes the rows that assemble_in_team gave this thread, so it needs no barrier before it.
+      smoother_.smooth_in_team(residual_);
+      // The update, and the primitives of the next stage while each cell is at hand.
+      const double alpha = stage_coefficient[s];
+#pragma omp for schedule(static) reduction(min : first_bad) reduction(+ : limited)
+      for (long c = 0; c < cells; ++c) {
+        const double f = alpha / (1 + alpha * dtau_[c] * term.a0);
+        Conserved& u = U[static_cast<std::size_t>(c)];
+        for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - f * residual_[c][k];
+        if (scheme_.set_primitive(static_cast<std::size_t>(c), u) &&
+            kept_positive(start_[c], scheme_.primitives()[c]))
+          continue;
+        // Positivity: an increment that would leave the cell without density or pressure is
+        // halved until it does not, which is this cell's pseudo-time step shortened for this
+        // stage. The step's start is physical, so a short enough step always is; the converged
+        // solution, where the increments vanish, is not changed by it.
+        bool physical = false;
+        double share = 1;
+        for (int halving = 0; halving < max_positivity_halvings && !physical; ++halving) {
+          share *= 0.5;
+          for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - share * f * residual_[c][k];
+          physical = scheme_.set_primitive(static_cast<std::size_t>(c), u) &&
+                     kept_positive(start_[c], scheme_.primitives()[c]);
+        }
+        if (physical)
+          ++limited;
+        else if (c < first_bad)
+          first_bad = c;
+      }
+      if (first_bad < cells) break;  // every thread: the loop's barrier completed the reduction
     }
-    limited_updates_ += limited;
-    if (first_bad < cells) throw FlowDiverged(first_bad, U[static_cast<std::size_t>(first_bad)]);
   }
+  if (failure) std::rethrow_exception(failure);
+  if (stopped) return false;
+  limited_updates_ += limited;
+  if (first_bad < cells) throw FlowDiverged(first_bad, U[static_cast<std::size_t>(first_bad)]);
   ++steps_taken_;
   return true;
 }

@@ -125,9 +125,12 @@ class PseudoTimeSolver {
   void check(const std::vector<Conserved>& U);
   // Stage residual: the convective sums, the dissipative ones blended with weight w (w = 1: fresh
   // only; w = 0: the previous blend), the real-time term at `start` and the forcing, scaled by
-  // dtau/A into residual_. Returns the rms of the density residual per area when asked to.
-  double assemble(const std::vector<Conserved>& start, const UnsteadyTerm& term, const std::vector<Conserved>* forcing,
-                  double w, bool want_norm);
+  // dtau/A into residual_; with want_norm, each row's sum of squared density residuals per area.
+  // A part of step()'s parallel region, by rows in a static schedule, ending without a barrier.
+  void assemble_in_team(const std::vector<Conserved>& start, const UnsteadyTerm& term,
+                        const std::vector<Conserved>* forcing, double w, bool want_norm);
+  // The rms of the density residual per area from the rows' sums of the last assemble_in_team.
+  double assembled_norm() const;
 
   JstScheme& scheme_;
   PseudoTimeSettings settings_;

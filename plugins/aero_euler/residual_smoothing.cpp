@@ -22,18 +22,31 @@ ResidualSmoother::ResidualSmoother(int ni, int nj, SmoothingCoefficients k) : ni
 }
 
 void ResidualSmoother::set_coefficients(const std::vector<double>& lambda_i, const std::vector<double>& lambda_j) {
+#pragma omp parallel
+  set_coefficients_in_team(lambda_i, lambda_j);
+}
+
+void ResidualSmoother::set_coefficients_in_team(const std::vector<double>& lambda_i,
+                                                const std::vector<double>& lambda_j) {
   if (!active()) return;
   const std::size_t n = eps_i_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::size_t c = 0; c < n; ++c) {
     eps_i_[c] = coefficient(k_.cfl_ratio, k_.psi, lambda_j[c] / lambda_i[c]);
     eps_j_[c] = coefficient(k_.cfl_ratio, k_.psi, lambda_i[c] / lambda_j[c]);
   }
+  // The two factorisations write different arrays: one barrier after both.
   factor_i();
   factor_j();
+#pragma omp barrier
 }
 
 void ResidualSmoother::smooth(std::vector<Conserved>& R) {
+#pragma omp parallel
+  smooth_in_team(R);
+}
+
+void ResidualSmoother::smooth_in_team(std::vector<Conserved>& R) {
   if (!active()) return;
   smooth_i(R);
   smooth_j(R);
@@ -44,7 +57,7 @@ void ResidualSmoother::smooth(std::vector<Conserved>& R) {
 // the Sherman-Morrison correction along z = A'^-1 u.
 void ResidualSmoother::factor_i() {
   const int n = ni_;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int j = 0; j < nj_; ++j) {
     const std::size_t base = static_cast<std::size_t>(n) * j;
     const double* e = eps_i_.data() + base;
@@ -70,7 +83,7 @@ void ResidualSmoother::factor_i() {
 void ResidualSmoother::factor_j() {
   const std::size_t ni = static_cast<std::size_t>(ni_);
   // Columns swept together, as in smooth_j: one column at a time strides through memory.
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
   for (int i0 = 0; i0 < ni_; i0 += smoothing_block) {
     const int i1 = std::min(ni_, i0 + smoothing_block);
     for (int j = 0; j < nj_; ++j)
@@ -87,7 +100,7 @@ void ResidualSmoother::factor_j() {
 
 void ResidualSmoother::smooth_i(std::vector<Conserved>& R) {
   const int n = ni_;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (int j = 0; j < nj_; ++j) {
     const std::size_t base = static_cast<std::size_t>(n) * j;
     Conserved* r = R.data() + base;
@@ -108,7 +121,7 @@ void ResidualSmoother::smooth_i(std::vector<Conserved>& R) {
 
 void ResidualSmoother::smooth_j(std::vector<Conserved>& R) {
   const std::size_t ni = static_cast<std::size_t>(ni_);
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (int i0 = 0; i0 < ni_; i0 += smoothing_block) {
     const int i1 = std::min(ni_, i0 + smoothing_block);
     for (int i = i0; i < i1; ++i)

@@ -37,6 +37,11 @@ class ResidualSmoother {
   // The coefficients from the spectral radii of each cell (i-direction, j-direction).
   void set_coefficients(const std::vector<double>& lambda_i, const std::vector<double>& lambda_j);
   void smooth(std::vector<Conserved>& R);
+  // The same as parts of a parallel region that the caller has opened (every thread of it calls
+  // them; JstScheme's *_in_team, the same contract). Both end with a barrier: the coefficients are
+  // ready, the residual is smoothed.
+  void set_coefficients_in_team(const std::vector<double>& lambda_i, const std::vector<double>& lambda_j);
+  void smooth_in_team(std::vector<Conserved>& R);
 
   const std::vector<double>& eps_i() const { return eps_i_; }
   const std::vector<double>& eps_j() const { return eps_j_; }

@@ -216,9 +216,16 @@ class SphEquations {
   // The packed rates back into particle order, each thread writing its own contiguous slice of `out`.
   template <bool momentum, bool continuity>
   void unpack(Rates& out) const {
+#pragma omp parallel
+    unpack_in_team<momentum, continuity>(out);
+  }
+  // The same as a part of a parallel region the caller has opened, every thread calling it (after
+  // a barrier: it reads any particle's packed rates); it ends with a barrier.
+  template <bool momentum, bool continuity>
+  void unpack_in_team(Rates& out) const {
     const std::size_t n = packed_.size();
     const std::uint32_t* slot = packed_.slot.data();
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t k = slot[i];
       if constexpr (momentum) {
@@ -343,8 +350,9 @@ class SphEquations {
         if constexpr (continuity)
           packed_rates_.drho[k] = fluid ? DRHO[k] + delta_factor * DIFFUSION[k] : (wall_continuity ? DRHO[k] : 0.0);
       }
+      // In the same region: the loop's barrier has the packed rates complete.
+      unpack_in_team<momentum, continuity>(out);
     }
-    unpack<momentum, continuity>(out);
     return {ff, fw};
   }
 
