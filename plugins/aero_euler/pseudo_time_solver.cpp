@@ -188,8 +188,7 @@ bool PseudoTimeSolver::step(std::vector<Conserved>& U, const UnsteadyTerm& term,
         const double f = alpha / (1 + alpha * dtau_[c] * term.a0);
         Conserved& u = U[static_cast<std::size_t>(c)];
         for (int k = 0; k < 4; ++k) u[k] = start_[c][k] - f * residual_[c][k];
-        if (scheme_.set_primitive(static_cast<std::size_t>(c), u) &&
-            kept_positive(start_[c], scheme_.primitives()[c]))
+        if (scheme_.set_primitive(static_cast<std::size_t>(c), u) && kept_positive(start_[c], scheme_.primitives()[c]))
           continue;
         // Positivity: an increment that would leave the cell without density or pressure is
         // halved until it does not, which is this cell's pseudo-time step shortened for this
