@@ -19,7 +19,8 @@ Courant 0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "+ rigid_inertia
 fuel_in_iterations = "rigid_inertia": the fuel solver about twice per step); "+ structure
 predictor" ([coupling] predictor = "structure": the step's first guess is the structure's own
 answer to the loads extrapolated in time, so that the flow's second trial starts near the step's
-answer). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
+answer); "threads bound to the cores" (OMP_PROC_BIND=close OMP_PLACES=cores, for a run that has
+the machine to itself: two one-thread runs bound so would share the first core). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
 times are not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
@@ -41,6 +42,9 @@ GATHER = ["fuel.fuel_sph.neighbour_skin=0"]
 LEVERS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2"]
 RIGID = LEVERS + ['coupling.fuel_in_iterations="rigid_inertia"']
 PREDICTED = RIGID + ['coupling.predictor="structure"']
+# The threads bound to the cores, one each (OpenMP's own variables): for a run that has the machine
+# to itself. Not a default: two one-thread runs bound so would both sit on the first core.
+BOUND = {"OMP_PROC_BIND": "close", "OMP_PLACES": "cores"}
 STEPS_50_PERIODS = 2000  # 40 steps per period
 GOAL_STEP_4CM = 0.09     # s per coupled step, 2 cores
 GOAL_CHEAPER = 5.0       # the title: the fuelled step five times cheaper than the issue found it
@@ -62,12 +66,12 @@ def parse_args():
     return p.parse_args()
 
 
-def trial(a, sets, threads, steps):
+def trial(a, sets, threads, steps, extra_env):
     """(s per step, coupling iterations per step, fuel passes per step, other CPUs busy)."""
     command = [a.sloshwing, "check", a.case, "--trial-steps", str(steps)]
     for s in SCENE + sets:
         command += ["--set", s]
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), **extra_env)
     with OtherLoad() as other:
         r = subprocess.run(command, capture_output=True, text=True, env=env)
     m = re.search(r"trial steps: (\S+) s each, (\S+) coupling iterations per step(?:, (\S+) fuel passes per step)?",
@@ -102,24 +106,29 @@ def main():
     with open("/proc/loadavg") as f:
         print(f"machine: nproc {os.cpu_count()}, /proc/loadavg {f.read().strip()}, {time.strftime('%Y-%m-%d %H:%M')}")
     best_name = "levers + rigid_inertia + structure predictor"
-    runs = [("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps),
-            ("shipped (kept pairs), 2 threads", [], 2, a.steps), ("levers, 2 threads", LEVERS, 2, a.steps),
-            ("levers, 1 thread", LEVERS, 1, a.steps), ("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
-            (best_name + ", 2 threads", PREDICTED, 2, a.steps), (best_name + ", 1 thread", PREDICTED, 1, a.steps)]
+    bound = ", threads bound to the cores"
+    runs = [("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps, {}),
+            ("shipped (kept pairs), 2 threads", [], 2, a.steps, {}), ("levers, 2 threads", LEVERS, 2, a.steps, {}),
+            ("levers, 1 thread", LEVERS, 1, a.steps, {}), ("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps, {}),
+            (best_name + ", 2 threads", PREDICTED, 2, a.steps, {}),
+            (best_name + ", 2 threads" + bound, PREDICTED, 2, a.steps, BOUND),
+            (best_name + ", 1 thread", PREDICTED, 1, a.steps, {})]
     if not a.no_2cm:
-        runs += [("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm),
-                 (best_name + ", dx 2 cm, 2 threads", PREDICTED + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm)]
+        runs += [("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm, {}),
+                 (best_name + ", dx 2 cm, 2 threads", PREDICTED + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm, {}),
+                 (best_name + ", dx 2 cm, 2 threads" + bound, PREDICTED + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm,
+                  BOUND)]
     results = {}
     print("\n| settings (40 % tank, M 0.825, V_f 0.95) | s / step (median, range) | coupling iterations / step | fuel passes / step | "
           "50 periods [min] | other CPUs busy |")
     print("|---|---|---|---|---|---|")
     # The whole list again and again, each row's median taken: the machine's speed drifts within
     # minutes, and rounds that take every row in turn let the drift reach all rows alike.
-    rounds = {name: [] for name, _, _, _ in runs}
+    rounds = {name: [] for name, *_ in runs}
     for _ in range(a.rounds):
-        for name, sets, threads, steps in runs:
-            rounds[name].append(trial(a, sets, threads, steps))
-    for name, _, _, _ in runs:
+        for name, sets, threads, steps, extra_env in runs:
+            rounds[name].append(trial(a, sets, threads, steps, extra_env))
+    for name, *_ in runs:
         times = sorted(r[0] for r in rounds[name])
         _, iterations, passes, _ = rounds[name][-1]
         results[name] = (times[len(times) // 2], iterations, passes, max(r[3] for r in rounds[name]))
@@ -129,25 +138,32 @@ def main():
               f"{other:.2f} |", flush=True)
     (rate, kept_rate), why = pair_rates(a)
     today, best = results["levers, 2 threads"], results[best_name + ", 2 threads"]
-    speed_up = results[best_name + ", 1 thread"][0] / best[0]
+    best_bound = results[best_name + ", 2 threads" + bound]
+    one_thread = results[best_name + ", 1 thread"][0]
     speed_up_levers = results["levers, 1 thread"][0] / today[0]
-    print(f"\n| goal | today's settings (levers) | {best_name} | goal | |")
-    print("|---|---|---|---|---|")
-    print(f"| 1. s per step at 4 cm, 2 cores | {today[0]:.3f} | {best[0]:.3f} | "
-          f"<= {GOAL_STEP_4CM} | {mark(best[0] <= GOAL_STEP_4CM)} |")
     found = results["the case as the issue found it (gather), 2 threads"][0]
-    print(f"| 1. times cheaper than the case as the issue found it | {found / today[0]:.2f} | {found / best[0]:.2f} | "
-          f">= {GOAL_CHEAPER:g} | {mark(found / best[0] >= GOAL_CHEAPER)} |")
+    print(f"\n| goal | today's settings (levers) | {best_name} | the same{bound} | goal | |")
+    print("|---|---|---|---|---|---|")
+
+    def goal(what, levers, free, tied, target, met, digits=3):
+        print(f"| {what} | {levers:.{digits}f} | {free:.{digits}f} | {tied:.{digits}f} | {target} | "
+              f"{mark(met(free))}{'' if met(free) or not met(tied) else ' (met with the threads bound)'} |")
+
+    goal("1. s per step at 4 cm, 2 cores", today[0], best[0], best_bound[0], f"<= {GOAL_STEP_4CM}",
+         lambda t: t <= GOAL_STEP_4CM)
+    goal("1. times cheaper than the case as the issue found it", found / today[0], found / best[0],
+         found / best_bound[0], f">= {GOAL_CHEAPER:g}", lambda r: r >= GOAL_CHEAPER, 2)
     if not a.no_2cm:
-        two = results[best_name + ", dx 2 cm, 2 threads"][0] * STEPS_50_PERIODS
-        print(f"| 1. 50 periods at 2 cm [min] | "
-              f"{results['levers, dx 2 cm, 2 threads'][0] * STEPS_50_PERIODS / 60:.1f} | {two / 60:.1f} | "
-              f"<= {GOAL_50_PERIODS_2CM / 60:.0f} | {mark(two <= GOAL_50_PERIODS_2CM)} |")
-    print(f"| 2. fuel passes per step | {today[2]:.2f} | {best[2]:.2f} | <= {GOAL_PASSES:g} | "
-          f"{mark(best[2] <= GOAL_PASSES)} |")
-    print(f"| 3. 2-thread speed-up of the 4 cm step | {speed_up_levers:.2f} | {speed_up:.2f} | "
-          f">= {GOAL_THREAD_SPEED_UP} | {mark(speed_up >= GOAL_THREAD_SPEED_UP)} |")
-    print(f"| 4. distinct pairs per second per core | {rate:.3g} (gather) | {kept_rate:.3g} (kept pairs) | "
+        minutes = [results[n][0] * STEPS_50_PERIODS / 60 for n in
+                   ("levers, dx 2 cm, 2 threads", best_name + ", dx 2 cm, 2 threads",
+                    best_name + ", dx 2 cm, 2 threads" + bound)]
+        goal("1. 50 periods at 2 cm [min]", *minutes, f"<= {GOAL_50_PERIODS_2CM / 60:.0f}",
+             lambda m: m <= GOAL_50_PERIODS_2CM / 60, 1)
+    goal("2. fuel passes per step", today[2], best[2], best_bound[2], f"<= {GOAL_PASSES:g}",
+         lambda p: p <= GOAL_PASSES, 2)
+    goal("3. 2-thread speed-up of the 4 cm step", speed_up_levers, one_thread / best[0], one_thread / best_bound[0],
+         f">= {GOAL_THREAD_SPEED_UP}", lambda r: r >= GOAL_THREAD_SPEED_UP, 2)
+    print(f"| 4. distinct pairs per second per core | {rate:.3g} (gather) | {kept_rate:.3g} (kept pairs) | | "
           f">= {GOAL_PAIR_RATE:.2g} | {mark(kept_rate >= GOAL_PAIR_RATE)} |")
     if why:
         print(why)
