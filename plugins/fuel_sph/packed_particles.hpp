@@ -17,7 +17,8 @@ struct PackedParticles {
   std::vector<std::uint32_t> index;  // position in Particles
   std::vector<std::uint32_t> slot;   // the inverse: slot[index[k]] = k
   // fluid_before[k]: fluid particles among packed [0, k), so that a range of candidates says at
-  // once whether it holds any fluid (a wall particle with none has nothing to sum).
+  // once whether it holds any fluid (a wall particle with none has nothing to sum). Counted by
+  // count_fluid(), for the gather's balance; the kept pairs know their partners and need none.
   std::vector<std::uint32_t> fluid_before;
 
   // Positions, velocities and densities of `s` in the order of `cells`; the pressure terms are
@@ -46,9 +47,13 @@ struct PackedParticles {
         pressure_term[k] = pressure[k] * inv_rho[k] * inv_rho[k];
       }
     }
+  }
+  // fluid_before from the packed mask (a running count: one thread).
+  void count_fluid() {
+    const std::size_t n = size();
     fluid_before.resize(n + 1);
     fluid_before[0] = 0;
-    for (std::size_t k = 0; k < n; ++k) fluid_before[k + 1] = fluid_before[k] + (order[k] < nf ? 1u : 0u);
+    for (std::size_t k = 0; k < n; ++k) fluid_before[k + 1] = fluid_before[k] + (fluid[k] != 0.0 ? 1u : 0u);
   }
   // Fluid particles among the candidates of (px, py) in `cells`.
   std::uint32_t fluid_candidates(const CellList& cells, double px, double py) const {
