@@ -20,7 +20,10 @@ fuel_in_iterations = "rigid_inertia": the fuel solver about twice per step); "+ 
 predictor" ([coupling] predictor = "structure": the step's first guess is the structure's own
 answer to the loads extrapolated in time, so that the flow's second trial starts near the step's
 answer); "threads bound to the cores" (OMP_PROC_BIND=close OMP_PLACES=cores, for a run that has
-the machine to itself: two one-thread runs bound so would share the first core). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
+the machine to itself: two one-thread runs bound so would share the first core); "two runs at
+once": two one-thread runs of the best settings side by side, the machine's own two-core capacity
+on this work (on the 2-core development machine each core runs about 1.4 times slower when both
+are busy for more than some 15 s: the ceiling of goal 3 there). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
 times are not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
@@ -32,6 +35,7 @@ import re
 import subprocess
 import sys
 import time
+from typing import NamedTuple
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sloshwing_runs import OtherLoad  # noqa: E402
@@ -66,20 +70,36 @@ def parse_args():
     return p.parse_args()
 
 
-def trial(a, sets, threads, steps, extra_env):
-    """(s per step, coupling iterations per step, fuel passes per step, other CPUs busy)."""
-    command = [a.sloshwing, "check", a.case, "--trial-steps", str(steps)]
-    for s in SCENE + sets:
+class Row(NamedTuple):
+    name: str
+    sets: list
+    threads: int
+    steps: int
+    env: dict = {}
+    copies: int = 1  # 2: two runs of it at once (the machine's two cores busy with two runs)
+
+
+def trial(a, row):
+    """(s per step, coupling iterations per step, fuel passes per step, other CPUs busy), the mean
+    over the row's copies run at once."""
+    command = [a.sloshwing, "check", a.case, "--trial-steps", str(row.steps)]
+    for s in SCENE + row.sets:
         command += ["--set", s]
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads), **extra_env)
+    env = dict(os.environ, OMP_NUM_THREADS=str(row.threads), **row.env)
+    pattern = r"trial steps: (\S+) s each, (\S+) coupling iterations per step(?:, (\S+) fuel passes per step)?"
     with OtherLoad() as other:
-        r = subprocess.run(command, capture_output=True, text=True, env=env)
-    m = re.search(r"trial steps: (\S+) s each, (\S+) coupling iterations per step(?:, (\S+) fuel passes per step)?",
-                  r.stdout)
-    if r.returncode != 0 or not m:
-        raise SystemExit(f"speed_goals: {' '.join(command)} failed ({r.returncode}):\n{r.stdout}{r.stderr}")
-    iterations = float(m.group(2))
-    return float(m.group(1)), iterations, float(m.group(3)) if m.group(3) else iterations, other.cpus
+        runs = [subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+                for _ in range(row.copies)]
+        outputs = [r.communicate() for r in runs]
+    times = []
+    for r, (out, err) in zip(runs, outputs):
+        m = re.search(pattern, out)
+        if r.returncode != 0 or not m:
+            raise SystemExit(f"speed_goals: {' '.join(command)} failed ({r.returncode}):\n{out}{err}")
+        times.append(float(m.group(1)))
+        iterations = float(m.group(2))
+        passes = float(m.group(3)) if m.group(3) else iterations
+    return sum(times) / len(times), iterations, passes, other.cpus
 
 
 def pair_rates(a):
@@ -107,28 +127,29 @@ def main():
         print(f"machine: nproc {os.cpu_count()}, /proc/loadavg {f.read().strip()}, {time.strftime('%Y-%m-%d %H:%M')}")
     best_name = "levers + rigid_inertia + structure predictor"
     bound = ", threads bound to the cores"
-    runs = [("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps, {}),
-            ("shipped (kept pairs), 2 threads", [], 2, a.steps, {}), ("levers, 2 threads", LEVERS, 2, a.steps, {}),
-            ("levers, 1 thread", LEVERS, 1, a.steps, {}), ("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps, {}),
-            (best_name + ", 2 threads", PREDICTED, 2, a.steps, {}),
-            (best_name + ", 2 threads" + bound, PREDICTED, 2, a.steps, BOUND),
-            (best_name + ", 1 thread", PREDICTED, 1, a.steps, {})]
+    beside = best_name + ", 1 thread, two runs at once (each)"
+    runs = [Row("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps),
+            Row("shipped (kept pairs), 2 threads", [], 2, a.steps), Row("levers, 2 threads", LEVERS, 2, a.steps),
+            Row("levers, 1 thread", LEVERS, 1, a.steps), Row("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
+            Row(best_name + ", 2 threads", PREDICTED, 2, a.steps),
+            Row(best_name + ", 2 threads" + bound, PREDICTED, 2, a.steps, BOUND),
+            Row(best_name + ", 1 thread", PREDICTED, 1, a.steps), Row(beside, PREDICTED, 1, a.steps, copies=2)]
     if not a.no_2cm:
-        runs += [("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm, {}),
-                 (best_name + ", dx 2 cm, 2 threads", PREDICTED + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm, {}),
-                 (best_name + ", dx 2 cm, 2 threads" + bound, PREDICTED + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm,
-                  BOUND)]
+        two_cm = PREDICTED + ["fuel.fuel_sph.dx=0.02"]
+        runs += [Row("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm),
+                 Row(best_name + ", dx 2 cm, 2 threads", two_cm, 2, a.steps_2cm),
+                 Row(best_name + ", dx 2 cm, 2 threads" + bound, two_cm, 2, a.steps_2cm, BOUND)]
     results = {}
     print("\n| settings (40 % tank, M 0.825, V_f 0.95) | s / step (median, range) | coupling iterations / step | fuel passes / step | "
           "50 periods [min] | other CPUs busy |")
     print("|---|---|---|---|---|---|")
     # The whole list again and again, each row's median taken: the machine's speed drifts within
     # minutes, and rounds that take every row in turn let the drift reach all rows alike.
-    rounds = {name: [] for name, *_ in runs}
+    rounds = {row.name: [] for row in runs}
     for _ in range(a.rounds):
-        for name, sets, threads, steps, extra_env in runs:
-            rounds[name].append(trial(a, sets, threads, steps, extra_env))
-    for name, *_ in runs:
+        for row in runs:
+            rounds[row.name].append(trial(a, row))
+    for name in rounds:
         times = sorted(r[0] for r in rounds[name])
         _, iterations, passes, _ = rounds[name][-1]
         results[name] = (times[len(times) // 2], iterations, passes, max(r[3] for r in rounds[name]))
@@ -163,6 +184,11 @@ def main():
          lambda p: p <= GOAL_PASSES, 2)
     goal("3. 2-thread speed-up of the 4 cm step", speed_up_levers, one_thread / best[0], one_thread / best_bound[0],
          f">= {GOAL_THREAD_SPEED_UP}", lambda r: r >= GOAL_THREAD_SPEED_UP, 2)
+    # What the machine's two cores give together on this work, whatever the code: two one-thread
+    # runs at once against one alone. A speed-up above this would be the code beating the machine.
+    capacity = 2 * one_thread / results[beside][0]
+    print(f"| 3. the machine's two cores together, two 1-thread runs at once against one alone | | {capacity:.2f} | | "
+          f"(the ceiling of 3 here) | |")
     print(f"| 4. distinct pairs per second per core | {rate:.3g} (gather) | {kept_rate:.3g} (kept pairs) | | "
           f">= {GOAL_PAIR_RATE:.2g} | {mark(kept_rate >= GOAL_PAIR_RATE)} |")
     if why:
