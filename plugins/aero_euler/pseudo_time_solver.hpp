@@ -107,7 +107,9 @@ class PseudoTimeSolver {
 
   // One pseudo-time step towards R*(U) + P = 0, P = *forcing (extensive, per cell; null: none).
   // `stop` is given the residual norm of U before the step; when it says true, U is left as it
-  // was and the call returns false.
+  // was and the call returns false. It is called by one thread inside the step's parallel region
+  // (`omp single`): a region it opens runs on that thread alone, and it must not reach a barrier
+  // or an orphaned loop of that region (no *_in_team call). What it throws is thrown from step().
   bool step(std::vector<Conserved>& U, const UnsteadyTerm& term, const std::vector<Conserved>* forcing,
             const std::function<bool(double)>& stop);
   // R*(U) + P per cell (extensive), with the dissipation of U itself.

@@ -38,8 +38,9 @@ class ResidualSmoother {
   void set_coefficients(const std::vector<double>& lambda_i, const std::vector<double>& lambda_j);
   void smooth(std::vector<Conserved>& R);
   // The same as parts of a parallel region that the caller has opened (every thread of it calls
-  // them; JstScheme's *_in_team, the same contract). Both end with a barrier: the coefficients are
-  // ready, the residual is smoothed.
+  // them; JstScheme's *_in_team, the same contract). When the smoothing is active both end with a
+  // barrier (the coefficients are ready, the residual is smoothed); when it is not they return at
+  // once, without one, and the caller waits where it must.
   void set_coefficients_in_team(const std::vector<double>& lambda_i, const std::vector<double>& lambda_j);
   void smooth_in_team(std::vector<Conserved>& R);
 

@@ -55,7 +55,8 @@ struct PackedParticles {
     fluid_before[0] = 0;
     for (std::size_t k = 0; k < n; ++k) fluid_before[k + 1] = fluid_before[k] + (fluid[k] != 0.0 ? 1u : 0u);
   }
-  // Fluid particles among the candidates of (px, py) in `cells`.
+  // Fluid particles among the candidates of (px, py) in `cells`; count_fluid() must have run since
+  // the last pack().
   std::uint32_t fluid_candidates(const CellList& cells, double px, double py) const {
     std::uint32_t wet = 0;
     cells.for_each_row(px, py,
