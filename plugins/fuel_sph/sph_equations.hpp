@@ -368,8 +368,8 @@ class SphEquations {
     const double* FLUID = packed_.fluid.data();
     active_.resize(n);
     if (walls_work) packed_.count_fluid();  // for fluid_candidates() below
-    // The candidates counted on all threads (a serial count would leave the other threads idle for
-    // a part of every evaluation), then their running sum, which is cheap.
+      // The candidates counted on all threads (a serial count would leave the other threads idle for
+      // a part of every evaluation), then their running sum, which is cheap.
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       std::uint64_t candidates = 0;
