@@ -18,6 +18,9 @@ each run took; OUT/attractor_envelopes.png draws each run's peak pitch per perio
 Starts: "small" is the case's own (initial_alpha_rate = 0.01 per unit tau, about 0.3 deg);
 "high" is initial_alpha_rate = --high-rate (0.06: about 1.8 deg, twice the amplitude at which the
 40 % tank's floor first accelerates downwards faster than gravity at dx 4 cm, 0.9 deg).
+--small-rate replaces the small start's rate (0.00333: about 0.1 deg, to tell whether rest itself
+is unstable where the 0.3 deg start lies near the amplitude that divides the basins); its runs
+are named dx.._vf.._small<rate> and reported with the high start of the same scene.
 """
 import argparse
 import json
@@ -54,6 +57,9 @@ def parse_args():
     p.add_argument("--periods", type=int, default=50)
     p.add_argument("--steps-per-period", type=int, default=40, help="coupled steps per period (the fuelled cases' 40)")
     p.add_argument("--high-rate", type=float, default=0.06, help="initial_alpha_rate of the high start")
+    p.add_argument("--small-rate", type=float, default=None,
+                   help="initial_alpha_rate of the small start (default: the case's own, 0.01); another value "
+                        "names the runs ..._small<rate>, so that they sit beside the case's own")
     p.add_argument("--set", action="append", default=[], dest="sets", help="extra override for every run")
     p.add_argument("--rank", default="0/1", help="R/N: run every N-th run from the R-th (shares without MPI)")
     p.add_argument("--threads", type=int, default=0, help="OMP_NUM_THREADS of each run (0: the machine's)")
@@ -79,10 +85,14 @@ def runs_of(a):
                 sets = [f"reference.mach={a.mach}", f"structure.speed_index={vf}", f"fuel.fuel_sph.dx={dx}",
                         f"simulation.periods={a.periods}", f"simulation.steps_per_period={a.steps_per_period}"
                         ] + COMMON_SETS + a.sets
+                label = start
                 if start == "high":
                     sets.append(f"structure.initial_alpha_rate={a.high_rate}")
-                name = f"dx{dx:g}_vf{vf:g}_{start}"
-                runs.append({"name": name, "dx": dx, "vf": vf, "start": start, "sets": sets})
+                elif a.small_rate is not None:
+                    sets.append(f"structure.initial_alpha_rate={a.small_rate}")
+                    label = f"small{a.small_rate:g}"
+                name = f"dx{dx:g}_vf{vf:g}_{label}"
+                runs.append({"name": name, "dx": dx, "vf": vf, "start": start, "label": label, "sets": sets})
     return runs
 
 
@@ -200,7 +210,7 @@ def plot_envelopes(a, runs, file):
                 continue
             peaks = period_peaks(d, a.steps_per_period)
             ax.plot(range(1, len(peaks) + 1), peaks, style, color="C%d" % n,
-                    label=f"dx {run['dx'] * 100:g} cm, V_f {run['vf']:g}, {run['start']} start")
+                    label=f"dx {run['dx'] * 100:g} cm, V_f {run['vf']:g}, {run['label']} start")
     ax.set_yscale("log")
     ax.set_xlabel("period (T_alpha)")
     ax.set_ylabel("peak |alpha| in the period [deg]")
