@@ -22,8 +22,8 @@ answer to the loads extrapolated in time, so that the flow's second trial starts
 answer); "threads bound to the cores" (OMP_PROC_BIND=close OMP_PLACES=cores, for a run that has
 the machine to itself: two one-thread runs bound so would share the first core); "two runs at
 once": two one-thread runs of the best settings side by side, the machine's own two-core capacity
-on this work (on the 2-core development machine each core runs about 1.4 times slower when both
-are busy for more than some 15 s: the ceiling of goal 3 there). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
+on this work, against which the 2-thread speed-up is read (docs/speed.md: on a virtual machine the
+two cores' speed under sustained load can drift). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
 times are not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
