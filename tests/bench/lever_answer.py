@@ -49,9 +49,24 @@ COMMON = ["reference.mach=0.825", "structure.speed_index=0.95", "fuel.fuel_sph.c
           "coupling.iqn_reuse_steps=2", "simulation.vtk_every=0", "structure.limit_alpha_deg=25"]
 LEVERS = {
     "reference": [],
+    # The convergence measure's tolerance against each quantity's change in the step's first
+    # iteration, as before it was taken against the change over the step (coupling/convergence.hpp).
+    "first_iteration_scale": ['coupling.tolerance_scale="first_iteration"'],
     "rigid_inertia": ['coupling.fuel_in_iterations="rigid_inertia"'],
     "kept_pairs": ["fuel.fuel_sph.neighbour_skin=0.1"],
     "rigid_inertia+kept_pairs": ['coupling.fuel_in_iterations="rigid_inertia"', "fuel.fuel_sph.neighbour_skin=0.1"],
+    "rigid_inertia+kept_pairs+first_iteration_scale": ['coupling.fuel_in_iterations="rigid_inertia"',
+                                                       "fuel.fuel_sph.neighbour_skin=0.1",
+                                                       'coupling.tolerance_scale="first_iteration"'],
+    # The same started 1e-6 of the start's pitch rate above and below the case's (0.01): after the
+    # slams runs part at round-off, and these show how far the envelope's statistics then scatter
+    # with nothing changed in the model, the floor under which no lever's effect can be seen.
+    "rigid_inertia+kept_pairs+start_1e-6_above": ['coupling.fuel_in_iterations="rigid_inertia"',
+                                                  "fuel.fuel_sph.neighbour_skin=0.1",
+                                                  "structure.initial_alpha_rate=0.01000001"],
+    "rigid_inertia+kept_pairs+start_1e-6_below": ['coupling.fuel_in_iterations="rigid_inertia"',
+                                                  "fuel.fuel_sph.neighbour_skin=0.1",
+                                                  "structure.initial_alpha_rate=0.00999999"],
     "rigid_inertia+kept_pairs+structure_predictor": ['coupling.fuel_in_iterations="rigid_inertia"',
                                                      "fuel.fuel_sph.neighbour_skin=0.1",
                                                      'coupling.predictor="structure"'],

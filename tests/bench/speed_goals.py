@@ -9,22 +9,25 @@
 4. at least 1.5e8 distinct SPH pairs per second per core on the standing-wave benchmark
    (sph_bench, BM_Rates on one thread; the gather and the kept pairs).
 
-Each setting is timed by `sloshwing check --trial-steps N` (the steps after the initialisation,
-from the case's small start, without outputs), one after the other, so that their ratios are
-measured on one machine at one time (the machine's own speed drifts by up to twice between hours:
-compare rows of one run, not runs). The settings: "the case as the issue found it" (the gather:
-[fuel.fuel_sph] neighbour_skin = 0), the yardstick of the title's "five times cheaper"; "shipped"
-(the case as it is, whose SPH keeps its pairs over substeps, neighbour_skin = 0.1); "levers" (SPH
-Courant 0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "+ rigid_inertia" ([coupling]
-fuel_in_iterations = "rigid_inertia": the fuel solver about twice per step); "+ structure
-predictor" ([coupling] predictor = "structure": the step's first guess is the structure's own
-answer to the loads extrapolated in time, so that the flow's second trial starts near the step's
-answer); "threads bound to the cores" (OMP_PROC_BIND=close OMP_PLACES=cores, for a run that has
-the machine to itself: two one-thread runs bound so would share the first core); "two runs at
-once": two one-thread runs of the best settings side by side, the machine's own two-core capacity
-on this work, against which the 2-thread speed-up is read (docs/speed.md: on a virtual machine the
-two cores' speed under sustained load can drift). The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the
-times are not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
+Each setting is timed by `sloshwing check --trial-steps N` (the steps after the initialisation, from
+the case's small start, without outputs), one after the other, so that their ratios are measured on
+one machine at one time (the machine's own speed drifts by up to twice between hours: compare rows
+of one run, not runs). The settings: "the case as the issue found it" (the gather: [fuel.fuel_sph]
+neighbour_skin = 0, and the coupling's tolerance against each quantity's change in the step's first
+iteration, [coupling] tolerance_scale = "first_iteration"), the yardstick of the title's "five times
+cheaper"; "shipped" (the case as it is, whose SPH keeps its pairs over substeps, neighbour_skin =
+0.1, and measures the tolerance against each quantity's change over the step); "levers" (SPH Courant
+0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "+ rigid_inertia" ([coupling]
+fuel_in_iterations = "rigid_inertia": the fuel solver about twice per step); "+ structure predictor"
+([coupling] predictor = "structure": the step's first guess is the structure's own answer to the
+loads extrapolated in time, so that the flow's second trial starts near the step's answer), also
+with the tolerance against the first iteration's change; "threads bound to the cores"
+(OMP_PROC_BIND=close OMP_PLACES=cores, for a run that has the machine to itself: two one-thread runs
+bound so would share the first core); "two runs at once": two one-thread runs of the best settings
+side by side, the machine's own two-core capacity on this work, against which the 2-thread speed-up
+is read (docs/speed.md: on a virtual machine the two cores' speed under sustained load can drift).
+The last column gives the CPUs other processes kept busy meanwhile: on a busy machine the times are
+not fair ones (docs/tests-and-benchmarks.md, "Sharing the machine").
 
     /usr/bin/python3 tests/bench/speed_goals.py             # make bench runs it
     /usr/bin/python3 tests/bench/speed_goals.py --steps 10 --no-2cm
@@ -42,7 +45,10 @@ from sloshwing_runs import OtherLoad  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 SCENE = ["reference.mach=0.825", "structure.speed_index=0.95"]
-GATHER = ["fuel.fuel_sph.neighbour_skin=0"]
+# The coupling's tolerance as it then was: against each quantity's change in the step's first
+# iteration, not over the step (coupling/convergence.hpp).
+FIRST_ITERATION_SCALE = ['coupling.tolerance_scale="first_iteration"']
+GATHER = ["fuel.fuel_sph.neighbour_skin=0"] + FIRST_ITERATION_SCALE
 LEVERS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2"]
 RIGID = LEVERS + ['coupling.fuel_in_iterations="rigid_inertia"']
 PREDICTED = RIGID + ['coupling.predictor="structure"']
@@ -131,6 +137,8 @@ def main():
     runs = [Row("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps),
             Row("shipped (kept pairs), 2 threads", [], 2, a.steps), Row("levers, 2 threads", LEVERS, 2, a.steps),
             Row("levers, 1 thread", LEVERS, 1, a.steps), Row("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
+            Row(best_name + ", tolerance against the first iteration's change, 2 threads",
+                PREDICTED + FIRST_ITERATION_SCALE, 2, a.steps),
             Row(best_name + ", 2 threads", PREDICTED, 2, a.steps),
             Row(best_name + ", 2 threads" + bound, PREDICTED, 2, a.steps, BOUND),
             Row(best_name + ", 1 thread", PREDICTED, 1, a.steps), Row(beside, PREDICTED, 1, a.steps, copies=2)]

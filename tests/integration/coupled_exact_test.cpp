@@ -91,7 +91,7 @@ TEST(CoupledExact, AitkenNeedsFewerIterationsThanConstantRelaxation) {
   std::cout << "iterations over " << aitken.steps << " steps: Aitken " << aitken.total_iterations << ", constant (0.5) "
             << constant.total_iterations << "\n";
   EXPECT_LT(aitken.total_iterations, constant.total_iterations);
-  // Both reach the same converged solution (tolerance 1e-10 relative to the first change).
+  // Both reach the same converged solution (tolerance 1e-10 relative to the step's change).
   EXPECT_NEAR(aitken.y1_end, constant.y1_end, 1e-6 * y1_0);
 }
 

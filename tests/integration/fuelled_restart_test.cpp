@@ -76,8 +76,8 @@ TEST(FuelledRestart, ARunOfTheFuelEstimatedBetweenPassesGoesOnWithEveryPass) {
   const auto b = read_h5_doubles(resumed / "history.h5", "/history/motion");
   ASSERT_EQ(b.size(), 21u * 9);
   for (std::size_t k = 0; k < 11 * 9; ++k) ASSERT_EQ(a[k], b[k]) << "motion value " << k << ", before the restart";
-  // After it the two converge the same steps to the coupling's tolerance (1e-3 of each step's
-  // first change): the pitch within a hundredth of its largest value.
+  // After it the two converge the same steps to the coupling's tolerance (1e-3 of each
+  // quantity's change over the step): the pitch within a hundredth of its largest value.
   const auto pitch_whole = read_h5_column(whole / "history.h5", "/history/motion", "theta");
   const auto pitch_resumed = read_h5_column(resumed / "history.h5", "/history/motion", "theta");
   double peak = 0, apart = 0;

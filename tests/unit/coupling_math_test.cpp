@@ -201,36 +201,84 @@ TEST(Relaxation, ConstantRelaxationConvergesAtItsContractionRate) {
 }
 
 TEST(Convergence, ResidualRelativeToFirstChange) {
+  // From a first guess at the committed motion (the paper's start), the scale is the first change.
+  for (const auto scale : {sloshwing::ToleranceScale::step, sloshwing::ToleranceScale::first_iteration}) {
+    sloshwing::ConvergenceMeasure c(1e-3, 1e-12, scale);
+    Motion a, b;
+    c.restart(a);
+    b.y = 1.0;
+    c.record(a, b, {});
+    EXPECT_FALSE(c.converged());
+    EXPECT_NEAR(c.residual(), 1.0, 1e-15);
+    Motion d = b;
+    d.y += 1e-4;  // a change 1e-4 of the first
+    c.record(b, d, {});
+    EXPECT_NEAR(c.residual(), 1e-4, 1e-12);
+    EXPECT_TRUE(c.converged());
+  }
+}
+
+TEST(Convergence, APredictorDoesNotTightenTheStepScale) {
+  // The step moves y by 1; the predictor guesses 0.99, so the first iteration changes y by 0.01.
+  // A later change of 5e-5 is 5e-5 of the step's change (converged at 1e-3) but 5e-3 of the first
+  // iteration's change (not converged by that scale).
+  Motion committed, guess, first, second;
+  guess.y = 0.99;
+  first.y = 1.0;
+  second.y = 1.0 + 5e-5;
+  sloshwing::ConvergenceMeasure by_step(1e-3, 1e-12, sloshwing::ToleranceScale::step);
+  sloshwing::ConvergenceMeasure by_first(1e-3, 1e-12, sloshwing::ToleranceScale::first_iteration);
+  for (auto* c : {&by_step, &by_first}) {
+    c->restart(committed);
+    c->record(guess, first, {});
+    c->record(first, second, {});
+  }
+  EXPECT_NEAR(by_step.residual(), 5e-5, 1e-9);
+  EXPECT_TRUE(by_step.converged());
+  EXPECT_NEAR(by_first.residual(), 5e-3, 1e-7);
+  EXPECT_FALSE(by_first.converged());
+}
+
+TEST(Convergence, AnEstimatedModelIsScaledByItsFirstOwnAnswer) {
+  // A load model estimated in the first iteration (its estimate moved 0.001 from the committed
+  // value) and answering itself in the second (0.1 from it): the estimate's change stands in for
+  // the scale until the model's own answer sets it, and a third iteration's change of 5e-5 is
+  // then 5e-4 of the scale.
   sloshwing::ConvergenceMeasure c(1e-3, 1e-12);
-  c.restart();
-  Motion a, b;
-  b.y = 1.0;
-  c.record(a, b, {});
-  EXPECT_FALSE(c.converged());
-  EXPECT_NEAR(c.residual(), 1.0, 1e-15);
-  Motion d = b;
-  d.y += 1e-4;  // a change 1e-4 of the first
-  c.record(b, d, {});
-  EXPECT_NEAR(c.residual(), 1e-4, 1e-12);
+  Motion m;
+  c.restart(m);
+  c.record(m, m, {{{0.001}, {0.001}, false}});
+  c.record(m, m, {{{0.099}, {0.1}, true}});
+  EXPECT_NEAR(c.residual(), 0.99, 1e-12);
+  c.record(m, m, {{{5e-5}, {0.10005}, true}});
+  EXPECT_NEAR(c.residual(), 5e-4, 1e-9);
   EXPECT_TRUE(c.converged());
+  // By the first iteration's change the same record is 0.05 of its scale.
+  sloshwing::ConvergenceMeasure f(1e-3, 1e-12, sloshwing::ToleranceScale::first_iteration);
+  f.restart(m);
+  f.record(m, m, {{{0.001}, {0.001}, false}});
+  f.record(m, m, {{{0.099}, {0.1}, true}});
+  f.record(m, m, {{{5e-5}, {0.10005}, true}});
+  EXPECT_NEAR(f.residual(), 0.05, 1e-9);
+  EXPECT_FALSE(f.converged());
 }
 
 TEST(Convergence, AbsoluteFloorForQuantitiesThatDoNotMove) {
   // A step in which nothing moves converges at once instead of dividing 0 by 0.
   sloshwing::ConvergenceMeasure c(1e-3, 1e-12);
-  c.restart();
   Motion a;
-  c.record(a, a, {{0.0}});
+  c.restart(a);
+  c.record(a, a, {{{0.0}, {0.0}, true}});
   EXPECT_TRUE(c.converged());
   EXPECT_TRUE(std::isfinite(c.residual()));
 }
 
 TEST(Convergence, ModelQuantitiesCount) {
   sloshwing::ConvergenceMeasure c(1e-3, 1e-12);
-  c.restart();
   Motion a;
-  c.record(a, a, {{1.0}});
-  c.record(a, a, {{0.5}});
+  c.restart(a);
+  c.record(a, a, {{{1.0}, {1.0}, true}});
+  c.record(a, a, {{{0.5}, {1.5}, true}});
   EXPECT_FALSE(c.converged());
   EXPECT_FALSE(c.worst_group().empty());
 }

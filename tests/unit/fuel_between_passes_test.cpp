@@ -97,6 +97,60 @@ TEST(FuelBetweenPasses, BeforeTheFirstPassTheLastTwoStepsAreExtrapolated) {
   expect_loads_near(estimate.loads(Motion::from_array(m)), Loads{3, 6, 11}, 1e-9);
 }
 
+// Motions along a line in time, so that any extrapolation of them is exact.
+Motion motion_at(double n) { return motion(0.01 * n, 0.002 * n, 0.1, 0.2); }
+
+TEST(FuelBetweenPasses, ALoadQuadraticInTimeIsExtrapolatedQuadratically) {
+  // Committed loads n^2 at steps n = 1..6: once scored, the quadratic extrapolation misses by
+  // nothing and the linear one by 2 a step, so the estimate at the next step's extrapolated motion
+  // is 49 exactly.
+  FuelBetweenPasses estimate(kFuel, kGravity);
+  for (int n = 1; n <= 6; ++n) {
+    const double f = n * n;
+    estimate.start_step(motion_at(n), Loads{f, 2 * f, -f});
+    EXPECT_EQ(estimate.extrapolates_quadratically(), n >= 4) << "step " << n;
+  }
+  expect_loads_near(estimate.loads(motion_at(7)), Loads{49, 98, -49}, 1e-9);
+}
+
+TEST(FuelBetweenPasses, AJitteringLoadIsExtrapolatedLinearly) {
+  // Committed loads alternating in sign: the linear extrapolation misses by 4 a step, the
+  // quadratic one by 8, so the estimate stays linear: 2 F_n - F_n-1 = -3 after F_6 = 1.
+  FuelBetweenPasses estimate(kFuel, kGravity);
+  for (int n = 1; n <= 6; ++n) {
+    const double f = n % 2 == 0 ? 1.0 : -1.0;
+    estimate.start_step(motion_at(n), Loads{f, f, f});
+    EXPECT_FALSE(estimate.extrapolates_quadratically()) << "step " << n;
+  }
+  expect_loads_near(estimate.loads(motion_at(7)), Loads{3, 3, 3}, 1e-9);
+}
+
+TEST(FuelBetweenPasses, AStateFromBeforeTheQuadraticExtrapolationRestoresTheFitAndTheLastStep) {
+  // The older layout: steps seen, a pass made, the last committed motion, the last pass's end
+  // motion, the last committed load, then the fit's two 3 x 3 sums.
+  FuelBetweenPasses estimate(kFuel, kGravity);
+  estimate.start_step(motion(0.01, 0.0, 0.1, 0.2), Loads{1, 2, 3});
+  estimate.passed(motion(0.01, 0.02, 1.0, -2.0), Loads{4, 5, 6});
+  estimate.passed(motion(0.012, 0.021, 1.2, -2.5), Loads{4.5, 5.2, 6.1});
+  const auto now = estimate.state();
+  std::vector<double> old{2, 1};
+  const std::size_t motion_at_0 = 2, pass_end_at = 2 + 2 * Motion::size, loads_at = 2 + 3 * Motion::size;
+  old.insert(old.end(), now.begin() + long(motion_at_0), now.begin() + long(motion_at_0 + Motion::size));
+  old.insert(old.end(), now.begin() + long(pass_end_at), now.begin() + long(pass_end_at + Motion::size));
+  old.insert(old.end(), now.begin() + long(loads_at), now.begin() + long(loads_at + 3));
+  old.insert(old.end(), now.end() - 18, now.end());
+  ASSERT_EQ(old.size(), FuelBetweenPasses::kStateSizeLinear);
+  FuelBetweenPasses restored(kFuel, kGravity);
+  ASSERT_TRUE(restored.set_state(old));
+  for (auto* e : {&estimate, &restored}) e->start_step(motion(0.02, 0.01, 0.3, 0.1), Loads{2, 3, 4});
+  ASSERT_TRUE(restored.estimates_before_pass());
+  const Motion probe = motion(0.03, 0.02, 0.5, 0.5);
+  const Loads a = estimate.loads(probe), b = restored.loads(probe);
+  EXPECT_EQ(a.fx, b.fx);
+  EXPECT_EQ(a.fy, b.fy);
+  EXPECT_EQ(a.mz, b.mz);
+}
+
 TEST(FuelBetweenPasses, ItsStateRoundTripsAndAMalformedOneIsRefused) {
   FuelBetweenPasses estimate(kFuel, kGravity), copy(kFuel, kGravity);
   estimate.start_step(motion(0.01, 0.0, 0.1, 0.2), Loads{1, 2, 3});
@@ -114,7 +168,7 @@ TEST(FuelBetweenPasses, ItsStateRoundTripsAndAMalformedOneIsRefused) {
   EXPECT_EQ(a.mz, b.mz);
   EXPECT_FALSE(copy.set_state(std::vector<double>(state.begin(), state.end() - 1)));
   auto bad = state;
-  bad[0] = 3;  // more committed steps seen than it keeps
+  bad[0] = 4;  // more committed steps seen than it keeps
   EXPECT_FALSE(copy.set_state(bad));
   bad = state;
   bad[7] = NAN;

@@ -91,6 +91,9 @@ CouplingSettings read_coupling(const Params* table) {
   s.measure =
       choice(p, "measure", {{"paper", ConvergenceMeasureKind::paper}, {"interface", ConvergenceMeasureKind::interface}},
              s.measure);
+  s.tolerance_scale =
+      choice(p, "tolerance_scale",
+             {{"step", ToleranceScale::step}, {"first_iteration", ToleranceScale::first_iteration}}, s.tolerance_scale);
   s.fuel_in_iterations = choice(p, "fuel_in_iterations",
                                 {{"full", FuelInIterations::full}, {"rigid_inertia", FuelInIterations::rigid_inertia}},
                                 s.fuel_in_iterations);

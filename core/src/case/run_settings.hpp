@@ -41,6 +41,10 @@ enum class Predictor { constant, linear, quadratic, structure };
 // (the paper's measure: the SPH densities), or its loads (the interface alone, which is what the
 // structure sees; a model's internal state may still be moving where its loads have settled).
 enum class ConvergenceMeasureKind { paper, interface };
+// What the tolerance is a fraction of (coupling/convergence.hpp): each quantity's change over the
+// step (from the committed state to the first iteration's answer), or its change in the step's
+// first iteration (from the first guess), which a good predictor makes small.
+enum class ToleranceScale { step, first_iteration };
 // What a fuel's load is in the coupling iterations after a step's first (coupling/fuel_between_passes.hpp):
 // its solver's pass every time, or held from its last pass and moved by the rigid fuel's change,
 // with a pass again to confirm once the iterations converge.
@@ -48,7 +52,8 @@ enum class FuelInIterations { full, rigid_inertia };
 
 struct CouplingSettings {
   std::int64_t max_iterations = 50;
-  double tolerance = 1e-3;            // change relative to the first change of the step (the paper's 1e-3)
+  double tolerance = 1e-3;  // change relative to the quantity's change over the step (the paper's 1e-3)
+  ToleranceScale tolerance_scale = ToleranceScale::step;
   double absolute_tolerance = 1e-12;  // a change below this counts as converged (no-motion steps)
   RelaxationKind relaxation = RelaxationKind::aitken;
   double relaxation_factor = 0.5;  // the constant factor, or Aitken's first factor in a step

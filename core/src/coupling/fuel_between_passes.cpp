@@ -22,18 +22,43 @@ void FuelBetweenPasses::start_step(const Motion& committed, const Loads& committ
   // The step's load is that of its last pass, made at the last guess of the end motion, which the
   // committed motion differs from by up to the coupling tolerance: the pair extrapolated is that
   // guess and its load.
-  committed_motion_[1] = committed_motion_[0];
-  committed_loads_[1] = committed_loads_[0];
-  committed_motion_[0] = passes_this_step_ > 0 ? pass_end_ : committed;
+  const Motion newest = passes_this_step_ > 0 ? pass_end_ : committed;
+  if (committed_seen_ >= 3) {
+    const auto f = components(committed_loads), f0 = components(committed_loads_[0]),
+               f1 = components(committed_loads_[1]), f2 = components(committed_loads_[2]);
+    double linear = 0, quadratic = 0;
+    for (int c = 0; c < 3; ++c) {
+      linear += std::pow(f[c] - (2 * f0[c] - f1[c]), 2);
+      quadratic += std::pow(f[c] - (3 * f0[c] - 3 * f1[c] + f2[c]), 2);
+    }
+    if (std::isfinite(linear) && std::isfinite(quadratic)) {
+      linear_miss_ = kForget * linear_miss_ + linear;
+      quadratic_miss_ = kForget * quadratic_miss_ + quadratic;
+    }
+  }
+  for (int k = 2; k > 0; --k) {
+    committed_motion_[k] = committed_motion_[k - 1];
+    committed_loads_[k] = committed_loads_[k - 1];
+  }
+  committed_motion_[0] = newest;
   committed_loads_[0] = committed_loads;
   passes_this_step_ = 0;
-  committed_seen_ = std::min(committed_seen_ + 1, 2);
+  // Scored on at least one step before it is used.
+  quadratic_ = committed_seen_ >= 3 && quadratic_miss_ < linear_miss_;
+  committed_seen_ = std::min(committed_seen_ + 1, 3);
   if (!estimates_before_pass()) return;
-  const auto m0 = committed_motion_[0].as_array(), m1 = committed_motion_[1].as_array();
+  // Weights of the committed steps, the newest first.
+  const std::array<double, 3> w = quadratic_ ? std::array<double, 3>{3, -3, 1} : std::array<double, 3>{2, -1, 0};
   std::array<double, Motion::size> m{};
-  for (int i = 0; i < Motion::size; ++i) m[i] = 2 * m0[i] - m1[i];
-  const auto f0 = components(committed_loads_[0]), f1 = components(committed_loads_[1]);
-  pass_loads_ = {2 * f0[0] - f1[0], 2 * f0[1] - f1[1], 2 * f0[2] - f1[2]};
+  std::array<double, 3> f{};
+  for (int k = 0; k < 3; ++k) {
+    if (w[k] == 0) continue;
+    const auto mk = committed_motion_[k].as_array();
+    const auto fk = components(committed_loads_[k]);
+    for (int i = 0; i < Motion::size; ++i) m[i] += w[k] * mk[i];
+    for (int c = 0; c < 3; ++c) f[c] += w[k] * fk[c];
+  }
+  pass_loads_ = {f[0], f[1], f[2]};
   pass_rigid_ = rigid_fuel_loads(fuel_, Motion::from_array(m), gravity_);
 }
 
@@ -97,32 +122,44 @@ Loads FuelBetweenPasses::loads(const Motion& end) const {
 
 std::vector<double> FuelBetweenPasses::state() const {
   std::vector<double> v{double(committed_seen_), double(passes_this_step_ > 0 ? 1 : 0)};
-  for (const Motion& m : {committed_motion_[0], pass_end_}) {
+  for (const Motion& m : {committed_motion_[0], committed_motion_[1], pass_end_}) {
     const auto a = m.as_array();
     v.insert(v.end(), a.begin(), a.end());
   }
-  const auto f = components(committed_loads_[0]);
-  v.insert(v.end(), f.begin(), f.end());
+  for (const Loads& l : committed_loads_) {
+    const auto f = components(l);
+    v.insert(v.end(), f.begin(), f.end());
+  }
+  v.push_back(linear_miss_);
+  v.push_back(quadratic_miss_);
   for (const auto& row : fitted_cross_) v.insert(v.end(), row.begin(), row.end());
   for (const auto& row : fitted_square_) v.insert(v.end(), row.begin(), row.end());
   return v;
 }
 
 bool FuelBetweenPasses::set_state(const std::vector<double>& v) {
-  if (v.size() != kStateSize || !(v[0] == 0 || v[0] == 1 || v[0] == 2) || !(v[1] == 0 || v[1] == 1)) return false;
+  const bool linear_only = v.size() == kStateSizeLinear;
+  if (!(linear_only || v.size() == kStateSize)) return false;
+  const double seen_max = linear_only ? 2 : 3;
+  if (!(v[0] >= 0 && v[0] <= seen_max && v[0] == std::floor(v[0])) || !(v[1] == 0 || v[1] == 1)) return false;
   for (double x : v)
     if (!std::isfinite(x)) return false;
-  committed_seen_ = static_cast<int>(v[0]);
+  // A state from before the quadratic extrapolation kept one committed step: it restores that one.
+  committed_seen_ = linear_only ? std::min(static_cast<int>(v[0]), 1) : static_cast<int>(v[0]);
   passes_this_step_ = static_cast<int>(v[1]);
   std::size_t at = 2;
-  for (Motion* m : {&committed_motion_[0], &pass_end_}) {
+  std::vector<Motion*> motions{&committed_motion_[0]};
+  if (!linear_only) motions.push_back(&committed_motion_[1]);
+  motions.push_back(&pass_end_);
+  for (Motion* m : motions) {
     std::array<double, Motion::size> a{};
     std::copy(v.begin() + long(at), v.begin() + long(at + Motion::size), a.begin());
     *m = Motion::from_array(a);
     at += Motion::size;
   }
-  committed_loads_[0] = {v[at], v[at + 1], v[at + 2]};
-  at += 3;
+  for (int k = 0; k < (linear_only ? 1 : 3); ++k, at += 3) committed_loads_[k] = {v[at], v[at + 1], v[at + 2]};
+  linear_miss_ = linear_only ? 0 : v[at++];
+  quadratic_miss_ = linear_only ? 0 : v[at++];
   for (auto& row : fitted_cross_)
     for (auto& x : row) x = v[at++];
   for (auto& row : fitted_square_)

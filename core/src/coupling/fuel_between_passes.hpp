@@ -17,10 +17,16 @@
 // again once the iterations converge on the estimate and accepts the step only when the pass
 // confirms it.
 //
-// Before a step's first pass, the estimate starts from the loads and motion of the two steps
-// committed last, extrapolated linearly in time to the step's end (F_pass and m_pass above are
-// then 2 F_n - F_n-1 and 2 m_n - m_n-1): the iterations converge on that first, so that the
-// step's first pass is made at a motion close to the step's answer, and often confirms it.
+// Before a step's first pass, the estimate starts from the loads and motion of the steps committed
+// last, extrapolated in time to the step's end: linearly through the last two (F_pass and m_pass
+// above are then 2 F_n - F_n-1 and 2 m_n - m_n-1) or quadratically through the last three
+// (3 F_n - 3 F_n-1 + F_n-2), whichever has missed the committed loads less over the last steps
+// (both are scored at every step, with the fit's forgetting factor). The iterations converge on
+// that first, so that the step's first pass is made at a motion close to the step's answer, and
+// sometimes confirms it. Measured on the 40 % tank at dx 4 cm (2026-12-24): while the fuel sloshes
+// smoothly the linear extrapolation misses the next step's load by 15-17 % of the step's change and
+// the quadratic one by 2-3 %; after the slams the loads jitter from step to step and the linear one
+// (34-87 %) is the better, the quadratic one missing by up to 150 %.
 #include <sloshwing/mass.hpp>
 #include <sloshwing/motion.hpp>
 
@@ -39,6 +45,14 @@ class FuelBetweenPasses {
   void start_step(const Motion& committed, const Loads& committed_loads);
   // Whether an estimate is known before the step's first pass (two committed steps seen).
   bool estimates_before_pass() const { return committed_seen_ >= 2; }
+  // Whether that estimate is the quadratic extrapolation (three committed steps seen, and it has
+  // missed less than the linear one).
+  bool extrapolates_quadratically() const { return quadratic_; }
+  // Whether a pair of passes has fitted the response yet. Before, the estimate would be the rigid
+  // fuel's own response, about four times the 40 % tank's, and the first step's iterations on it
+  // took 12 passes where passing in every iteration takes about 4: so the scheduler passes in
+  // every iteration until then.
+  bool response_fitted() const { return fitted_square_[0][0] + fitted_square_[1][1] + fitted_square_[2][2] > 0; }
   // A pass of the fuel solver over the step ending at `end` gave `loads`; a second pass in the
   // same step also teaches the fitted response.
   void passed(const Motion& end, const Loads& loads);
@@ -47,9 +61,12 @@ class FuelBetweenPasses {
   // The fitted response to a change of the rigid load.
   std::array<double, 3> response_to(const std::array<double, 3>& rigid_change) const;
 
-  // Everything the estimate carries from step to step (the fit and the last committed step), for
-  // restart files: kStateSize numbers. set_state() restores it (false when the vector does not fit).
-  static constexpr std::size_t kStateSize = 2 + 2 * Motion::size + 3 + 18;
+  // Everything the estimate carries from step to step (the fit, the extrapolations' scores and the
+  // last committed steps), for restart files: kStateSize numbers. set_state() restores it (false
+  // when the vector does not fit); a state of kStateSizeLinear numbers, from before the quadratic
+  // extrapolation, restores the fit and the last step, and the extrapolation starts linear.
+  static constexpr std::size_t kStateSize = 2 + 3 * Motion::size + 3 * 3 + 2 + 18;
+  static constexpr std::size_t kStateSizeLinear = 2 + 2 * Motion::size + 3 + 18;
   std::vector<double> state() const;
   bool set_state(const std::vector<double>& v);
 
@@ -59,10 +76,13 @@ class FuelBetweenPasses {
   Loads pass_loads_, pass_rigid_;
   Motion pass_end_;
   int passes_this_step_ = 0;
-  // The last two committed steps' end motion and load, the newest first.
-  Motion committed_motion_[2];
-  Loads committed_loads_[2];
+  // The last three committed steps' end motion and load, the newest first.
+  Motion committed_motion_[3];
+  Loads committed_loads_[3];
   int committed_seen_ = 0;
+  // Each extrapolation's squared misses of the committed loads, summed with the forgetting factor.
+  double linear_miss_ = 0, quadratic_miss_ = 0;
+  bool quadratic_ = false;
   // Weighted sums over the pairs of passes, sum dF dR^T and sum dR dR^T, and the response B.
   std::array<std::array<double, 3>, 3> fitted_cross_{}, fitted_square_{};
   std::array<std::array<double, 3>, 3> response_{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};

@@ -72,7 +72,7 @@ Scheduler::Scheduler(std::shared_ptr<Structure> structure, std::string structure
       settings_(settings),
       log_(log),
       relaxation_(settings),
-      convergence_(settings.tolerance, settings.absolute_tolerance) {
+      convergence_(settings.tolerance, settings.absolute_tolerance, settings.tolerance_scale) {
   cost_.models.assign(models_.size(), 0.0);
   cost_.side_by_side = settings_.load_models_side_by_side && models_.size() > 1;
   std::vector<std::string> names;
@@ -137,10 +137,16 @@ void Scheduler::resume(const CommittedState& state) {
   // estimates no fuel (a run of "full" going on from one of "rigid_inertia") has no use for them:
   // they only shorten the iterations, and the committed state is whole without them.
   if (state.fuel_estimates.empty() || !has_estimates()) return;
+  // Each fuel's estimate has the same size: today's, or that of a file from before the quadratic
+  // extrapolation.
+  const auto estimated = std::size_t(
+      std::count_if(between_passes_.begin(), between_passes_.end(), [](const auto& b) { return b.has_value(); }));
+  const std::size_t n = state.fuel_estimates.size() == estimated * FuelBetweenPasses::kStateSizeLinear
+                            ? FuelBetweenPasses::kStateSizeLinear
+                            : FuelBetweenPasses::kStateSize;
   std::size_t at = 0;
   for (auto& b : between_passes_) {
     if (!b) continue;
-    const std::size_t n = FuelBetweenPasses::kStateSize;
     if (at + n > state.fuel_estimates.size() ||
         !b->set_state(
             std::vector<double>(state.fuel_estimates.begin() + long(at), state.fuel_estimates.begin() + long(at + n))))
@@ -224,7 +230,7 @@ StepReport Scheduler::step(double dt) {
   const bool iterate = !models_.empty() && !structure_->prescribed();
 
   relaxation_.restart();
-  convergence_.restart();
+  convergence_.restart(committed_.motion);
   // Without iterations the load models see the end-of-step motion at once: a prescribed structure
   // knows it without loads; a structure alone needs no guess.
   Motion guess = iterate                    ? predict(dt)
@@ -251,13 +257,13 @@ StepReport Scheduler::step(double dt) {
     const bool confirm = confirming;
     confirming = false;
     Loads total;
-    std::vector<std::vector<double>> quantity_changes;
+    std::vector<QuantityChange> quantity_changes;
     std::vector<Step> steps;
     std::vector<bool> passes(models_.size());
     bool all_passed = true;
     for (std::size_t i = 0; i < models_.size(); ++i) {
-      passes[i] =
-          every_pass || confirm || !between_passes_[i] || (k == 1 && !between_passes_[i]->estimates_before_pass());
+      passes[i] = every_pass || confirm || !between_passes_[i] || !between_passes_[i]->response_fitted() ||
+                  (k == 1 && !between_passes_[i]->estimates_before_pass());
       all_passed = all_passed && passes[i];
       steps.push_back(Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
     }
@@ -276,7 +282,8 @@ StepReport Scheduler::step(double dt) {
                                                 describe(loads[i]) + ")");
       total += loads[i];
       auto q = measured_quantities(i, loads[i]);
-      quantity_changes.push_back(difference(q, previous_quantities[i], m.who()));
+      quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
+                                  difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
       previous_quantities[i] = std::move(q);
     }
     if (fuel_passed) ++report.fuel_passes;
@@ -313,7 +320,7 @@ StepReport Scheduler::step(double dt) {
         guess = first_guess;
         // The step's secants are of the estimated problem, which misled the iterations: dropped.
         relaxation_.discard_step();
-        convergence_.restart();
+        convergence_.restart(committed_.motion);
         previous_quantities = committed_.model_quantities;
         continue;
       }
