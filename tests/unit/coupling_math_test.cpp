@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace {
 
@@ -281,6 +282,8 @@ TEST(Convergence, ModelQuantitiesCount) {
   c.record(a, a, {{{0.5}, {1.5}, true}});
   EXPECT_FALSE(c.converged());
   EXPECT_FALSE(c.worst_group().empty());
+  // A step's iterations measure the same groups throughout.
+  EXPECT_THROW(c.record(a, a, {{{0.5}, {1.5}, true}, {{0.1}, {0.1}, true}}), std::logic_error);
 }
 
 }  // namespace

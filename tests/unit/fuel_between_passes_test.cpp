@@ -115,7 +115,7 @@ TEST(FuelBetweenPasses, ALoadQuadraticInTimeIsExtrapolatedQuadratically) {
 
 TEST(FuelBetweenPasses, AJitteringLoadIsExtrapolatedLinearly) {
   // Committed loads alternating in sign: the linear extrapolation misses by 4 a step, the
-  // quadratic one by 8, so the estimate stays linear: 2 F_n - F_n-1 = -3 after F_6 = 1.
+  // quadratic one by 8, so the estimate stays linear: 2 F_n - F_n-1 = 3 after F_6 = 1.
   FuelBetweenPasses estimate(kFuel, kGravity);
   for (int n = 1; n <= 6; ++n) {
     const double f = n % 2 == 0 ? 1.0 : -1.0;
@@ -142,30 +142,48 @@ TEST(FuelBetweenPasses, AStateFromBeforeTheQuadraticExtrapolationRestoresTheFitA
   ASSERT_EQ(old.size(), FuelBetweenPasses::kStateSizeLinear);
   FuelBetweenPasses restored(kFuel, kGravity);
   ASSERT_TRUE(restored.set_state(old));
-  for (auto* e : {&estimate, &restored}) e->start_step(motion(0.02, 0.01, 0.3, 0.1), Loads{2, 3, 4});
-  ASSERT_TRUE(restored.estimates_before_pass());
-  const Motion probe = motion(0.03, 0.02, 0.5, 0.5);
-  const Loads a = estimate.loads(probe), b = restored.loads(probe);
-  EXPECT_EQ(a.fx, b.fx);
-  EXPECT_EQ(a.fy, b.fy);
-  EXPECT_EQ(a.mz, b.mz);
+  // The older layout held one committed step, whatever its count says: three steps on, with the
+  // scores of the extrapolations made from the restored steps only, both agree in everything.
+  for (int n = 0; n < 3; ++n) {
+    const double f = 2.0 + n * n;
+    for (auto* e : {&estimate, &restored}) e->start_step(motion(0.02 + 0.01 * n, 0.01, 0.3, 0.1), Loads{f, 3, 4});
+    ASSERT_TRUE(restored.estimates_before_pass());
+    EXPECT_EQ(restored.state(), estimate.state()) << "step " << n;
+    const Motion probe = motion(0.03 + 0.01 * n, 0.02, 0.5, 0.5);
+    const Loads a = estimate.loads(probe), b = restored.loads(probe);
+    EXPECT_EQ(a.fx, b.fx);
+    EXPECT_EQ(a.fy, b.fy);
+    EXPECT_EQ(a.mz, b.mz);
+  }
+}
+
+// One committed step with two passes, its loads growing with n so that the extrapolations' scores
+// and the three committed loads all differ.
+void step_with_two_passes(FuelBetweenPasses& e, int n) {
+  const double f = 1.0 + 0.5 * n * n + 0.1 * n * n * n;
+  e.start_step(motion(0.01 * n, 0.0, 0.1, 0.2), Loads{f, 2 * f, 3 - f});
+  e.passed(motion(0.01 * n, 0.02, 1.0 + 0.1 * n, -2.0), Loads{4 + f, 5, 6 * f});
+  e.passed(motion(0.012 * n, 0.021, 1.2, -2.5 + 0.2 * n), Loads{4.5 + f, 5.2 - f, 6.1});
 }
 
 TEST(FuelBetweenPasses, ItsStateRoundTripsAndAMalformedOneIsRefused) {
   FuelBetweenPasses estimate(kFuel, kGravity), copy(kFuel, kGravity);
-  estimate.start_step(motion(0.01, 0.0, 0.1, 0.2), Loads{1, 2, 3});
-  estimate.passed(motion(0.01, 0.02, 1.0, -2.0), Loads{4, 5, 6});
-  estimate.passed(motion(0.012, 0.021, 1.2, -2.5), Loads{4.5, 5.2, 6.1});
+  for (int n = 1; n <= 5; ++n) step_with_two_passes(estimate, n);
   const auto state = estimate.state();
   ASSERT_EQ(state.size(), FuelBetweenPasses::kStateSize);
   ASSERT_TRUE(copy.set_state(state));
   EXPECT_EQ(copy.state(), state);
-  for (auto* e : {&estimate, &copy}) e->start_step(motion(0.02, 0.01, 0.3, 0.1), Loads{2, 3, 4});
-  const Motion probe = motion(0.03, 0.02, 0.5, 0.5);
-  const Loads a = estimate.loads(probe), b = copy.loads(probe);
-  EXPECT_EQ(a.fx, b.fx);
-  EXPECT_EQ(a.fy, b.fy);
-  EXPECT_EQ(a.mz, b.mz);
+  // Steps on from the copy are those from the original, bit for bit.
+  for (int n = 6; n <= 8; ++n) {
+    for (auto* e : {&estimate, &copy}) step_with_two_passes(*e, n);
+    EXPECT_EQ(copy.state(), estimate.state()) << "step " << n;
+    EXPECT_EQ(copy.extrapolates_quadratically(), estimate.extrapolates_quadratically());
+    const Motion probe = motion(0.03, 0.02, 0.5, 0.5);
+    const Loads a = estimate.loads(probe), b = copy.loads(probe);
+    EXPECT_EQ(a.fx, b.fx);
+    EXPECT_EQ(a.fy, b.fy);
+    EXPECT_EQ(a.mz, b.mz);
+  }
   EXPECT_FALSE(copy.set_state(std::vector<double>(state.begin(), state.end() - 1)));
   auto bad = state;
   bad[0] = 4;  // more committed steps seen than it keeps

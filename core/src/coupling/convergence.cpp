@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace sloshwing {
 namespace {
@@ -45,7 +46,11 @@ void ConvergenceMeasure::record(const Motion& g, const Motion& r, const std::vec
     scale_ = steps;
     scale_final_ = final;
   } else {
-    for (std::size_t i = 0; i < scale_.size() && i < steps.size(); ++i)
+    if (steps.size() != scale_.size())
+      throw std::logic_error("ConvergenceMeasure::record: " + std::to_string(quantities.size()) +
+                             " load models' quantities in an iteration after a first with " +
+                             std::to_string(scale_.size() - converged_motion_groups));
+    for (std::size_t i = 0; i < scale_.size(); ++i)
       if (!scale_final_[i] && final[i]) {
         scale_[i] = steps[i];
         scale_final_[i] = true;
