@@ -47,17 +47,18 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pyenv  # noqa: E402
 import history_file  # noqa: E402
 
+# matplotlib too, for fuelled_study_plots: if anything is missing the script re-runs itself under
+# Debian's Python here, once, before it has started any run.
 pyenv.require("h5py", "numpy", "matplotlib")
 
-import h5py  # noqa: E402
-import matplotlib  # noqa: E402
-import numpy as np  # noqa: E402
+from fuelled_study_plots import plot_beating, plot_boundaries, plot_growth, plot_lco_amplitude, plot_phase  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
 
 # Responses that left the small amplitudes: growth to the end of the record, or a stop before it.
 UNBOUNDED = ("growing", "stopped")
@@ -109,6 +110,9 @@ SIZES = {
 # The paper's phase plots (Fig. 20) and time histories (Fig. 21): M 0.825, these speed indices.
 PHASE_MACH = 0.825
 PHASE_SPEEDS = [0.8, 0.95, 1.1]
+
+# The boundary searches' folders under OUT/boundaries, in the order of the tables.
+SEARCHES = ["frozen", "internal_40", "internal_67", "external_30", "pendulum_40", "internal_40_dx2"]
 
 
 # ---- running ------------------------------------------------------------------------------------
@@ -284,15 +288,6 @@ def search_seconds(out, label, mach):
     return sum(run_seconds(d) for d in glob.glob(os.path.join(out, "boundaries", label, "mach_%g" % mach, "speed_*")))
 
 
-def history(path):
-    """Time, pitch angle and rate (the motion's theta and omega) and reference period of a run."""
-    with h5py.File(path, "r") as f:
-        t = history_file.series(f, "t")
-        theta, omega = history_file.series(f, "theta"), history_file.series(f, "omega")
-        period = float(f.attrs.get("reference_period", float("nan")))
-    return t, theta, omega, period
-
-
 def phase_run(out, name, speed):
     """The history of `name` at M 0.825 and `speed`: from the boundary search if it ran there, else
     from the phase sweep."""
@@ -310,6 +305,19 @@ def phase_run(out, name, speed):
         if abs(float(value) - speed) < 1e-9 and done:
             return os.path.join(p, "history.h5")
     return None
+
+
+def beating_run(out):
+    """The external tank's run to show its beating: the first that beats, else the first with an
+    envelope period, else the first that ran to a verdict; as (runs.csv row, history path), or
+    (None, None) when there is none."""
+    rows = [r for r in run_rows(out, "external_30") if r["response"] in ("limit-cycle", "neutral") + UNBOUNDED]
+    beating = [r for r in rows if r["shape"] == "beating"] or [r for r in rows if r["envelope_period"]]
+    chosen = (beating or rows or [None])[0]
+    if not chosen:
+        return None, None
+    return chosen, os.path.join(out, "boundaries", "external_30", "mach_%g" % float(chosen["mach"]),
+                                "speed_%s" % chosen["speed_index"], "history.h5")
 
 
 def analyze(exe, history_path, lyapunov=False):
@@ -344,7 +352,7 @@ def boundary_table(out, size):
     lines = ["| configuration | Mach | onset V_f | end of LCO band | crossing | highest bounded run: V_f (growth /s) | "
              "lowest growing run: V_f (growth /s) | runs | wall time of the search |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for label in ["frozen", "internal_40", "internal_67", "external_30", "pendulum_40", "internal_40_dx2"]:
+    for label in SEARCHES:
         for r in boundary_rows(out, label):
             mach = float(r["mach"])
             minutes = search_seconds(out, label, mach) / 60
@@ -385,121 +393,6 @@ def trade_table(out, size):
             name, fmt(r["speed_index"]), difference, fmt(r["band_end"]), fmt(max(amplitudes)) if amplitudes else "-",
             fmt(search_seconds(out, label, PHASE_MACH) / 60)))
     return lines
-
-
-def label_axes(ax, xlabel, ylabel, title):
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    ax.set_title(title)
-
-
-def plot_boundaries(out, figures, size):
-    """Onset against Mach for each tank, the band of limit cycles above it as a bar, and an arrow
-    at the top of the interval where no run in it grew (the boundary lies higher)."""
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    styles = {"frozen": ("k", "s", "frozen fuel (= unfuelled, fixed totals)"), "internal_40": ("C0", "o", "internal 40 %"),
-              "internal_67": ("C1", "^", "internal 67 %"), "external_30": ("C2", "v", "external 30 %")}
-    top = SIZES[size]["speeds"][1]
-    for k, (label, (color, marker, name)) in enumerate(styles.items()):
-        rows = sorted(boundary_rows(out, label), key=lambda r: float(r["mach"]))
-        found = [r for r in rows if r["found"] == "1"]
-        shift = 0.002 * (k - 1.5)  # side by side where the markers would overlap
-        if found:
-            ax.plot([float(r["mach"]) + shift for r in found], [float(r["speed_index"]) for r in found],
-                    marker=marker, color=color, label=name + ": onset")
-        for r in found:
-            end = float(r["band_end"]) if r["band_end"] else top
-            if end > float(r["speed_index"]):
-                ax.plot([float(r["mach"]) + shift] * 2, [float(r["speed_index"]), end], color=color, lw=6,
-                        alpha=0.3, solid_capstyle="butt", label=name + ": limit cycles")
-        for r in rows:
-            if r["found"] != "1" and "no crossing" in r["problem"]:
-                ax.annotate("", xy=(float(r["mach"]) + shift, top + 0.08), xytext=(float(r["mach"]) + shift, top),
-                            arrowprops=dict(arrowstyle="->", color=color))
-                ax.plot(float(r["mach"]) + shift, top, marker=marker, color=color, mfc="none",
-                        label=name + ": decaying up to V_f %g" % top)
-    ax.set_ylim(top=max(ax.get_ylim()[1], top + 0.12))  # room for the arrows
-    label_axes(ax, "Mach number", "speed index V_f", "flutter boundaries by time marching")
-    return save(fig, figures, "boundaries.png")
-
-
-def plot_lco_amplitude(out, figures):
-    """The paper's Fig. 24: the amplitude each bounded run (limit cycle or neutral) holds at the end
-    of its record, against the speed index; growing runs as open markers at the amplitude where
-    their record ends, and stopped runs (limit_alpha_deg, a diverged flow) as crosses where they
-    stopped: neither is a limit cycle."""
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for label, color in (("internal_40", "C0"), ("internal_67", "C1")):
-        rows = [r for r in run_rows(out, label) if abs(float(r["mach"]) - PHASE_MACH) < 1e-9]
-        name = label.replace("_", " ") + " %"
-        bounded = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows
-                         if r["response"] in ("limit-cycle", "neutral"))
-        growing = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows if r["response"] == "growing")
-        stopped = sorted((float(r["speed_index"]), float(r["amplitude"])) for r in rows if r["response"] == "stopped")
-        if bounded:
-            ax.plot(*zip(*bounded), "o-", color=color, label=name + ": bounded (LCO or neutral)")
-        if growing:
-            ax.plot(*zip(*growing), "o", mfc="none", color=color, label=name + ": growing (end of record)")
-        if stopped:
-            ax.plot(*zip(*stopped), "x", color=color, label=name + ": stopped (where it stopped)")
-    ax.set_yscale("log")
-    label_axes(ax, "speed index V_f", "amplitude of alpha [rad]",
-               "amplitude against speed index, M %g (the paper's Fig. 24)" % PHASE_MACH)
-    return save(fig, figures, "lco_amplitude.png")
-
-
-def plot_growth(out, figures):
-    """Growth rate of the pitch response against the speed index at M 0.825: where it crosses
-    zero is the onset; how flat it stays above is how soft the crossing is."""
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    styles = {"frozen": ("k", "s"), "internal_40": ("C0", "o"), "internal_67": ("C1", "^"),
-              "external_30": ("C2", "v"), "pendulum_40": ("C3", "x"), "internal_40_dx2": ("C4", "+")}
-    for label, (color, marker) in styles.items():
-        rows = sorted((float(r["speed_index"]), float(r["growth_rate"])) for r in run_rows(out, label)
-                      if abs(float(r["mach"]) - PHASE_MACH) < 1e-9 and r["growth_rate"] not in ("", "nan"))
-        if rows:
-            ax.plot(*zip(*rows), marker=marker, color=color, lw=0.8, label=label.replace("_", " "))
-    ax.axhline(0, color="0.5", lw=0.8)
-    label_axes(ax, "speed index V_f", "growth rate of alpha's rms [1/s]", "growth rate against speed index, M %g" % PHASE_MACH)
-    return save(fig, figures, "growth_rates.png")
-
-
-def plot_phase(out, figures):
-    fig, axes = plt.subplots(len(PHASE_SPEEDS), 2, figsize=(7, 9), squeeze=False)
-    for j, name in enumerate(("internal_40", "internal_67")):
-        for i, v in enumerate(PHASE_SPEEDS):
-            ax = axes[i][j]
-            path = phase_run(out, name, v)
-            if path:
-                t, theta, omega, period = history(path)
-                keep = t > 0.25 * t[-1]
-                omega_alpha = 2 * math.pi / period
-                ax.plot(theta[keep], omega[keep] / omega_alpha, lw=0.5)
-            ax.set_title("%s, V_f %g" % (name.replace("_", " ") + " %", v), fontsize=8)
-            ax.tick_params(labelsize=7)
-            ax.set_xlabel("alpha [rad]", fontsize=7)
-            ax.set_ylabel("d alpha / d tau", fontsize=7)
-    return save(fig, figures, "phase_plots.png")
-
-
-def plot_beating(out, figures):
-    rows = [r for r in run_rows(out, "external_30") if r["response"] in ("limit-cycle", "neutral") + UNBOUNDED]
-    beating = [r for r in rows if r["shape"] == "beating"] or [r for r in rows if r["envelope_period"]]
-    fig, ax = plt.subplots(figsize=(7, 3))
-    chosen = (beating or rows or [None])[0]
-    if chosen:
-        path = os.path.join(out, "boundaries", "external_30", "mach_%g" % float(chosen["mach"]),
-                            "speed_%s" % chosen["speed_index"], "history.h5")
-        t, theta, _, period = history(path)
-        ax.plot(t / period, theta, lw=0.6)
-        ax.set_title("external 30 %%, M %s, V_f %s: %s %s" % (chosen["mach"], chosen["speed_index"], chosen["response"],
-                                                           chosen["shape"]), fontsize=9)
-    ax.set_xlabel("T / T_alpha")
-    ax.set_ylabel("alpha [rad]")
-    ax.grid(alpha=0.3)
-    return save(fig, figures, "external_beating.png")
 
 
 def lyapunov_table(exe, out):
@@ -578,19 +471,14 @@ def slam_pair(exe, out, figures):
     return names
 
 
-def save(fig, figures, name):
-    os.makedirs(figures, exist_ok=True)
-    path = os.path.join(figures, name)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
-
-
 def report(exe, out, size, command):
     figures = os.path.join(out, "figures")
-    made = [plot_boundaries(out, figures, size), plot_growth(out, figures), plot_lco_amplitude(out, figures),
-            plot_phase(out, figures), plot_beating(out, figures)] + slam_pair(exe, out, figures)
+    boundaries = {label: boundary_rows(out, label) for label in SEARCHES}
+    runs = {label: run_rows(out, label) for label in SEARCHES}
+    phase = {name: [phase_run(out, name, v) for v in PHASE_SPEEDS] for name in ("internal_40", "internal_67")}
+    made = [plot_boundaries(boundaries, SIZES[size]["speeds"][1], figures), plot_growth(runs, PHASE_MACH, figures),
+            plot_lco_amplitude(runs, PHASE_MACH, figures), plot_phase(phase, PHASE_SPEEDS, figures),
+            plot_beating(*beating_run(out), figures)] + slam_pair(exe, out, figures)
     lines = ["# Fuelled flutter study (%s)" % size, "", "Made by `%s` on %s." % (command, time.strftime("%Y-%m-%d")),
              "", "## Boundaries", ""] + boundary_table(out, size)
     lines += ["", "## Fuel models in the flutter loop (M %g, 40 %%)" % PHASE_MACH, ""] + trade_table(out, size)
