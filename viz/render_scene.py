@@ -45,27 +45,27 @@ import os
 import re
 import shutil
 import sys
-import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403  (pvbatch's own module)
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from render_slosh import particle_spacing, white_view  # noqa: E402
+from scene_layout import layout, poses, rotation, tank_motion  # noqa: E402
+from scene_series import (FLOW, OUTLINE, PARTICLES, SECTION, TANK, WALLS, InputError,  # noqa: E402
+                          find_series, pick_frames, read_points, reference_period, step_of)
 import script_cli  # noqa: E402
 
 PROGRAM = "render_scene.py"
-# The series drawn, by role.
-FLOW, WALLS, PARTICLES, TANK, OUTLINE, SECTION = ("aerodynamics_flow", "fuel_walls", "fuel_particles", "fuel_tank",
-                                                  "aerodynamics_outline", "structure_section")
-WINDOW_CHORDS = 1.5  # default window width, in chords, for a section whose pivot lies on the chord
-BAR_STRIP = 0.16     # share of the picture's width on the right kept for the colour bars
+BAR_STRIP = 0.16  # share of the picture's width on the right kept for the colour bars
 
 
 def fail(message):
     script_cli.fail(PROGRAM, message)
+
+
+def warn(message):
+    print(f"{PROGRAM}: {message}", file=sys.stderr)
 
 
 def number_pair(text):
@@ -143,254 +143,6 @@ def parse_arguments():
     return args
 
 
-# --- The series: their snapshots, read from the .pvd files -----------------------------------------
-
-
-class Series:
-    """One <role>_<series>.pvd: its snapshots (time, file, step) sorted by time, and its reader."""
-
-    def __init__(self, path):
-        self.path = path
-        self.name = os.path.splitext(os.path.basename(path))[0]
-        try:
-            root = ElementTree.parse(path).getroot()
-        except (ElementTree.ParseError, OSError) as e:
-            fail(f"{path}: not a readable .pvd file ({e})")
-        folder = os.path.dirname(path)
-        self.snapshots = []
-        for entry in root.iter("DataSet"):
-            name = entry.get("file", "")
-            try:
-                time = float(entry.get("timestep", "0"))
-            except ValueError:
-                fail(f"{path}: timestep '{entry.get('timestep')}' of {name} is not a number")
-            m = re.search(r"_(\d+)\.vt[a-z]+$", name)
-            self.snapshots.append((time, os.path.join(folder, name), int(m.group(1)) if m else None))
-        self.snapshots.sort(key=lambda s: s[0])
-        self.reader = None
-
-    def times(self):
-        return [s[0] for s in self.snapshots]
-
-    def at(self, time):
-        """The snapshot ParaView's PVD reader shows at `time`: the first at or after it, else the last."""
-        for s in self.snapshots:
-            if s[0] >= time - 1e-12 * max(1.0, abs(time)):
-                return s
-        return self.snapshots[-1]
-
-
-def find_series(output_dir):
-    found = {}
-    for path in sorted(glob.glob(os.path.join(output_dir, "*.pvd"))):
-        s = Series(path)
-        if s.snapshots:
-            found[s.name] = s
-        else:
-            print(f"{PROGRAM}: {path} lists no snapshots; left out", file=sys.stderr)
-    return found
-
-
-def read_points(path, array=None):
-    """The points of one snapshot file (N x 3), and the point array `array` if asked for and there."""
-    reader = vtkXMLGenericDataObjectReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    if data is None or data.GetPoints() is None:
-        return np.zeros((0, 3)), None
-    values = data.GetPointData().GetArray(array) if array else None
-    return vtk_to_numpy(data.GetPoints().GetData()).astype(float), (vtk_to_numpy(values) if values else None)
-
-
-def merged_times(series):
-    """The output times of all series together, sorted, times within 1e-9 of each other merged."""
-    times = []
-    for t in sorted(t for s in series for t in s.times()):
-        if not times or t - times[-1] > 1e-9 * max(1.0, abs(t)):
-            times.append(t)
-    return times
-
-
-def step_of(series, time):
-    for s in series:
-        snapshot = s.at(time)
-        if snapshot[2] is not None and abs(snapshot[0] - time) <= 1e-9 * max(1.0, abs(time)):
-            return snapshot[2]
-    return None
-
-
-def pick_frames(args, series):
-    times = merged_times(series)
-    if args.step:
-        steps = [(step_of(series, t), t) for t in times]
-        steps = [(k, t) for k, t in steps if k is not None]
-        if not steps:
-            fail("the series' file names carry no step numbers (<name>_<step>.vtp); use --time")
-        picks = [min(steps, key=lambda s: (abs(s[0] - k), s[0]))[1] for k in args.step]
-        return list(dict.fromkeys(picks))  # in the order asked for, each once
-    if args.time:
-        picks = [min(times, key=lambda t: (abs(t - wanted), t)) for wanted in args.time]
-        return list(dict.fromkeys(picks))
-    count = args.frames
-    if count <= 0 or count >= len(times):
-        return times
-    # Evenly spread, always including the first and the last snapshot.
-    picks = sorted({round(k * (len(times) - 1) / (count - 1)) for k in range(count)}) if count > 1 else [0]
-    return [times[k] for k in picks]
-
-
-def reference_period(args):
-    """T_alpha [s]: --period, or history.h5's root attribute reference_period; None: label in seconds."""
-    if args.period:
-        return args.period
-    history = os.path.join(args.output_dir, "history.h5")
-    if not os.path.exists(history):
-        print(f"{PROGRAM}: no {history}: the time is labelled in seconds (--period sets T_alpha)", file=sys.stderr)
-        return None
-    try:
-        import h5py
-    except ImportError:
-        print(f"{PROGRAM}: h5py is not importable in pvbatch's Python: the time is labelled in seconds "
-              "(--period sets T_alpha)", file=sys.stderr)
-        return None
-    try:
-        with h5py.File(history, "r") as f:
-            value = f.attrs.get("reference_period")
-    except OSError as e:
-        print(f"{PROGRAM}: cannot read {history} ({e}): the time is labelled in seconds", file=sys.stderr)
-        return None
-    try:
-        period = float(np.asarray(value).reshape(-1)[0]) if value is not None else None
-    except (TypeError, ValueError, IndexError):
-        period = None
-    if period is None or not (math.isfinite(period) and period > 0):
-        print(f"{PROGRAM}: {history} has no root attribute reference_period: the time is labelled in seconds "
-              "(--period sets T_alpha)", file=sys.stderr)
-        return None
-    return period
-
-
-# --- Where the section is at each frame -------------------------------------------------------------
-
-
-def rotation(angle):
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, -s], [s, c]])
-
-
-class Pose:
-    """The section at one frame: the pivot the view follows (and --body-frame turns about), the
-    chord line's angle (None: unknown), the chord, and where the section's middle is."""
-
-    def __init__(self, pivot, angle, chord, middle, span):
-        self.pivot, self.angle, self.chord, self.middle = np.asarray(pivot), angle, chord, np.asarray(middle)
-        self.span = span  # length along the chord line of the section and the pivot together
-
-
-def along_chord(le, te, points):
-    """The middle and the length of the stretch of the chord line that holds `points` and the chord."""
-    d = (te - le) / np.hypot(*(te - le))
-    s = [0.0, float(np.dot(te - le, d))] + [float(np.dot(p - le, d)) for p in points]
-    return le + 0.5 * (min(s) + max(s)) * d, max(s) - min(s)
-
-
-def section_pose(series, time):
-    points, _ = read_points(series.at(time)[1])
-    if len(points) < 3:
-        fail(f"{series.at(time)[1]}: structure_section needs 3 points (leading edge, trailing edge, elastic axis), "
-             f"has {len(points)}")
-    le, te, axis = points[0, :2], points[1, :2], points[2, :2]
-    d = te - le
-    middle, span = along_chord(le, te, [axis])
-    return Pose(axis, math.atan2(d[1], d[0]), float(np.hypot(*d)), middle, span)
-
-
-def outline_pose(series, time):
-    points, x_over_c = read_points(series.at(time)[1], "x_over_c")
-    if not len(points):
-        fail(f"{series.at(time)[1]}: the aerofoil outline has no points")
-    xy = points[:, :2]
-    centre = xy.mean(axis=0)
-    if x_over_c is not None and len(x_over_c) == len(xy):
-        le, te = xy[int(np.argmin(x_over_c))], xy[int(np.argmax(x_over_c))]
-        d = te - le
-        return Pose(centre, math.atan2(d[1], d[0]), float(np.hypot(*d)), centre, float(np.hypot(*d)))
-    extent = float((xy.max(axis=0) - xy.min(axis=0)).max())
-    return Pose(centre, None, extent, centre, extent)
-
-
-def tank_motion(series, time):
-    """The tank's rigid velocity field at `time`, (a_x, a_y, w) with v = a + w (-y, x) (w counter-
-    clockwise), fitted to the wall particles' velocities (they move with the tank), or None."""
-    points, velocity = read_points(series.at(time)[1], "velocity")
-    if velocity is None or len(points) < 3:
-        return None
-    x, y = points[:, 0], points[:, 1]
-    a = np.zeros((2 * len(x), 3))
-    a[0::2, 0], a[0::2, 2] = 1.0, -y
-    a[1::2, 1], a[1::2, 2] = 1.0, x
-    b = np.empty(2 * len(x))
-    b[0::2], b[1::2] = velocity[:, 0], velocity[:, 1]
-    return np.linalg.lstsq(a, b, rcond=None)[0]
-
-
-def poses(series, times):
-    if SECTION in series:
-        return [section_pose(series[SECTION], t) for t in times]
-    if OUTLINE in series:
-        return [outline_pose(series[OUTLINE], t) for t in times]
-    return None
-
-
-def scene_bounds(series, times):
-    """x and y bounds of every snapshot drawn except the flow's: the frame of a scene without a section."""
-    boxes = []
-    for s in series.values():
-        if s.name == FLOW:
-            continue
-        for t in times:
-            points, _ = read_points(s.at(t)[1])
-            if len(points):
-                boxes.append([points[:, 0].min(), points[:, 0].max(), points[:, 1].min(), points[:, 1].max()])
-    if not boxes:
-        fail("no points in any series to frame")
-    return [min(b[0] for b in boxes), max(b[1] for b in boxes), min(b[2] for b in boxes), max(b[3] for b in boxes)]
-
-
-def layout(args, series, found, times, frame_poses, aspect):
-    """The window's width and height, its centre at each frame and the scene's length scale.
-
-    With a section, the window follows the pivot: its centre is the pivot plus a fixed offset, that
-    of the section's middle (--focus tank: the tank's) from the pivot at the first frame, in the
-    body frame. The section's window holds the chord and the pivot with a quarter chord to spare
-    either side; the tank's holds its wall particles with a little to spare. Without a section the
-    window is fixed and holds every snapshot drawn. --zoom divides the size.
-    """
-    def sized(w, h):  # the smallest window of the picture's aspect that holds w x h
-        w, h = max(w, h * aspect) / args.zoom, max(h, w / aspect) / args.zoom
-        return w, h
-
-    if frame_poses is None:
-        b = scene_bounds({TANK: found[TANK]} if args.focus == "tank" else series, times)
-        margin = 0.08 * max(b[1] - b[0], b[3] - b[2])
-        w, h = sized(b[1] - b[0] + 2 * margin, b[3] - b[2] + 2 * margin)
-        return w, h, [np.array([0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])])] * len(times), max(b[1] - b[0], b[3] - b[2])
-    first = frame_poses[0]
-    to_body = rotation(-first.angle) if first.angle is not None else np.identity(2)
-    if args.focus == "tank":
-        points = [read_points(found[n].at(times[0])[1])[0][:, :2] for n in (TANK, WALLS) if n in found]
-        body = np.concatenate([(to_body @ (p - first.pivot).T).T for p in points])
-        low, high = body.min(axis=0), body.max(axis=0)
-        margin = 0.1 * (high - low).max()
-        middle = 0.5 * (low + high)
-        w, h = sized(high[0] - low[0] + 2 * margin, high[1] - low[1] + 2 * margin)
-    else:
-        middle = to_body @ (first.middle - first.pivot)
-        w, h = sized(first.span + (WINDOW_CHORDS - 1.0) * first.chord, 0.0)
-    return w, h, [p.pivot + middle for p in frame_poses], first.chord
-
-
 # --- The pipeline -------------------------------------------------------------------------------------
 
 
@@ -466,7 +218,7 @@ def main():
              "(or render the PNG frames alone without --mp4)")
     if not os.path.isdir(args.output_dir):
         fail(f"{args.output_dir}: no such directory")
-    found = find_series(args.output_dir)
+    found = find_series(args.output_dir, warn)
     structures = sorted(n for n in found if n.startswith("structure_"))
     # Back to front (each layer a little nearer the camera): the fuel over everything else.
     drawn = [n for n in [FLOW] + structures + [WALLS, TANK, OUTLINE, PARTICLES]
@@ -475,8 +227,8 @@ def main():
         fail(f"{args.output_dir}: none of the series {FLOW}, {OUTLINE}, {PARTICLES}, {WALLS}, {TANK}, "
              f"structure_*.pvd is there (was the run made with vtk_every > 0?)")
     series = {n: found[n] for n in drawn}
-    times = pick_frames(args, list(series.values()))
-    period = reference_period(args)
+    times = pick_frames(list(series.values()), steps=args.step, times=args.time, count=args.frames)
+    period = reference_period(args.output_dir, args.period, warn)
     frame_poses = poses(series, times)
     if args.focus == "tank" and TANK not in found:
         fail(f"--focus tank: no {TANK}.pvd in {args.output_dir}")
@@ -486,7 +238,8 @@ def main():
 
     # The window: its size, and at each frame its centre, in the frame's own coordinates.
     aspect = (1.0 - BAR_STRIP) * width / height  # of the window, left of the colour bars
-    window_width, window_height, centres, scale = layout(args, series, found, times, frame_poses, aspect)
+    window_width, window_height, centres, scale = layout(series, found, times, frame_poses, aspect,
+                                                                  focus=args.focus, zoom=args.zoom)
 
     # The readers, each behind a Transform: a turn into the body frame (--body-frame) and a small
     # shift towards the camera that puts the layers in drawing order.
@@ -668,4 +421,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except InputError as e:  # raised before any view exists (see main), so fail() may leave at once
+        fail(str(e))
