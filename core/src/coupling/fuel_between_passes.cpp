@@ -16,6 +16,20 @@ constexpr double kForget = 0.9;
 constexpr double kRidge = 1e-9;
 
 std::array<double, 3> components(const Loads& l) { return {l.fx, l.fy, l.mz}; }
+
+// Extrapolations to the next step, as weights of the last three committed steps, the newest first.
+constexpr std::array<double, 3> kLinear{2, -1, 0}, kQuadratic{3, -3, 1};
+
+// The weighted sum of the committed loads' components (weights of zero skipped).
+std::array<double, 3> extrapolated(const std::array<double, 3>& w, const Loads (&loads)[3]) {
+  std::array<double, 3> f{};
+  for (int k = 0; k < 3; ++k) {
+    if (w[k] == 0) continue;
+    const auto fk = components(loads[k]);
+    for (int c = 0; c < 3; ++c) f[c] += w[k] * fk[c];
+  }
+  return f;
+}
 }  // namespace
 
 void FuelBetweenPasses::start_step(const Motion& committed, const Loads& committed_loads) {
@@ -24,12 +38,12 @@ void FuelBetweenPasses::start_step(const Motion& committed, const Loads& committ
   // guess and its load.
   const Motion newest = passes_this_step_ > 0 ? pass_end_ : committed;
   if (committed_seen_ >= 3) {
-    const auto f = components(committed_loads), f0 = components(committed_loads_[0]),
-               f1 = components(committed_loads_[1]), f2 = components(committed_loads_[2]);
+    const auto f = components(committed_loads), linear_f = extrapolated(kLinear, committed_loads_),
+               quadratic_f = extrapolated(kQuadratic, committed_loads_);
     double linear = 0, quadratic = 0;
     for (int c = 0; c < 3; ++c) {
-      linear += std::pow(f[c] - (2 * f0[c] - f1[c]), 2);
-      quadratic += std::pow(f[c] - (3 * f0[c] - 3 * f1[c] + f2[c]), 2);
+      linear += std::pow(f[c] - linear_f[c], 2);
+      quadratic += std::pow(f[c] - quadratic_f[c], 2);
     }
     if (std::isfinite(linear) && std::isfinite(quadratic)) {
       linear_miss_ = kForget * linear_miss_ + linear;
@@ -47,17 +61,14 @@ void FuelBetweenPasses::start_step(const Motion& committed, const Loads& committ
   quadratic_ = committed_seen_ >= 3 && quadratic_miss_ < linear_miss_;
   committed_seen_ = std::min(committed_seen_ + 1, 3);
   if (!estimates_before_pass()) return;
-  // Weights of the committed steps, the newest first.
-  const std::array<double, 3> w = quadratic_ ? std::array<double, 3>{3, -3, 1} : std::array<double, 3>{2, -1, 0};
+  const std::array<double, 3>& w = quadratic_ ? kQuadratic : kLinear;
   std::array<double, Motion::size> m{};
-  std::array<double, 3> f{};
   for (int k = 0; k < 3; ++k) {
     if (w[k] == 0) continue;
     const auto mk = committed_motion_[k].as_array();
-    const auto fk = components(committed_loads_[k]);
     for (int i = 0; i < Motion::size; ++i) m[i] += w[k] * mk[i];
-    for (int c = 0; c < 3; ++c) f[c] += w[k] * fk[c];
   }
+  const auto f = extrapolated(w, committed_loads_);
   pass_loads_ = {f[0], f[1], f[2]};
   pass_rigid_ = rigid_fuel_loads(fuel_, Motion::from_array(m), gravity_);
 }
