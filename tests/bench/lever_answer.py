@@ -52,6 +52,9 @@ LEVERS = {
     # The convergence measure's tolerance against each quantity's change in the step's first
     # iteration, as before it was taken against the change over the step (coupling/convergence.hpp).
     "first_iteration_scale": ['coupling.tolerance_scale="first_iteration"'],
+    # The step held by the motion alone (the structure's answer against its guess), the load
+    # models' quantities not measured ([coupling] measure = "motion").
+    "motion_measure": ['coupling.measure="motion"'],
     "rigid_inertia": ['coupling.fuel_in_iterations="rigid_inertia"'],
     "kept_pairs": ["fuel.fuel_sph.neighbour_skin=0.1"],
     "rigid_inertia+kept_pairs": ['coupling.fuel_in_iterations="rigid_inertia"', "fuel.fuel_sph.neighbour_skin=0.1"],
@@ -67,6 +70,8 @@ LEVERS = {
     "rigid_inertia+kept_pairs+start_1e-6_below": ['coupling.fuel_in_iterations="rigid_inertia"',
                                                   "fuel.fuel_sph.neighbour_skin=0.1",
                                                   "structure.initial_alpha_rate=0.00999999"],
+    "rigid_inertia+kept_pairs+motion_measure": ['coupling.fuel_in_iterations="rigid_inertia"',
+                                                "fuel.fuel_sph.neighbour_skin=0.1", 'coupling.measure="motion"'],
     "rigid_inertia+kept_pairs+structure_predictor": ['coupling.fuel_in_iterations="rigid_inertia"',
                                                      "fuel.fuel_sph.neighbour_skin=0.1",
                                                      'coupling.predictor="structure"'],

@@ -21,7 +21,8 @@ cheaper"; "shipped" (the case as it is, whose SPH keeps its pairs over substeps,
 fuel_in_iterations = "rigid_inertia": the fuel solver about twice per step); "+ structure predictor"
 ([coupling] predictor = "structure": the step's first guess is the structure's own answer to the
 loads extrapolated in time, so that the flow's second trial starts near the step's answer), also
-with the tolerance against the first iteration's change; "threads bound to the cores"
+with the tolerance against the first iteration's change; "+ motion measure" ([coupling] measure =
+"motion": the step held by the motion alone, the best settings of the goals' table); "threads bound to the cores"
 (OMP_PROC_BIND=close OMP_PLACES=cores, for a run that has the machine to itself: two one-thread runs
 bound so would share the first core); "two runs at once": two one-thread runs of the best settings
 side by side, the machine's own two-core capacity on this work, against which the 2-thread speed-up
@@ -52,6 +53,8 @@ GATHER = ["fuel.fuel_sph.neighbour_skin=0"] + FIRST_ITERATION_SCALE
 LEVERS = ["fuel.fuel_sph.courant=0.45", "coupling.iqn_reuse_steps=2"]
 RIGID = LEVERS + ['coupling.fuel_in_iterations="rigid_inertia"']
 PREDICTED = RIGID + ['coupling.predictor="structure"']
+# The step held by the motion alone, the load models' quantities not measured (coupling/convergence.hpp).
+BEST = PREDICTED + ['coupling.measure="motion"']
 # The threads bound to the cores, one each (OpenMP's own variables): for a run that has the machine
 # to itself. Not a default: two one-thread runs bound so would both sit on the first core.
 BOUND = {"OMP_PROC_BIND": "close", "OMP_PLACES": "cores"}
@@ -131,19 +134,21 @@ def main():
     a = parse_args()
     with open("/proc/loadavg") as f:
         print(f"machine: nproc {os.cpu_count()}, /proc/loadavg {f.read().strip()}, {time.strftime('%Y-%m-%d %H:%M')}")
-    best_name = "levers + rigid_inertia + structure predictor"
+    predicted_name = "levers + rigid_inertia + structure predictor"
+    best_name = predicted_name + " + motion measure"
     bound = ", threads bound to the cores"
     beside = best_name + ", 1 thread, two runs at once (each)"
     runs = [Row("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps),
             Row("shipped (kept pairs), 2 threads", [], 2, a.steps), Row("levers, 2 threads", LEVERS, 2, a.steps),
             Row("levers, 1 thread", LEVERS, 1, a.steps), Row("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
-            Row(best_name + ", tolerance against the first iteration's change, 2 threads",
+            Row(predicted_name + ", tolerance against the first iteration's change, 2 threads",
                 PREDICTED + FIRST_ITERATION_SCALE, 2, a.steps),
-            Row(best_name + ", 2 threads", PREDICTED, 2, a.steps),
-            Row(best_name + ", 2 threads" + bound, PREDICTED, 2, a.steps, BOUND),
-            Row(best_name + ", 1 thread", PREDICTED, 1, a.steps), Row(beside, PREDICTED, 1, a.steps, copies=2)]
+            Row(predicted_name + ", 2 threads", PREDICTED, 2, a.steps),
+            Row(best_name + ", 2 threads", BEST, 2, a.steps),
+            Row(best_name + ", 2 threads" + bound, BEST, 2, a.steps, BOUND),
+            Row(best_name + ", 1 thread", BEST, 1, a.steps), Row(beside, BEST, 1, a.steps, copies=2)]
     if not a.no_2cm:
-        two_cm = PREDICTED + ["fuel.fuel_sph.dx=0.02"]
+        two_cm = BEST + ["fuel.fuel_sph.dx=0.02"]
         runs += [Row("levers, dx 2 cm, 2 threads", LEVERS + ["fuel.fuel_sph.dx=0.02"], 2, a.steps_2cm),
                  Row(best_name + ", dx 2 cm, 2 threads", two_cm, 2, a.steps_2cm),
                  Row(best_name + ", dx 2 cm, 2 threads" + bound, two_cm, 2, a.steps_2cm, BOUND)]

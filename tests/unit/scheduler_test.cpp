@@ -92,7 +92,8 @@ class Spring : public Fuel {
     record(calls_, "advance " + name_);
     steps.push_back(step);
     if (nan_from_step > 0 && step.t >= nan_from_step * step.dt - 1e-12) return {0, std::nan(""), 0};
-    return {0, -k_ * step.end.y, 0};
+    const double jitter = steps.size() % 2 ? restless_load : -restless_load;
+    return {0, -k_ * step.end.y + jitter, 0};
   }
   void commit() override { record(calls_, "commit " + name_); }
   double stable_dt() const override { return stable_dt_; }
@@ -104,6 +105,8 @@ class Spring : public Fuel {
 
   std::vector<Step> steps;  // every trial's step, in order
   bool restless_state = false;
+  // A load that alternates by this much from trial to trial whatever the motion does.
+  double restless_load = 0;
   int nan_from_step = 0;  // >0: non-finite loads from this step (counted from 0) on
 
  private:
@@ -304,6 +307,34 @@ TEST(Scheduler, TheInterfaceMeasureComparesLoadsNotAModelsOwnQuantities) {
       EXPECT_LT(r.iterations, 12);
     }
   }
+}
+
+TEST(Scheduler, TheMotionMeasureIgnoresLoadsThatDoNotMoveTheStructure) {
+  // A load jittering by 1e-4 N from trial to trial, where the spring's load changes by about 8e-3 N
+  // over the step: 1e-2 of its change, ten times the tolerance, so the interface measure never
+  // converges. Over dt = 0.01 s the 2 kg mass answers it by about 1e-5 of the step's change of its
+  // displacement and velocity, so the motion measure converges, on the motion the steady load
+  // gives to well within the tolerance.
+  std::vector<double> y;
+  for (const auto measure : {ConvergenceMeasureKind::interface, ConvergenceMeasureKind::motion}) {
+    CouplingSettings s;
+    s.tolerance = 1e-3;
+    s.max_iterations = 12;
+    s.measure = measure;
+    Rig rig({30.0}, s);
+    rig.springs[0]->restless_load = 1e-4;
+    const Motion committed = rig.scheduler->committed().motion;
+    const StepReport r = rig.scheduler->step(0.01);
+    if (measure == ConvergenceMeasureKind::interface) {
+      EXPECT_FALSE(r.converged);
+      EXPECT_EQ(r.iterations, 12);
+    } else {
+      EXPECT_TRUE(r.converged);
+      EXPECT_LT(r.iterations, 12);
+    }
+    y.push_back(rig.scheduler->committed().motion.y - committed.y);
+  }
+  EXPECT_NEAR(y[1], y[0], 1e-3 * std::abs(y[0]));
 }
 
 TEST(Scheduler, NonFiniteLoadsStopTheStepNamingThePlugin) {

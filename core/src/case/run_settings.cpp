@@ -88,9 +88,11 @@ CouplingSettings read_coupling(const Params* table) {
                         {"linear", Predictor::linear},
                         {"constant", Predictor::constant}},
                        s.predictor);
-  s.measure =
-      choice(p, "measure", {{"paper", ConvergenceMeasureKind::paper}, {"interface", ConvergenceMeasureKind::interface}},
-             s.measure);
+  s.measure = choice(p, "measure",
+                     {{"paper", ConvergenceMeasureKind::paper},
+                      {"interface", ConvergenceMeasureKind::interface},
+                      {"motion", ConvergenceMeasureKind::motion}},
+                     s.measure);
   s.tolerance_scale =
       choice(p, "tolerance_scale",
              {{"step", ToleranceScale::step}, {"first_iteration", ToleranceScale::first_iteration}}, s.tolerance_scale);

@@ -39,8 +39,11 @@ enum class RelaxationKind { none, constant, aitken, iqn_ils };
 enum class Predictor { constant, linear, quadratic, structure };
 // What the convergence measure compares besides the motion: each load model's own quantities
 // (the paper's measure: the SPH densities), or its loads (the interface alone, which is what the
-// structure sees; a model's internal state may still be moving where its loads have settled).
-enum class ConvergenceMeasureKind { paper, interface };
+// structure sees; a model's internal state may still be moving where its loads have settled), or
+// nothing (motion: the step's fixed point alone, the structure's answer against the guess the
+// loads were computed at; a load whose change moves the structure by less than the tolerance
+// does not hold the step).
+enum class ConvergenceMeasureKind { paper, interface, motion };
 // What the tolerance is a fraction of (coupling/convergence.hpp): each quantity's change over the
 // step (from the committed state to the first iteration's answer), or its change in the step's
 // first iteration (from the first guess), which a good predictor makes small.

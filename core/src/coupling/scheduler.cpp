@@ -282,8 +282,10 @@ StepReport Scheduler::step(double dt) {
                                                 describe(loads[i]) + ")");
       total += loads[i];
       auto q = measured_quantities(i, loads[i]);
-      quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
-                                  difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
+      // The motion measure holds the step by the structure's answer against its guess alone.
+      if (settings_.measure != ConvergenceMeasureKind::motion)
+        quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
+                                    difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
       previous_quantities[i] = std::move(q);
     }
     if (fuel_passed) ++report.fuel_passes;
