@@ -23,8 +23,10 @@ Sizes (SIZES below): `full` is the cases as shipped (SPH dx 4 cm, 12 particles o
 tank's depth, 128 x 40 Euler cells, 20 pitch periods a run) at five Mach numbers for every tank;
 `reduced` halves the SPH resolution (dx 8 cm, 6 particles over the depth; the first slosh mode is
 then 6 % fast, docs/tables/slosh_frequency.md), runs 14 periods, and takes M 0.825 for the three
-tanks with M 0.75 and 0.9 for the 40 % tank and for frozen fuel; `smoke` is for checking the
-pipeline only (its numbers mean nothing).
+tanks with M 0.75 and 0.9 for the 40 % tank and for frozen fuel; `converged` takes the reduced
+study's scenes at the shipped spacing (dx 4 cm) with 50 periods a run and the measured speed levers
+(SIZES below), about 10-12 hours on one core, so two one-thread shares over several sittings;
+`smoke` is for checking the pipeline only (its numbers mean nothing).
 
 How long a run must be: the classifier (core/src/analysis/response_analysis.hpp) judges the last
 three quarters of the record. At 14 periods that is 10.5 T_alpha (about 10.5 s at the scenes'
@@ -105,6 +107,23 @@ SIZES = {
         "trade": {"sph_second_dx": 0.028, "models": ["pendulum_40"]},
         "substeps": {"counts": [16, 32, 64], "product": 6400, "periods": 10},
     },
+    # The study again at the shipped spacing (dx 4 cm) with records long enough for its verdicts
+    # (docs/study/attractor.md, "How long a record must be": 50 periods) and the speed levers whose
+    # effect on the answer was measured (docs/speed.md): Courant 0.45, IQN-ILS reuse 2, the sound
+    # speed for slams up to 15 m/s, the step held by the motion, and for the SPH fuel its passes
+    # with the load estimated between them. The trade's second spacing is 5.7 cm, the ladder's rung
+    # above 4 cm.
+    "converged": {
+        "sets": ["simulation.periods=50", "fuel.fuel_sph.courant=0.45", "fuel.fuel_sph.max_speed=15",
+                 "coupling.iqn_reuse_steps=2", 'coupling.measure="motion"'],
+        "sph_sets": ['coupling.fuel_in_iterations="rigid_inertia"'],
+        "external_sets": [],
+        "boundaries": {"frozen": [0.75, 0.825, 0.9], "internal_40": [0.75, 0.825, 0.9],
+                       "internal_67": [0.825], "external_30": [0.825]},
+        "speeds": (0.5, 1.4), "scan": 7, "tolerance": 0.02, "max_runs": 12,
+        "trade": {"sph_second_dx": 0.057, "models": ["pendulum_40"]},
+        "substeps": {"counts": [16, 32, 64], "product": 6400, "periods": 10},
+    },
 }
 
 # The paper's phase plots (Fig. 20) and time histories (Fig. 21): M 0.825, these speed indices.
@@ -160,6 +179,8 @@ def sets_for(name, size, extra=()):
         sets += s["external_sets"]
     if CONFIGURATIONS[name][2]:  # a swapped fuel model has no fuel.dx
         sets = [x for x in sets if not x.startswith("fuel.dx")]
+    else:  # the SPH fuel's own coupling levers (the frozen and pendulum fuels report no mass at rest)
+        sets += s.get("sph_sets", [])
     return sets + list(extra)
 
 
