@@ -179,7 +179,7 @@ def sets_for(name, size, extra=()):
         sets += s["external_sets"]
     if CONFIGURATIONS[name][2]:  # a swapped fuel model has no fuel.dx
         sets = [x for x in sets if not x.startswith("fuel.dx")]
-    else:  # the SPH fuel's own coupling levers (the frozen and pendulum fuels report no mass at rest)
+    else:  # the SPH fuel's own coupling levers: the frozen and pendulum fuels are cheap in every iteration
         sets += s.get("sph_sets", [])
     return sets + list(extra)
 

@@ -310,31 +310,35 @@ TEST(Scheduler, TheInterfaceMeasureComparesLoadsNotAModelsOwnQuantities) {
 }
 
 TEST(Scheduler, TheMotionMeasureIgnoresLoadsThatDoNotMoveTheStructure) {
-  // A load jittering by 1e-4 N from trial to trial, where the spring's load changes by about 8e-3 N
-  // over the step: 1e-2 of its change, ten times the tolerance, so the interface measure never
-  // converges. Over dt = 0.01 s the 2 kg mass answers it by about 1e-5 of the step's change of its
-  // displacement and velocity, so the motion measure converges, on the motion the steady load
-  // gives to well within the tolerance.
-  std::vector<double> y;
-  for (const auto measure : {ConvergenceMeasureKind::interface, ConvergenceMeasureKind::motion}) {
+  // A spring whose own quantity moves at every trial (restless_state) and whose load swings by
+  // 2e-4 N from trial to trial (restless_load = 1e-4, alternating), where its load changes by
+  // about 6e-3 N over the step: 3e-2 of that change, 30 times the tolerance. So neither the
+  // paper's measure nor the interface measure converges. Over dt = 0.01 s the 2 kg mass answers
+  // the swing by about 1e-5 of the step's change of its displacement and velocity, so the motion
+  // measure converges, on the monolithic step to well within the tolerance.
+  const double dt = 0.01;
+  const double y_monolithic = monolithic(30.0, dt, 1)[0];
+  for (const auto measure :
+       {ConvergenceMeasureKind::paper, ConvergenceMeasureKind::interface, ConvergenceMeasureKind::motion}) {
     CouplingSettings s;
     s.tolerance = 1e-3;
     s.max_iterations = 12;
     s.measure = measure;
     Rig rig({30.0}, s);
+    rig.springs[0]->restless_state = true;
     rig.springs[0]->restless_load = 1e-4;
-    const Motion committed = rig.scheduler->committed().motion;
-    const StepReport r = rig.scheduler->step(0.01);
-    if (measure == ConvergenceMeasureKind::interface) {
-      EXPECT_FALSE(r.converged);
-      EXPECT_EQ(r.iterations, 12);
-    } else {
+    rig.scheduler->initialize();  // again, with the quantity there from the start
+    const double y0 = rig.scheduler->committed().motion.y;
+    const StepReport r = rig.scheduler->step(dt);
+    if (measure == ConvergenceMeasureKind::motion) {
       EXPECT_TRUE(r.converged);
       EXPECT_LT(r.iterations, 12);
+      EXPECT_NEAR(rig.scheduler->committed().motion.y, y_monolithic, 1e-3 * std::abs(y_monolithic - y0));
+    } else {
+      EXPECT_FALSE(r.converged) << "measure " << int(measure);
+      EXPECT_EQ(r.iterations, 12);
     }
-    y.push_back(rig.scheduler->committed().motion.y - committed.y);
   }
-  EXPECT_NEAR(y[1], y[0], 1e-3 * std::abs(y[0]));
 }
 
 TEST(Scheduler, NonFiniteLoadsStopTheStepNamingThePlugin) {

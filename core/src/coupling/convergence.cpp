@@ -63,8 +63,9 @@ bool ConvergenceMeasure::converged() const {
   if (last_.empty()) return false;
   for (std::size_t i = 0; i < last_.size(); ++i)
     if (last_[i] > absolute_ && last_[i] > tolerance_ * scale_[i]) return false;
-  // A first iteration with load models converges only through the absolute floor: their change in
-  // it is their change over the step.
+  // A first iteration with load models measured converges only through the absolute floor: their
+  // change in it is their change over the step. Without them (the motion measure) it converges
+  // when the first guess was already within the tolerance of the structure's answer.
   return true;
 }
 
