@@ -83,6 +83,41 @@ TEST(FuelBetweenPasses, PairsOfPassesTeachTheFuelsOwnResponse) {
   expect_loads_near(e, f, 1e-4 * (std::abs(f.fx) + std::abs(f.fy) + std::abs(f.mz)));
 }
 
+TEST(FuelBetweenPasses, WithinAStepTheEstimateIsExactAlongItsLastPair) {
+  // A fit taught by earlier steps a response of half the rigid fuel's, then a step whose fuel
+  // answers as linear_fuel: after the step's second pass the fit has moved towards the new
+  // response, but only in part; along that pair's direction the step's estimate is the fuel's own
+  // load, further along too (the motions differ in their accelerations only, so the rigid load
+  // changes linearly along them).
+  const auto half_rigid = [](const Motion& m) {
+    const Loads r = rigid_fuel_loads(kFuel, m, kGravity);
+    return Loads{5 + 0.5 * r.fx, -7 + 0.5 * r.fy, 11 + 0.5 * r.mz};
+  };
+  FuelBetweenPasses estimate(kFuel, kGravity);
+  const std::array<Motion, 6> taught = {motion(0.01, 0.02, 1.0, -2.0), motion(0.011, 0.02, 1.4, -2.0),
+                                        motion(0.02, 0.01, -1.0, 3.0), motion(0.02, 0.013, -1.0, 2.2),
+                                        motion(0.03, -0.01, 0.5, 0.5), motion(0.031, -0.012, 0.2, 0.9)};
+  for (std::size_t k = 0; k < taught.size(); k += 2) {
+    estimate.start_step(Motion{}, Loads{});
+    estimate.passed(taught[k], half_rigid(taught[k]));
+    estimate.passed(taught[k + 1], half_rigid(taught[k + 1]));
+  }
+  estimate.start_step(Motion{}, Loads{});
+  const Motion a = motion(0.02, 0.01, 1.0, -1.0), b = motion(0.02, 0.01, 1.3, -0.6), c = motion(0.02, 0.01, 1.6, -0.2);
+  estimate.passed(a, linear_fuel(a));
+  const Loads f = linear_fuel(c);
+  const double size = std::abs(f.fx) + std::abs(f.fy) + std::abs(f.mz);
+  const Loads first = estimate.loads(c);
+  EXPECT_GT(std::abs(first.fx - f.fx) + std::abs(first.fy - f.fy) + std::abs(first.mz - f.mz), 1e-3 * size);
+  estimate.passed(b, linear_fuel(b));
+  expect_loads_near(estimate.loads(c), f, 1e-9 * size);
+  // The correction belongs to the step: the next one starts from the fit alone.
+  estimate.start_step(b, linear_fuel(b));
+  estimate.passed(b, linear_fuel(b));
+  const Loads next = estimate.loads(c);
+  EXPECT_GT(std::abs(next.fx - f.fx) + std::abs(next.fy - f.fy) + std::abs(next.mz - f.mz), 1e-6 * size);
+}
+
 TEST(FuelBetweenPasses, BeforeTheFirstPassTheLastTwoStepsAreExtrapolated) {
   FuelBetweenPasses estimate(kFuel, kGravity);
   const Motion m1 = motion(0.01, 0.01, 0.5, 0.5), m2 = motion(0.02, 0.015, 0.7, 0.4);

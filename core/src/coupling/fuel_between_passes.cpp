@@ -57,6 +57,8 @@ void FuelBetweenPasses::start_step(const Motion& committed, const Loads& committ
   committed_motion_[0] = newest;
   committed_loads_[0] = committed_loads;
   passes_this_step_ = 0;
+  secant_load_ = {};
+  secant_weight_ = {};
   // Scored on at least one step before it is used.
   quadratic_ = committed_seen_ >= 3 && quadratic_miss_ < linear_miss_;
   committed_seen_ = std::min(committed_seen_ + 1, 3);
@@ -91,6 +93,7 @@ void FuelBetweenPasses::passed(const Motion& end, const Loads& loads) {
           fitted_square_[a][b] = kForget * fitted_square_[a][b] + dr[a] * dr[b];
         }
       fit();
+      correct_along(df, dr);
     }
   }
   ++passes_this_step_;
@@ -118,6 +121,25 @@ void FuelBetweenPasses::fit() {
     for (int j = 0; j < 3; ++j) response_[i][j] = b(i, j);
 }
 
+void FuelBetweenPasses::correct_along(const std::array<double, 3>& df, const std::array<double, 3>& dr) {
+  // Broyden's update of B along dr, in the fit's metric (each component over its weighted spread),
+  // so that B dr + secant_load (w . dr) = df exactly: what the last pair saw is then what the
+  // estimate answers along it.
+  const auto fitted = response_to(dr);
+  std::array<double, 3> w{};
+  double norm = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double spread = fitted_square_[c][c];
+    w[c] = dr[c] / (spread > 0 ? spread : 1.0);
+    norm += w[c] * dr[c];
+  }
+  if (!(norm > 0) || !std::isfinite(norm)) return;
+  for (int c = 0; c < 3; ++c) {
+    secant_load_[c] = (df[c] - fitted[c]) / norm;
+    secant_weight_[c] = w[c];
+  }
+}
+
 std::array<double, 3> FuelBetweenPasses::response_to(const std::array<double, 3>& rigid_change) const {
   std::array<double, 3> out{};
   for (int i = 0; i < 3; ++i)
@@ -127,7 +149,10 @@ std::array<double, 3> FuelBetweenPasses::response_to(const std::array<double, 3>
 
 Loads FuelBetweenPasses::loads(const Motion& end) const {
   const auto rigid = components(rigid_fuel_loads(fuel_, end, gravity_)), rigid0 = components(pass_rigid_);
-  const auto change = response_to({rigid[0] - rigid0[0], rigid[1] - rigid0[1], rigid[2] - rigid0[2]});
+  const std::array<double, 3> dr{rigid[0] - rigid0[0], rigid[1] - rigid0[1], rigid[2] - rigid0[2]};
+  auto change = response_to(dr);
+  const double along = secant_weight_[0] * dr[0] + secant_weight_[1] * dr[1] + secant_weight_[2] * dr[2];
+  for (int c = 0; c < 3; ++c) change[c] += secant_load_[c] * along;
   return {pass_loads_.fx + change[0], pass_loads_.fy + change[1], pass_loads_.mz + change[2]};
 }
 

@@ -27,6 +27,14 @@
 // smoothly the linear extrapolation misses the next step's load by 15-17 % of the step's change and
 // the quadratic one by 2-3 %; after the slams the loads jitter from step to step and the linear one
 // (34-87 %) is the better, the quadratic one missing by up to 150 %.
+//
+// Within a step, from its second pass on, the estimate is also made exact along the step's own
+// last pair of passes (a secant correction of B of rank one, dropped when the step ends): the
+// fit follows the last ten or so steps' pairs, while the iterations after a second pass move the
+// motion mostly along the direction that pair did. After the slams the fitted B misses the
+// fuel's response of the moment: under the paper's measure 507 of the 799 steps of periods 10-30
+// took four passes or more (the 4 cm run at V_f 0.95), and with the correction the 30-period run
+// takes 3.22 passes a step instead of 3.49.
 #include <sloshwing/mass.hpp>
 #include <sloshwing/motion.hpp>
 
@@ -86,8 +94,12 @@ class FuelBetweenPasses {
   // Weighted sums over the pairs of passes, sum dF dR^T and sum dR dR^T, and the response B.
   std::array<std::array<double, 3>, 3> fitted_cross_{}, fitted_square_{};
   std::array<std::array<double, 3>, 3> response_{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  // The step's secant correction of the response: its estimate adds secant_load_ times the
+  // projection secant_weight_ . (R(m) - R(m_pass)); zero until the step's second pass.
+  std::array<double, 3> secant_load_{}, secant_weight_{};
 
   void fit();
+  void correct_along(const std::array<double, 3>& df, const std::array<double, 3>& dr);
 };
 
 }  // namespace sloshwing
