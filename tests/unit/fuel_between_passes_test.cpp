@@ -53,6 +53,19 @@ void expect_loads_near(const Loads& a, const Loads& b, double tolerance) {
   EXPECT_NEAR(a.mz, b.mz, tolerance);
 }
 
+// Three steps of two passes each along independent motion changes, the loads from `fuel`: enough
+// pairs to fix the 3 x 3 response.
+void teach_three_steps(FuelBetweenPasses& estimate, Loads (*fuel)(const Motion&)) {
+  const std::array<Motion, 6> passes = {motion(0.01, 0.02, 1.0, -2.0), motion(0.011, 0.02, 1.4, -2.0),
+                                        motion(0.02, 0.01, -1.0, 3.0), motion(0.02, 0.013, -1.0, 2.2),
+                                        motion(0.03, -0.01, 0.5, 0.5), motion(0.031, -0.012, 0.2, 0.9)};
+  for (std::size_t k = 0; k < passes.size(); k += 2) {
+    estimate.start_step(Motion{}, Loads{});
+    estimate.passed(passes[k], fuel(passes[k]));
+    estimate.passed(passes[k + 1], fuel(passes[k + 1]));
+  }
+}
+
 TEST(FuelBetweenPasses, BeforeAnyPairTheLoadMovesAsTheRigidFuelsWould) {
   FuelBetweenPasses estimate(kFuel, kGravity);
   estimate.start_step(Motion{}, Loads{});
@@ -68,14 +81,7 @@ TEST(FuelBetweenPasses, PairsOfPassesTeachTheFuelsOwnResponse) {
   // Three steps of two passes each along independent motion changes fix the 3 x 3 response; then
   // the estimate at a new motion is the fuel's own load.
   FuelBetweenPasses estimate(kFuel, kGravity);
-  const std::array<Motion, 6> passes = {motion(0.01, 0.02, 1.0, -2.0), motion(0.011, 0.02, 1.4, -2.0),
-                                        motion(0.02, 0.01, -1.0, 3.0), motion(0.02, 0.013, -1.0, 2.2),
-                                        motion(0.03, -0.01, 0.5, 0.5), motion(0.031, -0.012, 0.2, 0.9)};
-  for (std::size_t k = 0; k < passes.size(); k += 2) {
-    estimate.start_step(Motion{}, Loads{});
-    estimate.passed(passes[k], linear_fuel(passes[k]));
-    estimate.passed(passes[k + 1], linear_fuel(passes[k + 1]));
-  }
+  teach_three_steps(estimate, linear_fuel);
   const Motion probe = motion(0.035, -0.02, 0.9, 1.7);
   const Loads f = linear_fuel(probe);
   const Loads e = estimate.loads(probe);
@@ -89,19 +95,12 @@ TEST(FuelBetweenPasses, WithinAStepTheEstimateIsExactAlongItsLastPair) {
   // response, but only in part; along that pair's direction the step's estimate is the fuel's own
   // load, further along too (the motions differ in their accelerations only, so the rigid load
   // changes linearly along them).
-  const auto half_rigid = [](const Motion& m) {
+  const auto half_rigid = [](const Motion& m) -> Loads {
     const Loads r = rigid_fuel_loads(kFuel, m, kGravity);
-    return Loads{5 + 0.5 * r.fx, -7 + 0.5 * r.fy, 11 + 0.5 * r.mz};
+    return {5 + 0.5 * r.fx, -7 + 0.5 * r.fy, 11 + 0.5 * r.mz};
   };
   FuelBetweenPasses estimate(kFuel, kGravity);
-  const std::array<Motion, 6> taught = {motion(0.01, 0.02, 1.0, -2.0), motion(0.011, 0.02, 1.4, -2.0),
-                                        motion(0.02, 0.01, -1.0, 3.0), motion(0.02, 0.013, -1.0, 2.2),
-                                        motion(0.03, -0.01, 0.5, 0.5), motion(0.031, -0.012, 0.2, 0.9)};
-  for (std::size_t k = 0; k < taught.size(); k += 2) {
-    estimate.start_step(Motion{}, Loads{});
-    estimate.passed(taught[k], half_rigid(taught[k]));
-    estimate.passed(taught[k + 1], half_rigid(taught[k + 1]));
-  }
+  teach_three_steps(estimate, half_rigid);
   estimate.start_step(Motion{}, Loads{});
   const Motion a = motion(0.02, 0.01, 1.0, -1.0), b = motion(0.02, 0.01, 1.3, -0.6), c = motion(0.02, 0.01, 1.6, -0.2);
   estimate.passed(a, linear_fuel(a));
