@@ -23,6 +23,7 @@ is unstable where the 0.3 deg start lies near the amplitude that divides the bas
 are named dx.._vf.._small<rate> and reported with the high start of the same scene.
 """
 import argparse
+import fcntl
 import json
 import math
 import os
@@ -94,6 +95,22 @@ def runs_of(a):
                 name = f"dx{dx:g}_vf{vf:g}_{label}"
                 runs.append({"name": name, "dx": dx, "vf": vf, "start": start, "label": label, "sets": sets})
     return runs
+
+
+def run_going(directory):
+    """Whether a sloshwing run holds the directory's output lock (core/src/run/output_lock.hpp: an
+    flock on DIR/.sloshwing.lock for the whole run), so that a short record is still being written
+    rather than interrupted."""
+    path = os.path.join(directory, ".sloshwing.lock")
+    if not os.path.exists(path):
+        return False
+    with open(path, "rb") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            return True
+        fcntl.flock(f, fcntl.LOCK_UN)
+    return False
 
 
 def history_state(directory):
@@ -235,7 +252,11 @@ def report(a):
             continue
         # A high start that has not run, or has run fewer than 20 periods so far: the small
         # start's row alone (a record that short is not yet one to classify with it).
+        short_high = None
         if steps[1] < 20 * a.steps_per_period and not history_state(dh)[1]:
+            if steps[1] > 0:
+                short_high = "%.1f periods so far (%s)" % (steps[1] / a.steps_per_period,
+                                                          "running" if run_going(dh) else "interrupted")
             dh = None
         walls = []
         for d in (ds, dh):
@@ -256,16 +277,19 @@ def report(a):
         def record_length(directory, n):
             if directory is None or n <= 0:
                 return "-"
-            running = n < wanted and not history_state(directory)[1]
-            return "%.1f%s" % (n / a.steps_per_period, " (running)" if running else "")
+            if n >= wanted or history_state(directory)[1]:
+                return "%.1f" % (n / a.steps_per_period)
+            # Short of its periods and not stopped: still going, or interrupted (it resumes from its
+            # last restart file when run again).
+            return "%.1f (%s)" % (n / a.steps_per_period, "running" if run_going(directory) else "interrupted")
 
         periods = " / ".join(record_length(d, n) for d, n in zip((ds, dh), steps))
         peaks = " / ".join("%.2f-%.2f" % last_peaks(d, a.steps_per_period) if d else "-" for d in (ds, dh))
-        v.setdefault("high", {"kind": "not run", "amplitude": float("nan"), "growth": float("nan")})
+        v.setdefault("high", {"kind": short_high or "not run", "amplitude": float("nan"), "growth": float("nan")})
         def start(label):
             r = v[label]
-            if r["kind"] == "not run":
-                return "not run"
+            if math.isnan(r["amplitude"]):  # not run, or too short to classify yet
+                return r["kind"]
             held = f", still from period {r['held_from']:.0f}" if r.get("held_from") else ""
             return f"{r['kind']}, {r['amplitude'] / DEGREE:.2f} deg{held}"
 
