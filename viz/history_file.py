@@ -13,6 +13,8 @@ Names: t, step, iterations, residual, converged; a motion column (x, y, theta, v
 ay, alpha: alpha here is the angular acceleration, structure/alpha the section's pitch);
 loads/<role>/<fx|fy|mz>; <role>/<scalar>.
 """
+import fcntl
+import os
 
 
 def columns(dataset):
@@ -51,3 +53,17 @@ def series(h, name):
     if len(parts) == 2 and parts[0] in g.get("scalars", {}) and parts[1] in g["scalars"][parts[0]]:
         return g["scalars"][parts[0]][parts[1]][:]
     raise KeyError(f"no quantity '{name}'; the history has: {', '.join(quantities(h))}")
+
+
+def run_is_writing(history):
+    """Whether a sloshwing run holds its output directory's lock (it writes the history)."""
+    lock = os.path.join(os.path.dirname(os.path.abspath(history)), ".sloshwing.lock")
+    if not os.path.exists(lock):
+        return False
+    with open(lock) as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return True
+        fcntl.flock(f, fcntl.LOCK_UN)
+    return False

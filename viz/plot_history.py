@@ -17,7 +17,6 @@ open the PNG in an image viewer that reloads it to watch the run. The run writes
 without HDF5's file lock and flushes every row, so it can be read at any time.
 """
 import argparse
-import fcntl
 import os
 import sys
 import time
@@ -65,25 +64,11 @@ def main():
         plot(args)
         return
     while True:
-        running = run_is_writing(args.history)
+        running = history_file.run_is_writing(args.history)
         plot(args)
         if not running:
             return
         time.sleep(args.follow)
-
-
-def run_is_writing(history):
-    """Whether a sloshwing run holds its output directory's lock (it writes the history)."""
-    lock = os.path.join(os.path.dirname(os.path.abspath(history)), ".sloshwing.lock")
-    if not os.path.exists(lock):
-        return False
-    with open(lock) as f:
-        try:
-            fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
-        except BlockingIOError:
-            return True
-        fcntl.flock(f, fcntl.LOCK_UN)
-    return False
 
 
 def plot(args):

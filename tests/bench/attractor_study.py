@@ -23,7 +23,6 @@ is unstable where the 0.3 deg start lies near the amplitude that divides the bas
 are named dx.._vf.._small<rate> and reported with the high start of the same scene.
 """
 import argparse
-import fcntl
 import json
 import math
 import os
@@ -33,6 +32,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "viz"))
+import history_file  # noqa: E402
 import pyenv  # noqa: E402
 
 pyenv.require("h5py", "matplotlib")
@@ -97,20 +97,10 @@ def runs_of(a):
     return runs
 
 
-def run_going(directory):
-    """Whether a sloshwing run holds the directory's output lock (core/src/run/output_lock.hpp: an
-    flock on DIR/.sloshwing.lock for the whole run), so that a short record is still being written
-    rather than interrupted."""
-    path = os.path.join(directory, ".sloshwing.lock")
-    if not os.path.exists(path):
-        return False
-    with open(path, "rb") as f:
-        try:
-            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            return True
-        fcntl.flock(f, fcntl.LOCK_UN)
-    return False
+def short_record_state(directory):
+    """Of a record short of its periods and not stopped: "running" while a run writes it, else
+    "interrupted" (it resumes from its last restart file when run again)."""
+    return "running" if history_file.run_is_writing(os.path.join(directory, "history.h5")) else "interrupted"
 
 
 def history_state(directory):
@@ -256,7 +246,7 @@ def report(a):
         if steps[1] < 20 * a.steps_per_period and not history_state(dh)[1]:
             if steps[1] > 0:
                 short_high = "%.1f periods so far (%s)" % (steps[1] / a.steps_per_period,
-                                                          "running" if run_going(dh) else "interrupted")
+                                                          short_record_state(dh))
             dh = None
         walls = []
         for d in (ds, dh):
@@ -279,9 +269,7 @@ def report(a):
                 return "-"
             if n >= wanted or history_state(directory)[1]:
                 return "%.1f" % (n / a.steps_per_period)
-            # Short of its periods and not stopped: still going, or interrupted (it resumes from its
-            # last restart file when run again).
-            return "%.1f (%s)" % (n / a.steps_per_period, "running" if run_going(directory) else "interrupted")
+            return "%.1f (%s)" % (n / a.steps_per_period, short_record_state(directory))
 
         periods = " / ".join(record_length(d, n) for d, n in zip((ds, dh), steps))
         peaks = " / ".join("%.2f-%.2f" % last_peaks(d, a.steps_per_period) if d else "-" for d in (ds, dh))

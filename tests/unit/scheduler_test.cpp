@@ -287,15 +287,20 @@ TEST(Scheduler, TheIterationCapWarnsOrStopsAsTheCaseSays) {
   EXPECT_EQ(stop.scheduler->committed().step, 0);  // nothing committed
 }
 
+// The measure's tests: `measure` at `tolerance`, capped at 12 iterations.
+CouplingSettings measured_by(ConvergenceMeasureKind measure, double tolerance) {
+  CouplingSettings s;
+  s.tolerance = tolerance;
+  s.max_iterations = 12;
+  s.measure = measure;
+  return s;
+}
+
 TEST(Scheduler, TheInterfaceMeasureComparesLoadsNotAModelsOwnQuantities) {
   // The paper's measure follows the restless quantity and never converges; the interface measure
   // compares the spring's loads, which converge with the motion.
   for (const auto measure : {ConvergenceMeasureKind::paper, ConvergenceMeasureKind::interface}) {
-    CouplingSettings s;
-    s.tolerance = 1e-6;
-    s.max_iterations = 12;
-    s.measure = measure;
-    Rig rig({30.0}, s);
+    Rig rig({30.0}, measured_by(measure, 1e-6));
     rig.springs[0]->restless_state = true;
     rig.scheduler->initialize();  // again, with the quantity there from the start
     const StepReport r = rig.scheduler->step(0.01);
@@ -320,11 +325,7 @@ TEST(Scheduler, TheMotionMeasureIgnoresLoadsThatDoNotMoveTheStructure) {
   const double y_monolithic = monolithic(30.0, dt, 1)[0];
   for (const auto measure :
        {ConvergenceMeasureKind::paper, ConvergenceMeasureKind::interface, ConvergenceMeasureKind::motion}) {
-    CouplingSettings s;
-    s.tolerance = 1e-3;
-    s.max_iterations = 12;
-    s.measure = measure;
-    Rig rig({30.0}, s);
+    Rig rig({30.0}, measured_by(measure, 1e-3));
     rig.springs[0]->restless_state = true;
     rig.springs[0]->restless_load = 1e-4;
     rig.scheduler->initialize();  // again, with the quantity there from the start

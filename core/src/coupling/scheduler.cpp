@@ -281,11 +281,12 @@ StepReport Scheduler::step(double dt) {
         throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) + " (" +
                                                 describe(loads[i]) + ")");
       total += loads[i];
+      // The motion measure holds the step by the structure's answer against its guess alone: the
+      // models' quantities are neither gathered nor compared.
+      if (settings_.measure == ConvergenceMeasureKind::motion) continue;
       auto q = measured_quantities(i, loads[i]);
-      // The motion measure holds the step by the structure's answer against its guess alone.
-      if (settings_.measure != ConvergenceMeasureKind::motion)
-        quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
-                                    difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
+      quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
+                                  difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
       previous_quantities[i] = std::move(q);
     }
     if (fuel_passed) ++report.fuel_passes;
