@@ -34,9 +34,7 @@ class Hdf5HandleTest : public ::testing::Test {
     io::Handle file = io::open_file(path_, false);
     try {
       read(file.get());
-    } catch (const Hdf5Error& e) {
-      return e.what();
-    }
+    } catch (const Hdf5Error& e) { return e.what(); }
     return "";
   }
   std::filesystem::path path_;
