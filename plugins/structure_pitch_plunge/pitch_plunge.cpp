@@ -217,21 +217,8 @@ class PitchPlunge final : public Structure {
     out.add("section", std::move(d));
   }
 
-  void save_state(StateStore& s) const override {
-    s.put("q", {committed_.q(0), committed_.q(1)});
-    s.put("v", {committed_.v(0), committed_.v(1)});
-    s.put("a", {committed_.a(0), committed_.a(1)});
-  }
-  void load_state(const StateStore& s) override {
-    auto read = [&](const char* name) {
-      const auto& v = s.get(name, 2);
-      return Section::Vector(v[0], v[1]);
-    };
-    committed_.q = read("q");
-    committed_.v = read("v");
-    committed_.a = read("a");
-    trial_ = committed_;
-  }
+  void save_state(StateStore& s) const override { Section::Integrator::save(s, committed_); }
+  void load_state(const StateStore& s) override { committed_ = trial_ = Section::Integrator::load(s); }
 
  private:
   SectionParameters params_;  // as the case gives them

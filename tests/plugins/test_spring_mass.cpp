@@ -51,14 +51,8 @@ class SpringMass final : public Structure {
     d.add_cell(CellShape::vertex, {0});
     out.add("mass", std::move(d));
   }
-  void save_state(StateStore& s) const override { s.put("qva", {committed_.q(0), committed_.v(0), committed_.a(0)}); }
-  void load_state(const StateStore& s) override {
-    const auto& v = s.get("qva", 3);
-    committed_.q(0) = v[0];
-    committed_.v(0) = v[1];
-    committed_.a(0) = v[2];
-    trial_ = committed_;
-  }
+  void save_state(StateStore& s) const override { Integrator::save(s, committed_); }
+  void load_state(const StateStore& s) override { committed_ = trial_ = Integrator::load(s); }
 
  private:
   static Motion motion(const Integrator::State& s) {

@@ -42,14 +42,8 @@ class TunedMass final : public Fuel {
   double stable_dt() const override { return stable_dt_; }
   std::vector<double> convergence_quantities() const override { return {trial_.q(0)}; }
   void scalars(ScalarSink& out) const override { out.add("y2", committed_.q(0)); }
-  void save_state(StateStore& s) const override { s.put("qva", {committed_.q(0), committed_.v(0), committed_.a(0)}); }
-  void load_state(const StateStore& s) override {
-    const auto& v = s.get("qva", 3);
-    committed_.q(0) = v[0];
-    committed_.v(0) = v[1];
-    committed_.a(0) = v[2];
-    trial_ = committed_;
-  }
+  void save_state(StateStore& s) const override { Integrator::save(s, committed_); }
+  void load_state(const StateStore& s) override { committed_ = trial_ = Integrator::load(s); }
 
  private:
   Loads load(const Integrator::State& s, const Motion& body) const {

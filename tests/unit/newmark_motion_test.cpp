@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace {
 
@@ -44,6 +45,35 @@ TEST(Newmark, ConservesEnergyOfAnUndampedSystem) {
     worst = std::max(worst, std::abs(osc.energy(s) - e0));
   }
   EXPECT_LT(worst / e0, 1e-11);  // round-off accumulated over 1e5 steps
+}
+
+TEST(Newmark, AStateSavedForARestartLoadsBackExactly) {
+  // Two integrators' states in one plugin's record, apart by their prefixes, bit for bit.
+  using N2 = sloshwing::NewmarkLinear<2>;
+  N2::State s;
+  s.q << 0.1, -1.0 / 3.0;
+  s.v << 2.5e-7, 4.0;
+  s.a << -9.81, 1e300;
+  N2::State t = s;
+  t.q(0) = 7.0;
+  sloshwing::StateStore store;
+  N2::save(store, s);
+  N2::save(store, t, "second_");
+  const N2::State back = N2::load(store), second = N2::load(store, "second_");
+  EXPECT_EQ(back.q, s.q);
+  EXPECT_EQ(back.v, s.v);
+  EXPECT_EQ(back.a, s.a);
+  EXPECT_EQ(second.q, t.q);
+  EXPECT_EQ(second.a, t.a);
+  // A record of another size (a one-DOF plugin's) is refused by name, not read past its end.
+  sloshwing::StateStore one;
+  sloshwing::NewmarkLinear<1>::save(one, sloshwing::NewmarkLinear<1>::State{});
+  try {
+    N2::load(one);
+    ADD_FAILURE() << "a 1-DOF record loaded as a 2-DOF state";
+  } catch (const sloshwing::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'q' has 1 values, expected 2"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Motion, InterpolationIsLinearInEveryComponent) {

@@ -5,7 +5,12 @@
 // matters for aeroelastic stability predictions (energy lost acts as damping, energy gained as
 // negative damping). A step is a pure function of the committed state, as the coupling interface
 // requires of trial steps.
+#include <sloshwing/state.hpp>
+
 #include <Eigen/Dense>
+
+#include <string>
+#include <vector>
 
 namespace sloshwing {
 
@@ -43,6 +48,23 @@ class NewmarkLinear {
   }
 
   double energy(const State& s) const { return 0.5 * s.v.dot(M_ * s.v) + 0.5 * s.q.dot(K_ * s.q); }
+
+  // A state in a plugin's restart record: arrays `prefix`q, `prefix`v and `prefix`a of N values
+  // each, so that a structure built on this integrator saves and loads its committed state in one
+  // line (the prefix keeps two integrators of one plugin apart). load() names the missing or
+  // mis-sized array.
+  static void save(StateStore& store, const State& s, const std::string& prefix = "") {
+    auto values = [](const Vector& x) { return std::vector<double>(x.data(), x.data() + N); };
+    store.put(prefix + "q", values(s.q));
+    store.put(prefix + "v", values(s.v));
+    store.put(prefix + "a", values(s.a));
+  }
+  static State load(const StateStore& store, const std::string& prefix = "") {
+    auto vector = [&](const char* name) {
+      return Vector(Eigen::Map<const Vector>(store.get(prefix + name, N).data()));
+    };
+    return State{vector("q"), vector("v"), vector("a")};
+  }
 
   const Matrix& mass() const { return M_; }
   const Matrix& stiffness() const { return K_; }
