@@ -14,7 +14,8 @@ beating, the trade of fuel models in the flutter loop and the paper's Fig. 5 (su
 
 Every run is a point of `sloshwing boundary` or `sloshwing sweep` in OUT, which skip the points
 an earlier invocation finished: a killed study goes on where it stopped when run again with the
-same arguments. Under mpirun (Open MPI sets OMPI_COMM_WORLD_RANK and _SIZE) the tasks (one
+same arguments. A boundary search says each run's verdict as it ends in its log,
+OUT/boundaries/<configuration>/mach_<M>/search.log (`tail -f` it to follow a search of hours). Under mpirun (Open MPI sets OMPI_COMM_WORLD_RANK and _SIZE) the tasks (one
 boundary search per configuration and Mach number, one sweep per group of runs) are dealt out
 round robin to the ranks, each run with all of its machine's threads unless --threads says
 otherwise; then one --report-only pass on the shared OUT writes the tables and figures.
@@ -208,7 +209,7 @@ def boundary_task(exe, out, size, name, mach, extra=(), label=None):
     folder = os.path.join(out, "boundaries", label)
     args = [exe, "boundary", case_file(name, out), "--out", folder, "--vf", "%g,%g" % s["speeds"], "--scan",
             str(s["scan"]), "--tolerance", str(s["tolerance"]), "--max-runs", str(s["max_runs"]), "--mach",
-            "%g" % mach, "-q"] + set_arguments(sets_for(name, size, extra))
+            "%g" % mach] + set_arguments(sets_for(name, size, extra))
     if HIGH_START:
         args += ["--high-start", HIGH_START]
     return ("boundary %s M %g" % (label, mach), args, os.path.join(folder, "mach_%g" % mach, "search.log"))

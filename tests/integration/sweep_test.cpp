@@ -133,6 +133,12 @@ TEST(Boundary, SearchesAtOtherMachNumbersAddToTheTables) {
   search("1");
   search("0.9");
   search("1");
+  // Without -q the search says each run's verdict as it ends (the repeated one finds its runs).
+  const auto r = run_sloshwing("boundary " + quote(case_file) + " --out " + quote(out.string()) +
+                               " --vf 1.0,2.8 --scan 3 --tolerance 0.05 --mach-key structure.frequency_ratio --mach 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Mach 1, run 1 of at most 30: structure.speed_index = 1: decaying"), std::string::npos)
+      << r.output;
   const auto rows = csv_rows(out / "boundary.csv");
   ASSERT_EQ(rows.size(), 3u);  // the header and one row per value
   EXPECT_EQ(rows[1][0], "0.9");

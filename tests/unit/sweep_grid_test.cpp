@@ -200,6 +200,19 @@ TEST(BoundarySearch, TwoStartsThatCloseOnOneAmplitudeMakeALimitCycleWithItsBand)
   EXPECT_FALSE(needs_high_start(alone, BoundaryOptions{}));
 }
 
+TEST(BoundarySearch, AVerdictInOneLineSaysWhatTheRunDid) {
+  RunVerdict cycle;
+  cycle.kind = ResponseKind::limit_cycle;
+  cycle.amplitude = 0.0104;
+  cycle.growth = -0.00132;
+  cycle.both_starts = "bistable";
+  EXPECT_EQ(describe_verdict(cycle), "limit-cycle, amplitude 0.0104, growth -0.00132 /s; both starts: bistable");
+  RunVerdict failed;
+  failed.growth = NAN;
+  failed.problem = "the run ended with exit code 1";
+  EXPECT_EQ(describe_verdict(failed), "undetermined; the run ended with exit code 1");
+}
+
 TEST(BoundarySearch, ReportsWhenThereIsNoCrossing) {
   BoundaryOptions o;
   o.speed_low = 0.5;

@@ -3,7 +3,10 @@
 #include "analysis/attractor.hpp"
 #include "sweep/sweep_grid.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -199,6 +202,17 @@ RunVerdict verdict_of_two_starts(double speed, const fs::path& small_history, co
   return r;
 }
 
+std::string describe_verdict(const RunVerdict& r) {
+  // Three digits: a line to read (the tables keep every digit).
+  auto brief = [](double v) { return fmt::format("{:.3g}", v); };
+  std::string text = analysis::response_kind_name(r.kind);
+  if (r.kind == ResponseKind::limit_cycle) text += ", amplitude " + brief(r.amplitude);
+  if (std::isfinite(r.growth)) text += ", growth " + brief(r.growth) + " /s";
+  if (!r.both_starts.empty()) text += "; both starts: " + r.both_starts;
+  if (!r.problem.empty()) text += "; " + r.problem;
+  return text;
+}
+
 bool needs_high_start(const RunVerdict& r, const BoundaryOptions& o) {
   if (o.high_start.empty()) return false;
   return r.kind == ResponseKind::neutral || r.kind == ResponseKind::limit_cycle ||
@@ -211,7 +225,17 @@ std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const Boundary
   std::vector<BoundaryPoint> out;
   for (double mach : machs) {
     const fs::path mach_dir = run.out_dir / (std::isnan(mach) ? std::string("case_mach") : labelled("mach_", mach));
-    auto run_at = [&](double speed) {
+    const std::string where = std::isnan(mach) ? std::string() : "Mach " + format_value(mach) + ", ";
+    int runs_made = 0;
+    // One line a run as it ends, so that a search of hours shows where it is (its tables are
+    // written at the end); a run found finished by an earlier search takes no time.
+    auto logged = [&](double speed, const RunVerdict& r, std::chrono::steady_clock::time_point started) {
+      const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60;
+      spdlog::info("{}run {} of at most {}: {} = {}: {} ({:.1f} min)", where, ++runs_made, o.max_evaluations,
+                   o.speed_key, format_value(speed), describe_verdict(r), minutes);
+      return r;
+    };
+    auto run_once = [&](double speed) {
       SweepPoint p;
       if (!std::isnan(mach)) p.assignments.emplace_back(o.mach_key, format_value(mach));
       p.assignments.emplace_back(o.speed_key, format_value(speed));
@@ -238,6 +262,10 @@ std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const Boundary
         return failed;
       }
       return verdict_of_two_starts(speed, dir / "history.h5", high_dir / "history.h5", o.quantity);
+    };
+    auto run_at = [&](double speed) {
+      const auto started = std::chrono::steady_clock::now();
+      return logged(speed, run_once(speed), started);
     };
     BoundaryPoint b = search_boundaries(run_at, o);
     b.mach = mach;

@@ -85,6 +85,9 @@ RunVerdict verdict_of_run(double speed, const std::filesystem::path& history, co
 // not decided: the small start's kind, with what would decide it in `problem`).
 RunVerdict verdict_of_two_starts(double speed, const std::filesystem::path& small_history,
                                  const std::filesystem::path& high_history, const std::string& quantity);
+// A run's verdict in one line, for the search's progress: its kind, the amplitude of a limit
+// cycle, the growth rate, both starts' verdict and any problem.
+std::string describe_verdict(const RunVerdict& r);
 // Whether a run's verdict needs the high start: bounded, or growing slowly.
 bool needs_high_start(const RunVerdict& r, const BoundaryOptions& options);
 
