@@ -7,6 +7,7 @@
 // two passes a step once the fit has its pairs, against more with a pass in every iteration.
 #include "coupling/fuel_between_passes.hpp"
 #include "coupling/scheduler.hpp"
+#include "heave_motion.hpp"
 
 #include <sloshwing/toolkit/newmark.hpp>
 #include <sloshwing/toolkit/rigid_fuel_loads.hpp>
@@ -253,28 +254,21 @@ class Column : public Structure {
  public:
   explicit Column(double y0) { committed_.q(0) = y0; }
   void configure(const Params&, const Context&) override {}
-  Motion initial_motion() const override { return to_motion(committed_); }
+  Motion initial_motion() const override { return sloshwing::test::heave_motion(committed_); }
   Motion initialize(const Loads& loads0) override {
     committed_.a = newmark_.acceleration(committed_.q, committed_.v, Vector1(loads0.fy + weight_balance()));
     trial_ = committed_;
-    return to_motion(committed_);
+    return sloshwing::test::heave_motion(committed_);
   }
   Motion advance(double, double dt, const Loads& loads_end) override {
     trial_ = newmark_.step(committed_, dt, Vector1(loads_end.fy + weight_balance()));
-    return to_motion(trial_);
+    return sloshwing::test::heave_motion(trial_);
   }
   void commit() override { committed_ = trial_; }
 
  private:
   using Vector1 = NewmarkLinear<1>::Vector;
   static double weight_balance() { return LaggingFuel::kMass * kGravity; }
-  static Motion to_motion(const NewmarkLinear<1>::State& s) {
-    Motion m;
-    m.y = s.q(0);
-    m.vy = s.v(0);
-    m.ay = s.a(0);
-    return m;
-  }
   NewmarkLinear<1> newmark_{NewmarkLinear<1>::Matrix(2.0), NewmarkLinear<1>::Matrix(0.0),
                             NewmarkLinear<1>::Matrix(50.0)};
   NewmarkLinear<1>::State committed_, trial_;

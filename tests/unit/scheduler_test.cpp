@@ -8,6 +8,7 @@
 #include "coupling/scheduler.hpp"
 
 #include "coupling/predictor.hpp"
+#include "heave_motion.hpp"
 
 #include <sloshwing/toolkit/newmark.hpp>
 
@@ -50,16 +51,16 @@ class SpringMass : public Structure {
     committed_.q(0) = y0;
   }
   void configure(const Params&, const Context&) override {}
-  Motion initial_motion() const override { return to_motion(committed_); }
+  Motion initial_motion() const override { return sloshwing::test::heave_motion(committed_); }
   Motion initialize(const Loads& loads0) override {
     committed_.a = newmark_.acceleration(committed_.q, committed_.v, Vector1(loads0.fy));
     trial_ = committed_;
-    return to_motion(committed_);
+    return sloshwing::test::heave_motion(committed_);
   }
   Motion advance(double, double dt, const Loads& loads_end) override {
     record(calls_, "advance structure");
     trial_ = newmark_.step(committed_, dt, Vector1(loads_end.fy));
-    return to_motion(trial_);
+    return sloshwing::test::heave_motion(trial_);
   }
   void commit() override {
     record(calls_, "commit structure");
@@ -69,13 +70,6 @@ class SpringMass : public Structure {
  private:
   using Matrix1 = NewmarkLinear<1>::Matrix;
   using Vector1 = NewmarkLinear<1>::Vector;
-  static Motion to_motion(const NewmarkLinear<1>::State& s) {
-    Motion m;
-    m.y = s.q(0);
-    m.vy = s.v(0);
-    m.ay = s.a(0);
-    return m;
-  }
   NewmarkLinear<1> newmark_;
   NewmarkLinear<1>::State committed_, trial_;
   CallLog& calls_;
