@@ -99,6 +99,46 @@ TEST(Sweep, AKilledSweepResumesWhereItStopped) {
   EXPECT_EQ(read_text(dir / "killed" / "summary.csv"), read_text(dir / "whole" / "summary.csv"));
 }
 
+TEST(Sweep, AKilledPointContinuesFromItsLastRestartFile) {
+  // One point of 600 steps with a restart file every 100. Two copies are left as a kill would
+  // leave them, not finished: one with its restart files up to step 300 (the later ones never
+  // written), one whose history was cut short mid-write as well. The first continues from step
+  // 300 and ends bit for bit on the uninterrupted history; the second's restart is refused, and
+  // the point runs again from nothing, to the same history.
+  const auto dir = scratch_dir();
+  const std::string point = "--vary structure.speed_index=1.5:1.5:1 --set simulation.restart_every=100";
+  auto sweep = [&](const fs::path& out) {
+    const auto r = run_sloshwing("sweep " + quote(case_file) + " " + point + " --out " + quote(out.string()));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r;
+  };
+  sweep(dir / "whole");
+  const fs::path whole = dir / "whole" / "point_00000";
+  ASSERT_TRUE(fs::exists(whole / "restart" / "restart_000500.h5"));
+  for (const char* copy : {"killed", "cut"}) {
+    fs::copy(dir / "whole", dir / copy, fs::copy_options::recursive);
+    const fs::path p = dir / copy / "point_00000";
+    fs::remove(p / "finished");
+    for (const char* later : {"restart_000400.h5", "restart_000500.h5", "restart_000600.h5"})
+      fs::remove(p / "restart" / later);
+  }
+  write_file(dir / "cut" / "point_00000" / "history.h5", "HDF5 cut short");
+  for (const char* copy : {"killed", "cut"}) {
+    sweep(dir / copy);
+    const fs::path p = dir / copy / "point_00000";
+    EXPECT_TRUE(fs::exists(p / "finished")) << copy;
+    EXPECT_EQ(read_h5_doubles(p / "history.h5", "/history/motion"),
+              read_h5_doubles(whole / "history.h5", "/history/motion"))
+        << copy;
+  }
+  const std::string killed_log = read_text(dir / "killed" / "point_00000" / "console.log");
+  EXPECT_NE(killed_log.find("continuing from"), std::string::npos) << killed_log;
+  EXPECT_NE(killed_log.find("at step 300"), std::string::npos) << killed_log;
+  const std::string cut_log = read_text(dir / "cut" / "point_00000" / "console.log");
+  EXPECT_NE(cut_log.find("history.h5"), std::string::npos) << cut_log;  // why the restart was refused
+  EXPECT_NE(cut_log.find("the point runs again from its start"), std::string::npos) << cut_log;
+}
+
 TEST(Sweep, RefusesToMixTwoGridsInOneDirectory) {
   const auto out = scratch_dir();
   auto r = run_sloshwing("sweep " + quote(case_file) + " --vary structure.speed_index=1.0:1.2:2 --out " +

@@ -29,18 +29,58 @@ std::string definition_text(const SweepOptions& o) {
 
 }  // namespace
 
-std::vector<std::string> run_arguments(const SweepOptions& o, const SweepPoint& p, const fs::path& dir) {
+std::vector<std::string> run_arguments(const SweepOptions& o, const SweepPoint& p, const fs::path& dir,
+                                       const fs::path& restart) {
   std::vector<std::string> args{"run", fs::absolute(o.case_path).string(), "--out", dir.string(), "--no-progress"};
   for (const auto& d : o.plugin_path) args.insert(args.end(), {"--plugin-path", d});
   for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
   for (std::size_t i = 0; i < p.assignments.size(); ++i) args.insert(args.end(), {"--set", p.set_argument(i)});
+  if (!restart.empty()) args.insert(args.end(), {"--restart", restart.string()});
   return args;
+}
+
+fs::path last_restart_file(const fs::path& dir) {
+  std::error_code ec;
+  fs::path newest;
+  // restart_<step>.h5 with the step zero-padded: the largest name is the latest step. Each is
+  // written whole or not at all (a temporary renamed), so the newest one is complete.
+  for (const auto& entry : fs::directory_iterator(dir / "restart", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("restart_", 0) == 0 && entry.path().extension() == ".h5" && entry.path() > newest)
+      newest = entry.path();
+  }
+  return newest;
 }
 
 namespace {
 
 // Only runs that ended by themselves count as finished; see the header.
 bool is_final(int exit_code) { return exit_code == 0 || exit_code == 2 || exit_code == 3; }
+
+constexpr int kRefusedInput = 2;  // `sloshwing run`'s exit code for input it refuses
+
+void start_afresh(const fs::path& dir) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+}
+
+// A resumed run refused its restart (what the killed run left did not fit it: a history cut
+// short mid-write): the point starts again from nothing, its console.log keeping why.
+void restart_refused(const fs::path& dir, const fs::path& restart) {
+  std::stringstream refused;
+  refused << std::ifstream(dir / "console.log").rdbuf();
+  start_afresh(dir);
+  std::ofstream(dir / "console.log") << refused.str() << "sweep: the run refused to continue from " << restart.string()
+                                     << " (above); the point runs again from its start\n";
+}
+
+// A point that did not finish continues from the last restart file its run left, or, without
+// one, starts again from nothing. Returns that restart file, or empty.
+fs::path start_or_resume(const fs::path& dir) {
+  const fs::path restart = last_restart_file(dir);
+  if (restart.empty()) start_afresh(dir);
+  return restart;
+}
 
 void mark_finished(const fs::path& dir, int exit_code, double seconds) {
   const fs::path tmp = dir / "finished.tmp";
@@ -52,16 +92,20 @@ struct Running {
   SweepPoint point;
   ChildProcess process;
   std::chrono::steady_clock::time_point start;
+  bool resumed = false;  // from the restart file of a run that was killed
 };
 
 }  // namespace
 
 int run_point_in(const SweepOptions& o, const SweepPoint& p, const fs::path& dir) {
   if (const int code = finished_exit_code(dir); code >= 0) return code;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   const auto start = std::chrono::steady_clock::now();
-  const int code = ChildProcess(this_executable(), run_arguments(o, p, dir), dir / "console.log").wait();
+  const fs::path restart = start_or_resume(dir);
+  int code = ChildProcess(this_executable(), run_arguments(o, p, dir, restart), dir / "console.log").wait();
+  if (!restart.empty() && code == kRefusedInput) {
+    restart_refused(dir, restart);
+    code = ChildProcess(this_executable(), run_arguments(o, p, dir, {}), dir / "console.log").wait();
+  }
   if (is_final(code))
     mark_finished(dir, code, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return code;
@@ -104,7 +148,12 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
   std::vector<PointResult> results;
   std::list<Running> running;
   const fs::path exe = this_executable();
-  auto finish = [&](Running& r, int code) {
+  auto launch = [&](const SweepPoint& p, const fs::path& restart, std::chrono::steady_clock::time_point start) {
+    const fs::path dir = point_directory(o.out_dir, p.index);
+    running.push_back(
+        Running{p, ChildProcess(exe, run_arguments(o, p, dir, restart), dir / "console.log"), start, !restart.empty()});
+  };
+  auto finish = [&](const Running& r, int code) {
     PointResult res;
     res.index = r.point.index;
     res.exit_code = code;
@@ -112,6 +161,28 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
     if (is_final(code)) mark_finished(point_directory(o.out_dir, r.point.index), code, res.seconds);
     results.push_back(res);
     on_done(res);
+  };
+  // The point of `r` has ended with `code`: it is finished, or, resumed from a restart that did
+  // not fit what the killed run left, started again from nothing (as run_point_in does).
+  auto ended = [&](const Running& r, int code) {
+    if (r.resumed && code == kRefusedInput) {
+      const fs::path dir = point_directory(o.out_dir, r.point.index);
+      restart_refused(dir, last_restart_file(dir));
+      launch(r.point, {}, r.start);
+    } else {
+      finish(r, code);
+    }
+  };
+  auto reap = [&] {
+    for (auto it = running.begin(); it != running.end();) {
+      int code = 0;
+      if (it->process.poll(code)) {
+        ended(*it, code);
+        it = running.erase(it);
+      } else {
+        ++it;
+      }
+    }
   };
   for (const auto& p : points) {
     const fs::path dir = point_directory(o.out_dir, p.index);
@@ -121,25 +192,17 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
       on_done(res);
       continue;
     }
-    // A point that did not finish starts again from nothing.
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     while (int(running.size()) >= std::max(1, o.jobs)) {
-      for (auto it = running.begin(); it != running.end();) {
-        int code = 0;
-        if (it->process.poll(code)) {
-          finish(*it, code);
-          it = running.erase(it);
-        } else {
-          ++it;
-        }
-      }
+      reap();
       if (int(running.size()) >= std::max(1, o.jobs)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    running.push_back(
-        Running{p, ChildProcess(exe, run_arguments(o, p, dir), dir / "console.log"), std::chrono::steady_clock::now()});
+    const auto start = std::chrono::steady_clock::now();
+    launch(p, start_or_resume(dir), start);
   }
-  for (auto& r : running) finish(r, r.process.wait());
+  while (!running.empty()) {
+    reap();
+    if (!running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   return results;
 }
 

@@ -2,7 +2,9 @@
 // Runs the points of a sweep, each a normal `sloshwing run` with --set overrides in its own
 // directory, at most `jobs` at a time, and skips the points an earlier sweep finished, so that a
 // killed sweep continues where it stopped. A point is finished when its run ended by itself (exit
-// 0, 2 or 3: success, refused input, unstable); a crash or a kill leaves it to be run again.
+// 0, 2 or 3: success, refused input, unstable); a crash or a kill leaves it to be run again, from
+// the last restart file the run wrote (`restart_every`), which continues it bit for bit, or from
+// nothing when it wrote none or the restart is refused.
 #include "sweep/sweep_grid.hpp"
 
 #include <filesystem>
@@ -37,9 +39,13 @@ int finished_exit_code(const std::filesystem::path& point_dir);
 // that a resumed sweep never mixes points of two different grids (InputError if it would).
 void record_or_check_definition(const SweepOptions& options);
 
-// The `sloshwing run` arguments of one point whose output goes to `dir`.
+// The `sloshwing run` arguments of one point whose output goes to `dir`, continuing from
+// `restart` unless it is empty.
 std::vector<std::string> run_arguments(const SweepOptions& options, const SweepPoint& point,
-                                       const std::filesystem::path& dir);
+                                       const std::filesystem::path& dir, const std::filesystem::path& restart = {});
+
+// The newest restart file in dir/restart (restart_<step>.h5), or empty when there is none.
+std::filesystem::path last_restart_file(const std::filesystem::path& dir);
 
 // Runs one point in `dir` and waits for it, unless it finished there before; its exit code.
 int run_point_in(const SweepOptions& options, const SweepPoint& point, const std::filesystem::path& dir);
