@@ -16,7 +16,8 @@ Every run is a point of `sloshwing boundary` or `sloshwing sweep` in OUT, which 
 an earlier invocation finished and continue a killed one from its last restart file (every 200
 steps in the cases): a killed study goes on where it stopped when run again with the same
 arguments. A boundary search says each run's verdict as it ends in its log,
-OUT/boundaries/<configuration>/mach_<M>/search.log (`tail -f` it to follow a search of hours). Under mpirun (Open MPI sets OMPI_COMM_WORLD_RANK and _SIZE) the tasks (one
+OUT/boundaries/<configuration>/mach_<M>/search.log (`tail -f` it to follow a search of hours).
+Under mpirun (Open MPI sets OMPI_COMM_WORLD_RANK and _SIZE) the tasks (one
 boundary search per configuration and Mach number, one sweep per group of runs) are dealt out
 round robin to the ranks, each run with all of its machine's threads unless --threads says
 otherwise; then one --report-only pass on the shared OUT writes the tables and figures.
