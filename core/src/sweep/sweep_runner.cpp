@@ -43,7 +43,8 @@ fs::path last_restart_file(const fs::path& dir) {
   std::error_code ec;
   fs::path newest;
   // restart_<step>.h5 with the step zero-padded: the largest name is the latest step. Each is
-  // written whole or not at all (a temporary renamed), so the newest one is complete.
+  // written whole or not at all (restart_<step>.h5.tmp, synced, then renamed), so the newest one
+  // is complete.
   for (const auto& entry : fs::directory_iterator(dir / "restart", ec)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("restart_", 0) == 0 && entry.path().extension() == ".h5" && entry.path() > newest)
@@ -54,10 +55,10 @@ fs::path last_restart_file(const fs::path& dir) {
 
 namespace {
 
-// Only runs that ended by themselves count as finished; see the header.
-bool is_final(int exit_code) { return exit_code == 0 || exit_code == 2 || exit_code == 3; }
-
 constexpr int kRefusedInput = 2;  // `sloshwing run`'s exit code for input it refuses
+
+// Only runs that ended by themselves count as finished; see the header.
+bool is_final(int exit_code) { return exit_code == 0 || exit_code == kRefusedInput || exit_code == 3; }
 
 void start_afresh(const fs::path& dir) {
   fs::remove_all(dir);
