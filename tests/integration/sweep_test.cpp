@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <sstream>
 
 namespace {
@@ -123,6 +124,14 @@ TEST(Sweep, AKilledPointContinuesFromItsLastRestartFile) {
       fs::remove(p / "restart" / later);
   }
   write_file(dir / "cut" / "point_00000" / "history.h5", "HDF5 cut short");
+  // The killed piece's length, as its files' times give it: started 100 s ago, its log last
+  // written 40 s ago, so 60 s that the whole run's time in `finished` must count.
+  const auto now = fs::file_time_type::clock::now();
+  const fs::path killed = dir / "killed" / "point_00000";
+  fs::last_write_time(killed / "piece_started", now - std::chrono::seconds(100));
+  fs::last_write_time(killed / "console.log", now - std::chrono::seconds(50));
+  fs::last_write_time(killed / "history.h5", now - std::chrono::seconds(45));
+  fs::last_write_time(killed / "run.log", now - std::chrono::seconds(40));
   for (const char* copy : {"killed", "cut"}) {
     sweep(dir / copy);
     const fs::path p = dir / copy / "point_00000";
@@ -134,6 +143,17 @@ TEST(Sweep, AKilledPointContinuesFromItsLastRestartFile) {
   const std::string killed_log = read_text(dir / "killed" / "point_00000" / "console.log");
   EXPECT_NE(killed_log.find("continuing from"), std::string::npos) << killed_log;
   EXPECT_NE(killed_log.find("at step 300"), std::string::npos) << killed_log;
+  auto seconds_in_finished = [](const fs::path& p) {
+    std::istringstream in(read_text(p / "finished"));
+    int code = -1;
+    double seconds = -1;
+    in >> code >> seconds;
+    return seconds;
+  };
+  EXPECT_GE(seconds_in_finished(killed), 60.0);
+  EXPECT_LT(seconds_in_finished(killed), 90.0);
+  EXPECT_LT(seconds_in_finished(dir / "cut" / "point_00000"),
+            30.0);  // from its start: the earlier pieces made none of it
   const std::string cut_log = read_text(dir / "cut" / "point_00000" / "console.log");
   EXPECT_NE(cut_log.find("history.h5"), std::string::npos) << cut_log;  // why the restart was refused
   EXPECT_NE(cut_log.find("the point runs again from its start"), std::string::npos) << cut_log;

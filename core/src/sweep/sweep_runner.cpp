@@ -65,6 +65,38 @@ void start_afresh(const fs::path& dir) {
   fs::create_directories(dir);
 }
 
+// How a point's run begins: from a restart file (empty: from its start), after earlier pieces
+// of this many seconds.
+struct Resume {
+  fs::path restart;
+  double earlier_seconds = 0;
+};
+
+// The pieces of a run that was killed and continued: each piece marks its start with the file
+// piece_started; a kill leaves the run's log (run.log, written every step) last written about
+// when the piece ended, so the files' times give the piece's length, kept in the file `earlier`
+// across further kills. The `finished` file then holds the whole run's time, not only its last
+// piece's.
+void mark_piece_started(const fs::path& dir) { std::ofstream(dir / "piece_started").flush(); }
+
+double earlier_pieces_seconds(const fs::path& dir) {
+  double earlier = 0;
+  std::ifstream(dir / "earlier") >> earlier;
+  std::error_code ec;
+  const auto started = fs::last_write_time(dir / "piece_started", ec);
+  if (!ec) {
+    auto ended = started;
+    for (const char* written : {"run.log", "console.log", "history.h5"}) {
+      std::error_code missing;
+      const auto t = fs::last_write_time(dir / written, missing);
+      if (!missing && t > ended) ended = t;
+    }
+    earlier += std::chrono::duration<double>(ended - started).count();
+  }
+  std::ofstream(dir / "earlier") << earlier << "\n";
+  return earlier;
+}
+
 // A resumed run refused its restart (what the killed run left did not fit it: a history cut
 // short mid-write): the point starts again from nothing, its console.log keeping why.
 void restart_refused(const fs::path& dir, const fs::path& restart) {
@@ -73,14 +105,20 @@ void restart_refused(const fs::path& dir, const fs::path& restart) {
   start_afresh(dir);
   std::ofstream(dir / "console.log") << refused.str() << "sweep: the run refused to continue from " << restart.string()
                                      << " (above); the point runs again from its start\n";
+  mark_piece_started(dir);
 }
 
 // A point that did not finish continues from the last restart file its run left, or, without
-// one, starts again from nothing. Returns that restart file, or empty.
-fs::path start_or_resume(const fs::path& dir) {
-  const fs::path restart = last_restart_file(dir);
-  if (restart.empty()) start_afresh(dir);
-  return restart;
+// one, starts again from nothing.
+Resume start_or_resume(const fs::path& dir) {
+  Resume r;
+  r.restart = last_restart_file(dir);
+  if (r.restart.empty())
+    start_afresh(dir);
+  else
+    r.earlier_seconds = earlier_pieces_seconds(dir);
+  mark_piece_started(dir);
+  return r;
 }
 
 void mark_finished(const fs::path& dir, int exit_code, double seconds) {
@@ -93,22 +131,27 @@ struct Running {
   SweepPoint point;
   ChildProcess process;
   std::chrono::steady_clock::time_point start;
-  bool resumed = false;  // from the restart file of a run that was killed
+  bool resumed = false;        // from the restart file of a run that was killed
+  double earlier_seconds = 0;  // that run's pieces before this one
 };
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace
 
 int run_point_in(const SweepOptions& o, const SweepPoint& p, const fs::path& dir) {
   if (const int code = finished_exit_code(dir); code >= 0) return code;
   const auto start = std::chrono::steady_clock::now();
-  const fs::path restart = start_or_resume(dir);
-  int code = ChildProcess(this_executable(), run_arguments(o, p, dir, restart), dir / "console.log").wait();
-  if (!restart.empty() && code == kRefusedInput) {
-    restart_refused(dir, restart);
+  Resume resume = start_or_resume(dir);
+  int code = ChildProcess(this_executable(), run_arguments(o, p, dir, resume.restart), dir / "console.log").wait();
+  if (!resume.restart.empty() && code == kRefusedInput) {
+    restart_refused(dir, resume.restart);
+    resume.earlier_seconds = 0;  // the history now comes from this run alone
     code = ChildProcess(this_executable(), run_arguments(o, p, dir, {}), dir / "console.log").wait();
   }
-  if (is_final(code))
-    mark_finished(dir, code, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if (is_final(code)) mark_finished(dir, code, resume.earlier_seconds + seconds_since(start));
   return code;
 }
 
@@ -149,16 +192,16 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
   std::vector<PointResult> results;
   std::list<Running> running;
   const fs::path exe = this_executable();
-  auto launch = [&](const SweepPoint& p, const fs::path& restart, std::chrono::steady_clock::time_point start) {
+  auto launch = [&](const SweepPoint& p, const Resume& resume, std::chrono::steady_clock::time_point start) {
     const fs::path dir = point_directory(o.out_dir, p.index);
-    running.push_back(
-        Running{p, ChildProcess(exe, run_arguments(o, p, dir, restart), dir / "console.log"), start, !restart.empty()});
+    running.push_back(Running{p, ChildProcess(exe, run_arguments(o, p, dir, resume.restart), dir / "console.log"),
+                              start, !resume.restart.empty(), resume.earlier_seconds});
   };
   auto finish = [&](const Running& r, int code) {
     PointResult res;
     res.index = r.point.index;
     res.exit_code = code;
-    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
+    res.seconds = r.earlier_seconds + seconds_since(r.start);
     if (is_final(code)) mark_finished(point_directory(o.out_dir, r.point.index), code, res.seconds);
     results.push_back(res);
     on_done(res);
@@ -169,7 +212,7 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
     if (r.resumed && code == kRefusedInput) {
       const fs::path dir = point_directory(o.out_dir, r.point.index);
       restart_refused(dir, last_restart_file(dir));
-      launch(r.point, {}, r.start);
+      launch(r.point, Resume{}, r.start);
     } else {
       finish(r, code);
     }

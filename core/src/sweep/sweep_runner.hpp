@@ -4,7 +4,8 @@
 // killed sweep continues where it stopped. A point is finished when its run ended by itself (exit
 // 0, 2 or 3: success, refused input, unstable); a crash or a kill leaves it to be run again, from
 // the last restart file the run wrote (`restart_every`), which continues it bit for bit, or from
-// nothing when it wrote none or the restart is refused.
+// nothing when it wrote none or the restart is refused. A point's `finished` file holds its exit
+// code and its run's wall time in seconds, the pieces of a killed and continued run together.
 #include "sweep/sweep_grid.hpp"
 
 #include <filesystem>
