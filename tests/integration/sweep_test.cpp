@@ -124,14 +124,17 @@ TEST(Sweep, AKilledPointContinuesFromItsLastRestartFile) {
       fs::remove(p / "restart" / later);
   }
   write_file(dir / "cut" / "point_00000" / "history.h5", "HDF5 cut short");
-  // The killed piece's length, as its files' times give it: started 100 s ago, its log last
-  // written 40 s ago, so 60 s that the whole run's time in `finished` must count.
+  // The killed piece's length, as its files' times give it: started 100 s ago, its files last
+  // written 40 s ago, so 60 s that the whole run's time in `finished` must count (and that the
+  // refused one, run again from its start, must not).
   const auto now = fs::file_time_type::clock::now();
-  const fs::path killed = dir / "killed" / "point_00000";
-  fs::last_write_time(killed / "piece_started", now - std::chrono::seconds(100));
-  fs::last_write_time(killed / "console.log", now - std::chrono::seconds(50));
-  fs::last_write_time(killed / "history.h5", now - std::chrono::seconds(45));
-  fs::last_write_time(killed / "run.log", now - std::chrono::seconds(40));
+  const fs::path killed = dir / "killed" / "point_00000", cut = dir / "cut" / "point_00000";
+  for (const fs::path& p : {killed, cut}) {
+    fs::last_write_time(p / "piece_started", now - std::chrono::seconds(100));
+    fs::last_write_time(p / "console.log", now - std::chrono::seconds(50));
+    fs::last_write_time(p / "history.h5", now - std::chrono::seconds(45));
+    fs::last_write_time(p / "run.log", now - std::chrono::seconds(40));
+  }
   for (const char* copy : {"killed", "cut"}) {
     sweep(dir / copy);
     const fs::path p = dir / copy / "point_00000";
@@ -152,11 +155,34 @@ TEST(Sweep, AKilledPointContinuesFromItsLastRestartFile) {
   };
   EXPECT_GE(seconds_in_finished(killed), 60.0);
   EXPECT_LT(seconds_in_finished(killed), 90.0);
-  EXPECT_LT(seconds_in_finished(dir / "cut" / "point_00000"),
-            30.0);  // from its start: the earlier pieces made none of it
-  const std::string cut_log = read_text(dir / "cut" / "point_00000" / "console.log");
-  EXPECT_NE(cut_log.find("history.h5"), std::string::npos) << cut_log;  // why the restart was refused
-  EXPECT_NE(cut_log.find("the point runs again from its start"), std::string::npos) << cut_log;
+  EXPECT_LT(seconds_in_finished(cut), 60.0);  // from its start: the earlier pieces made none of it
+  EXPECT_NE(read_text(cut / "console.log").find("the point runs again from its start"), std::string::npos)
+      << read_text(cut / "console.log");
+  // Nothing is lost: the refused run's files, with its log saying why, are kept aside.
+  EXPECT_EQ(read_text(cut / "refused" / "history.h5"), "HDF5 cut short");
+  const std::string refused_log = read_text(cut / "refused" / "console.log");
+  EXPECT_NE(refused_log.find("is not an HDF5 file"), std::string::npos) << refused_log;
+}
+
+TEST(Sweep, APointAnotherRunStillWritesIsLeftAlone) {
+  // A sweep killed while its run went on, then started again: the running point's directory is
+  // not resumed or wiped under it; the sweep stops with the directory named.
+  const auto dir = scratch_dir();
+  const std::string point = "--vary structure.speed_index=1.5:1.5:1 --set simulation.restart_every=100";
+  const std::string sweep = "sweep " + quote(case_file) + " " + point + " --out " + quote(dir.string());
+  ASSERT_EQ(run_sloshwing(sweep).exit_code, 0);
+  const fs::path p = dir / "point_00000";
+  fs::remove(p / "finished");
+  // Held as a running `sloshwing run` holds it, by a shell that sleeps with the lock.
+  const auto lock = quote((p / ".sloshwing.lock").string());
+  const auto held =
+      run_shell("flock -n " + lock + " sleep 5 & sleep 0.5; SLOSHWING_PLUGIN_PATH=" + quote(SLOSHWING_TEST_PLUGIN_DIR) +
+                " " + quote(SLOSHWING_EXE) + " " + sweep + " 2>&1; echo exit $?; wait");
+  EXPECT_NE(held.output.find("another sloshwing run is writing into this output directory"), std::string::npos)
+      << held.output;
+  EXPECT_NE(held.output.find("exit 2"), std::string::npos) << held.output;
+  EXPECT_TRUE(fs::exists(p / "history.h5"));
+  EXPECT_TRUE(fs::exists(p / "restart" / "restart_000600.h5"));
 }
 
 TEST(Sweep, RefusesToMixTwoGridsInOneDirectory) {
@@ -177,6 +203,29 @@ TEST(Sweep, BadVaryKeyIsReportedOnceBeforeAnyRun) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("speed_indx"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "point_00000"));
+}
+
+TEST(Boundary, AKilledRunOfASearchContinuesFromItsLastRestartFile) {
+  // A search, then a copy of it left as a kill during its second run would leave it (restart
+  // files up to step 300, not finished): searched again, that run continues from step 300 and
+  // the tables come out as the uninterrupted search's.
+  const auto dir = scratch_dir();
+  auto search = [&](const fs::path& out) {
+    const auto r = run_sloshwing("boundary " + quote(case_file) + " --out " + quote(out.string()) +
+                                 " --vf 1.0,2.8 --scan 3 --tolerance 0.05 --mach-key structure.frequency_ratio --mach 1"
+                                 " --set simulation.restart_every=100 -q");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+  };
+  search(dir / "whole");
+  fs::copy(dir / "whole", dir / "killed", fs::copy_options::recursive);
+  const fs::path run = dir / "killed" / "mach_1" / "speed_1.9";
+  ASSERT_TRUE(fs::exists(run / "restart" / "restart_000600.h5"));
+  fs::remove(run / "finished");
+  for (const char* later : {"restart_000400.h5", "restart_000500.h5", "restart_000600.h5"})
+    fs::remove(run / "restart" / later);
+  search(dir / "killed");
+  EXPECT_NE(read_text(run / "console.log").find("at step 300"), std::string::npos) << read_text(run / "console.log");
+  EXPECT_EQ(read_text(dir / "killed" / "runs.csv"), read_text(dir / "whole" / "runs.csv"));
 }
 
 TEST(Boundary, SearchesAtOtherMachNumbersAddToTheTables) {

@@ -1,5 +1,6 @@
 #include "sweep/sweep_runner.hpp"
 
+#include "run/output_lock.hpp"
 #include "sweep/child_process.hpp"
 
 #include <sloshwing/errors.hpp>
@@ -40,15 +41,23 @@ std::vector<std::string> run_arguments(const SweepOptions& o, const SweepPoint& 
 }
 
 fs::path last_restart_file(const fs::path& dir) {
-  std::error_code ec;
-  fs::path newest;
-  // restart_<step>.h5 with the step zero-padded: the largest name is the latest step. Each is
+  // restart_<step>.h5, the largest step by number (its zero padding is a minimum width). Each is
   // written whole or not at all (restart_<step>.h5.tmp, synced, then renamed), so the newest one
   // is complete.
-  for (const auto& entry : fs::directory_iterator(dir / "restart", ec)) {
+  const fs::path folder = dir / "restart";
+  std::error_code ec;
+  if (!fs::exists(folder, ec)) return {};
+  fs::path newest;
+  long newest_step = -1;
+  for (const auto& entry : fs::directory_iterator(folder)) {  // throws on an unreadable folder
     const std::string name = entry.path().filename().string();
-    if (name.rfind("restart_", 0) == 0 && entry.path().extension() == ".h5" && entry.path() > newest)
+    if (name.rfind("restart_", 0) != 0 || entry.path().extension() != ".h5") continue;
+    const std::string digits = name.substr(8, name.size() - 8 - 3);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (const long step = std::stol(digits); step > newest_step) {
+      newest_step = step;
       newest = entry.path();
+    }
   }
   return newest;
 }
@@ -73,10 +82,11 @@ struct Resume {
 };
 
 // The pieces of a run that was killed and continued: each piece marks its start with the file
-// piece_started; a kill leaves the run's log (run.log, written every step) last written about
-// when the piece ended, so the files' times give the piece's length, kept in the file `earlier`
-// across further kills. The `finished` file then holds the whole run's time, not only its last
-// piece's.
+// piece_started; a kill leaves the run's files last written about when the piece ended (its
+// history is flushed every step), so the files' times give the piece's length, kept in the file
+// `earlier` across further kills. The `finished` file then holds the whole run's time, not only
+// its last piece's. A directory without piece_started (left by an older sweep) counts its
+// earlier pieces as none.
 void mark_piece_started(const fs::path& dir) { std::ofstream(dir / "piece_started").flush(); }
 
 double earlier_pieces_seconds(const fs::path& dir) {
@@ -97,22 +107,30 @@ double earlier_pieces_seconds(const fs::path& dir) {
   return earlier;
 }
 
-// A resumed run refused its restart (what the killed run left did not fit it: a history cut
-// short mid-write): the point starts again from nothing, its console.log keeping why.
+// A resumed run refused its restart (what the killed run left did not fit it, a history cut
+// short mid-write, or the case or plugins changed since): the point starts again from nothing.
+// Nothing is deleted: the killed run's files move to dir/refused/, and console.log says why.
 void restart_refused(const fs::path& dir, const fs::path& restart) {
-  std::stringstream refused;
-  refused << std::ifstream(dir / "console.log").rdbuf();
-  start_afresh(dir);
-  std::ofstream(dir / "console.log") << refused.str() << "sweep: the run refused to continue from " << restart.string()
-                                     << " (above); the point runs again from its start\n";
+  const fs::path aside = dir.string() + ".refused";
+  fs::remove_all(aside);
+  fs::rename(dir, aside);
+  fs::create_directories(dir);
+  fs::remove_all(aside / "refused");  // an earlier refusal's files: the run they held was given up
+  fs::rename(aside, dir / "refused");
+  std::ofstream(dir / "console.log") << "sweep: the run refused to continue from " << restart.string()
+                                     << " (refused/console.log says why; the killed run's files are in refused/); "
+                                        "the point runs again from its start\n";
   mark_piece_started(dir);
 }
 
 // A point that did not finish continues from the last restart file its run left, or, without
-// one, starts again from nothing.
+// one (or without the history the restart continues), starts again from nothing. Throws
+// InputError, touching nothing, when a run still holds the point's directory (a sweep killed
+// while its runs went on).
 Resume start_or_resume(const fs::path& dir) {
+  { const OutputLock free_of_other_runs(dir); }
   Resume r;
-  r.restart = last_restart_file(dir);
+  r.restart = fs::exists(dir / "history.h5") ? last_restart_file(dir) : fs::path();
   if (r.restart.empty())
     start_afresh(dir);
   else
@@ -131,7 +149,7 @@ struct Running {
   SweepPoint point;
   ChildProcess process;
   std::chrono::steady_clock::time_point start;
-  bool resumed = false;        // from the restart file of a run that was killed
+  fs::path restart;            // the restart file of a killed run it continues, or empty
   double earlier_seconds = 0;  // that run's pieces before this one
 };
 
@@ -148,8 +166,10 @@ int run_point_in(const SweepOptions& o, const SweepPoint& p, const fs::path& dir
   int code = ChildProcess(this_executable(), run_arguments(o, p, dir, resume.restart), dir / "console.log").wait();
   if (!resume.restart.empty() && code == kRefusedInput) {
     restart_refused(dir, resume.restart);
-    resume.earlier_seconds = 0;  // the history now comes from this run alone
+    const auto again = std::chrono::steady_clock::now();  // the history now comes from this run alone
     code = ChildProcess(this_executable(), run_arguments(o, p, dir, {}), dir / "console.log").wait();
+    if (is_final(code)) mark_finished(dir, code, seconds_since(again));
+    return code;
   }
   if (is_final(code)) mark_finished(dir, code, resume.earlier_seconds + seconds_since(start));
   return code;
@@ -195,7 +215,7 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
   auto launch = [&](const SweepPoint& p, const Resume& resume, std::chrono::steady_clock::time_point start) {
     const fs::path dir = point_directory(o.out_dir, p.index);
     running.push_back(Running{p, ChildProcess(exe, run_arguments(o, p, dir, resume.restart), dir / "console.log"),
-                              start, !resume.restart.empty(), resume.earlier_seconds});
+                              start, resume.restart, resume.earlier_seconds});
   };
   auto finish = [&](const Running& r, int code) {
     PointResult res;
@@ -209,10 +229,9 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
   // The point of `r` has ended with `code`: it is finished, or, resumed from a restart that did
   // not fit what the killed run left, started again from nothing (as run_point_in does).
   auto ended = [&](const Running& r, int code) {
-    if (r.resumed && code == kRefusedInput) {
-      const fs::path dir = point_directory(o.out_dir, r.point.index);
-      restart_refused(dir, last_restart_file(dir));
-      launch(r.point, Resume{}, r.start);
+    if (!r.restart.empty() && code == kRefusedInput) {
+      restart_refused(point_directory(o.out_dir, r.point.index), r.restart);
+      launch(r.point, Resume{}, std::chrono::steady_clock::now());
     } else {
       finish(r, code);
     }

@@ -3,8 +3,10 @@
 // directory, at most `jobs` at a time, and skips the points an earlier sweep finished, so that a
 // killed sweep continues where it stopped. A point is finished when its run ended by itself (exit
 // 0, 2 or 3: success, refused input, unstable); a crash or a kill leaves it to be run again, from
-// the last restart file the run wrote (`restart_every`), which continues it bit for bit, or from
-// nothing when it wrote none or the restart is refused. A point's `finished` file holds its exit
+// the last restart file the run wrote (`restart_every`), which continues it bit for bit with the
+// same executable and plugins, or from nothing when it wrote none or the restart is refused (the
+// killed run's files then move to <point>/refused/). A point whose directory another run still
+// holds is refused with InputError before anything is touched. A point's `finished` file holds its exit
 // code and its run's wall time in seconds, the pieces of a killed and continued run together.
 #include "sweep/sweep_grid.hpp"
 
