@@ -27,6 +27,17 @@ std::vector<std::vector<std::string>> csv_rows(const fs::path& file) {
   return rows;
 }
 
+// One point of 600 steps with a restart file every 100.
+const std::string one_point_with_restarts = "--vary structure.speed_index=1.5:1.5:1 --set simulation.restart_every=100";
+
+// Leaves a finished run's directory as a kill after step 300 would have left it: not finished, its
+// restart files up to step 300 (the later ones never written).
+void leave_as_killed_after_step_300(const fs::path& run) {
+  fs::remove(run / "finished");
+  for (const char* later : {"restart_000400.h5", "restart_000500.h5", "restart_000600.h5"})
+    fs::remove(run / "restart" / later);
+}
+
 TEST(Sweep, LocalSweepWritesOneRowPerPoint) {
   const auto out = scratch_dir() / "local";
   const auto r = run_sloshwing("sweep " + quote(case_file) + " " + grid + " --jobs 2 --out " + quote(out.string()));
@@ -107,9 +118,9 @@ TEST(Sweep, AKilledPointContinuesFromItsLastRestartFile) {
   // 300 and ends bit for bit on the uninterrupted history; the second's restart is refused, and
   // the point runs again from nothing, to the same history.
   const auto dir = scratch_dir();
-  const std::string point = "--vary structure.speed_index=1.5:1.5:1 --set simulation.restart_every=100";
   auto sweep = [&](const fs::path& out) {
-    const auto r = run_sloshwing("sweep " + quote(case_file) + " " + point + " --out " + quote(out.string()));
+    const auto r =
+        run_sloshwing("sweep " + quote(case_file) + " " + one_point_with_restarts + " --out " + quote(out.string()));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return r;
   };
@@ -118,10 +129,7 @@ TEST(Sweep, AKilledPointContinuesFromItsLastRestartFile) {
   ASSERT_TRUE(fs::exists(whole / "restart" / "restart_000500.h5"));
   for (const char* copy : {"killed", "cut"}) {
     fs::copy(dir / "whole", dir / copy, fs::copy_options::recursive);
-    const fs::path p = dir / copy / "point_00000";
-    fs::remove(p / "finished");
-    for (const char* later : {"restart_000400.h5", "restart_000500.h5", "restart_000600.h5"})
-      fs::remove(p / "restart" / later);
+    leave_as_killed_after_step_300(dir / copy / "point_00000");
   }
   write_file(dir / "cut" / "point_00000" / "history.h5", "HDF5 cut short");
   // The killed piece's length, as its files' times give it: started 100 s ago, its files last
@@ -168,8 +176,8 @@ TEST(Sweep, APointAnotherRunStillWritesIsLeftAlone) {
   // A sweep killed while its run went on, then started again: the running point's directory is
   // not resumed or wiped under it; the sweep stops with the directory named.
   const auto dir = scratch_dir();
-  const std::string point = "--vary structure.speed_index=1.5:1.5:1 --set simulation.restart_every=100";
-  const std::string sweep = "sweep " + quote(case_file) + " " + point + " --out " + quote(dir.string());
+  const std::string sweep =
+      "sweep " + quote(case_file) + " " + one_point_with_restarts + " --out " + quote(dir.string());
   ASSERT_EQ(run_sloshwing(sweep).exit_code, 0);
   const fs::path p = dir / "point_00000";
   fs::remove(p / "finished");
@@ -220,9 +228,7 @@ TEST(Boundary, AKilledRunOfASearchContinuesFromItsLastRestartFile) {
   fs::copy(dir / "whole", dir / "killed", fs::copy_options::recursive);
   const fs::path run = dir / "killed" / "mach_1" / "speed_1.9";
   ASSERT_TRUE(fs::exists(run / "restart" / "restart_000600.h5"));
-  fs::remove(run / "finished");
-  for (const char* later : {"restart_000400.h5", "restart_000500.h5", "restart_000600.h5"})
-    fs::remove(run / "restart" / later);
+  leave_as_killed_after_step_300(run);
   search(dir / "killed");
   EXPECT_NE(read_text(run / "console.log").find("at step 300"), std::string::npos) << read_text(run / "console.log");
   EXPECT_EQ(read_text(dir / "killed" / "runs.csv"), read_text(dir / "whole" / "runs.csv"));

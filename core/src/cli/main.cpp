@@ -15,6 +15,7 @@
 #include "run/run.hpp"
 #include "run/version.hpp"
 #include "run/wait_policy.hpp"
+#include "run/wall_clock.hpp"
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
@@ -103,7 +104,7 @@ void print_trial_steps(Scheduler& scheduler, const TimeGrid& grid, long trial_st
     iterations += r.iterations;
     fuel_passes += r.fuel_passes;
   }
-  const double each = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / double(n);
+  const double each = seconds_since(start) / double(n);
   std::printf("  %ld trial steps: %.3g s each, %.2f coupling iterations per step", n, each,
               double(iterations) / double(n));
   if (fuel_passes > 0) std::printf(", %.2f fuel passes per step", double(fuel_passes) / double(n));
@@ -141,7 +142,7 @@ int check_case(const std::string& case_path, const CommonOptions& o, long trial_
     struct rusage usage {};
     getrusage(RUSAGE_SELF, &usage);
     std::printf("  peak memory after initialisation %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);
-    const double initialisation = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
+    const double initialisation = seconds_since(load_start);
     if (trial_steps > 0)
       print_trial_steps(scheduler, grid, trial_steps, initialisation);
     else

@@ -3,6 +3,7 @@
 #include "coupling/run_stopped.hpp"
 
 #include "coupling/predictor.hpp"
+#include "run/wall_clock.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -25,10 +26,6 @@ std::vector<double> difference(const std::vector<double>& a, const std::vector<d
   std::vector<double> d(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
   return d;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace

@@ -63,9 +63,9 @@ void write_1d(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_typ
 }
 
 // Opens a dataset and checks that its values are of the given type class (`type_text` names it in
-// the error).
-Handle open_of_class(hid_t loc, const std::string& name, H5T_class_t type_class, const char* type_text) {
-  const std::string object = where(loc, name), file = file_name_of(loc);
+// the error, with the dataset's `object` and `file` names the caller has computed).
+Handle open_of_class(hid_t loc, const std::string& name, const std::string& object, const std::string& file,
+                     H5T_class_t type_class, const char* type_text) {
   Handle dset = open_dataset(loc, name);
   Handle type = checked(H5Dget_type(dset.get()), H5Tclose, "cannot get the type of dataset", object, file);
   if (H5Tget_class(type.get()) != type_class)
@@ -76,7 +76,7 @@ Handle open_of_class(hid_t loc, const std::string& name, H5T_class_t type_class,
 // Opens a 1-D dataset of the given type class and returns it with its length.
 Handle open_1d(hid_t loc, const std::string& name, H5T_class_t type_class, const char* type_text, hsize_t& n) {
   const std::string object = where(loc, name), file = file_name_of(loc);
-  Handle dset = open_of_class(loc, name, type_class, type_text);
+  Handle dset = open_of_class(loc, name, object, file, type_class, type_text);
   Handle space = dataspace_of(dset.get());
   const auto dims = dims_of(space.get(), object, file);
   if (dims.size() != 1)
@@ -89,7 +89,7 @@ Handle open_1d(hid_t loc, const std::string& name, H5T_class_t type_class, const
 template <class T>
 T read_scalar_as(hid_t loc, const std::string& name, hid_t mem_type, H5T_class_t type_class, const char* type_text) {
   const std::string object = where(loc, name), file = file_name_of(loc);
-  Handle dset = open_of_class(loc, name, type_class, type_text);
+  Handle dset = open_of_class(loc, name, object, file, type_class, type_text);
   Handle space = dataspace_of(dset.get());
   if (H5Sget_simple_extent_npoints(space.get()) != 1)
     throw Hdf5Error("HDF5: dataset '" + object + "' in file '" + file + "' does not hold exactly one value");

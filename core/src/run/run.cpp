@@ -8,6 +8,7 @@
 #include "run/output_lock.hpp"
 #include "run/progress.hpp"
 #include "run/version.hpp"
+#include "run/wall_clock.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -296,7 +297,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
     }
     if (sim.vtk_every > 0) outputs.write_output_step();
     // What the steps that did complete cost, as a finished run reports it.
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double wall = seconds_since(wall_start);
     spdlog::info("stopped: {} steps in {}, {:.2f} coupling iterations per step", summary.steps, format_duration(wall),
                  summary.steps ? double(iterations) / double(summary.steps) : 0.0);
     log_cost(scheduler);
@@ -308,7 +309,7 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   progress.finish();
   summary.not_converged = scheduler.steps_not_converged();
   summary.mean_iterations = summary.steps ? double(iterations) / double(summary.steps) : 0;
-  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.wall_seconds = seconds_since(wall_start);
   const long every_pass = scheduler.steps_with_every_pass();
   spdlog::info("done: {} steps in {}, {:.2f} coupling iterations per step, {} steps not converged{}; output in {}",
                summary.steps, format_duration(summary.wall_seconds), summary.mean_iterations, summary.not_converged,

@@ -1,6 +1,7 @@
 #include "sweep/boundary_search.hpp"
 
 #include "analysis/attractor.hpp"
+#include "run/wall_clock.hpp"
 #include "sweep/sweep_grid.hpp"
 
 #include <spdlog/spdlog.h>
@@ -227,14 +228,6 @@ std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const Boundary
     const fs::path mach_dir = run.out_dir / (std::isnan(mach) ? std::string("case_mach") : labelled("mach_", mach));
     const std::string where = std::isnan(mach) ? std::string() : "Mach " + format_value(mach) + ", ";
     int runs_made = 0;
-    // One line a run as it ends, so that a search of hours shows where it is (its tables are
-    // written at the end); a run found finished by an earlier search takes no time.
-    auto logged = [&](double speed, const RunVerdict& r, std::chrono::steady_clock::time_point started) {
-      const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60;
-      spdlog::info("{}run {} of at most {}: {} = {}: {} ({:.1f} min)", where, ++runs_made, o.max_evaluations,
-                   o.speed_key, format_value(speed), describe_verdict(r), minutes);
-      return r;
-    };
     auto run_once = [&](double speed) {
       SweepPoint p;
       if (!std::isnan(mach)) p.assignments.emplace_back(o.mach_key, format_value(mach));
@@ -263,9 +256,14 @@ std::vector<BoundaryPoint> find_boundary(const SweepOptions& run, const Boundary
       }
       return verdict_of_two_starts(speed, dir / "history.h5", high_dir / "history.h5", o.quantity);
     };
+    // One line a run as it ends, so that a search of hours shows where it is (its tables are
+    // written at the end); a run found finished by an earlier search takes no time.
     auto run_at = [&](double speed) {
       const auto started = std::chrono::steady_clock::now();
-      return logged(speed, run_once(speed), started);
+      const RunVerdict r = run_once(speed);
+      spdlog::info("{}run {} of at most {}: {} = {}: {} ({:.1f} min)", where, ++runs_made, o.max_evaluations,
+                   o.speed_key, format_value(speed), describe_verdict(r), seconds_since(started) / 60);
+      return r;
     };
     BoundaryPoint b = search_boundaries(run_at, o);
     b.mach = mach;

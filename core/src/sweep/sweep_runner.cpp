@@ -1,6 +1,7 @@
 #include "sweep/sweep_runner.hpp"
 
 #include "run/output_lock.hpp"
+#include "run/wall_clock.hpp"
 #include "sweep/child_process.hpp"
 
 #include <sloshwing/errors.hpp>
@@ -149,27 +150,21 @@ struct Running {
   SweepPoint point;
   ChildProcess process;
   std::chrono::steady_clock::time_point start;
-  fs::path restart;            // the restart file of a killed run it continues, or empty
-  double earlier_seconds = 0;  // that run's pieces before this one
+  Resume resume;  // how it began: from a killed run's restart file, or from its start
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 
 int run_point_in(const SweepOptions& o, const SweepPoint& p, const fs::path& dir) {
   if (const int code = finished_exit_code(dir); code >= 0) return code;
-  const auto start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   Resume resume = start_or_resume(dir);
   int code = ChildProcess(this_executable(), run_arguments(o, p, dir, resume.restart), dir / "console.log").wait();
   if (!resume.restart.empty() && code == kRefusedInput) {
     restart_refused(dir, resume.restart);
-    const auto again = std::chrono::steady_clock::now();  // the history now comes from this run alone
+    resume = Resume{};  // the history now comes from this run alone
+    start = std::chrono::steady_clock::now();
     code = ChildProcess(this_executable(), run_arguments(o, p, dir, {}), dir / "console.log").wait();
-    if (is_final(code)) mark_finished(dir, code, seconds_since(again));
-    return code;
   }
   if (is_final(code)) mark_finished(dir, code, resume.earlier_seconds + seconds_since(start));
   return code;
@@ -214,14 +209,14 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
   const fs::path exe = this_executable();
   auto launch = [&](const SweepPoint& p, const Resume& resume, std::chrono::steady_clock::time_point start) {
     const fs::path dir = point_directory(o.out_dir, p.index);
-    running.push_back(Running{p, ChildProcess(exe, run_arguments(o, p, dir, resume.restart), dir / "console.log"),
-                              start, resume.restart, resume.earlier_seconds});
+    running.push_back(
+        Running{p, ChildProcess(exe, run_arguments(o, p, dir, resume.restart), dir / "console.log"), start, resume});
   };
   auto finish = [&](const Running& r, int code) {
     PointResult res;
     res.index = r.point.index;
     res.exit_code = code;
-    res.seconds = r.earlier_seconds + seconds_since(r.start);
+    res.seconds = r.resume.earlier_seconds + seconds_since(r.start);
     if (is_final(code)) mark_finished(point_directory(o.out_dir, r.point.index), code, res.seconds);
     results.push_back(res);
     on_done(res);
@@ -229,8 +224,8 @@ std::vector<PointResult> run_points(const SweepOptions& o, const std::vector<Swe
   // The point of `r` has ended with `code`: it is finished, or, resumed from a restart that did
   // not fit what the killed run left, started again from nothing (as run_point_in does).
   auto ended = [&](const Running& r, int code) {
-    if (!r.restart.empty() && code == kRefusedInput) {
-      restart_refused(point_directory(o.out_dir, r.point.index), r.restart);
+    if (!r.resume.restart.empty() && code == kRefusedInput) {
+      restart_refused(point_directory(o.out_dir, r.point.index), r.resume.restart);
       launch(r.point, Resume{}, std::chrono::steady_clock::now());
     } else {
       finish(r, code);
