@@ -167,6 +167,18 @@ TEST(Relaxation, QuasiNewtonSolvesALinearMapAndReusesItsColumns) {
   EXPECT_GT(distance_to_fixed_point(fresh.next(Motion{}, linear_map(Motion{}, -1.5))), 0.1);
 }
 
+TEST(Relaxation, AStepTakenAgainAfterARefusalForgetsTheEarlierStepsColumns) {
+  // Discarding only the step keeps the earlier step's column (the next guess is still exact);
+  // discarding the earlier steps too leaves a constant relaxation step, as without reuse.
+  Relaxation kept = quasi_newton_after_one_step(1);
+  kept.discard_step();
+  EXPECT_NEAR(distance_to_fixed_point(kept.next(Motion{}, linear_map(Motion{}, -1.5))), 0.0, 1e-9);
+  Relaxation forgot = quasi_newton_after_one_step(1);
+  forgot.discard_earlier_steps();
+  EXPECT_GT(distance_to_fixed_point(forgot.next(Motion{}, linear_map(Motion{}, -1.5))), 0.1);
+  EXPECT_TRUE(forgot.saved_columns().empty());
+}
+
 TEST(Relaxation, SavedColumnsCarryTheReuseIntoAFreshCoupling) {
   // What a restart file keeps: a fresh coupling that loads the saved columns makes the same next
   // guess as the one that learnt them; a malformed vector is refused.

@@ -3,8 +3,8 @@
 // scheduler promises (coupling/scheduler.hpp and the life cycle in sloshwing/plugin.hpp): the
 // converged step is the monolithic one, every trial starts from the committed state, commits come
 // once per step after the last trial, the fuel is subcycled with the motion interpolated linearly,
-// the iteration cap warns or stops as the case says, and non-finite loads stop the run naming the
-// plugin.
+// the iteration cap warns or stops as the case says, non-finite loads stop the run naming the
+// plugin, and a trial a plugin refuses takes the step again once before the run stops.
 #include "coupling/scheduler.hpp"
 
 #include "coupling/predictor.hpp"
@@ -60,8 +60,10 @@ class SpringMass : public Structure {
   Motion advance(double, double dt, const Loads& loads_end) override {
     record(calls_, "advance structure");
     trial_ = newmark_.step(committed_, dt, Vector1(loads_end.fy));
+    if (std::abs(trial_.q(0)) > limit) throw Unstable("the mass left its range: y = " + std::to_string(trial_.q(0)));
     return sloshwing::test::heave_motion(trial_);
   }
+  double limit = INFINITY;  // a trial beyond |y| = limit is refused, as pitch_plunge's limit_alpha_deg
   void commit() override {
     record(calls_, "commit structure");
     committed_ = trial_;
@@ -87,7 +89,11 @@ class Spring : public Fuel {
     steps.push_back(step);
     if (nan_from_step > 0 && step.t >= nan_from_step * step.dt - 1e-12) return {0, std::nan(""), 0};
     const double jitter = steps.size() % 2 ? restless_load : -restless_load;
-    return {0, -k_ * step.end.y + jitter, 0};
+    const double kick = kick_from_trial > 0 && steps.size() >= std::size_t(kick_from_trial) &&
+                                steps.size() < std::size_t(kick_from_trial + kick_trials)
+                            ? kick_load
+                            : 0.0;
+    return {0, -k_ * step.end.y + jitter + kick, 0};
   }
   void commit() override { record(calls_, "commit " + name_); }
   double stable_dt() const override { return stable_dt_; }
@@ -102,6 +108,10 @@ class Spring : public Fuel {
   // A load that alternates by this much from trial to trial whatever the motion does.
   double restless_load = 0;
   int nan_from_step = 0;  // >0: non-finite loads from this step (counted from 0) on
+  // kick_load added to the trials numbered kick_from_trial (counted from 1 over the run) to
+  // kick_from_trial + kick_trials - 1: a slam's load at one wild iterate.
+  int kick_from_trial = 0, kick_trials = 1;
+  double kick_load = 0;
 
  private:
   std::string name_;
@@ -349,6 +359,65 @@ TEST(Scheduler, NonFiniteLoadsStopTheStepNamingThePlugin) {
         << e.what();
   }
   EXPECT_EQ(rig.scheduler->committed().step, 2);
+}
+
+TEST(Scheduler, ARefusedTrialTakesTheStepAgainFromItsFirstGuessWithoutEarlierColumns) {
+  // A load kick at the second trial of step 4 throws the mass out of its range; the step taken
+  // again from its first guess converges on the monolithic answer, as every other step does.
+  CouplingSettings s = tight();
+  s.relaxation = RelaxationKind::iqn_ils;
+  s.iqn_reuse_steps = 2;
+  Rig rig({30.0, 20.0}, s);
+  rig.structure->limit = 0.2;  // the response stays within 0.1
+  const double dt = 0.05;
+  const auto reference = monolithic(50.0, dt, 6);
+  for (int k = 0; k < 6; ++k) {
+    auto& spring = *rig.springs[0];
+    if (k == 3) {
+      spring.kick_from_trial = int(spring.steps.size()) + 2;
+      spring.kick_load = 1e4;
+    }
+    const std::size_t first = spring.steps.size();
+    const StepReport r = rig.scheduler->step(dt);
+    EXPECT_TRUE(r.converged);
+    EXPECT_NEAR(rig.scheduler->committed().motion.y, reference[std::size_t(k)], 1e-10) << "step " << k;
+    if (k == 3) {
+      // The third trial is the first of the step taken again: at the step's first guess.
+      ASSERT_GT(spring.steps.size(), first + 3);
+      EXPECT_EQ(spring.steps[first + 2].end.y, spring.steps[first].end.y);
+    }
+  }
+  EXPECT_EQ(rig.scheduler->steps_after_refusal(), 1);
+  ASSERT_EQ(rig.log.warnings.size(), 1u);
+  EXPECT_NE(rig.log.warnings[0].find("step 4 iteration 2: the mass left its range"), std::string::npos)
+      << rig.log.warnings[0];
+}
+
+TEST(Scheduler, ARefusalAtTheFirstGuessOrInTheStepTakenAgainStops) {
+  // Out of range at the first guess, with every model passing: nothing to take again.
+  {
+    Rig rig({30.0, 20.0}, tight());
+    rig.structure->limit = 0.05;  // the mass starts at 0.1
+    EXPECT_THROW(rig.scheduler->step(0.05), Unstable);
+    EXPECT_EQ(rig.scheduler->steps_after_refusal(), 0);
+    EXPECT_EQ(rig.scheduler->committed().step, 0);
+  }
+  // Kicked at the second trial and at the first of the step taken again: stopped, saying so.
+  Rig rig({30.0, 20.0}, tight());
+  rig.structure->limit = 0.2;
+  rig.springs[0]->kick_from_trial = 2;
+  rig.springs[0]->kick_trials = 2;
+  rig.springs[0]->kick_load = 1e4;
+  try {
+    rig.scheduler->step(0.05);
+    FAIL() << "expected Unstable";
+  } catch (const Unstable& e) {
+    EXPECT_NE(std::string(e.what()).find("the mass left its range"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("in step 1 taken again after an earlier trial was refused"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(rig.scheduler->steps_after_refusal(), 1);
+  EXPECT_EQ(rig.scheduler->committed().step, 0);
 }
 
 TEST(Scheduler, SideBySideGivesTheSameStepsAsInTurn) {

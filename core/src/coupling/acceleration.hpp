@@ -33,6 +33,10 @@ class Acceleration {
   // The step is taken again from its first iteration: what this step's iterations taught is
   // dropped (that of earlier steps stands).
   virtual void discard_step() { restart(); }
+  // The step is taken again from its first iteration after a trial the plugins refused, and what
+  // earlier steps taught is dropped as well (IQN-ILS's kept columns, Aitken's carried factor): it
+  // led the iterations there.
+  virtual void discard_earlier_steps() { discard_step(); }
   // The step has converged (or reached its cap) and is committed.
   virtual void end_step() {}
   // The relaxation factor of the last iteration (1 where there is none).

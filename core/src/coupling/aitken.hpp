@@ -14,6 +14,10 @@ class Aitken : public Acceleration {
   MotionVector next(const MotionVector& g, const MotionVector& r, const MotionVector& residual,
                     const MotionVector& scale, bool first) override;
   void forget_previous() override { have_previous_ = false; }
+  void discard_earlier_steps() override {
+    carried_ = 0;  // the case's factor
+    restart();
+  }
   void end_step() override;
   double omega() const override { return omega_; }
   double carried_factor() const override { return carried_; }

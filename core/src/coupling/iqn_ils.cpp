@@ -71,6 +71,13 @@ void IqnIls::discard_step() {
   restart();
 }
 
+void IqnIls::discard_earlier_steps() {
+  v_.clear();
+  w_.clear();
+  columns_per_step_.clear();
+  restart();
+}
+
 void IqnIls::end_step() {
   if (reuse_steps_ > 0 && columns_this_step_ > 0) {
     columns_per_step_.push_front(columns_this_step_);

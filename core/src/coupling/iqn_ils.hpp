@@ -17,6 +17,7 @@ class IqnIls : public Acceleration {
                     const MotionVector& scale, bool first) override;
   void forget_previous() override { have_previous_ = false; }
   void discard_step() override;
+  void discard_earlier_steps() override;
   void end_step() override;
   // [steps, columns of each step (newest first)..., then per column its 9 V and 9 W values].
   std::vector<double> carried_columns() const override;

@@ -37,6 +37,11 @@ class Relaxation {
     have_previous_ = false;
     acceleration_->discard_step();
   }
+  // ... and what earlier steps taught too (Acceleration::discard_earlier_steps).
+  void discard_earlier_steps() {
+    have_previous_ = false;
+    acceleration_->discard_earlier_steps();
+  }
   // Call when a step has converged: what the acceleration learnt carries over to the next steps.
   void end_step() { acceleration_->end_step(); }
   // The factor the next step starts from (0: the case's), for restart files.

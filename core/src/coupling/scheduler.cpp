@@ -248,6 +248,22 @@ StepReport Scheduler::step(double dt) {
   bool every_pass = false;
   int cap = settings_.max_iterations;
   const Motion first_guess = guess;
+  // A trial that a plugin refuses (its Unstable: a pitch out of the linear model's range, a
+  // negative density) at a guess the iterations made is not the step's answer: an estimate
+  // between passes or the columns kept from earlier steps led the iterations away from it (a
+  // slam's loads jump between iterates). The step is then taken again once from its first guess,
+  // with every fuel pass and without what earlier steps taught the relaxation; a second refusal,
+  // or one at the first guess with every model passing, stops the run as before.
+  std::string refused;    // the first refusal, once the step was taken again after it
+  int attempt_start = 1;  // the iteration the current attempt at the step started with
+  auto take_again = [&](int k) {
+    every_pass = true;
+    cap = k + settings_.max_iterations;
+    attempt_start = k + 1;
+    guess = first_guess;
+    convergence_.restart(committed_.motion);
+    previous_quantities = committed_.model_quantities;
+  };
   for (std::size_t i = 0; i < models_.size(); ++i)
     if (between_passes_[i]) between_passes_[i]->start_step(committed_.motion, committed_.model_loads[i]);
   for (int k = 1;; ++k) {
@@ -264,35 +280,55 @@ StepReport Scheduler::step(double dt) {
       all_passed = all_passed && passes[i];
       steps.push_back(Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
     }
-    advance_load_models(steps, loads, passes);
-    bool fuel_passed = false;
-    for (std::size_t i = 0; i < models_.size(); ++i) {
-      auto& m = models_[i];
-      if (!passes[i]) {
-        loads[i] = between_passes_[i]->loads(guess);
-      } else {
-        fuel_passed = fuel_passed || m.subcycled();
-        if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
+    // This iteration's loads under `guess`, their measured changes, and the structure's answer.
+    auto trial = [&]() -> Motion {
+      advance_load_models(steps, loads, passes);
+      bool fuel_passed = false;
+      for (std::size_t i = 0; i < models_.size(); ++i) {
+        auto& m = models_[i];
+        if (!passes[i]) {
+          loads[i] = between_passes_[i]->loads(guess);
+        } else {
+          fuel_passed = fuel_passed || m.subcycled();
+          if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
+        }
+        if (!loads[i].finite())
+          throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
+                                                  " (" + describe(loads[i]) + ")");
+        total += loads[i];
+        // The motion measure holds the step by the structure's answer against its guess alone: the
+        // models' quantities are neither gathered nor compared.
+        if (settings_.measure == ConvergenceMeasureKind::motion) continue;
+        auto q = measured_quantities(i, loads[i]);
+        quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
+                                    difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
+        previous_quantities[i] = std::move(q);
       }
-      if (!loads[i].finite())
-        throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) + " (" +
-                                                describe(loads[i]) + ")");
-      total += loads[i];
-      // The motion measure holds the step by the structure's answer against its guess alone: the
-      // models' quantities are neither gathered nor compared.
-      if (settings_.measure == ConvergenceMeasureKind::motion) continue;
-      auto q = measured_quantities(i, loads[i]);
-      quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
-                                  difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
-      previous_quantities[i] = std::move(q);
+      if (fuel_passed) ++report.fuel_passes;
+      const auto structure_start = std::chrono::steady_clock::now();
+      const Motion answer = attributed_to("structure", [&] { return structure_->advance(t, dt, total); });
+      cost_.structure += seconds_since(structure_start);
+      if (!answer.finite())
+        throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
+                                          std::to_string(t + dt) + " under loads " + describe(total));
+      return answer;
+    };
+    try {
+      result = trial();
+    } catch (const RunStopped& e) {
+      if (!refused.empty())
+        throw RunStopped(e.by(), std::string(e.what()) + " (in step " + std::to_string(committed_.step + 1) +
+                                     " taken again after an earlier trial was refused: " + refused + ")");
+      if (!iterate || (k == attempt_start && all_passed)) throw;
+      refused = e.what();
+      log_.warn("step " + std::to_string(committed_.step + 1) + " iteration " + std::to_string(k) + ": " + refused +
+                "; the step again from its first guess with every fuel pass, without what earlier steps taught " +
+                "the relaxation");
+      ++steps_after_refusal_;
+      relaxation_.discard_earlier_steps();
+      take_again(k);
+      continue;
     }
-    if (fuel_passed) ++report.fuel_passes;
-    const auto structure_start = std::chrono::steady_clock::now();
-    result = attributed_to("structure", [&] { return structure_->advance(t, dt, total); });
-    cost_.structure += seconds_since(structure_start);
-    if (!result.finite())
-      throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
-                                        std::to_string(t + dt) + " under loads " + describe(total));
     report.iterations = k;
     if (!iterate) break;
 
@@ -313,15 +349,11 @@ StepReport Scheduler::step(double dt) {
       if (!every_pass && has_estimates()) {
         log_.debug("step " + std::to_string(committed_.step + 1) + ": the iterations on the fuel's estimate did not " +
                    "converge in " + std::to_string(k) + "; the step again with every fuel pass");
-        every_pass = true;
         ++steps_with_every_pass_;
         report.every_pass = true;
-        cap = k + settings_.max_iterations;
-        guess = first_guess;
         // The step's secants are of the estimated problem, which misled the iterations: dropped.
         relaxation_.discard_step();
-        convergence_.restart(committed_.motion);
-        previous_quantities = committed_.model_quantities;
+        take_again(k);
         continue;
       }
       report.converged = false;

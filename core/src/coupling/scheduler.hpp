@@ -83,8 +83,9 @@ class Scheduler {
   void check_time_step(double dt, const SourceLocation& where, const std::string& key) const;
 
   // One coupled step of size dt from the committed state; commits it. Throws Unstable when a
-  // plugin produces non-finite loads or motion, or when the iterations do not converge and the
-  // case makes that an error.
+  // plugin produces non-finite loads or motion or refuses a trial (its own Unstable) where taking
+  // the step again does not help, or when the iterations do not converge and the case makes that
+  // an error.
   StepReport step(double dt);
 
   const CommittedState& committed() const { return committed_; }
@@ -98,6 +99,9 @@ class Scheduler {
   // Steps whose iterations on a fuel's estimate reached their cap and were taken again with every
   // fuel pass.
   long steps_with_every_pass() const { return steps_with_every_pass_; }
+  // Steps taken again from their first guess after a plugin refused one of their trials (see
+  // step()).
+  long steps_after_refusal() const { return steps_after_refusal_; }
   const CostBreakdown& cost() const { return cost_; }
   // Substeps a subcycled (fuel) model takes per step of size dt: [coupling] fuel_substeps, or
   // enough for its stable_dt at the committed state.
@@ -121,6 +125,7 @@ class Scheduler {
   CommittedState committed_;
   long not_converged_ = 0;
   long steps_with_every_pass_ = 0;
+  long steps_after_refusal_ = 0;
   CostBreakdown cost_;
   // Per load model: how its load is estimated between its passes, for the fuels when [coupling]
   // fuel_in_iterations = "rigid_inertia" (empty: it passes in every iteration).

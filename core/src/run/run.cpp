@@ -310,10 +310,11 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   summary.not_converged = scheduler.steps_not_converged();
   summary.mean_iterations = summary.steps ? double(iterations) / double(summary.steps) : 0;
   summary.wall_seconds = seconds_since(wall_start);
-  const long every_pass = scheduler.steps_with_every_pass();
-  spdlog::info("done: {} steps in {}, {:.2f} coupling iterations per step, {} steps not converged{}; output in {}",
+  const long every_pass = scheduler.steps_with_every_pass(), after_refusal = scheduler.steps_after_refusal();
+  spdlog::info("done: {} steps in {}, {:.2f} coupling iterations per step, {} steps not converged{}{}; output in {}",
                summary.steps, format_duration(summary.wall_seconds), summary.mean_iterations, summary.not_converged,
                every_pass ? fmt::format(" ({} taken again with every fuel pass)", every_pass) : std::string(),
+               after_refusal ? fmt::format(" ({} taken again after a refused trial)", after_refusal) : std::string(),
                summary.output_dir.string());
   log_cost(scheduler);
   return summary;
