@@ -1,6 +1,7 @@
 // What a run leaves behind: the HDF5 history and VTK series, restart files that reproduce the
 // uninterrupted run bit for bit, a usable history after SIGKILL, and a diagnostic with exit 3
-// when a run goes unstable, and damaged restart and history files refused as bad input. Cases:
+// when a run goes unstable, and damaged restart and history files refused as bad input; the
+// history records the --set assignments and every restart that continued it. Cases:
 // cases/two_mass_exact.toml and cases/probe.toml.
 #include "test_support.hpp"
 
@@ -46,6 +47,15 @@ TEST(Restart, ReproducesTheUninterruptedRunBitForBit) {
     ASSERT_EQ(a.size(), b.size()) << dataset;
     for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << dataset << "[" << i << "]";  // exact
   }
+  // The history says how it was made: the --set assignments, and the restart that continued it.
+  const fs::path continued = dir / "continued" / "history.h5";
+  EXPECT_EQ(read_h5_string_attribute(continued, "/", "case_overrides"),
+            "simulation.restart_every=50\ncoupling.relaxation=\"aitken\"");
+  const std::string restarts = read_h5_string_attribute(continued, "/", "restarts");
+  EXPECT_EQ(restarts.rfind("step 100: " + fs::absolute(restart_file).string() + ", sloshwing ", 0), 0u) << restarts;
+  EXPECT_NE(restarts.find(", --set simulation.restart_every=50, --set coupling.relaxation=\"aitken\""),
+            std::string::npos)
+      << restarts;
 }
 
 // A restart into a directory without the history of the steps before writes a partial history:

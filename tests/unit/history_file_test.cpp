@@ -285,6 +285,29 @@ TEST_F(HistoryFileTest, AStopIsRecordedAndARestartThatContinuesClearsIt) {
   EXPECT_FALSE(stop_of().has_value());
 }
 
+TEST_F(HistoryFileTest, TheOverridesAndEveryRestartAreRecordedWithTheStopARestartContinued) {
+  RunInfo info = run_info();
+  info.case_overrides = {"structure.speed_index=0.9", "coupling.relaxation=\"aitken\""};
+  {
+    HistoryFile h = HistoryFile::create(path_, info);
+    for (long step = 0; step < 4; ++step) h.append(make_row(step));
+    h.mark_stopped(sloshwing::io::StopRecord{"structure", "the section left its range", 0.4});
+  }
+  { HistoryFile h = HistoryFile::resume(path_, 2, "step 1: restart_000001.h5, sloshwing 0.1.0"); }
+  {
+    HistoryFile h = HistoryFile::resume(path_, 2);  // no note: the lines stay as they were
+    h.append(make_row(2));
+  }
+  { HistoryFile h = HistoryFile::resume(path_, 3, "step 2: restart_000002.h5, sloshwing 0.1.0, --set a.b=1"); }
+  const hid_t f = open_read_only(path_);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_attribute(f, "/", "case_overrides"), "structure.speed_index=0.9\ncoupling.relaxation=\"aitken\"");
+  EXPECT_EQ(read_attribute(f, "/", "restarts"),
+            "step 1: restart_000001.h5, sloshwing 0.1.0; the history had stopped at t = 0.400000 s (structure): the "
+            "section left its range\nstep 2: restart_000002.h5, sloshwing 0.1.0, --set a.b=1");
+  H5Fclose(f);
+}
+
 TEST_F(HistoryFileTest, AResumedHistoryTakesAScalarTheEarlierRowsLacked) {
   // A restart with a newer plugin that reports one more scalar: the history goes on, the new
   // column NaN before the restart. A fresh history still refuses a name its first row lacked.

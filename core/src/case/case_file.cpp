@@ -144,6 +144,7 @@ void apply_override(CaseFile& c, const std::string& assignment) {
   const auto* node = parsed.get("value");
   table->set(parts.back(), convert(*node, parts.back(), name, where.file), where);
   check_top_level(c);
+  c.overrides.push_back(assignment);
 }
 
 }  // namespace sloshwing

@@ -11,7 +11,10 @@ namespace sloshwing {
 struct CaseFile {
   std::filesystem::path path;  // as given; "<command line>" style names for in-memory text
   std::string text;            // the whole file, stored in outputs
-  Params root;                 // the top level; tables are Params values
+  // The --set assignments applied to it (apply_override), in order; stored in outputs beside the
+  // text, which they change.
+  std::vector<std::string> overrides;
+  Params root;  // the top level; tables are Params values
 
   // The top-level table `name`, or nullptr when the case does not have it.
   const Params* table(const std::string& name) const;

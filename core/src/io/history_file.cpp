@@ -285,6 +285,10 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
     write_string_attribute(root.get(), "format", history_format);
     write_string_attribute(root.get(), "case_text", info.case_text);
     write_string_attribute(root.get(), "case_path", info.case_path);
+    std::string overrides;
+    for (const auto& o : info.case_overrides) overrides += (overrides.empty() ? "" : "\n") + o;
+    write_string_attribute(root.get(), "case_overrides", overrides);
+    if (!info.restart_note.empty()) write_string_attribute(root.get(), "restarts", info.restart_note);
     write_string_attribute(root.get(), "sloshwing_version", info.sloshwing_version);
     if (std::isfinite(info.reference_period))
       write_double_attribute(root.get(), "reference_period", info.reference_period);
@@ -305,16 +309,17 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
   return HistoryFile(std::move(im));
 }
 
-HistoryFile HistoryFile::resume(const std::filesystem::path& path, long keep_rows) {
+HistoryFile HistoryFile::resume(const std::filesystem::path& path, long keep_rows, const std::string& restart_note) {
   const std::string where = "history file '" + path.string() + "'";
   if (keep_rows < 0) throw std::invalid_argument(where + ": cannot keep " + std::to_string(keep_rows) + " rows");
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw InputError(where + " does not exist, so the restarted run cannot continue it");
-  return read_history_file(path, [&] { return resume_open(path, keep_rows); });
+  return read_history_file(path, [&] { return resume_open(path, keep_rows, restart_note); });
 }
 
-HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long keep_rows) {
+HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long keep_rows,
+                                     const std::string& restart_note) {
   const std::string where = "history file '" + path.string() + "'";
   auto im = std::make_unique<Impl>();
   im->path = path;
@@ -351,7 +356,17 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
                      " rows the restart needs to keep");
   }
   // The run goes on: a stop recorded by the run that wrote the file no longer describes it (removed
-  // only now that the file is known to be continued).
+  // only now that the file is known to be continued); the restart's line keeps it.
+  if (!restart_note.empty()) {
+    std::string line = restart_note;
+    if (const auto stop = read_stop_record(history.get()))
+      line +=
+          "; the history had stopped at t = " + std::to_string(stop->time) + " s (" + stop->by + "): " + stop->reason;
+    Handle root = open_group(file, "/");
+    const std::string before =
+        attribute_exists(root.get(), "restarts") ? read_string_attribute(root.get(), "restarts") : "";
+    write_string_attribute(root.get(), "restarts", before.empty() ? line : before + "\n" + line);
+  }
   for (const char* a : {stopped_by_attribute, stop_reason_attribute, stop_time_attribute})
     delete_attribute(history.get(), a);
   history.reset();

@@ -8,6 +8,12 @@
 //                                     format            = "sloshwing-history-1"
 //                                     case_text         the case file as read
 //                                     case_path         where it was read from
+//                                     case_overrides    the --set assignments, one per line (empty
+//                                                       without any)
+//                                     restarts          only in a history a restarted run continued:
+//                                                       one line per restart, "step N: <restart file>,
+//                                                       sloshwing <version>, --set ..." and, when the
+//                                                       history it continued had stopped, that stop
 //                                     sloshwing_version
 //                                     reference_period  float64: the structure's reference period [s]
 //                                                       (2 pi / omega_alpha for pitch_plunge), when it has one
@@ -82,11 +88,13 @@ namespace sloshwing::io {
 struct RunInfo {
   std::string case_text;
   std::string case_path;
+  std::vector<std::string> case_overrides;     // the --set assignments, in order
   std::map<std::string, std::string> plugins;  // role -> "name version path"
   std::string sloshwing_version;
   double reference_period = 0;               // [s]; NaN when the structure has none
   std::map<std::string, double> parameters;  // "<role>.<name>" -> value
   long first_step = 0;                       // the first row's step; > 0 marks a partial history
+  std::string restart_note;                  // a partial history's restart, as in resume()
 };
 
 struct HistoryRow {
@@ -118,7 +126,8 @@ struct ProfileRow {
 class HistoryFile {
  public:
   // Creates the file at `path` (overwriting it), writes RunInfo as attributes on "/" (case_text,
-  // case_path, sloshwing_version, plus format) and on the "/plugins" group (one per role).
+  // case_path, case_overrides, sloshwing_version, plus format) and on the "/plugins" group (one
+  // per role).
   static HistoryFile create(const std::filesystem::path& path, const RunInfo& info);
   // Opens an existing history file to continue a restarted run: keeps the rows of the steps before
   // `keep_rows` (the first keep_rows rows, fewer for a partial history that starts at first_step)
@@ -127,7 +136,10 @@ class HistoryFile {
   // that. When the file already has
   // datasets, they fix the set of load roles and scalar names (even with keep_rows = 0). Profile
   // rows of steps at or past keep_rows (the steps the restarted run writes again) are dropped.
-  static HistoryFile resume(const std::filesystem::path& path, long keep_rows);
+  // A non-empty `restart_note` (what continues it: "step N: <file>, sloshwing <version>, --set
+  // ...") is added as a line of the attribute "restarts" on "/", with the stop the file recorded,
+  // if any, which the continued history no longer carries on /history.
+  static HistoryFile resume(const std::filesystem::path& path, long keep_rows, const std::string& restart_note = "");
 
   HistoryFile(HistoryFile&&) noexcept;
   HistoryFile& operator=(HistoryFile&&) noexcept;
@@ -148,7 +160,7 @@ class HistoryFile {
 
  private:
   struct Impl;
-  static HistoryFile resume_open(const std::filesystem::path& path, long keep_rows);
+  static HistoryFile resume_open(const std::filesystem::path& path, long keep_rows, const std::string& restart_note);
   explicit HistoryFile(std::unique_ptr<Impl> impl);
   Impl& impl() const;
   std::unique_ptr<Impl> impl_;

@@ -41,10 +41,12 @@ class RunOutputs {
   RunOutputs(const Scene& scene, const Scheduler& scheduler, fs::path dir, const SimulationSettings& s)
       : scene_(scene), scheduler_(scheduler), dir_(std::move(dir)), settings_(s), vtk_(dir_) {}
 
-  void start_history(std::optional<long> resume_rows, const std::map<std::string, double>& parameters) {
+  // restart_note: what continues the run, for the history's "restarts" (empty for a run from the start).
+  void start_history(std::optional<long> resume_rows, const std::map<std::string, double>& parameters,
+                     const std::string& restart_note) {
     const fs::path file = dir_ / "history.h5";
     if (resume_rows && fs::exists(file)) {
-      history_.emplace(io::HistoryFile::resume(file, *resume_rows));
+      history_.emplace(io::HistoryFile::resume(file, *resume_rows, restart_note));
       vtk_.resume_at(scheduler_.committed().t);
       return;
     }
@@ -57,6 +59,8 @@ class RunOutputs {
     io::RunInfo info;
     info.case_text = scene_.case_file.text;
     info.case_path = fs::absolute(scene_.case_file.path).string();
+    info.case_overrides = scene_.case_file.overrides;
+    info.restart_note = restart_note;
     info.sloshwing_version = sloshwing_version();
     for (const auto& p : scene_.plugins)
       info.plugins[role_name(p.role)] = p.name + " " + p.info.version + " " + p.info.path.string();
@@ -256,7 +260,13 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   }
   scheduler.check_time_step(grid.dt, scene->settings.simulation.step_where, scene->settings.simulation.step_key);
   const auto parameters = scene_parameters(*scene);
-  outputs.start_history(resume_rows, parameters);
+  std::string restart_note;
+  if (options.restart) {
+    restart_note = "step " + std::to_string(scheduler.committed().step) + ": " +
+                   fs::absolute(*options.restart).string() + ", sloshwing " + sloshwing_version();
+    for (const auto& o : scene->case_file.overrides) restart_note += ", --set " + o;
+  }
+  outputs.start_history(resume_rows, parameters, restart_note);
 
   std::string roles;
   for (const auto& p : scene->plugins) roles.append(" ").append(role_name(p.role)).append("=").append(p.name);
