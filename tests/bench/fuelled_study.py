@@ -31,7 +31,9 @@ study's scenes at the shipped spacing (dx 4 cm) with 50 periods a run and the me
 (SIZES below), about 12-15 hours on one core, so two one-thread shares over several sittings
 (measured on a 2-core machine, one thread a run beside one other: a 50-period run takes 3-6 min
 with frozen fuel and 6-11 min with the SPH fuel below and at the onset, a search 6-12 runs and
-their high starts);
+their high starts); its phase plots and Table 1 take records of 140 periods with a pitch limit of
+25 deg (phase_sets), so that the flow's 12 deg cycle at V_f 1.1 is recorded and its Lyapunov
+exponent has 100 cycles on the attractor, and its slam pair 20 periods with that limit;
 `smoke` is for checking the pipeline only (its numbers mean nothing).
 
 How long a run must be: the classifier (core/src/analysis/response_analysis.hpp) judges the last
@@ -123,6 +125,13 @@ SIZES = {
         "sets": ["simulation.periods=50", "fuel.fuel_sph.courant=0.45", "fuel.fuel_sph.max_speed=15",
                  "coupling.iqn_reuse_steps=2", 'coupling.measure="motion"'],
         "sph_sets": ['coupling.fuel_in_iterations="rigid_inertia"'],
+        # The phase plots' and Table 1's records: 140 periods (the Lyapunov exponent's 100 cycles on
+        # the attractor after the approach, docs/study/attractor.md) and a pitch limit above the
+        # flow's 12 deg cycle, which the case's 8 deg would stop at V_f 1.1.
+        "phase_sets": ["simulation.periods=140", "structure.limit_alpha_deg=25"],
+        # The slam pair's frames, every other step: 20 periods hold the first slams of the large
+        # cycle (reached by period 15 at 4 cm) in 400 frames.
+        "slam_sets": ["simulation.periods=20", "structure.limit_alpha_deg=25"],
         "external_sets": [],
         "boundaries": {"frozen": [0.75, 0.825, 0.9], "internal_40": [0.75, 0.825, 0.9],
                        "internal_67": [0.825], "external_30": [0.825]},
@@ -246,14 +255,15 @@ def tasks(exe, out, size):
     for name, machs in s["boundaries"].items():
         for m in machs:
             t.append(boundary_task(exe, out, size, name, m))
-    # The phase plots' runs, unless a boundary search made them (see phase_runs).
+    # The phase plots' runs (see phase_run), with the size's phase_sets.
+    phase_sets = s.get("phase_sets", [])
     for name in ("internal_40", "internal_67"):
         t.append(sweep_task(exe, out, size, name, "phase/" + name,
                             ["structure.speed_index=" + ",".join("%g" % v for v in PHASE_SPEEDS)],
-                            ["reference.mach=%g" % PHASE_MACH]))
+                            ["reference.mach=%g" % PHASE_MACH] + phase_sets))
     # The pre- and post-slam pair: the 40 % tank at V_f 1.1 with frames every other step.
-    t.append(sweep_task(exe, out, size, "internal_40", "slam",
-                        ["structure.speed_index=1.1"], ["reference.mach=%g" % PHASE_MACH, "simulation.vtk_every=2"]))
+    t.append(sweep_task(exe, out, size, "internal_40", "slam", ["structure.speed_index=1.1"],
+                        ["reference.mach=%g" % PHASE_MACH, "simulation.vtk_every=2"] + s.get("slam_sets", [])))
     # The trade: the same boundary from the cheaper fuel models and SPH at a second spacing.
     for model in s["trade"]["models"] + ["frozen"]:
         if model == "frozen" and PHASE_MACH in s["boundaries"].get("frozen", []):
@@ -316,21 +326,22 @@ def search_seconds(out, label, mach):
 
 
 def phase_run(out, name, speed):
-    """The history of `name` at M 0.825 and `speed`: from the boundary search if it ran there, else
-    from the phase sweep."""
+    """The history of `name` at M 0.825 and `speed`: from the phase sweep once its run there has
+    finished (its records may be longer than the searches', the size's phase_sets), else from the
+    boundary search if it ran there."""
+    sweep = os.path.join(out, "phase", name)
+    if os.path.exists(os.path.join(sweep, "sweep.txt")):
+        # The sweep's points are numbered in the order of its one --vary list.
+        text = open(os.path.join(sweep, "sweep.txt")).read()
+        values = re.search(r"vary structure.speed_index = (.*)", text).group(1)
+        for index, value in enumerate(values.split()):
+            p = os.path.join(sweep, "point_%05d" % index)
+            done = os.path.exists(os.path.join(p, "finished")) and os.path.exists(os.path.join(p, "history.h5"))
+            if abs(float(value) - speed) < 1e-9 and done:
+                return os.path.join(p, "history.h5")
     d = os.path.join(out, "boundaries", name, "mach_%g" % PHASE_MACH, "speed_%g" % speed)
     if os.path.exists(os.path.join(d, "finished")) and os.path.exists(os.path.join(d, "history.h5")):
         return os.path.join(d, "history.h5")
-    sweep = os.path.join(out, "phase", name)
-    if not os.path.exists(os.path.join(sweep, "sweep.txt")):
-        return None
-    # The sweep's points are numbered in the order of its one --vary list.
-    values = re.search(r"vary structure.speed_index = (.*)", open(os.path.join(sweep, "sweep.txt")).read()).group(1)
-    for index, value in enumerate(values.split()):
-        p = os.path.join(sweep, "point_%05d" % index)
-        done = os.path.exists(os.path.join(p, "finished")) and os.path.exists(os.path.join(p, "history.h5"))
-        if abs(float(value) - speed) < 1e-9 and done:
-            return os.path.join(p, "history.h5")
     return None
 
 
