@@ -56,6 +56,13 @@ TEST(Restart, ReproducesTheUninterruptedRunBitForBit) {
   EXPECT_NE(restarts.find(", --set simulation.restart_every=50, --set coupling.relaxation=\"aitken\""),
             std::string::npos)
       << restarts;
+  // ... and `analyze` says it.
+  r = run_sloshwing("analyze " + quote(continued.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\nmade with --set simulation.restart_every=50 --set coupling.relaxation=\"aitken\"\n"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("\ncontinued from step 100: "), std::string::npos) << r.output;
 }
 
 // A restart into a directory without the history of the steps before writes a partial history:

@@ -206,16 +206,46 @@ void print_tank_acceleration(const std::string& history, double skip) {
     std::printf(" (the fuel stays pressed to the floor)\n");
 }
 
-// The step of the history's first row: 0, or later for a partial history (a run restarted into a
-// directory without the history of the steps before; attribute first_step of /history).
-long first_step_of(const std::string& history) {
+// How a history was made, from its attributes (io/history_file.hpp): the step of its first row (0,
+// or later for a partial history: a run restarted into a directory without the history of the
+// steps before), the --set assignments, and a line per restart that continued it. A history
+// written before these attributes existed has none of them.
+struct HistoryMaking {
+  long first_step = 0;
+  std::string overrides;  // one per line
+  std::string restarts;   // one per line
+};
+
+HistoryMaking making_of(const std::string& history) {
   return io::read_history_file(history, [&] {
+    HistoryMaking m;
     const io::Handle f = io::open_file(history, false);
-    if (!io::link_exists(f.get(), "history")) return 0L;
+    const io::Handle root = io::open_group(f.get(), "/");
+    if (io::attribute_exists(root.get(), "case_overrides"))
+      m.overrides = io::read_string_attribute(root.get(), "case_overrides");
+    if (io::attribute_exists(root.get(), "restarts")) m.restarts = io::read_string_attribute(root.get(), "restarts");
+    if (!io::link_exists(f.get(), "history")) return m;
     const io::Handle h = io::open_group(f.get(), "history");
-    if (!io::attribute_exists(h.get(), "first_step")) return 0L;
-    return static_cast<long>(io::read_double_attribute(h.get(), "first_step"));
+    if (io::attribute_exists(h.get(), "first_step"))
+      m.first_step = static_cast<long>(io::read_double_attribute(h.get(), "first_step"));
+    return m;
   });
+}
+
+void print_making(const HistoryMaking& m) {
+  if (!m.overrides.empty()) {
+    std::string sets;
+    std::istringstream lines(m.overrides);
+    for (std::string line; std::getline(lines, line);) sets += (sets.empty() ? "--set " : " --set ") + line;
+    std::printf("made with %s\n", sets.c_str());
+  }
+  std::istringstream restarts(m.restarts);
+  for (std::string line; std::getline(restarts, line);) std::printf("continued from %s\n", line.c_str());
+  if (m.first_step > 0)
+    std::printf(
+        "note: the history is partial: it starts at step %ld, after the restart step of a run restarted into a "
+        "directory without the earlier history, so it holds neither the initial state nor the steps before\n",
+        m.first_step);
 }
 
 // `period`: the history's reference period (NaN when it has none).
@@ -292,11 +322,7 @@ int analyze(const AnalysisCommands::Options& o) {
   const auto summary = analysis::analyze_history(o.history, r);
   std::printf("%s: %ld steps to t = %.6g s, window from %.0f%% of the record\n", o.history.c_str(), summary.steps,
               summary.t_end, 100 * o.skip);
-  if (const long first = first_step_of(o.history); first > 0)
-    std::printf(
-        "note: the history is partial: it starts at step %ld, after the restart step of a run restarted into a "
-        "directory without the earlier history, so it holds neither the initial state nor the steps before\n",
-        first);
+  print_making(making_of(o.history));
   print_responses(summary);
   if (!o.high_start.empty()) print_attractors(summary, analysis::analyze_history(o.high_start, r));
   for (const auto& q : summary.quantities) print_spectrum(q);
