@@ -181,6 +181,9 @@ class AeroEuler final : public Aerodynamics {
   // trial's flow (section_flow.cpp), so its loads agree with a start from the committed flow to the
   // inner tolerance.
   bool warm_retrials() const override { return flow_ && flow_->settings().warm_retrials; }
+  void discard_trials() override {
+    if (flow_) flow_->discard_trial();
+  }
 
   void parameters(ScalarSink& out) const override { out.add("cells", cells_); }
 

@@ -56,6 +56,8 @@ class SectionFlow {
   // A trial step from the committed state to step.t + step.dt with the grid at step.end. Throws
   // sloshwing::Unstable if the flow leaves the physical range.
   ForceCoefficients trial(const Step& step);
+  // The next trial starts from the committed flow, not from the last trial's (LoadModel::discard_trials).
+  void discard_trial() { has_trial_ = false; }
   void commit();
 
   // Committed state.

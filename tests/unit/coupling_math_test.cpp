@@ -177,6 +177,17 @@ TEST(Relaxation, AStepTakenAgainAfterARefusalForgetsTheEarlierStepsColumns) {
   forgot.discard_earlier_steps();
   EXPECT_GT(distance_to_fixed_point(forgot.next(Motion{}, linear_map(Motion{}, -1.5))), 0.1);
   EXPECT_TRUE(forgot.saved_columns().empty());
+  // Aitken's factor carried from the step before goes back to the case's.
+  CouplingSettings s;
+  s.relaxation = RelaxationKind::aitken;
+  Relaxation aitken(s);
+  aitken.restart();
+  Motion y;
+  for (int it = 0; it < 4; ++it) y = aitken.next(y, linear_map(y, 0.9));
+  aitken.end_step();
+  ASSERT_GT(aitken.carried(), 0.0);
+  aitken.discard_earlier_steps();
+  EXPECT_EQ(aitken.carried(), 0.0);
 }
 
 TEST(Relaxation, SavedColumnsCarryTheReuseIntoAFreshCoupling) {

@@ -254,4 +254,31 @@ TEST(WarmRetrial, RepeatedTrialOfAStepStartsWhereTheLastEnded) {
   EXPECT_NEAR(c.cl, d.cl, tolerance);
 }
 
+// A step taken again after a refused trial (LoadModel::discard_trials): the next trial starts
+// from the committed flow, as a flow that never warm-starts takes it, bit for bit, and not from
+// the refused trial's flow at its far pose.
+TEST(WarmRetrial, ADiscardedTrialLeavesTheNextToStartFromTheCommittedFlow) {
+  const StructuredGrid g = small_grid();
+  SectionFlow warm(g, reference(0.6), coupled_settings(true)), cold(g, reference(0.6), coupled_settings(false));
+  sloshwing::Motion m0, far = m0, near = m0;
+  far.theta = 0.2;  // a wild guess of the iterations
+  far.omega = 40.0;
+  near.theta = 0.02;
+  near.omega = 4.0;
+  for (SectionFlow* f : {&warm, &cold}) f->initialize(m0);
+  const double dt = 0.005;
+  warm.trial({0.0, dt, m0, far, 1});
+  warm.discard_trial();
+  const ForceCoefficients a = warm.trial({0.0, dt, m0, near, 1});
+  const ForceCoefficients b = cold.trial({0.0, dt, m0, near, 1});
+  EXPECT_EQ(a.cl, b.cl);  // exactly: the same start, the same iterations
+  EXPECT_EQ(a.cm, b.cm);
+  EXPECT_EQ(warm.trial_report().iterations, cold.trial_report().iterations);
+  // Without the discard the trial after the far one starts from its flow, and differs.
+  SectionFlow kept(g, reference(0.6), coupled_settings(true));
+  kept.initialize(m0);
+  kept.trial({0.0, dt, m0, far, 1});
+  EXPECT_NE(kept.trial({0.0, dt, m0, near, 1}).cl, b.cl);
+}
+
 }  // namespace

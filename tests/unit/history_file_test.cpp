@@ -238,7 +238,7 @@ TEST_F(HistoryFileTest, ResumeKeepsRowsThenAppends) {
     for (long step = 0; step < 5; ++step) h.append(make_row(step));
   }
   {
-    HistoryFile h = HistoryFile::resume(path_, 3);
+    HistoryFile h = HistoryFile::resume(path_, 3, "");
     EXPECT_EQ(h.rows(), 3);
     HistoryRow row = make_row(10);
     row.scalars["fuel"].erase("energy");
@@ -281,7 +281,7 @@ TEST_F(HistoryFileTest, AStopIsRecordedAndARestartThatContinuesClearsIt) {
   EXPECT_EQ(stop->by, "aerodynamics");
   EXPECT_EQ(stop->reason, "the Euler flow diverged");
   EXPECT_EQ(stop->time, 0.4);
-  { HistoryFile h = HistoryFile::resume(path_, 2); }
+  { HistoryFile h = HistoryFile::resume(path_, 2, ""); }
   EXPECT_FALSE(stop_of().has_value());
 }
 
@@ -291,11 +291,11 @@ TEST_F(HistoryFileTest, TheOverridesAndEveryRestartAreRecordedWithTheStopARestar
   {
     HistoryFile h = HistoryFile::create(path_, info);
     for (long step = 0; step < 4; ++step) h.append(make_row(step));
-    h.mark_stopped(sloshwing::io::StopRecord{"structure", "the section left its range", 0.4});
+    h.mark_stopped(sloshwing::io::StopRecord{"structure", "the section left its range\nat t = 0.4", 0.4});
   }
   { HistoryFile h = HistoryFile::resume(path_, 2, "step 1: restart_000001.h5, sloshwing 0.1.0"); }
   {
-    HistoryFile h = HistoryFile::resume(path_, 2);  // no note: the lines stay as they were
+    HistoryFile h = HistoryFile::resume(path_, 2, "");  // no note: the lines stay as they were
     h.append(make_row(2));
   }
   { HistoryFile h = HistoryFile::resume(path_, 3, "step 2: restart_000002.h5, sloshwing 0.1.0, --set a.b=1"); }
@@ -303,8 +303,8 @@ TEST_F(HistoryFileTest, TheOverridesAndEveryRestartAreRecordedWithTheStopARestar
   ASSERT_GE(f, 0);
   EXPECT_EQ(read_attribute(f, "/", "case_overrides"), "structure.speed_index=0.9\ncoupling.relaxation=\"aitken\"");
   EXPECT_EQ(read_attribute(f, "/", "restarts"),
-            "step 1: restart_000001.h5, sloshwing 0.1.0; the history had stopped at t = 0.400000 s (structure): the "
-            "section left its range\nstep 2: restart_000002.h5, sloshwing 0.1.0, --set a.b=1");
+            "step 1: restart_000001.h5, sloshwing 0.1.0; the history had stopped at t = 0.4 s (structure): the "
+            "section left its range\\nat t = 0.4\nstep 2: restart_000002.h5, sloshwing 0.1.0, --set a.b=1");
   H5Fclose(f);
 }
 
@@ -319,7 +319,7 @@ TEST_F(HistoryFileTest, AResumedHistoryTakesAScalarTheEarlierRowsLacked) {
     EXPECT_THROW(h.append(extra), std::runtime_error);
   }
   {
-    HistoryFile h = HistoryFile::resume(path_, 2);
+    HistoryFile h = HistoryFile::resume(path_, 2, "");
     HistoryRow row = make_row(2);
     row.scalars["aerodynamics"]["positivity_limited"] = 7;
     row.scalars["structure"]["alpha"] = 0.5;
@@ -344,21 +344,21 @@ TEST_F(HistoryFileTest, ResumeWithTooFewRowsThrows) {
     for (long step = 0; step < 5; ++step) h.append(make_row(step));
   }
   try {
-    HistoryFile::resume(path_, 6);
+    HistoryFile::resume(path_, 6, "");
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path_.string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("5"), std::string::npos) << e.what();
   }
   EXPECT_EQ(steps_of(path_).size(), 5u);  // untouched
-  EXPECT_EQ(HistoryFile::resume(path_, 5).rows(), 5);
+  EXPECT_EQ(HistoryFile::resume(path_, 5, "").rows(), 5);
 }
 
 TEST_F(HistoryFileTest, ResumeOfAFileWithoutRows) {
   { HistoryFile::create(path_, run_info()); }
-  EXPECT_THROW(HistoryFile::resume(path_, 1), std::runtime_error);
+  EXPECT_THROW(HistoryFile::resume(path_, 1, ""), std::runtime_error);
   {
-    HistoryFile h = HistoryFile::resume(path_, 0);
+    HistoryFile h = HistoryFile::resume(path_, 0, "");
     EXPECT_EQ(h.rows(), 0);
     h.append(make_row(7));
   }
@@ -367,7 +367,7 @@ TEST_F(HistoryFileTest, ResumeOfAFileWithoutRows) {
 
 TEST_F(HistoryFileTest, ResumeOfAMissingOrForeignFileThrows) {
   try {
-    HistoryFile::resume(dir_ / "missing.h5", 0);
+    HistoryFile::resume(dir_ / "missing.h5", 0, "");
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("missing.h5"), std::string::npos) << e.what();
@@ -376,7 +376,7 @@ TEST_F(HistoryFileTest, ResumeOfAMissingOrForeignFileThrows) {
   const hid_t f = H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   H5Fclose(f);
-  EXPECT_THROW(HistoryFile::resume(foreign, 0), std::runtime_error);
+  EXPECT_THROW(HistoryFile::resume(foreign, 0, ""), std::runtime_error);
 }
 
 TEST_F(HistoryFileTest, NewScalarNameIsAnError) {
@@ -523,7 +523,7 @@ TEST_F(HistoryFileTest, ResumeKeepsTheProfilesOfTheKeptSteps) {
   {
     // Restarted from step 5: rows 0..5 are kept, so are the profiles of steps 0 and 4; the run
     // writes steps 6.. again, and its profile of step 8 again.
-    HistoryFile h = HistoryFile::resume(path_, 6);
+    HistoryFile h = HistoryFile::resume(path_, 6, "");
     h.append(make_row(6));
     h.append_profiles(make_profiles(8));
   }

@@ -96,6 +96,7 @@ class Spring : public Fuel {
     return {0, -k_ * step.end.y + jitter + kick, 0};
   }
   void commit() override { record(calls_, "commit " + name_); }
+  void discard_trials() override { ++discarded; }
   double stable_dt() const override { return stable_dt_; }
   // With restless_state: an internal quantity that moves by one at every trial whatever the motion
   // does (as a fuel's state can while its loads have settled).
@@ -108,6 +109,7 @@ class Spring : public Fuel {
   // A load that alternates by this much from trial to trial whatever the motion does.
   double restless_load = 0;
   int nan_from_step = 0;  // >0: non-finite loads from this step (counted from 0) on
+  int discarded = 0;      // calls of discard_trials()
   // kick_load added to the trials numbered kick_from_trial (counted from 1 over the run) to
   // kick_from_trial + kick_trials - 1: a slam's load at one wild iterate.
   int kick_from_trial = 0, kick_trials = 1;
@@ -381,13 +383,22 @@ TEST(Scheduler, ARefusedTrialTakesTheStepAgainFromItsFirstGuessWithoutEarlierCol
     const StepReport r = rig.scheduler->step(dt);
     EXPECT_TRUE(r.converged);
     EXPECT_NEAR(rig.scheduler->committed().motion.y, reference[std::size_t(k)], 1e-10) << "step " << k;
+    if (k == 2) {
+      // The first step's columns are kept (the next steps converged on them without new ones).
+      EXPECT_EQ(rig.scheduler->committed().relaxation_columns.at(0), 1.0);
+    }
     if (k == 3) {
       // The third trial is the first of the step taken again: at the step's first guess.
       ASSERT_GT(spring.steps.size(), first + 3);
       EXPECT_EQ(spring.steps[first + 2].end.y, spring.steps[first].end.y);
+      // The first step's columns were dropped: the step taken again begins with a relaxation step,
+      // not with their quasi-Newton guess, which on this linear problem would be the answer itself.
+      EXPECT_GT(std::abs(spring.steps[first + 3].end.y - reference[3]), 1e-6);
+      EXPECT_EQ(rig.scheduler->committed().relaxation_columns.at(0), 1.0);  // this step's own
     }
   }
   EXPECT_EQ(rig.scheduler->steps_after_refusal(), 1);
+  for (const auto& spring : rig.springs) EXPECT_EQ(spring->discarded, 1);  // a warm start would be dropped
   ASSERT_EQ(rig.log.warnings.size(), 1u);
   EXPECT_NE(rig.log.warnings[0].find("step 4 iteration 2: the mass left its range"), std::string::npos)
       << rig.log.warnings[0];

@@ -204,6 +204,11 @@ class SLOSHWING_VISIBLE LoadModel : public Plugin {
   // tolerance rather than bit for bit, and `sloshwing contract` says so instead of checking it.
   // Default false: every trial starts from the committed state.
   virtual bool warm_retrials() const { return false; }
+  // The step is taken again from its start, because a trial of it was refused (some plugin's
+  // Unstable at a guess the coupling iterations made, whose solution may be far from the step's):
+  // a plugin with warm_retrials() starts its next trial from the committed state. Default nothing
+  // (every trial starts from the committed state anyway).
+  virtual void discard_trials() {}
 };
 
 // The external flow around the section.

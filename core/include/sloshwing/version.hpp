@@ -4,7 +4,7 @@
 // this folder bumps the minor version. The helpers in toolkit/ are not part of the interface: a
 // plugin compiles them into itself, and changing them changes no version.
 #define SLOSHWING_SDK_VERSION_MAJOR 1
-#define SLOSHWING_SDK_VERSION_MINOR 5
+#define SLOSHWING_SDK_VERSION_MINOR 6
 
 namespace sloshwing {
 inline constexpr int sdk_version_major = SLOSHWING_SDK_VERSION_MAJOR;

@@ -53,6 +53,15 @@ void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<
         advance(i);
       } catch (...) { failures[i] = std::current_exception(); }
     }
+    // A failure that is not a plugin's Unstable (a bug, no memory) goes first: the step must not be
+    // taken again over it (see step()).
+    for (const auto& f : failures) {
+      if (!f) continue;
+      try {
+        std::rethrow_exception(f);
+      } catch (const Unstable&) {
+      } catch (...) { throw; }
+    }
     for (const auto& f : failures)
       if (f) std::rethrow_exception(f);
   } else {
@@ -254,7 +263,8 @@ StepReport Scheduler::step(double dt) {
   // slam's loads jump between iterates). The step is then taken again once from its first guess,
   // with every fuel pass and without what earlier steps taught the relaxation; a second refusal,
   // or one at the first guess with every model passing, stops the run as before.
-  std::string refused;    // the first refusal, once the step was taken again after it
+  bool retaken_after_refusal = false;
+  std::string refused;    // the first refusal's message
   int attempt_start = 1;  // the iteration the current attempt at the step started with
   auto take_again = [&](int k) {
     every_pass = true;
@@ -266,6 +276,10 @@ StepReport Scheduler::step(double dt) {
   };
   for (std::size_t i = 0; i < models_.size(); ++i)
     if (between_passes_[i]) between_passes_[i]->start_step(committed_.motion, committed_.model_loads[i]);
+  // The fuel's estimates as the step starts: a step taken again after a refusal drops the passes
+  // of the refused attempt, whose wild guesses would weigh most in their fit.
+  std::vector<std::optional<FuelBetweenPasses>> estimates_at_start;
+  if (has_estimates()) estimates_at_start = between_passes_;
   for (int k = 1;; ++k) {
     const bool confirm = confirming;
     confirming = false;
@@ -286,15 +300,14 @@ StepReport Scheduler::step(double dt) {
       bool fuel_passed = false;
       for (std::size_t i = 0; i < models_.size(); ++i) {
         auto& m = models_[i];
-        if (!passes[i]) {
-          loads[i] = between_passes_[i]->loads(guess);
-        } else {
-          fuel_passed = fuel_passed || m.subcycled();
-          if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
-        }
+        if (!passes[i]) loads[i] = between_passes_[i]->loads(guess);
         if (!loads[i].finite())
           throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
                                                   " (" + describe(loads[i]) + ")");
+        if (passes[i]) {
+          fuel_passed = fuel_passed || m.subcycled();
+          if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
+        }
         total += loads[i];
         // The motion measure holds the step by the structure's answer against its guess alone: the
         // models' quantities are neither gathered nor compared.
@@ -316,16 +329,19 @@ StepReport Scheduler::step(double dt) {
     try {
       result = trial();
     } catch (const RunStopped& e) {
-      if (!refused.empty())
+      if (retaken_after_refusal)
         throw RunStopped(e.by(), std::string(e.what()) + " (in step " + std::to_string(committed_.step + 1) +
                                      " taken again after an earlier trial was refused: " + refused + ")");
       if (!iterate || (k == attempt_start && all_passed)) throw;
+      retaken_after_refusal = true;
       refused = e.what();
       log_.warn("step " + std::to_string(committed_.step + 1) + " iteration " + std::to_string(k) + ": " + refused +
                 "; the step again from its first guess with every fuel pass, without what earlier steps taught " +
                 "the relaxation");
       ++steps_after_refusal_;
       relaxation_.discard_earlier_steps();
+      if (!estimates_at_start.empty()) between_passes_ = estimates_at_start;
+      for (auto& m : models_) m.model->discard_trials();
       take_again(k);
       continue;
     }

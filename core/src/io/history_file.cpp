@@ -8,7 +8,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -19,6 +21,20 @@ namespace {
 
 constexpr const char* history_format = "sloshwing-history-1";
 constexpr const char* motion_columns = "x y theta vx vy omega ax ay alpha";
+
+// Text for an attribute that holds one entry per line: a newline inside an entry (a multi-line
+// TOML value, a diagnostic of several lines) is written as the two characters \n.
+std::string one_line(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    if (c == '\n')
+      out.append("\\n");
+    else
+      out.push_back(c);
+  }
+  return out;
+}
 constexpr const char* loads_columns = "fx fy mz";
 // The stop record's attributes on /history.
 constexpr const char* stopped_by_attribute = "stopped_by";
@@ -286,9 +302,12 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
     write_string_attribute(root.get(), "case_text", info.case_text);
     write_string_attribute(root.get(), "case_path", info.case_path);
     std::string overrides;
-    for (const auto& o : info.case_overrides) overrides += (overrides.empty() ? "" : "\n") + o;
+    for (const auto& o : info.case_overrides) {
+      if (!overrides.empty()) overrides += '\n';
+      overrides += one_line(o);
+    }
     write_string_attribute(root.get(), "case_overrides", overrides);
-    if (!info.restart_note.empty()) write_string_attribute(root.get(), "restarts", info.restart_note);
+    if (!info.restart_note.empty()) write_string_attribute(root.get(), "restarts", one_line(info.restart_note));
     write_string_attribute(root.get(), "sloshwing_version", info.sloshwing_version);
     if (std::isfinite(info.reference_period))
       write_double_attribute(root.get(), "reference_period", info.reference_period);
@@ -357,15 +376,12 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
   }
   // The run goes on: a stop recorded by the run that wrote the file no longer describes it (removed
   // only now that the file is known to be continued); the restart's line keeps it.
-  if (!restart_note.empty()) {
-    std::string line = restart_note;
-    if (const auto stop = read_stop_record(history.get()))
-      line +=
-          "; the history had stopped at t = " + std::to_string(stop->time) + " s (" + stop->by + "): " + stop->reason;
-    Handle root = open_group(file, "/");
-    const std::string before =
-        attribute_exists(root.get(), "restarts") ? read_string_attribute(root.get(), "restarts") : "";
-    write_string_attribute(root.get(), "restarts", before.empty() ? line : before + "\n" + line);
+  std::string line = one_line(restart_note);
+  if (const auto stop = read_stop_record(history.get()); stop && !line.empty()) {
+    std::ostringstream s;
+    s << std::setprecision(10) << "; the history had stopped at t = " << stop->time << " s (" << stop->by
+      << "): " << one_line(stop->reason);
+    line += s.str();
   }
   for (const char* a : {stopped_by_attribute, stop_reason_attribute, stop_time_attribute})
     delete_attribute(history.get(), a);
@@ -373,6 +389,12 @@ HistoryFile HistoryFile::resume_open(const std::filesystem::path& path, long kee
   if (link_exists(file, "profiles")) im->open_profiles(keep_rows);  // by their steps
   im->rows = static_cast<long>(wanted);
   im->resumed = true;
+  if (!line.empty()) {  // last: a resume that failed above records no restart
+    Handle root = open_group(file, "/");
+    const std::string before =
+        attribute_exists(root.get(), "restarts") ? read_string_attribute(root.get(), "restarts") : "";
+    write_string_attribute(root.get(), "restarts", before.empty() ? line : before + "\n" + line);
+  }
   flush_file(file);
   return HistoryFile(std::move(im));
 }

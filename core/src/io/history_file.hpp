@@ -10,10 +10,13 @@
 //                                     case_path         where it was read from
 //                                     case_overrides    the --set assignments, one per line (empty
 //                                                       without any)
-//                                     restarts          only in a history a restarted run continued:
-//                                                       one line per restart, "step N: <restart file>,
-//                                                       sloshwing <version>, --set ..." and, when the
-//                                                       history it continued had stopped, that stop
+//                                     restarts          only in a history a restarted run wrote:
+//                                                       one line per restart that continued it (or
+//                                                       began it, for a partial history), "step N:
+//                                                       <restart file>, sloshwing <version>, --set ..."
+//                                                       and, when the history it continued had
+//                                                       stopped, that stop (a newline within an entry
+//                                                       of either is written as \n)
 //                                     sloshwing_version
 //                                     reference_period  float64: the structure's reference period [s]
 //                                                       (2 pi / omega_alpha for pitch_plunge), when it has one
@@ -138,8 +141,9 @@ class HistoryFile {
   // rows of steps at or past keep_rows (the steps the restarted run writes again) are dropped.
   // A non-empty `restart_note` (what continues it: "step N: <file>, sloshwing <version>, --set
   // ...") is added as a line of the attribute "restarts" on "/", with the stop the file recorded,
-  // if any, which the continued history no longer carries on /history.
-  static HistoryFile resume(const std::filesystem::path& path, long keep_rows, const std::string& restart_note = "");
+  // if any, which the continued history no longer carries on /history (an empty note records
+  // neither).
+  static HistoryFile resume(const std::filesystem::path& path, long keep_rows, const std::string& restart_note);
 
   HistoryFile(HistoryFile&&) noexcept;
   HistoryFile& operator=(HistoryFile&&) noexcept;

@@ -182,6 +182,15 @@ void log_cost(const Scheduler& scheduler) {
                    : std::string());
 }
 
+// " (N taken again with every fuel pass) (M taken again after a refused trial)", each only when
+// non-zero, for the run's last line.
+std::string steps_taken_again(const Scheduler& scheduler) {
+  std::string s;
+  if (const long n = scheduler.steps_with_every_pass()) s += fmt::format(" ({} taken again with every fuel pass)", n);
+  if (const long n = scheduler.steps_after_refusal()) s += fmt::format(" ({} taken again after a refused trial)", n);
+  return s;
+}
+
 }  // namespace
 
 // The numbers that describe the scene, "<role>.<name>": every plugin's parameters, and the
@@ -308,8 +317,8 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
     if (sim.vtk_every > 0) outputs.write_output_step();
     // What the steps that did complete cost, as a finished run reports it.
     const double wall = seconds_since(wall_start);
-    spdlog::info("stopped: {} steps in {}, {:.2f} coupling iterations per step", summary.steps, format_duration(wall),
-                 summary.steps ? double(iterations) / double(summary.steps) : 0.0);
+    spdlog::info("stopped: {} steps in {}, {:.2f} coupling iterations per step{}", summary.steps, format_duration(wall),
+                 summary.steps ? double(iterations) / double(summary.steps) : 0.0, steps_taken_again(scheduler));
     log_cost(scheduler);
     throw Unstable(
         fmt::format("run stopped at step {} (t = {} s): {}\nthe history up to step {} and the last good "
@@ -320,12 +329,9 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   summary.not_converged = scheduler.steps_not_converged();
   summary.mean_iterations = summary.steps ? double(iterations) / double(summary.steps) : 0;
   summary.wall_seconds = seconds_since(wall_start);
-  const long every_pass = scheduler.steps_with_every_pass(), after_refusal = scheduler.steps_after_refusal();
-  spdlog::info("done: {} steps in {}, {:.2f} coupling iterations per step, {} steps not converged{}{}; output in {}",
+  spdlog::info("done: {} steps in {}, {:.2f} coupling iterations per step, {} steps not converged{}; output in {}",
                summary.steps, format_duration(summary.wall_seconds), summary.mean_iterations, summary.not_converged,
-               every_pass ? fmt::format(" ({} taken again with every fuel pass)", every_pass) : std::string(),
-               after_refusal ? fmt::format(" ({} taken again after a refused trial)", after_refusal) : std::string(),
-               summary.output_dir.string());
+               steps_taken_again(scheduler), summary.output_dir.string());
   log_cost(scheduler);
   return summary;
 }
