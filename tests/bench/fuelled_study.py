@@ -28,7 +28,7 @@ tank's depth, 128 x 40 Euler cells, 20 pitch periods a run) at five Mach numbers
 then 6 % fast, docs/tables/slosh_frequency.md), runs 14 periods, and takes M 0.825 for the three
 tanks with M 0.75 and 0.9 for the 40 % tank and for frozen fuel; `converged` takes the reduced
 study's scenes at the shipped spacing (dx 4 cm) with 50 periods a run and the measured speed levers
-(SIZES below), about 12-15 hours on one core, so two one-thread shares over several sittings
+(SIZES below), about 20 hours on one core, so two one-thread shares over several sittings
 (measured on a 2-core machine, one thread a run beside one other: a 50-period run takes 3-6 min
 with frozen fuel and 6-11 min with the SPH fuel below and at the onset, a search 6-12 runs and
 their high starts); its phase plots and Table 1 take records of 140 periods with a pitch limit of
