@@ -10,6 +10,7 @@
 #include <cmath>
 #include <exception>
 #include <sstream>
+#include <utility>
 
 namespace sloshwing {
 namespace {
@@ -228,6 +229,61 @@ Motion Scheduler::predict(double dt) {
   return guess;
 }
 
+Motion Scheduler::trial(double t, double dt, const Motion& guess, const std::vector<Step>& steps,
+                        const std::vector<bool>& passes, std::vector<Loads>& loads, Loads& total,
+                        std::vector<QuantityChange>& quantity_changes,
+                        std::vector<std::vector<double>>& previous_quantities, StepReport& report) {
+  advance_load_models(steps, loads, passes);
+  bool fuel_passed = false;
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    auto& m = models_[i];
+    if (!passes[i]) loads[i] = between_passes_[i]->loads(guess);
+    if (!loads[i].finite())
+      throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) + " (" +
+                                              describe(loads[i]) + ")");
+    if (passes[i]) {
+      fuel_passed = fuel_passed || m.subcycled();
+      if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
+    }
+    total += loads[i];
+    // The motion measure holds the step by the structure's answer against its guess alone: the
+    // models' quantities are neither gathered nor compared.
+    if (settings_.measure == ConvergenceMeasureKind::motion) continue;
+    auto q = measured_quantities(i, loads[i]);
+    quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
+                                difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
+    previous_quantities[i] = std::move(q);
+  }
+  if (fuel_passed) ++report.fuel_passes;
+  const auto structure_start = std::chrono::steady_clock::now();
+  const Motion answer = attributed_to("structure", [&] { return structure_->advance(t, dt, total); });
+  cost_.structure += seconds_since(structure_start);
+  if (!answer.finite())
+    throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
+                                      std::to_string(t + dt) + " under loads " + describe(total));
+  return answer;
+}
+
+void Scheduler::commit_step(double t_end, const Motion& result, const std::vector<Loads>& loads,
+                            std::vector<std::vector<double>> quantities) {
+  for (auto& m : models_) attributed_to(role_name(m.role), [&] { m.model->commit(); });
+  attributed_to("structure", [&] { structure_->commit(); });
+  committed_.step += 1;
+  committed_.t = t_end;
+  committed_.motion = result;
+  committed_.previous_loads = total_loads();
+  committed_.model_loads = loads;
+  committed_.model_quantities = std::move(quantities);
+  committed_.relaxation = relaxation_.carried();
+  committed_.relaxation_columns = relaxation_.saved_columns();
+  committed_.fuel_estimates.clear();
+  for (const auto& b : between_passes_)
+    if (b) {
+      const auto v = b->state();
+      committed_.fuel_estimates.insert(committed_.fuel_estimates.end(), v.begin(), v.end());
+    }
+}
+
 StepReport Scheduler::step(double dt) {
   const auto step_start = std::chrono::steady_clock::now();
   StepReport report;
@@ -294,40 +350,8 @@ StepReport Scheduler::step(double dt) {
       all_passed = all_passed && passes[i];
       steps.push_back(Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
     }
-    // This iteration's loads under `guess`, their measured changes, and the structure's answer.
-    auto trial = [&]() -> Motion {
-      advance_load_models(steps, loads, passes);
-      bool fuel_passed = false;
-      for (std::size_t i = 0; i < models_.size(); ++i) {
-        auto& m = models_[i];
-        if (!passes[i]) loads[i] = between_passes_[i]->loads(guess);
-        if (!loads[i].finite())
-          throw RunStopped(role_name(m.role), m.who() + " gave non-finite loads at t = " + std::to_string(t + dt) +
-                                                  " (" + describe(loads[i]) + ")");
-        if (passes[i]) {
-          fuel_passed = fuel_passed || m.subcycled();
-          if (between_passes_[i]) between_passes_[i]->passed(guess, loads[i]);
-        }
-        total += loads[i];
-        // The motion measure holds the step by the structure's answer against its guess alone: the
-        // models' quantities are neither gathered nor compared.
-        if (settings_.measure == ConvergenceMeasureKind::motion) continue;
-        auto q = measured_quantities(i, loads[i]);
-        quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
-                                    difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
-        previous_quantities[i] = std::move(q);
-      }
-      if (fuel_passed) ++report.fuel_passes;
-      const auto structure_start = std::chrono::steady_clock::now();
-      const Motion answer = attributed_to("structure", [&] { return structure_->advance(t, dt, total); });
-      cost_.structure += seconds_since(structure_start);
-      if (!answer.finite())
-        throw RunStopped("structure", "structure plugin '" + structure_name_ + "' gave a non-finite motion at t = " +
-                                          std::to_string(t + dt) + " under loads " + describe(total));
-      return answer;
-    };
     try {
-      result = trial();
+      result = trial(t, dt, guess, steps, passes, loads, total, quantity_changes, previous_quantities, report);
     } catch (const RunStopped& e) {
       if (retaken_after_refusal)
         throw RunStopped(e.by(), std::string(e.what()) + " (in step " + std::to_string(committed_.step + 1) +
@@ -389,22 +413,7 @@ StepReport Scheduler::step(double dt) {
   }
 
   if (iterate) relaxation_.end_step();
-  for (auto& m : models_) attributed_to(role_name(m.role), [&] { m.model->commit(); });
-  attributed_to("structure", [&] { structure_->commit(); });
-  committed_.step += 1;
-  committed_.t = t + dt;
-  committed_.motion = result;
-  committed_.previous_loads = total_loads();
-  committed_.model_loads = loads;
-  committed_.model_quantities = previous_quantities;
-  committed_.relaxation = relaxation_.carried();
-  committed_.relaxation_columns = relaxation_.saved_columns();
-  committed_.fuel_estimates.clear();
-  for (const auto& b : between_passes_)
-    if (b) {
-      const auto v = b->state();
-      committed_.fuel_estimates.insert(committed_.fuel_estimates.end(), v.begin(), v.end());
-    }
+  commit_step(t + dt, result, loads, std::move(previous_quantities));
   cost_.total += seconds_since(step_start);
   return report;
 }

@@ -114,6 +114,18 @@ class Scheduler {
   // Every load model's trial step under `guess`, in turn or side by side; loads[i] and the time
   // each took. Models with passes[i] false are not advanced (their load is estimated instead).
   void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads, const std::vector<bool>& passes);
+  // One coupling iteration's trial at `guess` (the end of every model's step): each load model's
+  // loads (a fuel that does not pass gives its estimate) and their sum, the changes of what the
+  // convergence measure compares (previous_quantities moves on to this iteration's), then the
+  // structure's answer. Throws RunStopped when a plugin refuses the trial or gives non-finite values.
+  Motion trial(double t, double dt, const Motion& guess, const std::vector<Step>& steps,
+               const std::vector<bool>& passes, std::vector<Loads>& loads, Loads& total,
+               std::vector<QuantityChange>& quantity_changes, std::vector<std::vector<double>>& previous_quantities,
+               StepReport& report);
+  // Commits every plugin's last trial and the step's state: its end time, the structure's answer,
+  // each load model's loads and measured quantities.
+  void commit_step(double t_end, const Motion& result, const std::vector<Loads>& loads,
+                   std::vector<std::vector<double>> quantities);
 
   std::shared_ptr<Structure> structure_;
   std::string structure_name_;
