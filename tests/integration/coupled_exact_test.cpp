@@ -105,6 +105,10 @@ TEST(CoupledExact, AutomaticSubstepsFollowTheFuelStableStep) {
   const auto substeps = read_h5_doubles(out / "history.h5", "/history/scalars/coupling/fuel_substeps");
   ASSERT_GT(substeps.size(), 1u);
   for (std::size_t i = 1; i < substeps.size(); ++i) EXPECT_EQ(substeps[i], 8.0) << "step " << i;  // row 0: t = 0
+  // No step of this smooth run was taken again (the column marks those that were).
+  const auto taken_again = read_h5_doubles(out / "history.h5", "/history/scalars/coupling/taken_again");
+  ASSERT_EQ(taken_again.size(), substeps.size());
+  for (double v : taken_again) EXPECT_EQ(v, 0.0);
   const auto fixed = run_case("--set coupling.fuel_substeps=8 --set fuel.stable_dt=0.003", "fixed8");
   const auto motion = read_h5_doubles(out / "history.h5", "/history/motion");
   EXPECT_DOUBLE_EQ(motion[motion.size() - 9 + 1], fixed.y1_end);

@@ -382,6 +382,7 @@ TEST(Scheduler, ARefusedTrialTakesTheStepAgainFromItsFirstGuessWithoutEarlierCol
     const std::size_t first = spring.steps.size();
     const StepReport r = rig.scheduler->step(dt);
     EXPECT_TRUE(r.converged);
+    EXPECT_EQ(r.after_refusal, k == 3) << "step " << k;
     EXPECT_NEAR(rig.scheduler->committed().motion.y, reference[std::size_t(k)], 1e-10) << "step " << k;
     if (k == 2) {
       // The first step's columns are kept (the next steps converged on them without new ones).

@@ -363,6 +363,7 @@ StepReport Scheduler::step(double dt) {
                 "; the step again from its first guess with every fuel pass, without what earlier steps taught " +
                 "the relaxation");
       ++steps_after_refusal_;
+      report.after_refusal = true;
       relaxation_.discard_earlier_steps();
       if (!estimates_at_start.empty()) between_passes_ = estimates_at_start;
       for (auto& m : models_) m.model->discard_trials();

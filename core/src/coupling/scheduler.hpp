@@ -40,6 +40,8 @@ struct StepReport {
   // The iterations on a fuel's estimate reached their cap and the step was taken again with every
   // fuel pass (fuel_in_iterations = "rigid_inertia").
   bool every_pass = false;
+  // A plugin refused a trial of the step, and the step was taken again from its first guess.
+  bool after_refusal = false;
 };
 
 // Wall time spent in each part of the coupled steps so far [s].

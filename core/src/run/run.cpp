@@ -90,6 +90,9 @@ class RunOutputs {
       p.object->scalars(sink);
     }
     row.scalars["coupling"]["fuel_substeps"] = report.fuel_substeps;
+    // Whether the step was taken again (coupling.md): 1 with every fuel pass at the iterations' cap
+    // on the fuel's estimate, 2 after a refused trial, 3 both.
+    row.scalars["coupling"]["taken_again"] = (report.every_pass ? 1 : 0) + (report.after_refusal ? 2 : 0);
     // How often the fuel's solver ran in the step ([coupling] fuel_in_iterations), for fuelled scenes.
     for (const auto& m : models)
       if (m.subcycled()) row.scalars["coupling"]["fuel_passes"] = report.fuel_passes;
