@@ -306,7 +306,8 @@ def read_csv(path):
 
 
 def boundary_rows(out, label):
-    return read_csv(os.path.join(out, "boundaries", label, "boundary.csv"))
+    """A search's boundary.csv rows by Mach number (the file holds them in the order they ended)."""
+    return sorted(read_csv(os.path.join(out, "boundaries", label, "boundary.csv")), key=lambda r: float(r["mach"]))
 
 
 def run_rows(out, label):
