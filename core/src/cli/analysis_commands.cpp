@@ -10,6 +10,7 @@
 #include "sweep/sweep_grid.hpp"
 #include "viz/viz_scripts.hpp"
 
+#include <sloshwing/detail/suggest.hpp>
 #include <sloshwing/errors.hpp>
 
 #include <algorithm>
@@ -234,10 +235,10 @@ HistoryMaking making_of(const std::string& history) {
 
 void print_making(const HistoryMaking& m) {
   if (!m.overrides.empty()) {
-    std::string sets;
+    std::vector<std::string> sets;
     std::istringstream lines(m.overrides);
-    for (std::string line; std::getline(lines, line);) sets += (sets.empty() ? "--set " : " --set ") + line;
-    std::printf("made with %s\n", sets.c_str());
+    for (std::string line; std::getline(lines, line);) sets.push_back(line);
+    std::printf("made with --set %s\n", detail::join(sets, " --set ").c_str());
   }
   std::istringstream restarts(m.restarts);
   for (std::string line; std::getline(restarts, line);) std::printf("continued from %s\n", line.c_str());

@@ -54,17 +54,18 @@ void Scheduler::advance_load_models(const std::vector<Step>& steps, std::vector<
         advance(i);
       } catch (...) { failures[i] = std::current_exception(); }
     }
-    // A failure that is not a plugin's Unstable (a bug, no memory) goes first: the step must not be
-    // taken again over it (see step()).
+    // A failure that is not a plugin's Unstable (a bug, no memory) leaves at once, ahead of any
+    // Unstable: the step must not be taken again over it (see step()).
+    std::exception_ptr unstable;
     for (const auto& f : failures) {
       if (!f) continue;
       try {
         std::rethrow_exception(f);
       } catch (const Unstable&) {
-      } catch (...) { throw; }
+        if (!unstable) unstable = f;
+      }
     }
-    for (const auto& f : failures)
-      if (f) std::rethrow_exception(f);
+    if (unstable) std::rethrow_exception(unstable);
   } else {
     for (std::size_t i = 0; i < models_.size(); ++i) advance(i);
   }
@@ -319,8 +320,7 @@ StepReport Scheduler::step(double dt) {
   // slam's loads jump between iterates). The step is then taken again once from its first guess,
   // with every fuel pass and without what earlier steps taught the relaxation; a second refusal,
   // or one at the first guess with every model passing, stops the run as before.
-  bool retaken_after_refusal = false;
-  std::string refused;    // the first refusal's message
+  std::string refused;    // the first refusal's message (report.after_refusal: the step was taken again)
   int attempt_start = 1;  // the iteration the current attempt at the step started with
   auto take_again = [&](int k) {
     every_pass = true;
@@ -353,11 +353,10 @@ StepReport Scheduler::step(double dt) {
     try {
       result = trial(t, dt, guess, steps, passes, loads, total, quantity_changes, previous_quantities, report);
     } catch (const RunStopped& e) {
-      if (retaken_after_refusal)
+      if (report.after_refusal)
         throw RunStopped(e.by(), std::string(e.what()) + " (in step " + std::to_string(committed_.step + 1) +
                                      " taken again after an earlier trial was refused: " + refused + ")");
       if (!iterate || (k == attempt_start && all_passed)) throw;
-      retaken_after_refusal = true;
       refused = e.what();
       log_.warn("step " + std::to_string(committed_.step + 1) + " iteration " + std::to_string(k) + ": " + refused +
                 "; the step again from its first guess with every fuel pass, without what earlier steps taught " +

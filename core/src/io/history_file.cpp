@@ -2,6 +2,7 @@
 
 #include "hdf5_handle.hpp"
 
+#include <sloshwing/detail/suggest.hpp>
 #include <sloshwing/errors.hpp>
 
 #include <algorithm>
@@ -21,6 +22,11 @@ namespace {
 
 constexpr const char* history_format = "sloshwing-history-1";
 constexpr const char* motion_columns = "x y theta vx vy omega ax ay alpha";
+constexpr const char* loads_columns = "fx fy mz";
+// The stop record's attributes on /history.
+constexpr const char* stopped_by_attribute = "stopped_by";
+constexpr const char* stop_reason_attribute = "stop_reason";
+constexpr const char* stop_time_attribute = "stop_time";
 
 // Text for an attribute that holds one entry per line: a newline inside an entry (a multi-line
 // TOML value, a diagnostic of several lines) is written as the two characters \n.
@@ -35,11 +41,7 @@ std::string one_line(const std::string& text) {
   }
   return out;
 }
-constexpr const char* loads_columns = "fx fy mz";
-// The stop record's attributes on /history.
-constexpr const char* stopped_by_attribute = "stopped_by";
-constexpr const char* stop_reason_attribute = "stop_reason";
-constexpr const char* stop_time_attribute = "stop_time";
+
 // A profile row holds a few hundred values: chunks of 16 rows stay within HDF5's chunk cache.
 constexpr hsize_t profile_chunk_rows = 16;
 
@@ -301,12 +303,9 @@ HistoryFile HistoryFile::create(const std::filesystem::path& path, const RunInfo
     write_string_attribute(root.get(), "format", history_format);
     write_string_attribute(root.get(), "case_text", info.case_text);
     write_string_attribute(root.get(), "case_path", info.case_path);
-    std::string overrides;
-    for (const auto& o : info.case_overrides) {
-      if (!overrides.empty()) overrides += '\n';
-      overrides += one_line(o);
-    }
-    write_string_attribute(root.get(), "case_overrides", overrides);
+    std::vector<std::string> overrides;
+    for (const auto& o : info.case_overrides) overrides.push_back(one_line(o));
+    write_string_attribute(root.get(), "case_overrides", detail::join(overrides, "\n"));
     if (!info.restart_note.empty()) write_string_attribute(root.get(), "restarts", one_line(info.restart_note));
     write_string_attribute(root.get(), "sloshwing_version", info.sloshwing_version);
     if (std::isfinite(info.reference_period))

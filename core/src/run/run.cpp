@@ -10,6 +10,8 @@
 #include "run/version.hpp"
 #include "run/wall_clock.hpp"
 
+#include <sloshwing/detail/suggest.hpp>
+
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -276,7 +278,8 @@ RunSummary run_loaded_scene(const std::unique_ptr<Scene>& scene, const RunOption
   if (options.restart) {
     restart_note = "step " + std::to_string(scheduler.committed().step) + ": " +
                    fs::absolute(*options.restart).string() + ", sloshwing " + sloshwing_version();
-    for (const auto& o : scene->case_file.overrides) restart_note += ", --set " + o;
+    if (!scene->case_file.overrides.empty())
+      restart_note += ", --set " + detail::join(scene->case_file.overrides, ", --set ");
   }
   outputs.start_history(resume_rows, parameters, restart_note);
 
