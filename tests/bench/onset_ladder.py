@@ -1,0 +1,262 @@
+#!/usr/bin/env python3
+"""The onset ladder: at each SPH spacing, the speed index where a start leaves rest, bracketed by
+the attractor study's records (attractor_study.py), and whether that onset has settled to within
+a tolerance (2 %) between two spacings.
+
+    /usr/bin/python3 tests/bench/onset_ladder.py --runs output/attractor_levers --out ladder.md
+    /usr/bin/python3 tests/bench/onset_ladder.py --verdicts verdicts.csv      # a table of verdicts instead
+
+Each record is a directory dx<dx>_vf<V_f>_<start> (the attractor study's names), classified by
+`sloshwing analyze HISTORY -Q structure/alpha`. Its verdict follows `sloshwing boundary`'s rule
+(core/src/sweep/boundary_search.cpp), so that the ladder's onsets are the boundary search's:
+
+- leaves rest: a limit cycle (from below or above), growth, or a run stopped before its end;
+- rest: the record decays;
+- a neutral or undetermined record is placed by the sign of its growth rate (zero or above leaves
+  rest), and the table says so; without a growth rate it is not decided.
+
+Records shorter than --min-periods (20) are listed but not used, since a start has not yet left
+its first swing by then; a run stopped before its end is used whatever its length, the stop being
+its verdict.
+
+The rule, per start and spacing, over the records sorted by V_f: the onset lies above the highest
+V_f at rest below the lowest V_f that leaves rest, and at or below that lowest one. A record at rest
+above one that leaves rest makes the bracket not monotone: the ladder says so rather than picking
+one. With no record leaving rest the onset is "above" the highest V_f; with none at rest, "at or
+below" the lowest.
+
+Between two spacings with closed brackets [lo1, hi1] and [lo2, hi2], taken about the finer
+bracket's midpoint m: the onset changed by at least max(0, max(lo) - min(hi)) / m and at most
+(max(hi) - min(lo)) / m. It has settled (within the tolerance) when the most it can have changed
+is within it, it has not when the least it must have changed exceeds it, and otherwise the
+brackets are too wide to say, and the ladder says how narrow they must become.
+
+A verdict rests on the record as long as it is: a record shorter than --periods (or still being
+written) is listed with its length and makes its bracket provisional. Near the onset the records
+rise and fall over 150-200 periods (docs/study/attractor.md), so a 50-period "leaves rest" there
+can be a swing.
+
+--verdicts reads a CSV with the columns dx, vf, start, response and periods (response: a kind that
+`sloshwing analyze` prints, for example decaying, limit-cycle, growing, stopped, neutral) and an
+optional growth column [1/s], instead of classifying records, so that the rule can be applied to
+verdicts from elsewhere.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import attractor_study  # noqa: E402  (the records' names, states and `analyze` verdicts)
+
+RECORD_NAME = re.compile(r"dx(?P<dx>[0-9.]+)_vf(?P<vf>[0-9.]+)_(?P<start>small[0-9.e-]*|high)")
+REST, LEAVES, UNDECIDED = "rest", "leaves rest", "not decided"
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--runs", action="append", help="a folder of the attractor study's records (repeatable)")
+    source.add_argument("--verdicts", help="CSV of verdicts (dx, vf, start, response, periods) instead of records")
+    p.add_argument("--sloshwing", default=os.path.join(attractor_study.ROOT, "build", "bin", "sloshwing"))
+    p.add_argument("--steps-per-period", type=int, default=40, help="coupled steps per period of the records")
+    p.add_argument("--periods", type=float, default=50, help="records shorter than this make a bracket provisional")
+    p.add_argument("--min-periods", type=float, default=20, help="records shorter than this are not used")
+    p.add_argument("--tolerance", type=float, default=0.02, help="settled when the onset changes less than this")
+    p.add_argument("--out", help="also write the ladder (markdown) to this file")
+    return p.parse_args()
+
+
+KINDS = ("decaying", "limit-cycle", "growing", "stopped", "neutral", "undetermined")
+
+
+def verdict_of(row):
+    """rest, leaves rest or not decided, from a row's response kind of `sloshwing analyze` (which may
+    carry its approach, "limit-cycle from above") and its growth rate, by `boundary`'s rule."""
+    kind = row["response"].split()[0] if row["response"] else ""
+    if kind not in KINDS:
+        raise ValueError(f"unknown response kind '{row['response']}' (known: {', '.join(KINDS)})")
+    if kind == "decaying":
+        return REST
+    if kind in ("limit-cycle", "growing", "stopped"):
+        return LEAVES
+    if math.isnan(row["growth"]):
+        return UNDECIDED
+    return LEAVES if row["growth"] >= 0 else REST
+
+
+def by_sign(row):
+    """Whether the row's verdict rests on the sign of its growth rate alone."""
+    return row["response"].split()[0] in ("neutral", "undetermined") and verdict_of(row) != UNDECIDED
+
+
+def classified_records(a):
+    """One row per record in the --runs folders: dx, vf, start, response, amplitude, growth, periods,
+    and whether the record is complete."""
+    rows = []
+    for folder in a.runs:
+        for name in sorted(os.listdir(folder)):
+            match = RECORD_NAME.fullmatch(name)
+            directory = os.path.join(folder, name)
+            steps, stop = attractor_study.history_state(directory)
+            if not match or steps < a.steps_per_period:
+                continue
+            v = attractor_study.analyze(a, directory, None)
+            if "small" not in v:
+                raise RuntimeError(f"{directory}: sloshwing analyze gave no verdict: {v.get('error', v.get('text'))}")
+            periods = steps / a.steps_per_period
+            writing = attractor_study.short_record_state(directory) == "running"
+            rows.append({"dx": float(match["dx"]), "vf": float(match["vf"]), "start": match["start"],
+                         "response": v["small"]["kind"], "amplitude": v["small"]["amplitude"],
+                         "growth": v["small"]["growth"], "periods": periods,
+                         "complete": (stop is not None or periods >= a.periods) and not writing,
+                         "note": "running" if writing else ""})
+            verdict_of(rows[-1])
+    return rows
+
+
+def read_verdicts(path, a):
+    rows = []
+    with open(path, newline="") as f:
+        for line, r in enumerate(csv.DictReader(f), start=2):
+            try:
+                periods = float(r["periods"])
+                growth = float(r["growth"]) if (r.get("growth") or "").strip() else float("nan")
+                rows.append({"dx": float(r["dx"]), "vf": float(r["vf"]), "start": r["start"].strip(),
+                             "response": r["response"].strip(), "amplitude": float("nan"), "growth": growth,
+                             "periods": periods, "complete": periods >= a.periods, "note": ""})
+                verdict_of(rows[-1])
+            except (KeyError, ValueError, AttributeError) as e:
+                raise SystemExit(f"{path}:{line}: {e} (columns: dx, vf, start, response, periods)")
+    return rows
+
+
+def bracket(rows):
+    """The onset bracket of one start at one spacing: {lo, hi, monotone, undecided, provisional}.
+    lo None: no record at rest below the first that leaves rest; hi None: none leaves rest."""
+    rows = sorted(rows, key=lambda r: r["vf"])
+    leaving = [r["vf"] for r in rows if verdict_of(r) == LEAVES]
+    hi = min(leaving) if leaving else None
+    rest = [r["vf"] for r in rows if verdict_of(r) == REST]
+    lo = max([v for v in rest if hi is None or v < hi], default=None)
+    above = [v for v in rest if hi is not None and v > hi]
+    inside = [r["vf"] for r in rows if verdict_of(r) == UNDECIDED
+              and (lo is None or r["vf"] > lo) and (hi is None or r["vf"] < hi)]
+    # A bracket is only as firm as the records at its two ends.
+    ends = [r for r in rows if r["vf"] in (lo, hi)]
+    return {"lo": lo, "hi": hi, "rest_above": above, "undecided": inside,
+            "provisional": any(not r["complete"] for r in ends)}
+
+
+def bracket_text(b):
+    if b["lo"] is not None and b["hi"] is not None:
+        m = 0.5 * (b["lo"] + b["hi"])
+        text = f"{b['lo']:g}-{b['hi']:g} (±{50 * (b['hi'] - b['lo']) / m:.1f} %)"
+    elif b["hi"] is not None:
+        text = f"at or below {b['hi']:g}"
+    elif b["lo"] is not None:
+        text = f"above {b['lo']:g}"
+    else:
+        text = "no verdict"
+    if b["rest_above"]:
+        text += ", not monotone: rest again at " + ", ".join(f"{v:g}" for v in b["rest_above"])
+    if b["undecided"]:
+        text += ", not decided at " + ", ".join(f"{v:g}" for v in b["undecided"])
+    if b["provisional"]:
+        text += ", provisional"
+    return text
+
+
+def settled(coarse, fine, tolerance):
+    """(least, most, verdict) of the onset's change from the coarse to the fine bracket, as
+    fractions of the fine bracket's midpoint; None where a bracket is open or not monotone."""
+    if any(b["lo"] is None or b["hi"] is None or b["rest_above"] for b in (coarse, fine)):
+        return None
+    m = 0.5 * (fine["lo"] + fine["hi"])
+    least = max(0.0, max(coarse["lo"], fine["lo"]) - min(coarse["hi"], fine["hi"])) / m
+    most = (max(coarse["hi"], fine["hi"]) - min(coarse["lo"], fine["lo"])) / m
+    if most <= tolerance:
+        verdict = f"settled: within {100 * tolerance:g} %"
+    elif least > tolerance:
+        verdict = f"not settled: changed by more than {100 * tolerance:g} %"
+    else:
+        verdict = (f"brackets too wide to say: both must fit in {100 * tolerance:g} % of V_f "
+                   f"({tolerance * m:.4g}) to show it settled")
+    return least, most, verdict
+
+
+def long_enough(row, a):
+    """Whether a record is used: --min-periods long, or stopped (the stop is its verdict)."""
+    return row["periods"] >= a.min_periods or row["response"].split()[0] == "stopped"
+
+
+def mark(row):
+    """V_f of a row, with a star when its verdict rests on its growth rate's sign alone."""
+    return f"{row['vf']:g}{'*' if by_sign(row) else ''}"
+
+
+def ladder(rows, a):
+    """The ladder (one row per start and spacing) and the onset's change between successive
+    spacings, as markdown; records shorter than --min-periods are left out of both."""
+    used = [r for r in rows if long_enough(r, a)]
+    lines = ["| start | dx [cm] | at rest (V_f) | leaves rest (V_f) | onset | records [periods] |",
+             "|---|---|---|---|---|---|"]
+    changes = ["| start | dx [cm], coarse to fine | change of the onset [%], least-most | verdict |",
+               "|---|---|---|---|"]
+    for start in sorted({r["start"] for r in used}):
+        spacings = sorted({r["dx"] for r in used if r["start"] == start}, reverse=True)
+        brackets = []
+        for dx in spacings:
+            mine = sorted((r for r in used if r["start"] == start and r["dx"] == dx), key=lambda r: r["vf"])
+            b = bracket(mine)
+            brackets.append((dx, b))
+            at = [mark(r) for r in mine if verdict_of(r) == REST]
+            off = [mark(r) for r in mine if verdict_of(r) == LEAVES]
+            lengths = ", ".join(f"{r['vf']:g}: {r['periods']:.0f}{' ' + r['note'] if r['note'] else ''}" for r in mine)
+            lines.append(f"| {start} | {100 * dx:g} | {', '.join(at) or '-'} | {', '.join(off) or '-'} | "
+                         f"{bracket_text(b)} | {lengths} |")
+        for (dx1, b1), (dx2, b2) in zip(brackets, brackets[1:]):
+            s = settled(b1, b2, a.tolerance)
+            if s is None:
+                changes.append(f"| {start} | {100 * dx1:g} to {100 * dx2:g} | - | a bracket is open or not monotone |")
+            else:
+                tail = ", provisional" if b1["provisional"] or b2["provisional"] else ""
+                changes.append(f"| {start} | {100 * dx1:g} to {100 * dx2:g} | {100 * s[0]:.1f}-{100 * s[1]:.1f} | "
+                               f"{s[2]}{tail} |")
+    notes = []
+    if any(by_sign(r) for r in used):
+        notes.append("*: neutral or undetermined, placed by the sign of its growth rate (`boundary`'s rule).")
+    short = [r for r in rows if not long_enough(r, a)]
+    if short:
+        notes.append(f"Left out, shorter than {a.min_periods:g} periods: " + ", ".join(
+            f"{100 * r['dx']:g} cm V_f {r['vf']:g} {r['start']} ({r['periods']:.1f})" for r in short) + ".")
+    return "\n".join(lines) + "\n\n" + "\n".join(changes) + "\n" + "".join("\n" + n + "\n" for n in notes)
+
+
+def record_table(rows):
+    lines = ["| dx [cm] | V_f | start | response | amplitude [deg] | growth [1/s] | periods |",
+             "|---|---|---|---|---|---|---|"]
+    for r in sorted(rows, key=lambda r: (r["start"], -r["dx"], r["vf"])):
+        amplitude = "-" if math.isnan(r["amplitude"]) else f"{r['amplitude'] / attractor_study.DEGREE:.3f}"
+        growth = "-" if math.isnan(r["growth"]) else f"{r['growth']:.3g}"
+        lines.append(f"| {100 * r['dx']:g} | {r['vf']:g} | {r['start']} | {r['response']} | {amplitude} | {growth} | "
+                     f"{r['periods']:.1f}{' (' + r['note'] + ')' if r['note'] else ''} |")
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    a = parse_args()
+    rows = read_verdicts(a.verdicts, a) if a.verdicts else classified_records(a)
+    if not rows:
+        raise SystemExit("no records: " + (a.verdicts or ", ".join(a.runs)))
+    text = ladder(rows, a) + "\n" + record_table(rows)
+    if a.out:
+        with open(a.out, "w") as f:
+            f.write(text)
+    print(text, end="")
+
+
+if __name__ == "__main__":
+    main()

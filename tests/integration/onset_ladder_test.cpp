@@ -1,0 +1,117 @@
+// The onset ladder (tests/bench/onset_ladder.py): its bracket and convergence rule on constructed
+// verdicts with known answers, and its classification of real records, two runs of the linear
+// Isogai section either side of its p-k flutter speed.
+#include "flutter/flutter_point.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace {
+
+using namespace sloshwing::test;
+namespace fs = std::filesystem;
+
+CommandResult run_ladder(const std::string& arguments) {
+  return run_shell("HDF5_USE_FILE_LOCKING=FALSE " + std::string(SLOSHWING_PYTHON) + " " +
+                   quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/bench/onset_ladder.py") + " --sloshwing " +
+                   quote(SLOSHWING_EXE) + " " + arguments);
+}
+
+// Each start's ladder below has one answer the rule must give:
+// - "small": 8 cm brackets the onset in 0.81-0.82, 4 cm in 0.812-0.815 (0.815 neutral with a
+//   positive growth rate, placed by its sign): the two fit in 1.2 % of V_f, settled within 2 %.
+//   2 cm brackets it in 0.84-0.86: at least 2.9 % away from 4 cm's, not settled.
+// - "high": 0.7-0.9 at 8 cm, 0.79-0.80 at 4 cm: they overlap, but the onset may have moved by up
+//   to 25 %, so the brackets are too wide to say.
+// - "small0.1": rest above a limit cycle, which the rule reports rather than bracketing; and a
+//   10-period record, which it leaves out.
+// - "low": the 4 cm end at 0.80 ran 30 periods, short of 50, so that bracket is provisional.
+constexpr const char* constructed_verdicts =
+    "dx,vf,start,response,periods,growth\n"
+    "0.08,0.80,small,decaying,50,-0.02\n"
+    "0.08,0.81,small,decaying,50,-0.01\n"
+    "0.08,0.82,small,limit-cycle from below,50,0.001\n"
+    "0.08,0.85,small,growing,50,0.03\n"
+    "0.04,0.812,small,decaying,50,-0.004\n"
+    "0.04,0.815,small,neutral,50,0.001\n"
+    "0.02,0.84,small,decaying,50,-0.01\n"
+    "0.02,0.86,small,growing,50,0.01\n"
+    "0.08,0.7,high,decaying,50,-0.02\n"
+    "0.08,0.9,high,limit-cycle from above,50,-0.001\n"
+    "0.04,0.79,high,decaying,50,-0.02\n"
+    "0.04,0.80,high,limit-cycle from above,50,-0.001\n"
+    "0.04,0.80,small0.1,limit-cycle from below,50,0.002\n"
+    "0.04,0.85,small0.1,decaying,50,-0.01\n"
+    "0.04,0.90,small0.1,growing,10,0.05\n"
+    "0.08,0.78,low,decaying,50,-0.01\n"
+    "0.08,0.82,low,growing,50,0.01\n"
+    "0.04,0.79,low,decaying,50,-0.01\n"
+    "0.04,0.80,low,growing,30,0.01\n";
+
+TEST(OnsetLadder, BracketsAndJudgesTheOnsetsChangeOnConstructedVerdicts) {
+  const auto csv = write_file(scratch_dir() / "verdicts.csv", constructed_verdicts);
+  const auto r = run_ladder("--verdicts " + quote(csv.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* expected : {
+           "| small | 8 | 0.8, 0.81 | 0.82, 0.85 | 0.81-0.82 (±0.6 %) |",
+           "| small | 4 | 0.812 | 0.815* | 0.812-0.815 (±0.2 %) |",
+           "| small | 2 | 0.84 | 0.86 | 0.84-0.86 (±1.2 %) |",
+           "| small | 8 to 4 | 0.0-1.2 | settled: within 2 % |",
+           "| small | 4 to 2 | 2.9-5.6 | not settled: changed by more than 2 % |",
+           "| high | 8 to 4 | 0.0-25.2 | brackets too wide to say",
+           "at or below 0.8, not monotone: rest again at 0.85",
+           "Left out, shorter than 20 periods: 4 cm V_f 0.9 small0.1 (10.0)",
+           "| low | 4 | 0.79 | 0.8 | 0.79-0.8 (±0.6 %), provisional |",
+           "| low | 8 to 4 | 0.0-5.0 | brackets too wide to say",
+       }) {
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "missing: " << expected << "\n" << r.output;
+  }
+  EXPECT_EQ(r.output.find("| small0.1 | 4 to"), std::string::npos) << r.output;  // one spacing: no change
+  EXPECT_NE(r.output.find("*: neutral or undetermined, placed by the sign of its growth rate"), std::string::npos)
+      << r.output;
+}
+
+TEST(OnsetLadder, AVerdictOfAnUnknownKindNamesItsFileAndLine) {
+  const auto csv = write_file(scratch_dir() / "verdicts.csv",
+                              "dx,vf,start,response,periods\n0.04,0.8,small,decaying,50\n0.04,0.9,small,flutter,50\n");
+  const auto r = run_ladder("--verdicts " + quote(csv.string()));
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(csv.string() + ":3: unknown response kind 'flutter'"), std::string::npos) << r.output;
+}
+
+TEST(OnsetLadder, ClassifiesRecordsOfTheLinearSectionEitherSideOfItsFlutterSpeed) {
+  // Isogai case A on aero_linear (R.T. Jones's indicial function), whose p-k flutter speed on
+  // Jones's C(k) the time-marched boundary matches within 0.3 % (TimeMarchingBoundary): 20 periods
+  // at 1.5 % below it decay, and 1.5 % above it the pitch grows until the section leaves the linear
+  // model's range, a stopped run, which the ladder uses although it is shorter than 20 periods.
+  // The folders take the attractor study's names; the spacing in them only groups the records, the
+  // linear section has no fuel.
+  using namespace sloshwing::flutter;
+  const TypicalSection s = section_of({60, 1.8, 3.48, 1.0}, -2.0);
+  const double jones = find_flutter(s, AeroOptions{TheodorsenModel::jones}).value().flutter_speed_index;
+  const auto dir = scratch_dir() / "records";
+  char below[32], above[32];
+  std::snprintf(below, sizeof below, "%.4f", 0.985 * jones);
+  std::snprintf(above, sizeof above, "%.4f", 1.015 * jones);
+  for (const char* vf : {below, above}) {
+    const auto r =
+        run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_linear_flutter.toml") +
+                      " -q --no-progress --out " + quote((dir / (std::string("dx0.04_vf") + vf + "_small")).string()) +
+                      " --set simulation.vtk_every=0 --set simulation.periods=20"
+                      " --set structure.speed_index=" +
+                      vf);
+    ASSERT_EQ(r.exit_code, vf == below ? 0 : 3) << r.output;  // 3: stopped as unstable
+  }
+  const auto r = run_ladder("--runs " + quote(dir.string()) + " --steps-per-period 100 --periods 20");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(std::string("| 4 | ") + below + " | small | decaying |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" | small | stopped |"), std::string::npos) << r.output;
+  // The bracket is the two runs' speeds: rest below, leaving rest above.
+  const std::string bracket = std::string("| small | 4 | ") + below + " | " + above + " | " + below + "-" + above;
+  EXPECT_NE(r.output.find(bracket), std::string::npos) << "missing " << bracket << "\n" << r.output;
+  EXPECT_EQ(r.output.find("Left out"), std::string::npos) << r.output;
+}
+
+}  // namespace
