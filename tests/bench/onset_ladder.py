@@ -7,13 +7,15 @@ a tolerance (2 %) between two spacings.
     /usr/bin/python3 tests/bench/onset_ladder.py --verdicts verdicts.csv      # a table of verdicts instead
 
 Each record is a directory dx<dx>_vf<V_f>_<start> (the attractor study's names), classified by
-`sloshwing analyze HISTORY -Q structure/alpha`. Its verdict follows `sloshwing boundary`'s rule
-(core/src/sweep/boundary_search.cpp), so that the ladder's onsets are the boundary search's:
+`sloshwing analyze HISTORY -Q structure/alpha`. Its verdict follows the rule by which
+`sloshwing boundary` places one run on either side of the onset (core/src/sweep/boundary_search.cpp:
+`past_onset`, `usable`), each start judged alone (`boundary --high-start` judges a point by both
+starts together):
 
-- leaves rest: a limit cycle (from below or above), growth, or a run stopped before its end;
-- rest: the record decays;
-- a neutral or undetermined record is placed by the sign of its growth rate (zero or above leaves
-  rest), and the table says so; without a growth rate it is not decided.
+- leaves rest: a run stopped before its end; a limit cycle (from below or above);
+- otherwise by the sign of the growth rate: zero or above leaves rest, below is rest. A neutral
+  record so placed is marked in the table;
+- not decided: an undetermined record, or one without a finite growth rate.
 
 Records shorter than --min-periods (20) are listed but not used, since a start has not yet left
 its first swing by then; a run stopped before its end is used whatever its length, the stop being
@@ -31,15 +33,15 @@ bracket's midpoint m: the onset changed by at least max(0, max(lo) - min(hi)) / 
 is within it, it has not when the least it must have changed exceeds it, and otherwise the
 brackets are too wide to say, and the ladder says how narrow they must become.
 
-A verdict rests on the record as long as it is: a record shorter than --periods (or still being
-written) is listed with its length and makes its bracket provisional. Near the onset the records
+A verdict rests on the record as long as it is: a decided record shorter than --periods (or still
+being written) is listed with its length and makes its spacing's bracket provisional. Near the onset the records
 rise and fall over 150-200 periods (docs/study/attractor.md), so a 50-period "leaves rest" there
 can be a swing.
 
 --verdicts reads a CSV with the columns dx, vf, start, response and periods (response: a kind that
-`sloshwing analyze` prints, for example decaying, limit-cycle, growing, stopped, neutral) and an
-optional growth column [1/s], instead of classifying records, so that the rule can be applied to
-verdicts from elsewhere.
+`sloshwing analyze` prints, for example decaying, limit-cycle, growing, stopped, neutral) and growth
+[1/s] (empty where there is none), instead of classifying records, so that the rule can be applied
+to verdicts from elsewhere.
 """
 import argparse
 import csv
@@ -75,21 +77,25 @@ KINDS = ("decaying", "limit-cycle", "growing", "stopped", "neutral", "undetermin
 def verdict_of(row):
     """rest, leaves rest or not decided, from a row's response kind of `sloshwing analyze` (which may
     carry its approach, "limit-cycle from above") and its growth rate, by `boundary`'s rule."""
-    kind = row["response"].split()[0] if row["response"] else ""
+    kind = kind_of(row)
     if kind not in KINDS:
         raise ValueError(f"unknown response kind '{row['response']}' (known: {', '.join(KINDS)})")
-    if kind == "decaying":
-        return REST
-    if kind in ("limit-cycle", "growing", "stopped"):
+    if kind == "stopped":
         return LEAVES
-    if math.isnan(row["growth"]):
+    if kind == "undetermined" or not math.isfinite(row["growth"]):
         return UNDECIDED
+    if kind == "limit-cycle":
+        return LEAVES
     return LEAVES if row["growth"] >= 0 else REST
 
 
+def kind_of(row):
+    return row["response"].split()[0] if row["response"] else ""
+
+
 def by_sign(row):
-    """Whether the row's verdict rests on the sign of its growth rate alone."""
-    return row["response"].split()[0] in ("neutral", "undetermined") and verdict_of(row) != UNDECIDED
+    """Whether the row's verdict rests on the sign of a neutral record's growth rate alone."""
+    return kind_of(row) == "neutral" and verdict_of(row) != UNDECIDED
 
 
 def classified_records(a):
@@ -101,19 +107,24 @@ def classified_records(a):
             match = RECORD_NAME.fullmatch(name)
             directory = os.path.join(folder, name)
             steps, stop = attractor_study.history_state(directory)
-            if not match or steps < a.steps_per_period:
+            if not match or steps < 1:
                 continue
-            v = attractor_study.analyze(a, directory, None)
-            if "small" not in v:
-                raise RuntimeError(f"{directory}: sloshwing analyze gave no verdict: {v.get('error', v.get('text'))}")
             periods = steps / a.steps_per_period
             writing = attractor_study.short_record_state(directory) == "running"
-            rows.append({"dx": float(match["dx"]), "vf": float(match["vf"]), "start": match["start"],
-                         "response": v["small"]["kind"], "amplitude": v["small"]["amplitude"],
-                         "growth": v["small"]["growth"], "periods": periods,
-                         "complete": (stop is not None or periods >= a.periods) and not writing,
-                         "note": "running" if writing else ""})
-            verdict_of(rows[-1])
+            row = {"dx": float(match["dx"]), "vf": float(match["vf"]), "start": match["start"], "response": "-",
+                   "amplitude": float("nan"), "growth": float("nan"), "periods": periods,
+                   "complete": (stop is not None or periods >= a.periods) and not writing,
+                   "note": "running" if writing else "", "stopped": stop is not None}
+            if stop is not None or periods >= a.min_periods:
+                v = attractor_study.analyze(a, directory, None)
+                if "small" not in v:
+                    raise SystemExit(f"{directory}: sloshwing analyze gave no verdict: {v.get('error', v.get('text'))}")
+                row.update(response=v["small"]["kind"], amplitude=v["small"]["amplitude"], growth=v["small"]["growth"])
+                try:
+                    verdict_of(row)
+                except ValueError as e:
+                    raise SystemExit(f"{directory}: {e}")
+            rows.append(row)
     return rows
 
 
@@ -123,13 +134,15 @@ def read_verdicts(path, a):
         for line, r in enumerate(csv.DictReader(f), start=2):
             try:
                 periods = float(r["periods"])
-                growth = float(r["growth"]) if (r.get("growth") or "").strip() else float("nan")
+                growth = float(r["growth"]) if r["growth"].strip() else float("nan")
+                response = r["response"].strip()
+                stopped = response.split()[0] == "stopped" if response else False
                 rows.append({"dx": float(r["dx"]), "vf": float(r["vf"]), "start": r["start"].strip(),
-                             "response": r["response"].strip(), "amplitude": float("nan"), "growth": growth,
-                             "periods": periods, "complete": periods >= a.periods, "note": ""})
+                             "response": response, "amplitude": float("nan"), "growth": growth, "periods": periods,
+                             "complete": stopped or periods >= a.periods, "note": "", "stopped": stopped})
                 verdict_of(rows[-1])
             except (KeyError, ValueError, AttributeError) as e:
-                raise SystemExit(f"{path}:{line}: {e} (columns: dx, vf, start, response, periods)")
+                raise SystemExit(f"{path}:{line}: {e} (columns: dx, vf, start, response, periods, growth)")
     return rows
 
 
@@ -141,13 +154,12 @@ def bracket(rows):
     hi = min(leaving) if leaving else None
     rest = [r["vf"] for r in rows if verdict_of(r) == REST]
     lo = max([v for v in rest if hi is None or v < hi], default=None)
-    above = [v for v in rest if hi is not None and v > hi]
+    above = [v for v in rest if hi is not None and v >= hi]  # a V_f at rest and leaving it: not monotone
     inside = [r["vf"] for r in rows if verdict_of(r) == UNDECIDED
               and (lo is None or r["vf"] > lo) and (hi is None or r["vf"] < hi)]
-    # A bracket is only as firm as the records at its two ends.
-    ends = [r for r in rows if r["vf"] in (lo, hi)]
+    # Any decided record short of its periods may still turn, and move or break the bracket.
     return {"lo": lo, "hi": hi, "rest_above": above, "undecided": inside,
-            "provisional": any(not r["complete"] for r in ends)}
+            "provisional": any(not r["complete"] for r in rows if verdict_of(r) != UNDECIDED)}
 
 
 def bracket_text(b):
@@ -189,7 +201,7 @@ def settled(coarse, fine, tolerance):
 
 def long_enough(row, a):
     """Whether a record is used: --min-periods long, or stopped (the stop is its verdict)."""
-    return row["periods"] >= a.min_periods or row["response"].split()[0] == "stopped"
+    return row["periods"] >= a.min_periods or row["stopped"]
 
 
 def mark(row):
@@ -227,7 +239,7 @@ def ladder(rows, a):
                                f"{s[2]}{tail} |")
     notes = []
     if any(by_sign(r) for r in used):
-        notes.append("*: neutral or undetermined, placed by the sign of its growth rate (`boundary`'s rule).")
+        notes.append("*: neutral, placed by the sign of its growth rate (`boundary`'s rule).")
     short = [r for r in rows if not long_enough(r, a)]
     if short:
         notes.append(f"Left out, shorter than {a.min_periods:g} periods: " + ", ".join(

@@ -28,6 +28,9 @@ CommandResult run_ladder(const std::string& arguments) {
 // - "small0.1": rest above a limit cycle, which the rule reports rather than bracketing; and a
 //   10-period record, which it leaves out.
 // - "low": the 4 cm end at 0.80 ran 30 periods, short of 50, so that bracket is provisional.
+// - "edge": an undetermined record inside the bracket (its growth rate is not used), and a run
+//   stopped after 5 periods, used and not provisional: the stop is its verdict.
+// - "twice": one V_f at rest and leaving it, which is not monotone.
 constexpr const char* constructed_verdicts =
     "dx,vf,start,response,periods,growth\n"
     "0.08,0.80,small,decaying,50,-0.02\n"
@@ -48,7 +51,12 @@ constexpr const char* constructed_verdicts =
     "0.08,0.78,low,decaying,50,-0.01\n"
     "0.08,0.82,low,growing,50,0.01\n"
     "0.04,0.79,low,decaying,50,-0.01\n"
-    "0.04,0.80,low,growing,30,0.01\n";
+    "0.04,0.80,low,growing,30,0.01\n"
+    "0.04,0.70,edge,decaying,50,-0.01\n"
+    "0.04,0.75,edge,undetermined,50,0.02\n"
+    "0.04,0.80,edge,stopped,5,\n"
+    "0.04,0.80,twice,growing,50,0.01\n"
+    "0.04,0.80,twice,decaying,50,-0.01\n";
 
 TEST(OnsetLadder, BracketsAndJudgesTheOnsetsChangeOnConstructedVerdicts) {
   const auto csv = write_file(scratch_dir() / "verdicts.csv", constructed_verdicts);
@@ -65,17 +73,19 @@ TEST(OnsetLadder, BracketsAndJudgesTheOnsetsChangeOnConstructedVerdicts) {
            "Left out, shorter than 20 periods: 4 cm V_f 0.9 small0.1 (10.0)",
            "| low | 4 | 0.79 | 0.8 | 0.79-0.8 (±0.6 %), provisional |",
            "| low | 8 to 4 | 0.0-5.0 | brackets too wide to say",
+           "| edge | 4 | 0.7 | 0.8 | 0.7-0.8 (±6.7 %), not decided at 0.75 | 0.7: 50, 0.75: 50, 0.8: 5 |",
+           "| twice | 4 | 0.8 | 0.8 | at or below 0.8, not monotone: rest again at 0.8 |",
        }) {
     EXPECT_NE(r.output.find(expected), std::string::npos) << "missing: " << expected << "\n" << r.output;
   }
   EXPECT_EQ(r.output.find("| small0.1 | 4 to"), std::string::npos) << r.output;  // one spacing: no change
-  EXPECT_NE(r.output.find("*: neutral or undetermined, placed by the sign of its growth rate"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("*: neutral, placed by the sign of its growth rate"), std::string::npos) << r.output;
 }
 
 TEST(OnsetLadder, AVerdictOfAnUnknownKindNamesItsFileAndLine) {
   const auto csv = write_file(scratch_dir() / "verdicts.csv",
-                              "dx,vf,start,response,periods\n0.04,0.8,small,decaying,50\n0.04,0.9,small,flutter,50\n");
+                              "dx,vf,start,response,periods,growth\n0.04,0.8,small,decaying,50,-0.01\n"
+                              "0.04,0.9,small,flutter,50,0.01\n");
   const auto r = run_ladder("--verdicts " + quote(csv.string()));
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(csv.string() + ":3: unknown response kind 'flutter'"), std::string::npos) << r.output;
@@ -93,8 +103,8 @@ TEST(OnsetLadder, ClassifiesRecordsOfTheLinearSectionEitherSideOfItsFlutterSpeed
   const double jones = find_flutter(s, AeroOptions{TheodorsenModel::jones}).value().flutter_speed_index;
   const auto dir = scratch_dir() / "records";
   char below[32], above[32];
-  std::snprintf(below, sizeof below, "%.4f", 0.985 * jones);
-  std::snprintf(above, sizeof above, "%.4f", 1.015 * jones);
+  std::snprintf(below, sizeof below, "%g", 0.985 * jones);  // as the ladder prints V_f
+  std::snprintf(above, sizeof above, "%g", 1.015 * jones);
   for (const char* vf : {below, above}) {
     const auto r =
         run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_linear_flutter.toml") +
