@@ -210,13 +210,17 @@ def plot_envelopes(a, runs, file):
     """Each run's peak |alpha| per period: the small start solid, the high start dashed, one colour
     per spacing and speed index."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    for n, (small, high) in enumerate(zip(runs[0::2], runs[1::2])):
+    # Ten scenes or fewer take matplotlib's default colours; more, twenty distinct ones, so that no
+    # two scenes share a colour.
+    pairs = list(zip(runs[0::2], runs[1::2]))
+    colour = (lambda n: "C%d" % n) if len(pairs) <= 10 else (lambda n: plt.cm.tab20(n % 20))
+    for n, (small, high) in enumerate(pairs):
         for run, style in ((small, "-"), (high, "--")):
             d = os.path.join(a.out, run["name"])
             if history_state(d)[0] < a.steps_per_period:
                 continue
             peaks = period_peaks(d, a.steps_per_period)
-            ax.plot(range(1, len(peaks) + 1), peaks, style, color="C%d" % n,
+            ax.plot(range(1, len(peaks) + 1), peaks, style, color=colour(n),
                     label=f"dx {run['dx'] * 100:g} cm, V_f {run['vf']:g}, {run['label']} start")
     ax.set_yscale("log")
     ax.set_xlabel("period (T_alpha)")
