@@ -61,7 +61,7 @@ def parse_args():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument("--runs", action="append", help="a folder of the attractor study's records (repeatable)")
-    source.add_argument("--verdicts", help="CSV of verdicts (dx, vf, start, response, periods) instead of records")
+    source.add_argument("--verdicts", help="CSV of verdicts (dx, vf, start, response, periods, growth) instead of records")
     p.add_argument("--sloshwing", default=os.path.join(attractor_study.ROOT, "build", "bin", "sloshwing"))
     p.add_argument("--steps-per-period", type=int, default=40, help="coupled steps per period of the records")
     p.add_argument("--periods", type=float, default=50, help="records shorter than this make a bracket provisional")
@@ -74,28 +74,37 @@ def parse_args():
 KINDS = ("decaying", "limit-cycle", "growing", "stopped", "neutral", "undetermined")
 
 
-def verdict_of(row):
-    """rest, leaves rest or not decided, from a row's response kind of `sloshwing analyze` (which may
+def verdict_of(response, growth):
+    """rest, leaves rest or not decided, from a response kind of `sloshwing analyze` (which may
     carry its approach, "limit-cycle from above") and its growth rate, by `boundary`'s rule."""
-    kind = kind_of(row)
+    kind = kind_of(response)
     if kind not in KINDS:
-        raise ValueError(f"unknown response kind '{row['response']}' (known: {', '.join(KINDS)})")
+        raise ValueError(f"unknown response kind '{response}' (known: {', '.join(KINDS)})")
     if kind == "stopped":
         return LEAVES
-    if kind == "undetermined" or not math.isfinite(row["growth"]):
+    if kind == "undetermined" or not math.isfinite(growth):
         return UNDECIDED
     if kind == "limit-cycle":
         return LEAVES
-    return LEAVES if row["growth"] >= 0 else REST
+    return LEAVES if growth >= 0 else REST
 
 
-def kind_of(row):
-    return row["response"].split()[0] if row["response"] else ""
+def kind_of(response):
+    return response.split()[0] if response else ""
+
+
+def record(dx, vf, start, periods, complete, stopped, response=None, growth=float("nan"), amplitude=float("nan"),
+           note=""):
+    """One row of the ladder's input; its verdict is judged here, once (None: a record too short to
+    be classified). Raises ValueError on an unknown response kind."""
+    return {"dx": dx, "vf": vf, "start": start, "response": response or "-", "growth": growth,
+            "amplitude": amplitude, "periods": periods, "complete": complete, "stopped": stopped, "note": note,
+            "verdict": verdict_of(response, growth) if response is not None else None}
 
 
 def by_sign(row):
     """Whether the row's verdict rests on the sign of a neutral record's growth rate alone."""
-    return kind_of(row) == "neutral" and verdict_of(row) != UNDECIDED
+    return kind_of(row["response"]) == "neutral" and row["verdict"] != UNDECIDED
 
 
 def classified_records(a):
@@ -111,20 +120,19 @@ def classified_records(a):
                 continue
             periods = steps / a.steps_per_period
             writing = attractor_study.short_record_state(directory) == "running"
-            row = {"dx": float(match["dx"]), "vf": float(match["vf"]), "start": match["start"], "response": "-",
-                   "amplitude": float("nan"), "growth": float("nan"), "periods": periods,
-                   "complete": (stop is not None or periods >= a.periods) and not writing,
-                   "note": "running" if writing else "", "stopped": stop is not None}
+            found = {}
             if stop is not None or periods >= a.min_periods:
                 v = attractor_study.analyze(a, directory, None)
                 if "small" not in v:
                     raise SystemExit(f"{directory}: sloshwing analyze gave no verdict: {v.get('error', v.get('text'))}")
-                row.update(response=v["small"]["kind"], amplitude=v["small"]["amplitude"], growth=v["small"]["growth"])
-                try:
-                    verdict_of(row)
-                except ValueError as e:
-                    raise SystemExit(f"{directory}: {e}")
-            rows.append(row)
+                found = {"response": v["small"]["kind"], "growth": v["small"]["growth"],
+                         "amplitude": v["small"]["amplitude"]}
+            try:
+                rows.append(record(float(match["dx"]), float(match["vf"]), match["start"], periods,
+                                   complete=(stop is not None or periods >= a.periods) and not writing,
+                                   stopped=stop is not None, note="running" if writing else "", **found))
+            except ValueError as e:
+                raise SystemExit(f"{directory}: {e}")
     return rows
 
 
@@ -136,30 +144,29 @@ def read_verdicts(path, a):
                 periods = float(r["periods"])
                 growth = float(r["growth"]) if r["growth"].strip() else float("nan")
                 response = r["response"].strip()
-                stopped = response.split()[0] == "stopped" if response else False
-                rows.append({"dx": float(r["dx"]), "vf": float(r["vf"]), "start": r["start"].strip(),
-                             "response": response, "amplitude": float("nan"), "growth": growth, "periods": periods,
-                             "complete": stopped or periods >= a.periods, "note": "", "stopped": stopped})
-                verdict_of(rows[-1])
+                stopped = kind_of(response) == "stopped"
+                rows.append(record(float(r["dx"]), float(r["vf"]), r["start"].strip(), periods,
+                                   complete=stopped or periods >= a.periods, stopped=stopped, response=response,
+                                   growth=growth))
             except (KeyError, ValueError, AttributeError) as e:
                 raise SystemExit(f"{path}:{line}: {e} (columns: dx, vf, start, response, periods, growth)")
     return rows
 
 
 def bracket(rows):
-    """The onset bracket of one start at one spacing: {lo, hi, monotone, undecided, provisional}.
+    """The onset bracket of one start at one spacing: {lo, hi, rest_above, undecided, provisional}.
     lo None: no record at rest below the first that leaves rest; hi None: none leaves rest."""
     rows = sorted(rows, key=lambda r: r["vf"])
-    leaving = [r["vf"] for r in rows if verdict_of(r) == LEAVES]
+    leaving = [r["vf"] for r in rows if r["verdict"] == LEAVES]
     hi = min(leaving) if leaving else None
-    rest = [r["vf"] for r in rows if verdict_of(r) == REST]
+    rest = [r["vf"] for r in rows if r["verdict"] == REST]
     lo = max([v for v in rest if hi is None or v < hi], default=None)
     above = [v for v in rest if hi is not None and v >= hi]  # a V_f at rest and leaving it: not monotone
-    inside = [r["vf"] for r in rows if verdict_of(r) == UNDECIDED
+    inside = [r["vf"] for r in rows if r["verdict"] == UNDECIDED
               and (lo is None or r["vf"] > lo) and (hi is None or r["vf"] < hi)]
     # Any decided record short of its periods may still turn, and move or break the bracket.
     return {"lo": lo, "hi": hi, "rest_above": above, "undecided": inside,
-            "provisional": any(not r["complete"] for r in rows if verdict_of(r) != UNDECIDED)}
+            "provisional": any(not r["complete"] for r in rows if r["verdict"] != UNDECIDED)}
 
 
 def bracket_text(b):
@@ -224,8 +231,8 @@ def ladder(rows, a):
             mine = sorted((r for r in used if r["start"] == start and r["dx"] == dx), key=lambda r: r["vf"])
             b = bracket(mine)
             brackets.append((dx, b))
-            at = [mark(r) for r in mine if verdict_of(r) == REST]
-            off = [mark(r) for r in mine if verdict_of(r) == LEAVES]
+            at = [mark(r) for r in mine if r["verdict"] == REST]
+            off = [mark(r) for r in mine if r["verdict"] == LEAVES]
             lengths = ", ".join(f"{r['vf']:g}: {r['periods']:.0f}{' ' + r['note'] if r['note'] else ''}" for r in mine)
             lines.append(f"| {start} | {100 * dx:g} | {', '.join(at) or '-'} | {', '.join(off) or '-'} | "
                          f"{bracket_text(b)} | {lengths} |")
