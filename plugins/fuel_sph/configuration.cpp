@@ -116,6 +116,7 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
   cfg.settings.courant = keys::courant.read(m);
   cfg.settings.step_average_loads = keys::loads.read(m);
+  cfg.settings.smooth_substep_motion = keys::substep_motion.read(m);
   cfg.load_scale = keys::load_scale.read(m);
   cfg.scale_sloshing_only = keys::load_scale_part.read(m);
   // The kept pairs (pair_list.hpp) leave the cell lists of the extrapolated walls' search stale.

@@ -72,6 +72,12 @@ inline const EnumKey<bool> loads = declared.add(EnumKey<bool>{
     .doc = "the loads a coupled step hands on: the last substep's (the paper's), or the mean over the step's substeps",
     .choices = {{"last_substep", false}, {"step_average", true}},
     .fallback = false});
+inline const EnumKey<bool> substep_motion = declared.add(EnumKey<bool>{
+    .name = "substep_motion",
+    .doc = "the tank's path over a coupled step's substeps: the pose interpolated linearly between the step's ends, "
+           "or cubic Hermite in pose and rate, without a kink at each step's end (toolkit/smooth_substep_motion.hpp)",
+    .choices = {{"linear", false}, {"hermite", true}},
+    .fallback = false});
 inline const NumberKey load_scale =
     declared.add(NumberKey{.name = "load_scale",
                            .doc = "the loads handed on, times this: 1 is physical; mu (60 for Isogai's section) is "

@@ -18,6 +18,7 @@
 
 #include <sloshwing/motion.hpp>
 #include <sloshwing/plugin.hpp>
+#include <sloshwing/toolkit/smooth_substep_motion.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +41,9 @@ struct SolverSettings {
   // their mean over the ends of its substeps, which does not alias the short spikes of a slam
   // onto whichever substep ends the step.
   bool step_average_loads = keys::loads.fallback.value();
+  // The tank's path over the substeps: linear in the pose (Step::motion_after_substep), or cubic
+  // Hermite, without kinks at the step's ends (toolkit/smooth_substep_motion.hpp).
+  bool smooth_substep_motion = keys::substep_motion.fallback.value();
   double newmark_tolerance = keys::newmark_tolerance.fallback.value();  // see configuration.cpp
   int newmark_max_iterations = static_cast<int>(keys::newmark_max_iterations.fallback.value());
   double density_min_ratio = keys::density_min_ratio.fallback.value();
@@ -131,8 +135,14 @@ class SphSolver {
     const double dt = step.substep_dt();
     Motion pose = step.begin;
     Loads sum;  // of the substeps' wall loads, for step_average_loads
+    // The tank's path over the substeps: the pose interpolated linearly (Step's), or without kinks
+    // at the step's ends (toolkit/smooth_substep_motion.hpp says why that matters to the loads).
+    const bool smooth = settings_.smooth_substep_motion;
+    auto motion_after = [&](int k) {
+      return smooth ? smooth_motion_after_substep(step, k) : step.motion_after_substep(k);
+    };
     for (int k = 1; k <= step.substeps; ++k) {
-      const Box domain = domain_at(step.motion_after_substep(k));
+      const Box domain = domain_at(motion_after(k));
       // Renumbered once per trial: within one coupled step the fluid moves a small part of a cell,
       // so the order stays as good for the cell lists as if it were sorted every substep.
       if (k == 1) {
@@ -141,9 +151,13 @@ class SphSolver {
         equations_.forget_pairs();
       }
       const Motion before = pose;
-      pose = step.motion_after_substep(k);
+      pose = motion_after(k);
       auto walls_at = [&](Particles& s, double fraction) {
-        place_walls(s, fraction == 1.0 ? pose : interpolate(before, pose, fraction));
+        if (fraction == 1.0)
+          place_walls(s, pose);
+        else
+          place_walls(s, smooth ? smooth_motion_within_step(step, (k - 1 + fraction) / step.substeps)
+                                : interpolate(before, pose, fraction));
       };
       const SubstepReport r = std::visit(
           [&](auto& integrator) { return integrator.step(trial_, dt, equations_, domain, walls_at); }, integrator_);

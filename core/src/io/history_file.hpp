@@ -25,7 +25,7 @@
 //   /parameters                     group; one float64 attribute per number that describes the
 //                                     scene, "<role>.<name>" (structure.speed_index, fuel.fill,
 //                                     reference.gravity_number, reference.gravity,
-//                                     fuel.rest_centre_x/_y, ...)
+//                                     fuel.rest_centre_x/_y, fuel.rest_mass, fuel.rest_inertia, ...)
 //   /history                        group; attribute first_step (float64) only when the history is
 //                                     partial: the step of its first row, for a restarted run that had
 //                                     no history of the steps before (row 0 is then not the initial state)

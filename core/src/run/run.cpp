@@ -213,10 +213,15 @@ std::map<std::string, double> scene_parameters(const Scene& scene) {
     out["reference.gravity_number"] = r.gravity * r.semichord / (r.sound_speed * r.sound_speed);
   out["reference.gravity"] = r.gravity;
   // Where the (first) fuel's centre of mass sits at rest, in body coordinates: `analyze` follows
-  // that point of the tank for its acceleration in units of g.
+  // that point of the tank for its acceleration in units of g. With its mass and inertia, the
+  // load the same fuel would put on the structure were it rigid follows from the motion alone
+  // (toolkit/rigid_fuel_loads.hpp), the reference against which a forced tank's loads are read.
   if (!scene.fuel_at_rest.empty() && scene.fuel_at_rest.front().known()) {
-    out["fuel.rest_centre_x"] = scene.fuel_at_rest.front().x;
-    out["fuel.rest_centre_y"] = scene.fuel_at_rest.front().y;
+    const MassProperties& f = scene.fuel_at_rest.front();
+    out["fuel.rest_centre_x"] = f.x;
+    out["fuel.rest_centre_y"] = f.y;
+    out["fuel.rest_mass"] = f.mass;
+    out["fuel.rest_inertia"] = f.inertia_about_centre();
   }
   return out;
 }
