@@ -115,7 +115,7 @@ SphConfiguration read_configuration(const Params& p, const Context& ctx) {
   // Monaghan's 0.25 by default, validated with both integrators; the dam break on the accuracy
   // plateau takes 0.4 with the symplectic scheme (cases/dam_break.toml).
   cfg.settings.courant = keys::courant.read(m);
-  cfg.settings.step_average_loads = keys::loads.read(m);
+  cfg.settings.load_sampling = keys::loads.read(m);
   cfg.settings.smooth_substep_motion = keys::substep_motion.read(m);
   cfg.load_scale = keys::load_scale.read(m);
   cfg.scale_sloshing_only = keys::load_scale_part.read(m);

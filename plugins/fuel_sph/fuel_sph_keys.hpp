@@ -67,11 +67,14 @@ inline const NumberKey courant =
                            .doc = "substep dt = courant min(h / (c + |v|max), sqrt(h / |a|max))",
                            .bounds = Bounds{0, 1, false, true},
                            .fallback = 0.25});
-inline const EnumKey<bool> loads = declared.add(EnumKey<bool>{
+inline const EnumKey<LoadSampling> loads = declared.add(EnumKey<LoadSampling>{
     .name = "loads",
-    .doc = "the loads a coupled step hands on: the last substep's (the paper's), or the mean over the step's substeps",
-    .choices = {{"last_substep", false}, {"step_average", true}},
-    .fallback = false});
+    .doc = "the loads a coupled step hands on: the last substep's (the paper's), the mean over the step's substeps "
+           "(half a step late), or that mean carried to the step's end by the change from the previous step's",
+    .choices = {{"last_substep", LoadSampling::last_substep},
+                {"step_average", LoadSampling::step_average},
+                {"step_centred", LoadSampling::step_centred}},
+    .fallback = LoadSampling::last_substep});
 inline const EnumKey<bool> substep_motion = declared.add(EnumKey<bool>{
     .name = "substep_motion",
     .doc = "the tank's path over a coupled step's substeps: the pose interpolated linearly between the step's ends, "

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -37,10 +38,11 @@ struct SolverSettings {
   // The defaults are the keys' (fuel_sph_keys.hpp), so that each stands in one place.
   Scheme scheme = keys::integrator.fallback.value();
   double courant = keys::courant.fallback.value();  // the acoustic and force criteria's constant (stable_dt)
-  // The loads a coupled step returns: the wall loads after its last substep (the paper's), or
-  // their mean over the ends of its substeps, which does not alias the short spikes of a slam
-  // onto whichever substep ends the step.
-  bool step_average_loads = keys::loads.fallback.value();
+  // The loads a coupled step returns: the wall loads after its last substep (the paper's); their
+  // mean over the ends of its substeps, which does not alias the short spikes of a slam, nor the
+  // fuel's ringing after each turn of the tank's path, onto whichever substep ends the step, but
+  // stands for the step's middle; or that mean carried to the step's end (model_choices.hpp).
+  LoadSampling load_sampling = keys::loads.fallback.value();
   // The tank's path over the substeps: linear in the pose (Step::motion_after_substep), or cubic
   // Hermite, without kinks at the step's ends (toolkit/smooth_substep_motion.hpp).
   bool smooth_substep_motion = keys::substep_motion.fallback.value();
@@ -134,7 +136,8 @@ class SphSolver {
     trial_summary_ = StepSummary{};
     const double dt = step.substep_dt();
     Motion pose = step.begin;
-    Loads sum;  // of the substeps' wall loads, for step_average_loads
+    const bool averaged = settings_.load_sampling != LoadSampling::last_substep;
+    Loads sum;  // of the substeps' wall loads, for the averaged samplings
     // The tank's path over the substeps: the pose interpolated linearly (Step's), or without kinks
     // at the step's ends (toolkit/smooth_substep_motion.hpp says why that matters to the loads).
     const bool smooth = settings_.smooth_substep_motion;
@@ -166,11 +169,16 @@ class SphSolver {
       trial_summary_.most_iterations = std::max(trial_summary_.most_iterations, r.iterations);
       if (!r.converged) ++trial_summary_.unconverged_substeps;
       check_state(trial_, limits_, pose, step.t + k * dt);
-      if (settings_.step_average_loads) sum += wall_loads(trial_, pose);
+      if (averaged) sum += wall_loads(trial_, pose);
     }
     trial_motion_ = pose;
     const double n = step.substeps;
-    trial_loads_ = settings_.step_average_loads ? Loads{sum.fx / n, sum.fy / n, sum.mz / n} : wall_loads(trial_, pose);
+    trial_mean_ = Loads{sum.fx / n, sum.fy / n, sum.mz / n};
+    switch (settings_.load_sampling) {
+      case LoadSampling::last_substep: trial_loads_ = wall_loads(trial_, pose); break;
+      case LoadSampling::step_average: trial_loads_ = trial_mean_; break;
+      case LoadSampling::step_centred: trial_loads_ = centred(trial_mean_); break;
+    }
     return trial_loads_;
   }
 
@@ -178,6 +186,8 @@ class SphSolver {
     std::swap(committed_, trial_);
     committed_motion_ = trial_motion_;
     committed_loads_ = trial_loads_;
+    committed_mean_ = trial_mean_;
+    has_committed_mean_ = settings_.load_sampling != LoadSampling::last_substep;
     committed_summary_ = trial_summary_;
   }
 
@@ -205,6 +215,11 @@ class SphSolver {
   const Particles& trial() const { return trial_; }
   const Motion& committed_motion() const { return committed_motion_; }
   const Loads& committed_loads() const { return committed_loads_; }
+  // The mean of the last committed step's substep loads, if a step has been committed since the
+  // state was built (load_sampling = step_centred carries the next step's mean on from it).
+  std::optional<Loads> committed_step_mean() const {
+    return has_committed_mean_ ? std::optional<Loads>(committed_mean_) : std::nullopt;
+  }
   const StepSummary& committed_summary() const { return committed_summary_; }
   const Energies& initial_energies() const { return initial_energies_; }
   Energies committed_energies() const {
@@ -217,7 +232,8 @@ class SphSolver {
 
   // Restart: the committed state as saved (particles with their rates, the pose they were at, the
   // loads then and the initial energies the scalars are measured from).
-  void restore(const Particles& s, const Motion& motion, const Loads& loads, const Energies& initial) {
+  void restore(const Particles& s, const Motion& motion, const Loads& loads, const Energies& initial,
+               std::optional<Loads> step_mean = std::nullopt) {
     if (s.fluid_count != fluid_count() || s.size() != fluid_count() + wall_count())
       throw std::invalid_argument("restart state has " + std::to_string(s.fluid_count) + " fluid and " +
                                   std::to_string(s.size() - s.fluid_count) + " wall particles; the case makes " +
@@ -226,11 +242,28 @@ class SphSolver {
     equations_.forget_pairs();
     committed_motion_ = trial_motion_ = motion;
     committed_loads_ = trial_loads_ = loads;
+    has_committed_mean_ = step_mean.has_value();
+    committed_mean_ = trial_mean_ = step_mean.value_or(Loads{});
     initial_energies_ = initial;
     committed_summary_ = trial_summary_ = StepSummary{};
   }
 
  private:
+  // A step's mean substep load stands for its middle; carried to its end along the line through
+  // the previous step's mean (its middle, a step earlier): mean + (mean - previous) / 2. The
+  // first step after the state was built has no previous mean, and takes the committed load at
+  // its start instead (half a step before its middle): 2 mean - start. On a load that is linear
+  // in time both give the end's value; on a sinusoid sampled 40 times a period the phase error
+  // is of order (w dt)^2, where the mean alone lags by w dt / 2.
+  Loads centred(const Loads& mean) const {
+    if (has_committed_mean_) {
+      const Loads& p = committed_mean_;
+      return {1.5 * mean.fx - 0.5 * p.fx, 1.5 * mean.fy - 0.5 * p.fy, 1.5 * mean.mz - 0.5 * p.mz};
+    }
+    const Loads& a = committed_loads_;
+    return {2 * mean.fx - a.fx, 2 * mean.fy - a.fy, 2 * mean.mz - a.mz};
+  }
+
   // Wall particles at the tank's pose, with their rigid velocities and accelerations.
   void place_walls(Particles& s, const Motion& pose) const {
     const std::size_t nf = s.fluid_count, nw = wall_count();
@@ -319,6 +352,8 @@ class SphSolver {
   Particles committed_, trial_;
   Motion committed_motion_, trial_motion_;
   Loads committed_loads_, trial_loads_;
+  Loads committed_mean_, trial_mean_;  // the steps' mean substep loads (load_sampling)
+  bool has_committed_mean_ = false;
   StepSummary committed_summary_, trial_summary_;
   Energies initial_energies_;
 };

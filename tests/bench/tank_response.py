@@ -52,14 +52,22 @@ SEMICHORD = 5.435e-4 * 340.3**2 / 9.80665
 SECTION_INERTIA = MASS_RATIO * math.pi * AIR_DENSITY * SEMICHORD**2 * RADIUS_OF_GYRATION_SQ * SEMICHORD**2
 
 
-def run_name(dx, omega, amplitude):
-    return f"dx{dx:g}_w{omega:g}_a{amplitude:g}"
+def run_name(dx, omega, amplitude, steps=None):
+    return f"dx{dx:g}_w{omega:g}_a{amplitude:g}" + (f"_n{steps}" if steps else "")
 
 
-def rigid_moment(motion, mass, cx, cy, inertia, gravity):
-    """The nose-up moment about the body's reference point of rigid fuel (mass, centre (cx, cy) in
-    body coordinates, inertia about that centre) at each row of the history's motion, as
-    toolkit/rigid_fuel_loads.hpp computes it: F = -m (a_cg + g y), M = r x F - I alpha in
+def steps_of_speed_index(speed_index, omega, mach):
+    """The coupled steps per forcing period that give the tank the time step of the fuelled scene at
+    this speed index: 40 a period of the uncoupled pitch, w_alpha = U / (b V_f sqrt(mu)) with
+    U = M c, and the scenes' b, mu and c (the case's [reference])."""
+    omega_alpha = mach * 340.3 / (SEMICHORD * speed_index * math.sqrt(MASS_RATIO))
+    return max(1, round(40 * omega_alpha / omega))
+
+
+def rigid_loads(motion, mass, cx, cy, inertia, gravity):
+    """The load (fx, fy, nose-up mz about the body's reference point) of rigid fuel (mass, centre
+    (cx, cy) in body coordinates, inertia about that centre) at each row of the history's motion,
+    as toolkit/rigid_fuel_loads.hpp computes it: F = -m (a_cg + g y), M = r x F - I alpha in
     core/include/sloshwing/motion.hpp's convention (x aft, y up, a nose-up pitch turns the body
     clockwise)."""
     theta, omega, alpha, ax, ay = motion[:, 2], motion[:, 5], motion[:, 8], motion[:, 6], motion[:, 7]
@@ -68,7 +76,25 @@ def rigid_moment(motion, mass, cx, cy, inertia, gravity):
     acx = ax + alpha * ry - omega**2 * rx
     acy = ay - alpha * rx - omega**2 * ry
     fx, fy = -mass * acx, -mass * (acy + gravity)
-    return ry * fx - rx * fy - inertia * alpha
+    return fx, fy, ry * fx - rx * fy - inertia * alpha
+
+
+def rigid_loads_of(history, mass_properties=None):
+    """rigid_loads for an open history.h5, from its motion and its fuel.rest_* parameters (or
+    those of the open history `mass_properties`, a record of the same tank and spacing: the same
+    lattice); exits naming the file when the parameters are missing."""
+    p = (mass_properties or history)["parameters"].attrs
+    missing = [k for k in ("fuel.rest_mass", "fuel.rest_centre_x", "fuel.rest_centre_y", "fuel.rest_inertia")
+               if k not in p]
+    if missing:
+        raise SystemExit(f"{os.path.basename(sys.argv[0])}: {(mass_properties or history).filename} has no "
+                         f"{', '.join(missing)} in "
+                         "/parameters (made by a sloshwing before they were written): run it again")
+    if mass_properties is not None and abs(p["fuel.rest_mass"] - history["parameters"].attrs["fuel.fuel_mass"]) > 1e-9 * p["fuel.rest_mass"]:
+        raise SystemExit(f"{os.path.basename(sys.argv[0])}: {mass_properties.filename} holds {p['fuel.rest_mass']:g} kg/m "
+                         f"of fuel, {history.filename} {history['parameters'].attrs['fuel.fuel_mass']:g}: not the same lattice")
+    return rigid_loads(history["history/motion"][:], p["fuel.rest_mass"], p["fuel.rest_centre_x"],
+                       p["fuel.rest_centre_y"], p["fuel.rest_inertia"], p["reference.gravity"])
 
 
 def harmonic_fit(t, y, w):
@@ -86,18 +112,13 @@ def read_record(path, skip):
         motion = f["history/motion"][:]
         moment = f["history/loads/fuel"][:, 2]
         p = f["parameters"].attrs
-        missing = [k for k in ("fuel.rest_mass", "fuel.rest_centre_x", "fuel.rest_centre_y", "fuel.rest_inertia")
-                   if k not in p]
-        if missing:
-            raise SystemExit(f"tank_response: {path}/history.h5 has no {', '.join(missing)} in /parameters "
-                             "(made by a sloshwing before they were written): run it again")
-        rigid = rigid_moment(motion, p["fuel.rest_mass"], p["fuel.rest_centre_x"], p["fuel.rest_centre_y"],
-                             p["fuel.rest_inertia"], p["reference.gravity"])
+        rigid = rigid_loads_of(f)[2]
         particles = int(p.get("fuel.particles", 0))
         stopped = f["history"].attrs.get("stop_reason")
         period = float(f.attrs["reference_period"])  # the prescribed pitch's
     w = 2 * math.pi / period
     theta0 = float(math.hypot(*harmonic_fit(t, motion[:, 2], w)[1:]))
+    steps = round(period / (t[2] - t[1]))
     whole = int(math.floor((t[-1] - skip * period) / period + 1e-9))
     if whole < 2:
         return None
@@ -105,16 +126,20 @@ def read_record(path, skip):
     window = t >= start
 
     def read(sel):
-        a, b, c = harmonic_fit(t[sel], moment[sel], w)
-        _, b_r, _ = harmonic_fit(t[sel], rigid[sel], w)
-        return b / b_r, -c / b_r, b_r
+        # The fuel's moment as a phasor b + i c over the rigid fuel's: for a pure pitch the rigid
+        # fuel's c is zero and this is (b - i c) / b_rigid; with a plunge beside it, it is read
+        # against the rigid fuel's own phase.
+        _, b, c = harmonic_fit(t[sel], moment[sel], w)
+        _, b_r, c_r = harmonic_fit(t[sel], rigid[sel], w)
+        z = complex(b, c) / complex(b_r, c_r)
+        return z.real, -z.imag, abs(complex(b_r, c_r))
 
     middle = start + (whole // 2) * period
     in_phase, lag, b_rigid = read(window)
     halves = [read(window & (t < middle)), read(t >= middle)]
     damping = lag * b_rigid / (theta0 * w)  # c_d = -c / (theta0 w), and c = -lag b_rigid
     return {
-        "omega": w, "amplitude_deg": math.degrees(theta0), "periods": whole, "particles": particles,
+        "omega": w, "amplitude_deg": math.degrees(theta0), "steps": steps, "periods": whole, "particles": particles,
         "in_phase": in_phase, "lag": lag, "zeta": damping / (2 * SECTION_INERTIA * w),
         "in_phase_spread": abs(halves[0][0] - halves[1][0]), "lag_spread": abs(halves[0][1] - halves[1][1]),
         "rigid_inertia_share": b_rigid / (theta0 * w * w) / SECTION_INERTIA, "stopped": stopped,
@@ -129,13 +154,15 @@ def wall_seconds(path):
         return math.nan
 
 
-def run(args, dx, omega, amplitude):
-    path = os.path.join(args.out, run_name(dx, omega, amplitude))
+def run(args, dx, omega, amplitude, steps):
+    path = os.path.join(args.out, run_name(dx, omega, amplitude, steps))
     if os.path.exists(os.path.join(path, "wall_seconds")):
         return path
     sets = [f"fuel.fuel_sph.dx={dx}", f"structure.frequency={omega / (2 * math.pi)!r}",
             f"structure.pitch_amplitude_deg={amplitude}", f"simulation.periods={args.periods}"] + args.set
-    print(f"tank_response: {run_name(dx, omega, amplitude)} ...", flush=True)
+    if steps:
+        sets.append(f"simulation.steps_per_period={steps}")
+    print(f"tank_response: {os.path.basename(path)} ...", flush=True)
     # Exit code 3: the run went unstable and stopped; its record is read as far as it goes.
     _, wall = run_case(args.sloshwing, args.case, path, sets, "tank_response", allowed=(0, 3))
     with open(os.path.join(path, "wall_seconds"), "w") as f:
@@ -148,11 +175,12 @@ def floats(text):
 
 
 def table(rows):
-    lines = ["| dx [cm] | particles | omega [rad/s] | amplitude [deg] | periods read | in phase | lag | "
-             "zeta (section) | halves differ by (in phase, lag) | wall [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| dx [cm] | particles | omega [rad/s] | amplitude [deg] | steps a period | periods read | in phase | "
+             "lag | zeta (section) | halves differ by (in phase, lag) | wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {100 * r['dx']:g} | {r['particles']} | {r['omega']:.2f} | {r['amplitude_deg']:.3g} | "
+                     f"{r['steps']}{' (V_f ' + format(r['speed_index'], 'g') + ')' if r['speed_index'] else ''} | "
                      f"{r['periods']} | {r['in_phase']:.4f} | {r['lag']:+.4f} | {r['zeta']:+.5f} | "
                      f"{r['in_phase_spread']:.4f}, {r['lag_spread']:.4f} | {r['wall']:.0f} |")
     return "\n".join(lines)
@@ -167,6 +195,11 @@ def main():
     parser.add_argument("--spacings", type=floats, default=[0.057, 0.04, 0.028], help="SPH dx [m], comma separated")
     parser.add_argument("--amplitudes", type=floats, default=[0.1], help="pitch amplitudes [deg]")
     parser.add_argument("--frequencies", type=floats, default=[6.7], help="pitch frequencies [rad/s]")
+    parser.add_argument("--steps", type=floats, default=[],
+                        help="coupled steps per forcing period, comma separated (default: the case's)")
+    parser.add_argument("--speed-indices", type=floats, default=[],
+                        help="instead of --steps: the time steps of the fuelled scene at these V_f (at --mach)")
+    parser.add_argument("--mach", type=float, default=0.825, help="for --speed-indices")
     parser.add_argument("--periods", type=int, default=24, help="periods a run")
     parser.add_argument("--skip", type=float, default=8, help="periods left out at the start of each record")
     parser.add_argument("--threads", type=int, default=1)
@@ -178,22 +211,27 @@ def main():
 
     rows = []
     for omega in args.frequencies:
+        # (steps a period, the V_f it stands for): the case's own when neither option is given
+        grid = ([(steps_of_speed_index(v, omega, args.mach), v) for v in args.speed_indices] or
+                [(int(n), None) for n in args.steps] or [(None, None)])
         for amplitude in args.amplitudes:
-            for dx in args.spacings:
-                path = os.path.join(args.out, run_name(dx, omega, amplitude))
-                if not args.report_only:
-                    run(args, dx, omega, amplitude)
-                elif not os.path.exists(os.path.join(path, "history.h5")):
-                    continue
-                r = read_record(path, args.skip)
-                if r is None:
-                    print(f"tank_response: {path}: fewer than two whole periods after --skip {args.skip:g}")
-                    continue
-                r.update(dx=dx, wall=wall_seconds(path), run=os.path.basename(path))
-                rows.append(r)
+            for steps, speed_index in grid:
+                for dx in args.spacings:
+                    path = os.path.join(args.out, run_name(dx, omega, amplitude, steps))
+                    if not args.report_only:
+                        run(args, dx, omega, amplitude, steps)
+                    elif not os.path.exists(os.path.join(path, "history.h5")):
+                        continue
+                    r = read_record(path, args.skip)
+                    if r is None:
+                        print(f"tank_response: {path}: fewer than two whole periods after --skip {args.skip:g}")
+                        continue
+                    r.update(dx=dx, wall=wall_seconds(path), run=os.path.basename(path), speed_index=speed_index)
+                    rows.append(r)
     if not rows:
         raise SystemExit(f"tank_response: no records in {args.out}")
-    keys = ["run", "dx", "particles", "omega", "amplitude_deg", "periods", "in_phase", "lag", "zeta",
+    keys = ["run", "dx", "particles", "omega", "amplitude_deg", "steps", "speed_index", "periods", "in_phase", "lag",
+            "zeta",
             "in_phase_spread", "lag_spread", "rigid_inertia_share", "stopped", "wall"]
     with open(os.path.join(args.out, "tank_response.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)

@@ -66,30 +66,41 @@ TEST(TankResponse, RigidFuelReadsAsRigid) {
   }
 }
 
-TEST(TankResponse, OnAPathWithoutKinksSphFuelFollowsTheRigidFuel) {
+TEST(TankResponse, SphFuelFollowsTheRigidFuelUnlessItsRingingIsSampled) {
   // Shaken 0.09 g up and down and turned 0.1 deg far above its first slosh mode, a liquid moves
   // with its tank: in linear theory its load is the rigid liquid's but for the slosh modes' share
   // of the moment, which is bounded by the fuel's inertia about its own centre, 1.5 % of that about
-  // the axis, and excited far from resonance here: so within half a per cent, in phase and in lag.
-  // On the linear path, whose kinks at each step's end make the fuel ring, the moment sampled at
-  // the last substep lags by 7 % at this spacing (20 % at 5.7 cm; toolkit/smooth_substep_motion.hpp):
-  // more than 3 % is asserted, the artifact the smooth path removes.
+  // the axis, and excited far from resonance here: so within half a per cent in lag, and in phase
+  // within the sampling's own error. On the linear path, whose kinks at each step's end make the
+  // fuel ring, the moment sampled at the last substep lags by 7 % at this spacing (20 % at 5.7 cm);
+  // more than 3 % is asserted, the artifact the others remove:
+  // - the Hermite path (substep_motion = "hermite") does not kink: within half a per cent;
+  // - the step's mean carried to its end (loads = "step_centred") averages the ringing out; its
+  //   extrapolation over half a step overshoots a sinusoid's amplitude by about (w dt)^2 / 3,
+  //   0.8 % at 40 steps a period, so in phase within 1.5 %.
   const fs::path out = scratch_dir() / "sph";
-  std::map<std::string, std::map<std::string, std::string>> by_path;
-  for (const char* path : {"linear", "hermite"}) {
-    const auto r = run_tank_response(out / path, std::string("--spacings 0.08 --periods 12 --skip 4 --set "
-                                                             "'fuel.fuel_sph.substep_motion=\"") +
-                                                     path + "\"'");
+  struct Variant {
+    const char* name;
+    const char* sets;
+  };
+  std::map<std::string, std::map<std::string, std::string>> row;
+  for (const Variant v : {Variant{"linear", "'fuel.fuel_sph.substep_motion=\"linear\"'"},
+                          Variant{"hermite", "'fuel.fuel_sph.substep_motion=\"hermite\"'"},
+                          Variant{"centred", "'fuel.fuel_sph.loads=\"step_centred\"'"}}) {
+    const auto r =
+        run_tank_response(out / v.name, std::string("--spacings 0.08 --periods 12 --skip 4 --set ") + v.sets);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto rows = read_rows(out / path / "tank_response.csv");
+    const auto rows = read_rows(out / v.name / "tank_response.csv");
     ASSERT_EQ(rows.size(), 1u) << r.output;
-    by_path[path] = rows.front();
+    row[v.name] = rows.front();
   }
-  EXPECT_NEAR(std::stod(by_path["hermite"].at("in_phase")), 1.0, 0.005);
-  EXPECT_NEAR(std::stod(by_path["hermite"].at("lag")), 0.0, 0.005);
-  EXPECT_GT(std::stod(by_path["linear"].at("lag")), 0.03);
-  // The reading has settled: the two halves of the window agree.
-  EXPECT_LT(std::stod(by_path["hermite"].at("lag_spread")), 0.005);
+  EXPECT_GT(std::stod(row["linear"].at("lag")), 0.03);
+  EXPECT_NEAR(std::stod(row["hermite"].at("in_phase")), 1.0, 0.005);
+  EXPECT_NEAR(std::stod(row["hermite"].at("lag")), 0.0, 0.005);
+  EXPECT_NEAR(std::stod(row["centred"].at("in_phase")), 1.0, 0.015);
+  EXPECT_NEAR(std::stod(row["centred"].at("lag")), 0.0, 0.005);
+  // The readings have settled: the two halves of the window agree.
+  for (const char* v : {"hermite", "centred"}) EXPECT_LT(std::stod(row[v].at("lag_spread")), 0.005) << v;
 }
 
 TEST(TankResponse, AHistoryWithoutTheFuelsMassPropertiesIsNamed) {

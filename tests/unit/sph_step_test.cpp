@@ -35,9 +35,11 @@ struct Variant {
 // A tank `width` x `height` centred at (cx, 0) in body coordinates, filled to depth `depth`
 // (optionally tilted in the first mode), resolved with spacing dx and h = 2 dx.
 std::unique_ptr<SphSolver> make_solver(Variant v, double width, double height, double depth, double dx,
-                                       double viscosity, double wave = 0, double cx = 0, bool level_at_pose = true) {
+                                       double viscosity, double wave = 0, double cx = 0, bool level_at_pose = true,
+                                       LoadSampling sampling = LoadSampling::last_substep) {
   SolverSettings s = make_settings(dx, 2.0, rho0, 10 * std::sqrt(2 * g * height), viscosity, g);
   s.scheme = v.scheme;
+  s.load_sampling = sampling;
   s.physics.walls = v.walls;
   FillSpec fill;
   fill.level = -0.5 * height + depth;
@@ -230,6 +232,33 @@ TEST_P(SphStep, RestoredStateContinuesBitForBit) {
   const Loads la = a->advance(at_rest(5 * dt, dt, 2)), lb = b->advance(at_rest(5 * dt, dt, 2));
   EXPECT_EQ(la.fy, lb.fy);
   expect_identical(a->trial(), b->trial());
+}
+
+TEST_P(SphStep, CentredLoadsContinueBitForBitWithTheLastStepsMean) {
+  // loads = "step_centred" carries each step's mean substep load on by the change from the
+  // previous step's: a restart must hand that mean back, or the next step's load differs.
+  auto make = [&] {
+    return make_solver(GetParam(), 0.3, 0.3, 0.15, 0.01, 1e-6, 0.01, 0, true, LoadSampling::step_centred);
+  };
+  auto a = make();
+  a->initialize(Motion{});
+  EXPECT_FALSE(a->committed_step_mean().has_value());
+  const double dt = 0.9 * a->stable_dt();
+  for (int k = 0; k < 5; ++k) {
+    a->advance(at_rest(k * 3 * dt, 3 * dt, 3));
+    a->commit();
+  }
+  ASSERT_TRUE(a->committed_step_mean().has_value());
+  auto b = make(), c = make();
+  b->restore(a->committed(), a->committed_motion(), a->committed_loads(), a->initial_energies(),
+             a->committed_step_mean());
+  c->restore(a->committed(), a->committed_motion(), a->committed_loads(), a->initial_energies());
+  const Step next = at_rest(15 * dt, 3 * dt, 3);
+  const Loads la = a->advance(next), lb = b->advance(next), lc = c->advance(next);
+  EXPECT_EQ(la.fx, lb.fx);
+  EXPECT_EQ(la.fy, lb.fy);
+  EXPECT_EQ(la.mz, lb.mz);
+  EXPECT_NE(la.fy, lc.fy);  // without the mean, the line starts from the step's first load
 }
 
 TEST_P(SphStep, OneAndTwoThreadsGiveIdenticalSteps) {

@@ -25,6 +25,9 @@ class StateStore {
     if (it == integers_.end()) throw InputError("restart state has no integer array '" + name + "'");
     return it->second;
   }
+  // Whether an array of doubles of this name was stored: state added in a later version of a
+  // plugin, which an older restart file lacks.
+  bool has(const std::string& name) const { return reals_.count(name) > 0; }
   // get(name) that also checks the length, for fixed-size state.
   const std::vector<double>& get(const std::string& name, std::size_t expected_size) const {
     const auto& v = get(name);

@@ -11,6 +11,9 @@
 // Isogai's axis at 6.7 rad/s (cases/isogai_tank_forced_pitch.toml, dx 5.7 cm), the fuel's moment at
 // the last substep lags the rigid fuel's by a fifth of it, at 40 and at 80 steps a period alike;
 // on this path it lags by a thousandth (tests/bench/tank_response.py, docs/study/attractor.md).
+// In a coupled scene the path matters far less: there the sampled load's ringing drives the
+// structure itself, whose motion then turns at every step's end on either path, and what helps
+// is a load that does not sample the ringing (fuel_sph's loads = "step_centred").
 //
 // The path. Pose (x, y, theta) is the cubic Hermite interpolant of the two ends' poses and rates,
 // so pose and rate match both ends and the rate is the pose's own derivative; the acceleration is

@@ -1,0 +1,69 @@
+// The fuel's work on the section (tests/bench/fuel_work.py) on cases/isogai_fuel_internal_40_in_vacuo.toml:
+// the fuelled section swinging without air, where every joule the fuel's load gives or takes
+// beyond the rigid fuel's shows in the pitch.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sloshwing::test;
+namespace fs = std::filesystem;
+
+// The fuel's damping ratio over each window, from fuel_work.py's table.
+std::vector<double> fuel_zetas(const std::string& output) {
+  std::vector<double> zetas;
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| ", 0) != 0 || line.find("no flow") == std::string::npos) continue;
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, '|');) cells.push_back(c);
+    zetas.push_back(std::stod(cells.at(4)));  // "", record, periods, w, fuel, aero
+  }
+  return zetas;
+}
+
+std::vector<double> swing(const std::string& name, const std::string& sets) {
+  const fs::path out = scratch_dir() / name;
+  const auto run =
+      run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_fuel_internal_40_in_vacuo.toml") +
+                    " -q --no-progress --out " + quote(out.string()) +
+                    " --set simulation.periods=6 --set simulation.vtk_every=0 " + sets);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto r = run_shell("HDF5_USE_FILE_LOCKING=FALSE " + std::string(SLOSHWING_PYTHON) + " " +
+                           quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/bench/fuel_work.py") + " " +
+                           quote(out.string()) + " --window 4 --skip 2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return fuel_zetas(r.output);
+}
+
+TEST(FuelWork, FrozenFuelDoesNoWorkBeyondItsWeightAndInertia) {
+  // fuel_frozen's load is the rigid fuel's formula itself: to round-off.
+  const auto zetas = swing("frozen", "--set 'fuel.plugin=\"fuel_frozen\"'");
+  ASSERT_EQ(zetas.size(), 1u);
+  EXPECT_LT(std::abs(zetas[0]), 1e-6);
+}
+
+TEST(FuelWork, TheLastSubstepsLoadsDampTheSwingAndTheCentredOnesDoNot) {
+  // Swinging at 0.1-0.15 deg and 4.9 rad/s, far above the tank's first slosh mode, the fuel in
+  // linear theory moves with its tank (tank_response_test.cpp): it may trade energy with its
+  // slosh modes, but a steady drain is dissipation, which a liquid this nearly inviscid does not
+  // have. At dx 8 cm the last substep's loads drain the swing as a damping ratio of 0.067-0.071
+  // would (2026-12-25): more than 0.03 is asserted. Their mean carried to the step's end drains
+  // 0.0002: within 0.003, a tenth of that.
+  const auto sampled =
+      swing("last_substep", "--set fuel.fuel_sph.dx=0.08 --set 'fuel.fuel_sph.loads=\"last_substep\"'");
+  const auto centred =
+      swing("step_centred", "--set fuel.fuel_sph.dx=0.08 --set 'fuel.fuel_sph.loads=\"step_centred\"'");
+  ASSERT_EQ(sampled.size(), 1u);
+  ASSERT_EQ(centred.size(), 1u);
+  EXPECT_GT(sampled[0], 0.03);
+  EXPECT_LT(std::abs(centred[0]), 0.003);
+}
+
+}  // namespace
