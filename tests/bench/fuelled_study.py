@@ -140,6 +140,12 @@ SIZES = {
         "substeps": {"counts": [16, 32, 64], "product": 6400, "periods": 10},
     },
 }
+# The converged study with the SPH fuel's loads carried to each step's end from the step's mean
+# (loads = "step_centred"): the last substep's loads, which "converged" takes as the paper did,
+# sample the fuel's ringing and damp the section (docs/study/attractor.md, "The fuel's lag under
+# forced pitch": a damping ratio of 0.05-0.09 against 0.0002-0.0004 centred).
+SIZES["centred"] = dict(SIZES["converged"],
+                        sph_sets=SIZES["converged"]["sph_sets"] + ['fuel.fuel_sph.loads="step_centred"'])
 
 # The paper's phase plots (Fig. 20) and time histories (Fig. 21): M 0.825, these speed indices.
 PHASE_MACH = 0.825
