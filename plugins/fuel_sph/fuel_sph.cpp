@@ -200,8 +200,8 @@ class FuelSph final : public Fuel {
     }());
     const Loads& l = solver_->committed_loads();
     store.put("loads", {l.fx, l.fy, l.mz});
-    if (const std::optional<Loads> mean = solver_->committed_step_mean())
-      store.put("step_mean_loads", {mean->fx, mean->fy, mean->mz});
+    if (const std::optional<StepMean>& mean = solver_->committed_step_mean())
+      store.put("step_mean_loads", {mean->loads.fx, mean->loads.fy, mean->loads.mz, mean->age});
     const Energies& e = solver_->initial_energies();
     store.put("initial_energies", {e.kinetic, e.potential, e.elastic});
   }
@@ -222,10 +222,10 @@ class FuelSph final : public Fuel {
     const auto& e = store.get("initial_energies", 3);
     // The last step's mean substep load (load_sampling = step_centred); a restart file written
     // before it was saved, or before any step, has none, and the next step starts the line anew.
-    std::optional<Loads> mean;
+    std::optional<StepMean> mean;
     if (store.has("step_mean_loads")) {
-      const auto& v = store.get("step_mean_loads", 3);
-      mean = Loads{v[0], v[1], v[2]};
+      const auto& v = store.get("step_mean_loads", 4);
+      mean = StepMean{Loads{v[0], v[1], v[2]}, v[3]};
     }
     try {
       solver_->restore(s, Motion::from_array(motion), Loads{l[0], l[1], l[2]}, Energies{e[0], e[1], e[2]}, mean);

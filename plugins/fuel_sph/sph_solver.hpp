@@ -8,6 +8,7 @@
 // takes `substeps` substeps; before each, the wall particles are placed rigidly at the tank's
 // interpolated pose at the substep's end. The loads are those of the last substep.
 #include "cell_list.hpp"
+#include "centred_load.hpp"
 #include "diagnostics.hpp"
 #include "fuel_sph_keys.hpp"
 #include "particle_layout.hpp"
@@ -122,6 +123,7 @@ class SphSolver {
     committed_summary_.pairs = equations_.evaluate(s, domain, s.rates);
     take_wall_densities(s);
     committed_loads_ = wall_loads(s, m0);
+    committed_mean_.reset();  // a fresh start: the first step's centred load starts from this one
     initial_energies_ = energies(s, settings_.physics.particle_mass, g, eos, walls_hold_energy());
     check_state(s, limits_, m0, 0.0);
     trial_ = committed_;
@@ -172,12 +174,13 @@ class SphSolver {
       if (averaged) sum += wall_loads(trial_, pose);
     }
     trial_motion_ = pose;
-    const double n = step.substeps;
-    trial_mean_ = Loads{sum.fx / n, sum.fy / n, sum.mz / n};
+    trial_mean_ = step_mean(sum, step.substeps, step.dt);
     switch (settings_.load_sampling) {
       case LoadSampling::last_substep: trial_loads_ = wall_loads(trial_, pose); break;
-      case LoadSampling::step_average: trial_loads_ = trial_mean_; break;
-      case LoadSampling::step_centred: trial_loads_ = centred(trial_mean_); break;
+      case LoadSampling::step_average: trial_loads_ = trial_mean_.loads; break;
+      case LoadSampling::step_centred:
+        trial_loads_ = centred_load(trial_mean_, committed_mean_, committed_loads_, step.dt);
+        break;
     }
     return trial_loads_;
   }
@@ -186,8 +189,8 @@ class SphSolver {
     std::swap(committed_, trial_);
     committed_motion_ = trial_motion_;
     committed_loads_ = trial_loads_;
-    committed_mean_ = trial_mean_;
-    has_committed_mean_ = settings_.load_sampling != LoadSampling::last_substep;
+    // Kept only where the next step needs it, so that the other choices' restart files are as before.
+    if (settings_.load_sampling == LoadSampling::step_centred) committed_mean_ = trial_mean_;
     committed_summary_ = trial_summary_;
   }
 
@@ -215,11 +218,9 @@ class SphSolver {
   const Particles& trial() const { return trial_; }
   const Motion& committed_motion() const { return committed_motion_; }
   const Loads& committed_loads() const { return committed_loads_; }
-  // The mean of the last committed step's substep loads, if a step has been committed since the
-  // state was built (load_sampling = step_centred carries the next step's mean on from it).
-  std::optional<Loads> committed_step_mean() const {
-    return has_committed_mean_ ? std::optional<Loads>(committed_mean_) : std::nullopt;
-  }
+  // The last committed step's mean substep load (load_sampling = step_centred carries the next
+  // step's mean on from it); none before a step has been committed since the state was built.
+  const std::optional<StepMean>& committed_step_mean() const { return committed_mean_; }
   const StepSummary& committed_summary() const { return committed_summary_; }
   const Energies& initial_energies() const { return initial_energies_; }
   Energies committed_energies() const {
@@ -233,7 +234,7 @@ class SphSolver {
   // Restart: the committed state as saved (particles with their rates, the pose they were at, the
   // loads then and the initial energies the scalars are measured from).
   void restore(const Particles& s, const Motion& motion, const Loads& loads, const Energies& initial,
-               std::optional<Loads> step_mean = std::nullopt) {
+               std::optional<StepMean> mean = std::nullopt) {
     if (s.fluid_count != fluid_count() || s.size() != fluid_count() + wall_count())
       throw std::invalid_argument("restart state has " + std::to_string(s.fluid_count) + " fluid and " +
                                   std::to_string(s.size() - s.fluid_count) + " wall particles; the case makes " +
@@ -242,28 +243,12 @@ class SphSolver {
     equations_.forget_pairs();
     committed_motion_ = trial_motion_ = motion;
     committed_loads_ = trial_loads_ = loads;
-    has_committed_mean_ = step_mean.has_value();
-    committed_mean_ = trial_mean_ = step_mean.value_or(Loads{});
+    committed_mean_ = mean;
     initial_energies_ = initial;
     committed_summary_ = trial_summary_ = StepSummary{};
   }
 
  private:
-  // A step's mean substep load stands for its middle; carried to its end along the line through
-  // the previous step's mean (its middle, a step earlier): mean + (mean - previous) / 2. The
-  // first step after the state was built has no previous mean, and takes the committed load at
-  // its start instead (half a step before its middle): 2 mean - start. On a load that is linear
-  // in time both give the end's value; on a sinusoid sampled 40 times a period the phase error
-  // is of order (w dt)^2, where the mean alone lags by w dt / 2.
-  Loads centred(const Loads& mean) const {
-    if (has_committed_mean_) {
-      const Loads& p = committed_mean_;
-      return {1.5 * mean.fx - 0.5 * p.fx, 1.5 * mean.fy - 0.5 * p.fy, 1.5 * mean.mz - 0.5 * p.mz};
-    }
-    const Loads& a = committed_loads_;
-    return {2 * mean.fx - a.fx, 2 * mean.fy - a.fy, 2 * mean.mz - a.mz};
-  }
-
   // Wall particles at the tank's pose, with their rigid velocities and accelerations.
   void place_walls(Particles& s, const Motion& pose) const {
     const std::size_t nf = s.fluid_count, nw = wall_count();
@@ -352,8 +337,8 @@ class SphSolver {
   Particles committed_, trial_;
   Motion committed_motion_, trial_motion_;
   Loads committed_loads_, trial_loads_;
-  Loads committed_mean_, trial_mean_;  // the steps' mean substep loads (load_sampling)
-  bool has_committed_mean_ = false;
+  std::optional<StepMean> committed_mean_;  // the last step's mean substep load (step_centred)
+  StepMean trial_mean_;
   StepSummary committed_summary_, trial_summary_;
   Energies initial_energies_;
 };

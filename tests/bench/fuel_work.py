@@ -30,7 +30,7 @@ import pyenv  # noqa: E402
 
 pyenv.require("h5py", "numpy")
 
-from tank_response import SECTION_INERTIA, rigid_loads_of  # noqa: E402
+from tank_response import SECTION_INERTIA, SEMICHORD, rigid_loads_of  # noqa: E402
 
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
@@ -54,14 +54,18 @@ def windows(path, periods, skip, mass_properties=None):
     """Rows (first period, last period, w, fuel zeta, aero zeta) over windows of `periods`
     reference periods, after the first `skip`; the fuel's mass properties from the record itself
     or from the record `mass_properties`."""
-    other = h5py.File(os.path.join(mass_properties, "history.h5"), "r") if mass_properties else None
     with h5py.File(os.path.join(path, "history.h5"), "r") as f:
         t = f["history/t"][:]
         motion = f["history/motion"][:]
         fuel = f["history/loads/fuel"][:]
         aero = f["history/loads/aerodynamics"][:] if "history/loads/aerodynamics" in f else None
-        rigid = np.column_stack(rigid_loads_of(f, other))
+        if mass_properties:
+            with h5py.File(os.path.join(mass_properties, "history.h5"), "r") as other:
+                rigid = np.column_stack(rigid_loads_of(f, other))
+        else:
+            rigid = np.column_stack(rigid_loads_of(f))
         period = float(f.attrs["reference_period"])
+        weight = float(f["parameters"].attrs["fuel.fuel_mass"]) * float(f["parameters"].attrs["reference.gravity"])
     beyond = power(fuel - rigid, motion)
     air = power(aero, motion) if aero is not None else None
     rows = []
@@ -70,11 +74,15 @@ def windows(path, periods, skip, mass_properties=None):
         sel = (t > start) & (t <= start + periods * period)
         w = pitch_frequency(t[sel], motion[sel, 2])
         energy = SECTION_INERTIA * np.mean(motion[sel, 5] ** 2)
-        zeta = lambda p: -np.mean(p[sel]) / (2 * w * energy)  # noqa: E731
+        zeta = lambda p: -np.mean(p[sel]) / (2 * w * energy) if energy > 0 else math.nan  # noqa: E731
         rows.append((start / period, start / period + periods, w, zeta(beyond),
                      zeta(air) if air is not None else math.nan))
         start += periods * period
-    return rows
+    # How far the load departs from the rigid fuel's at any row, per component, over the weight
+    # (forces) and the weight times the semichord (moment): 0 for fuel that moves as a rigid body.
+    scale = np.array([weight, weight, weight * SEMICHORD])
+    departure = np.max(np.abs(fuel - rigid), axis=0) / scale
+    return rows, departure
 
 
 def main():
@@ -87,15 +95,23 @@ def main():
                         help="a record of the same tank and spacing whose history has fuel.rest_* (for records made "
                              "before they were written)")
     args = parser.parse_args()
+    if not args.window > 0:
+        parser.error("--window must be positive")
     print("| record | periods | w [rad/s] | fuel beyond rigid, zeta | aerodynamics, zeta |")
     print("|---|---|---|---|---|")
+    departures = []
     for path in args.records:
-        rows = windows(path, args.window, args.skip, args.mass_properties_from)
+        rows, departure = windows(path, args.window, args.skip, args.mass_properties_from)
+        departures.append((path, departure))
         if not rows:
             print(f"| {os.path.basename(path.rstrip('/'))} | shorter than {args.skip + args.window:g} periods | | | |")
         for first, last, w, fuel, air in rows:
             air_text = f"{air:+.4f}" if math.isfinite(air) else "no flow"
             print(f"| {os.path.basename(path.rstrip('/'))} | {first:g}-{last:g} | {w:.2f} | {fuel:+.4f} | {air_text} |")
+    print("\nLargest departure from the rigid fuel's load (fx, fy over the fuel's weight; mz over the weight "
+          "times the semichord):")
+    for path, d in departures:
+        print(f"  {os.path.basename(path.rstrip('/'))}: fx {d[0]:.3g}, fy {d[1]:.3g}, mz {d[2]:.3g}")
 
 
 if __name__ == "__main__":

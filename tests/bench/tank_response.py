@@ -17,7 +17,9 @@ formula), whose c is zero. A rigid fuel's b is I w^2 theta0, I its inertia about
   lag        -c / b_rigid: the moment in phase with minus the pitch rate, over the rigid one; above
              0 the fuel takes energy from the motion each cycle (pi theta0 c per unit span), as a
              damper of coefficient -c / (theta0 w) would;
-  zeta       that damper as a damping ratio of the section's pitch, c_d / (2 I_alpha w), with
+  zeta       (for a pure pitch about the pivot; with a plunge or sway beside it, read the fuel's
+             work with fuel_work.py instead)
+             that damper as a damping ratio of the section's pitch, c_d / (2 I_alpha w), with
              Isogai's case A inertia (mu pi rho b^2 r_alpha^2 b^2 with mu 60, r_alpha^2 3.48, the
              fuelled scenes' totals, which hold whatever the fill): what the fuel adds to the
              section's damping at this motion.
@@ -117,18 +119,18 @@ def read_record(path, skip):
         stopped = f["history"].attrs.get("stop_reason")
         period = float(f.attrs["reference_period"])  # the prescribed pitch's
     w = 2 * math.pi / period
-    theta0 = float(math.hypot(*harmonic_fit(t, motion[:, 2], w)[1:]))
-    steps = round(period / (t[2] - t[1]))
     whole = int(math.floor((t[-1] - skip * period) / period + 1e-9))
     if whole < 2:
         return None
+    theta0 = float(math.hypot(*harmonic_fit(t, motion[:, 2], w)[1:]))
+    steps = round(period / (t[2] - t[1]))
     start = t[-1] - whole * period - 1e-9
     window = t >= start
 
     def read(sel):
         # The fuel's moment as a phasor b + i c over the rigid fuel's: for a pure pitch the rigid
-        # fuel's c is zero and this is (b - i c) / b_rigid; with a plunge beside it, it is read
-        # against the rigid fuel's own phase.
+        # fuel's c is zero and this is (b + i c) / b_rigid, so lag = -c / b_rigid; with a plunge
+        # beside it, it is read against the rigid fuel's own phase.
         _, b, c = harmonic_fit(t[sel], moment[sel], w)
         _, b_r, c_r = harmonic_fit(t[sel], rigid[sel], w)
         z = complex(b, c) / complex(b_r, c_r)
@@ -156,15 +158,24 @@ def wall_seconds(path):
 
 def run(args, dx, omega, amplitude, steps):
     path = os.path.join(args.out, run_name(dx, omega, amplitude, steps))
-    if os.path.exists(os.path.join(path, "wall_seconds")):
-        return path
     sets = [f"fuel.fuel_sph.dx={dx}", f"structure.frequency={omega / (2 * math.pi)!r}",
             f"structure.pitch_amplitude_deg={amplitude}", f"simulation.periods={args.periods}"] + args.set
     if steps:
         sets.append(f"simulation.steps_per_period={steps}")
+    # A finished run is kept, and read again, only if it was made with the same settings: the
+    # folder's name holds the grid's values, not the further --set.
+    made_with = os.path.join(path, "sets")
+    if os.path.exists(os.path.join(path, "wall_seconds")):
+        kept = open(made_with).read().splitlines() if os.path.exists(made_with) else None
+        if kept is not None and kept != sets:
+            raise SystemExit(f"tank_response: {path} was made with other settings ({made_with}); "
+                             "give another --out")
+        return path
     print(f"tank_response: {os.path.basename(path)} ...", flush=True)
     # Exit code 3: the run went unstable and stopped; its record is read as far as it goes.
     _, wall = run_case(args.sloshwing, args.case, path, sets, "tank_response", allowed=(0, 3))
+    with open(made_with, "w") as f:
+        f.write("\n".join(sets) + "\n")
     with open(os.path.join(path, "wall_seconds"), "w") as f:
         f.write(f"{wall:.1f}\n")
     return path

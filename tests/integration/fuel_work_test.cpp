@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,8 +43,37 @@ std::vector<double> swing(const std::string& name, const std::string& sets) {
   return fuel_zetas(r.output);
 }
 
-TEST(FuelWork, FrozenFuelDoesNoWorkBeyondItsWeightAndInertia) {
-  // fuel_frozen's load is the rigid fuel's formula itself: to round-off.
+TEST(FuelWork, RebuildsTheRigidFuelsLoadExactly) {
+  // fuel_frozen's load is the rigid fuel's formula itself (toolkit/rigid_fuel_loads.hpp), which
+  // fuel_work.py builds again in Python from the history's motion and fuel.rest_* parameters.
+  // Pitched 20 deg about Isogai's axis at 6.7 rad/s (a prescribed motion: the loads and the motion
+  // of each row are of one instant) the tank's centripetal and tangential accelerations reach
+  // several g, so every term shows: they agree at every row to round-off.
+  const fs::path out = scratch_dir() / "forced";
+  const auto run =
+      run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_tank_forced_pitch.toml") +
+                    " -q --no-progress --out " + quote(out.string()) +
+                    " --set simulation.periods=2 --set structure.pitch_amplitude_deg=20"
+                    " --set 'fuel.plugin=\"fuel_frozen\"'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto r = run_shell("HDF5_USE_FILE_LOCKING=FALSE " + std::string(SLOSHWING_PYTHON) + " " +
+                           quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/bench/fuel_work.py") + " " +
+                           quote(out.string()) + " --window 2 --skip 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto at = r.output.find("forced: fx ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  double fx = 1, fy = 1, mz = 1;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + at, "forced: fx %lf, fy %lf, mz %lf", &fx, &fy, &mz), 3) << r.output;
+  EXPECT_LT(fx, 1e-12);
+  EXPECT_LT(fy, 1e-12);
+  EXPECT_LT(mz, 1e-12);
+  EXPECT_LT(std::abs(fuel_zetas(r.output).at(0)), 1e-9);
+}
+
+TEST(FuelWork, FrozenFuelDoesNoWorkInTheCoupledSwing) {
+  // In a coupled step the loads come from the coupling's last guess and the motion is the
+  // structure's answer to it, within the coupling tolerance; over whole cycles the work beyond
+  // the rigid fuel's still averages to nothing.
   const auto zetas = swing("frozen", "--set 'fuel.plugin=\"fuel_frozen\"'");
   ASSERT_EQ(zetas.size(), 1u);
   EXPECT_LT(std::abs(zetas[0]), 1e-6);

@@ -64,6 +64,13 @@ TEST(FuelledRestart, ContinuesBitForBitWithTheFuelEstimatedBetweenPasses) {
   expect_restart_continues_bit_for_bit(kRigidInertia);
 }
 
+// With loads = "step_centred" the fuel's load carries each step's mean on from the previous
+// step's, which the fuel's restart state keeps ("step_mean_loads"): without it the restarted
+// step's load, and so its motion, would differ.
+TEST(FuelledRestart, ContinuesBitForBitWithTheCentredLoadsLastStepMean) {
+  expect_restart_continues_bit_for_bit(kRigidInertia + " --set 'fuel.fuel_sph.loads=\"step_centred\"'");
+}
+
 // A run of "rigid_inertia" may go on with every fuel pass ("full"), for a stretch where the
 // estimate does not converge: the restart file's estimates are then not needed, and the run goes
 // on from the same committed state.

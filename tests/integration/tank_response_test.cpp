@@ -49,7 +49,8 @@ TEST(TankResponse, RigidFuelReadsAsRigid) {
   // fuel_frozen's loads are the rigid-body formula in C++ (toolkit/rigid_fuel_loads.hpp); the tool
   // builds its reference from the history's fuel.rest_* parameters and the motion in Python. They
   // agree, at the small amplitude and at one where the tank's acceleration nears g, to 1e-5 (the
-  // fits differ by 1e-7 at 0.1 deg and 1e-6 at 1 deg); a wrong sign or term would show at 1e-2.
+  // fits differ by 1e-7 at 0.1 deg and 1e-6 at 1 deg). The formula itself is checked row by row at
+  // 20 deg, where every term shows, by FuelWork.RebuildsTheRigidFuelsLoadExactly.
   const fs::path out = scratch_dir() / "frozen";
   const auto r = run_tank_response(out,
                                    "--spacings 0.04 --amplitudes 0.1,1 --periods 6 --skip 2 --set "

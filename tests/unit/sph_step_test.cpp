@@ -259,6 +259,9 @@ TEST_P(SphStep, CentredLoadsContinueBitForBitWithTheLastStepsMean) {
   EXPECT_EQ(la.fy, lb.fy);
   EXPECT_EQ(la.mz, lb.mz);
   EXPECT_NE(la.fy, lc.fy);  // without the mean, the line starts from the step's first load
+  // initialize() starts afresh: no mean from the steps before.
+  a->initialize(Motion{});
+  EXPECT_FALSE(a->committed_step_mean().has_value());
 }
 
 TEST_P(SphStep, OneAndTwoThreadsGiveIdenticalSteps) {

@@ -221,7 +221,8 @@ std::map<std::string, double> scene_parameters(const Scene& scene) {
     out["fuel.rest_centre_x"] = f.x;
     out["fuel.rest_centre_y"] = f.y;
     out["fuel.rest_mass"] = f.mass;
-    out["fuel.rest_inertia"] = f.inertia_about_centre();
+    // Only a stated inertia (a plugin may give mass and centre alone, inertia 0).
+    if (f.inertia > 0) out["fuel.rest_inertia"] = f.inertia_about_centre();
   }
   return out;
 }
