@@ -147,7 +147,8 @@ class SphSolver {
       return smooth ? smooth_motion_after_substep(step, k) : step.motion_after_substep(k);
     };
     for (int k = 1; k <= step.substeps; ++k) {
-      const Box domain = domain_at(motion_after(k));
+      const Motion next = motion_after(k);
+      const Box domain = domain_at(next);
       // Renumbered once per trial: within one coupled step the fluid moves a small part of a cell,
       // so the order stays as good for the cell lists as if it were sorted every substep.
       if (k == 1) {
@@ -156,7 +157,7 @@ class SphSolver {
         equations_.forget_pairs();
       }
       const Motion before = pose;
-      pose = motion_after(k);
+      pose = next;
       auto walls_at = [&](Particles& s, double fraction) {
         if (fraction == 1.0)
           place_walls(s, pose);

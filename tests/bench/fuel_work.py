@@ -61,9 +61,9 @@ def windows(path, periods, skip, mass_properties=None):
         aero = f["history/loads/aerodynamics"][:] if "history/loads/aerodynamics" in f else None
         if mass_properties:
             with h5py.File(os.path.join(mass_properties, "history.h5"), "r") as other:
-                rigid = np.column_stack(rigid_loads_of(f, other))
+                rigid = np.column_stack(rigid_loads_of(f, motion, other))
         else:
-            rigid = np.column_stack(rigid_loads_of(f))
+            rigid = np.column_stack(rigid_loads_of(f, motion))
         period = float(f.attrs["reference_period"])
         weight = float(f["parameters"].attrs["fuel.fuel_mass"]) * float(f["parameters"].attrs["reference.gravity"])
     beyond = power(fuel - rigid, motion)

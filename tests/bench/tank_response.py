@@ -81,22 +81,25 @@ def rigid_loads(motion, mass, cx, cy, inertia, gravity):
     return fx, fy, ry * fx - rx * fy - inertia * alpha
 
 
-def rigid_loads_of(history, mass_properties=None):
-    """rigid_loads for an open history.h5, from its motion and its fuel.rest_* parameters (or
-    those of the open history `mass_properties`, a record of the same tank and spacing: the same
-    lattice); exits naming the file when the parameters are missing."""
-    p = (mass_properties or history)["parameters"].attrs
+def rigid_loads_of(history, motion, mass_properties=None):
+    """rigid_loads at `motion` (the open history.h5's, already read) from the history's fuel.rest_*
+    parameters, or those of the open history `mass_properties`: a record of the same tank and
+    spacing, so of the same lattice. Exits naming the file when they are missing or the lattices
+    differ."""
+    who = os.path.basename(sys.argv[0])
+    source = mass_properties if mass_properties is not None else history
+    p = source["parameters"].attrs
     missing = [k for k in ("fuel.rest_mass", "fuel.rest_centre_x", "fuel.rest_centre_y", "fuel.rest_inertia")
                if k not in p]
     if missing:
-        raise SystemExit(f"{os.path.basename(sys.argv[0])}: {(mass_properties or history).filename} has no "
-                         f"{', '.join(missing)} in "
-                         "/parameters (made by a sloshwing before they were written): run it again")
-    if mass_properties is not None and abs(p["fuel.rest_mass"] - history["parameters"].attrs["fuel.fuel_mass"]) > 1e-9 * p["fuel.rest_mass"]:
-        raise SystemExit(f"{os.path.basename(sys.argv[0])}: {mass_properties.filename} holds {p['fuel.rest_mass']:g} kg/m "
-                         f"of fuel, {history.filename} {history['parameters'].attrs['fuel.fuel_mass']:g}: not the same lattice")
-    return rigid_loads(history["history/motion"][:], p["fuel.rest_mass"], p["fuel.rest_centre_x"],
-                       p["fuel.rest_centre_y"], p["fuel.rest_inertia"], p["reference.gravity"])
+        raise SystemExit(f"{who}: {source.filename} has no {', '.join(missing)} in /parameters "
+                         "(made by a sloshwing before they were written): run it again")
+    own_mass = history["parameters"].attrs["fuel.fuel_mass"]
+    if mass_properties is not None and abs(p["fuel.rest_mass"] - own_mass) > 1e-9 * p["fuel.rest_mass"]:
+        raise SystemExit(f"{who}: {source.filename} holds {p['fuel.rest_mass']:g} kg/m of fuel, "
+                         f"{history.filename} {own_mass:g}: not the same lattice")
+    return rigid_loads(motion, p["fuel.rest_mass"], p["fuel.rest_centre_x"], p["fuel.rest_centre_y"],
+                       p["fuel.rest_inertia"], p["reference.gravity"])
 
 
 def harmonic_fit(t, y, w):
@@ -114,7 +117,7 @@ def read_record(path, skip):
         motion = f["history/motion"][:]
         moment = f["history/loads/fuel"][:, 2]
         p = f["parameters"].attrs
-        rigid = rigid_loads_of(f)[2]
+        rigid = rigid_loads_of(f, motion)[2]
         particles = int(p.get("fuel.particles", 0))
         stopped = f["history"].attrs.get("stop_reason")
         period = float(f.attrs["reference_period"])  # the prescribed pitch's

@@ -15,18 +15,6 @@ namespace fs = std::filesystem;
 const std::string case_file = std::string(SLOSHWING_SOURCE_DIR) + "/tests/integration/cases/sweep_section.toml";
 const std::string grid = "--vary structure.speed_index=1.0:2.8:4";  // the last point is past flutter (2.37)
 
-std::vector<std::vector<std::string>> csv_rows(const fs::path& file) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(read_text(file));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 // One point of 600 steps with a restart file every 100.
 const std::string one_point_with_restarts = "--vary structure.speed_index=1.5:1.5:1 --set simulation.restart_every=100";
 

@@ -6,11 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
-#include <vector>
 
 namespace {
 
@@ -21,28 +18,6 @@ CommandResult run_tank_response(const fs::path& out, const std::string& argument
   return run_shell("HDF5_USE_FILE_LOCKING=FALSE " + std::string(SLOSHWING_PYTHON) + " " +
                    quote(std::string(SLOSHWING_SOURCE_DIR) + "/tests/bench/tank_response.py") + " --sloshwing " +
                    quote(SLOSHWING_EXE) + " --out " + quote(out.string()) + " " + arguments);
-}
-
-// The rows of OUT/tank_response.csv, each a map from column to text.
-std::vector<std::map<std::string, std::string>> read_rows(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> cells;
-    std::stringstream s(l);
-    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-    return cells;
-  };
-  if (std::getline(in, line)) header = split(line);
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 TEST(TankResponse, RigidFuelReadsAsRigid) {
@@ -56,7 +31,7 @@ TEST(TankResponse, RigidFuelReadsAsRigid) {
                                    "--spacings 0.04 --amplitudes 0.1,1 --periods 6 --skip 2 --set "
                                    "'fuel.plugin=\"fuel_frozen\"'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto rows = read_rows(out / "tank_response.csv");
+  const auto rows = csv_records(out / "tank_response.csv");
   ASSERT_EQ(rows.size(), 2u) << r.output;
   for (const auto& row : rows) {
     EXPECT_NEAR(std::stod(row.at("in_phase")), 1.0, 1e-5) << row.at("run");
@@ -91,7 +66,7 @@ TEST(TankResponse, SphFuelFollowsTheRigidFuelUnlessItsRingingIsSampled) {
     const auto r =
         run_tank_response(out / v.name, std::string("--spacings 0.08 --periods 12 --skip 4 --set ") + v.sets);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto rows = read_rows(out / v.name / "tank_response.csv");
+    const auto rows = csv_records(out / v.name / "tank_response.csv");
     ASSERT_EQ(rows.size(), 1u) << r.output;
     row[v.name] = rows.front();
   }

@@ -74,6 +74,29 @@ std::string read_text(const std::filesystem::path& path) {
   return s.str();
 }
 
+std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_text(file));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::vector<std::map<std::string, std::string>> csv_records(const std::filesystem::path& file) {
+  const auto rows = csv_rows(file);
+  std::vector<std::map<std::string, std::string>> records;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    std::map<std::string, std::string> record;
+    for (std::size_t i = 0; i < rows[0].size() && i < rows[r].size(); ++i) record[rows[0][i]] = rows[r][i];
+    records.push_back(record);
+  }
+  return records;
+}
+
 namespace {
 struct H5 {
   hid_t id;

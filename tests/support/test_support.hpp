@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the tests: run the sloshwing command, make scratch directories, read HDF5.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ std::filesystem::path scratch_dir();
 // Writes text to a file and returns its path.
 std::filesystem::path write_file(const std::filesystem::path& path, const std::string& text);
 std::string read_text(const std::filesystem::path& path);
+// A comma-separated file's lines, each split at its commas (no quoting: the project's CSVs hold
+// none); and the same as records, each line after the first keyed by the first line's names.
+std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& file);
+std::vector<std::map<std::string, std::string>> csv_records(const std::filesystem::path& file);
 
 // Reads a whole double dataset (any rank) from an HDF5 file, flattened row-major.
 std::vector<double> read_h5_doubles(const std::filesystem::path& file, const std::string& dataset);
