@@ -33,6 +33,16 @@ bracket's midpoint m: the onset changed by at least max(0, max(lo) - min(hi)) / 
 is within it, it has not when the least it must have changed exceeds it, and otherwise the
 brackets are too wide to say, and the ladder says how narrow they must become.
 
+Within a closed bracket whose two ends both lie on the smooth growth curve (decaying, growing or
+neutral, each with a finite growth rate, the lower below zero and the upper at or above it), the
+onset is also estimated where the growth rate passes zero, linearly between the two ends: the
+regula falsi step by which `boundary` narrows such a bracket. An end that is a limit cycle or a
+stop carries no distance to the crossing (its growth rate is not a point of the curve), and there
+is then no estimate. Between two spacings that both have one, the estimate's change, taken about
+the finer spacing's, is judged against the tolerance too. It rests on the growth being linear in
+V_f across the brackets, which their ends' rates show only as far as two points can: read it with
+the brackets' widths.
+
 A verdict rests on the record as long as it is: a decided record shorter than --periods (or still
 being written) is listed with its length and makes its spacing's bracket provisional. Near the onset the records
 rise and fall over 150-200 periods (docs/study/attractor.md), so a 50-period "leaves rest" there
@@ -153,9 +163,28 @@ def read_verdicts(path, a):
     return rows
 
 
+ON_THE_CURVE = ("decaying", "growing", "neutral")
+
+
+def crossing(rows, lo, hi):
+    """Where the growth rate passes zero between the bracket's ends at lo and hi, linearly; None
+    when an end is off the growth curve (a limit cycle, a stop), its rate is not finite, the rates
+    do not change sign across the bracket, or a V_f has more than one record."""
+    ends = [[r for r in rows if r["vf"] == v] for v in (lo, hi)]
+    if any(len(e) != 1 for e in ends):
+        return None
+    g = [e[0]["growth"] for e in ends]
+    if any(kind_of(e[0]["response"]) not in ON_THE_CURVE for e in ends) or not all(map(math.isfinite, g)):
+        return None
+    if not g[0] < 0 <= g[1]:
+        return None
+    return lo + (hi - lo) * -g[0] / (g[1] - g[0])
+
+
 def bracket(rows):
-    """The onset bracket of one start at one spacing: {lo, hi, rest_above, undecided, provisional}.
-    lo None: no record at rest below the first that leaves rest; hi None: none leaves rest."""
+    """The onset bracket of one start at one spacing: {lo, hi, crossing, rest_above, undecided,
+    provisional}. lo None: no record at rest below the first that leaves rest; hi None: none leaves
+    rest; crossing None: no estimate of where the growth rate passes zero (crossing())."""
     rows = sorted(rows, key=lambda r: r["vf"])
     leaving = [r["vf"] for r in rows if r["verdict"] == LEAVES]
     hi = min(leaving) if leaving else None
@@ -165,7 +194,9 @@ def bracket(rows):
     inside = [r["vf"] for r in rows if r["verdict"] == UNDECIDED
               and (lo is None or r["vf"] > lo) and (hi is None or r["vf"] < hi)]
     # Any decided record short of its periods may still turn, and move or break the bracket.
-    return {"lo": lo, "hi": hi, "rest_above": above, "undecided": inside,
+    closed = lo is not None and hi is not None and not above
+    return {"lo": lo, "hi": hi, "crossing": crossing(rows, lo, hi) if closed else None,
+            "rest_above": above, "undecided": inside,
             "provisional": any(not r["complete"] for r in rows if r["verdict"] != UNDECIDED)}
 
 
@@ -206,6 +237,16 @@ def settled(coarse, fine, tolerance):
     return least, most, verdict
 
 
+def crossing_change(coarse, fine, tolerance):
+    """The cell of the growth's zero crossing's change between two spacings: its size about the
+    finer spacing's estimate and whether it is within the tolerance; "-" without two estimates."""
+    if coarse["crossing"] is None or fine["crossing"] is None:
+        return "-"
+    change = abs(coarse["crossing"] - fine["crossing"]) / fine["crossing"]
+    within = "within" if change <= tolerance else "more than"
+    return f"{100 * change:.1f}: {within} {100 * tolerance:g} %"
+
+
 def long_enough(row, a):
     """Whether a record is used: --min-periods long, or stopped (the stop is its verdict)."""
     return row["periods"] >= a.min_periods or row["stopped"]
@@ -220,10 +261,12 @@ def ladder(rows, a):
     """The ladder (one row per start and spacing) and the onset's change between successive
     spacings, as markdown; records shorter than --min-periods are left out of both."""
     used = [r for r in rows if long_enough(r, a)]
-    lines = ["| start | dx [cm] | at rest (V_f) | leaves rest (V_f) | onset | records [periods] |",
-             "|---|---|---|---|---|---|"]
-    changes = ["| start | dx [cm], coarse to fine | change of the onset [%], least-most | verdict |",
-               "|---|---|---|---|"]
+    lines = ["| start | dx [cm] | at rest (V_f) | leaves rest (V_f) | onset | growth's zero crossing (V_f) | "
+             "records [periods] |",
+             "|---|---|---|---|---|---|---|"]
+    changes = ["| start | dx [cm], coarse to fine | change of the onset [%], least-most | verdict | "
+               "change of the zero crossing [%] |",
+               "|---|---|---|---|---|"]
     for start in sorted({r["start"] for r in used}):
         spacings = sorted({r["dx"] for r in used if r["start"] == start}, reverse=True)
         brackets = []
@@ -234,16 +277,18 @@ def ladder(rows, a):
             at = [mark(r) for r in mine if r["verdict"] == REST]
             off = [mark(r) for r in mine if r["verdict"] == LEAVES]
             lengths = ", ".join(f"{r['vf']:g}: {r['periods']:.0f}{' ' + r['note'] if r['note'] else ''}" for r in mine)
+            zero = "-" if b["crossing"] is None else f"{b['crossing']:.4g}"
             lines.append(f"| {start} | {100 * dx:g} | {', '.join(at) or '-'} | {', '.join(off) or '-'} | "
-                         f"{bracket_text(b)} | {lengths} |")
+                         f"{bracket_text(b)} | {zero} | {lengths} |")
         for (dx1, b1), (dx2, b2) in zip(brackets, brackets[1:]):
             s = settled(b1, b2, a.tolerance)
             if s is None:
-                changes.append(f"| {start} | {100 * dx1:g} to {100 * dx2:g} | - | a bracket is open or not monotone |")
+                changes.append(f"| {start} | {100 * dx1:g} to {100 * dx2:g} | - | a bracket is open or not monotone | "
+                               f"{crossing_change(b1, b2, a.tolerance)} |")
             else:
                 tail = ", provisional" if b1["provisional"] or b2["provisional"] else ""
                 changes.append(f"| {start} | {100 * dx1:g} to {100 * dx2:g} | {100 * s[0]:.1f}-{100 * s[1]:.1f} | "
-                               f"{s[2]}{tail} |")
+                               f"{s[2]}{tail} | {crossing_change(b1, b2, a.tolerance)} |")
     notes = []
     if any(by_sign(r) for r in used):
         notes.append("*: neutral, placed by the sign of its growth rate (`boundary`'s rule).")

@@ -31,6 +31,11 @@ CommandResult run_ladder(const std::string& arguments) {
 // - "edge": an undetermined record inside the bracket (its growth rate is not used), and a run
 //   stopped after 5 periods, used and not provisional: the stop is its verdict.
 // - "twice": one V_f at rest and leaving it, which is not monotone.
+// - "cross": both spacings bracket the onset in 0.55-0.6, too wide to say by the brackets, but
+//   every end lies on the growth curve, so the rate's zero crossing is estimated: 0.55 + 0.05 *
+//   0.028 / 0.0336 = 0.5917 at 5.7 cm and 0.55 + 0.05 * 0.03 / 0.035 = 0.5929 at 4 cm, 0.2 % apart,
+//   within 2 %. In "small" the 4 cm estimate is 0.812 + 0.003 * 0.004 / 0.005 = 0.8144 and the
+//   2 cm one 0.85, 4.2 % apart; at 8 cm the upper end is a limit cycle, which gives no estimate.
 constexpr const char* constructed_verdicts =
     "dx,vf,start,response,periods,growth\n"
     "0.08,0.80,small,decaying,50,-0.02\n"
@@ -56,25 +61,33 @@ constexpr const char* constructed_verdicts =
     "0.04,0.75,edge,undetermined,50,0.02\n"
     "0.04,0.80,edge,stopped,5,\n"
     "0.04,0.80,twice,growing,50,0.01\n"
-    "0.04,0.80,twice,decaying,50,-0.01\n";
+    "0.04,0.80,twice,decaying,50,-0.01\n"
+    "0.057,0.55,cross,decaying,50,-0.028\n"
+    "0.057,0.6,cross,growing,80,0.0056\n"
+    "0.04,0.55,cross,decaying,50,-0.03\n"
+    "0.04,0.6,cross,growing,80,0.005\n";
 
 TEST(OnsetLadder, BracketsAndJudgesTheOnsetsChangeOnConstructedVerdicts) {
   const auto csv = write_file(scratch_dir() / "verdicts.csv", constructed_verdicts);
   const auto r = run_ladder("--verdicts " + quote(csv.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* expected : {
-           "| small | 8 | 0.8, 0.81 | 0.82, 0.85 | 0.81-0.82 (±0.6 %) |",
-           "| small | 4 | 0.812 | 0.815* | 0.812-0.815 (±0.2 %) |",
-           "| small | 2 | 0.84 | 0.86 | 0.84-0.86 (±1.2 %) |",
-           "| small | 8 to 4 | 0.0-1.2 | settled: within 2 % |",
-           "| small | 4 to 2 | 2.9-5.6 | not settled: changed by more than 2 % |",
+           "| small | 8 | 0.8, 0.81 | 0.82, 0.85 | 0.81-0.82 (±0.6 %) | - |",
+           "| small | 4 | 0.812 | 0.815* | 0.812-0.815 (±0.2 %) | 0.8144 |",
+           "| small | 2 | 0.84 | 0.86 | 0.84-0.86 (±1.2 %) | 0.85 |",
+           "| small | 8 to 4 | 0.0-1.2 | settled: within 2 % | - |",
+           "| small | 4 to 2 | 2.9-5.6 | not settled: changed by more than 2 % | 4.2: more than 2 % |",
            "| high | 8 to 4 | 0.0-25.2 | brackets too wide to say",
            "at or below 0.8, not monotone: rest again at 0.85",
            "Left out, shorter than 20 periods: 4 cm V_f 0.9 small0.1 (10.0)",
            "| low | 4 | 0.79 | 0.8 | 0.79-0.8 (±0.6 %), provisional |",
            "| low | 8 to 4 | 0.0-5.0 | brackets too wide to say",
-           "| edge | 4 | 0.7 | 0.8 | 0.7-0.8 (±6.7 %), not decided at 0.75 | 0.7: 50, 0.75: 50, 0.8: 5 |",
-           "| twice | 4 | 0.8 | 0.8 | at or below 0.8, not monotone: rest again at 0.8 |",
+           "| edge | 4 | 0.7 | 0.8 | 0.7-0.8 (±6.7 %), not decided at 0.75 | - | 0.7: 50, 0.75: 50, 0.8: 5 |",
+           "| twice | 4 | 0.8 | 0.8 | at or below 0.8, not monotone: rest again at 0.8 | - |",
+           "| cross | 5.7 | 0.55 | 0.6 | 0.55-0.6 (±4.3 %) | 0.5917 |",
+           "| cross | 4 | 0.55 | 0.6 | 0.55-0.6 (±4.3 %) | 0.5929 |",
+           "| cross | 5.7 to 4 | 0.0-8.7 | brackets too wide to say",
+           "| 0.2: within 2 % |",
        }) {
     EXPECT_NE(r.output.find(expected), std::string::npos) << "missing: " << expected << "\n" << r.output;
   }
