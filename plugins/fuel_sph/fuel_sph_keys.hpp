@@ -69,12 +69,15 @@ inline const NumberKey courant =
                            .fallback = 0.25});
 inline const EnumKey<LoadSampling> loads = declared.add(EnumKey<LoadSampling>{
     .name = "loads",
-    .doc = "the loads a coupled step hands on: the last substep's (the paper's), the mean over the step's substeps "
-           "(half a step late), or that mean carried to the step's end by the change from the previous step's",
-    .choices = {{"last_substep", LoadSampling::last_substep},
-                {"step_average", LoadSampling::step_average},
-                {"step_centred", LoadSampling::step_centred}},
-    .fallback = LoadSampling::last_substep});
+    .doc = "the loads a coupled step hands on: the mean over the step's substeps carried to the step's end by the "
+           "change from the previous step's, the last substep's (the paper's, which samples the fuel's ringing and "
+           "damps the structure), or the mean alone (half a step late)",
+    .choices = {{"step_centred", LoadSampling::step_centred},
+                {"last_substep", LoadSampling::last_substep},
+                {"step_average", LoadSampling::step_average}},
+    // Not the paper's sampling: its point sample of the ringing takes energy from the section as a
+    // damping ratio of 0.05-0.09 would (docs/study/attractor.md, "The fuel's lag under forced pitch").
+    .fallback = LoadSampling::step_centred});
 inline const EnumKey<bool> substep_motion = declared.add(EnumKey<bool>{
     .name = "substep_motion",
     .doc = "the tank's path over a coupled step's substeps: the pose interpolated linearly between the step's ends, "

@@ -34,7 +34,10 @@ with frozen fuel and 6-11 min with the SPH fuel below and at the onset, a search
 their high starts); its phase plots and Table 1 take records of 140 periods with a pitch limit of
 25 deg (phase_sets), so that the flow's 12 deg cycle at V_f 1.1 is recorded and its Lyapunov
 exponent has 100 cycles on the attractor, and its slam pair 20 periods with that limit;
-`smoke` is for checking the pipeline only (its numbers mean nothing).
+`centred` is `converged` with the SPH fuel's loads carried to each step's end from the step's
+mean (`loads = "step_centred"`, the fuel plugin's default), where `reduced` and `converged` take the
+last substep's as the paper did, which damps the section (docs/study/attractor.md, "The fuel's lag
+under forced pitch"); `smoke` is for checking the pipeline only (its numbers mean nothing).
 
 How long a run must be: the classifier (core/src/analysis/response_analysis.hpp) judges the last
 three quarters of the record. At 14 periods that is 10.5 T_alpha (about 10.5 s at the scenes'
@@ -100,6 +103,8 @@ SIZES = {
     "reduced": {
         "sets": ["fuel.fuel_sph.dx=0.08", "simulation.periods=14"],
         "external_sets": ["fuel.fuel_sph.dx=0.064"],
+        # The records in docs/study/ took the last substep's loads, the default when they were made.
+        "sph_sets": ['fuel.fuel_sph.loads="last_substep"'],
         "boundaries": {"frozen": [0.75, 0.825, 0.9], "internal_40": [0.75, 0.825, 0.9],
                        "internal_67": [0.825], "external_30": [0.825]},
         "speeds": (0.5, 1.4), "scan": 7, "tolerance": 0.1, "max_runs": 8,
@@ -124,7 +129,8 @@ SIZES = {
     "converged": {
         "sets": ["simulation.periods=50", "fuel.fuel_sph.courant=0.45", "fuel.fuel_sph.max_speed=15",
                  "coupling.iqn_reuse_steps=2", 'coupling.measure="motion"'],
-        "sph_sets": ['coupling.fuel_in_iterations="rigid_inertia"'],
+        # The last substep's loads, as the paper took them (the default when these records were made).
+        "sph_sets": ['coupling.fuel_in_iterations="rigid_inertia"', 'fuel.fuel_sph.loads="last_substep"'],
         # The phase plots' and Table 1's records: 140 periods (the Lyapunov exponent's 100 cycles on
         # the attractor after the approach, docs/study/attractor.md) and a pitch limit above the
         # flow's 12 deg cycle, which the case's 8 deg would stop at V_f 1.1.
@@ -141,11 +147,11 @@ SIZES = {
     },
 }
 # The converged study with the SPH fuel's loads carried to each step's end from the step's mean
-# (loads = "step_centred"): the last substep's loads, which "converged" takes as the paper did,
-# sample the fuel's ringing and damp the section (docs/study/attractor.md, "The fuel's lag under
-# forced pitch": a damping ratio of 0.05-0.09 against 0.0002-0.0004 centred).
+# (loads = "step_centred", the default): the last substep's loads, which "converged" takes as the
+# paper did, sample the fuel's ringing and damp the section (docs/study/attractor.md, "The fuel's
+# lag under forced pitch": a damping ratio of 0.05-0.09 against 0.0002-0.0004 centred).
 SIZES["centred"] = dict(SIZES["converged"],
-                        sph_sets=SIZES["converged"]["sph_sets"] + ['fuel.fuel_sph.loads="step_centred"'])
+                        sph_sets=['coupling.fuel_in_iterations="rigid_inertia"', 'fuel.fuel_sph.loads="step_centred"'])
 
 # The paper's phase plots (Fig. 20) and time histories (Fig. 21): M 0.825, these speed indices.
 PHASE_MACH = 0.825
