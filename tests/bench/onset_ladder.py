@@ -39,7 +39,7 @@ onset is also estimated where the growth rate passes zero, linearly between the 
 regula falsi step by which `boundary` narrows such a bracket. An end that is a limit cycle or a
 stop carries no distance to the crossing (its growth rate is not a point of the curve), and there
 is then no estimate. A growth too slow for its record to resolve (`analyze` tells rates apart
-down to 0.1 over half the window: 0.005 /s in an 80-period record of a 0.94 s period) may be
+down to 0.1 over half the window: 0.005 /s in a 53 s record, 80 periods at V_f 0.6) may be
 called a limit cycle reached from below, and gives none either: run it longer. Between two spacings that both have one, the estimate's change, taken about
 the finer spacing's, is judged against the tolerance too. It rests on the growth being linear in
 V_f across the brackets, which their ends' rates show only as far as two points can: read it with
