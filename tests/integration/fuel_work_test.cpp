@@ -79,17 +79,17 @@ TEST(FuelWork, FrozenFuelDoesNoWorkInTheCoupledSwing) {
   EXPECT_LT(std::abs(zetas[0]), 1e-6);
 }
 
-TEST(FuelWork, TheLastSubstepsLoadsDampTheSwingAndTheCentredOnesDoNot) {
+TEST(FuelWork, TheLastSubstepsLoadsDampTheSwingAndTheDefaultCentredOnesDoNot) {
   // Swinging at 0.1-0.15 deg and 4.9 rad/s, far above the tank's first slosh mode, the fuel in
   // linear theory moves with its tank (tank_response_test.cpp): it may trade energy with its
   // slosh modes, but a steady drain is dissipation, which a liquid this nearly inviscid does not
   // have. At dx 8 cm the last substep's loads drain the swing as a damping ratio of 0.067-0.071
-  // would (2026-12-25): more than 0.03 is asserted. Their mean carried to the step's end drains
-  // 0.0002: within 0.003, a tenth of that.
+  // would (2026-12-25): more than 0.03 is asserted. Their mean carried to the step's end, the
+  // plugin's default (loads = "step_centred", run here without naming it), drains 0.0002: within
+  // 0.003, a tenth of that.
   const auto sampled =
       swing("last_substep", "--set fuel.fuel_sph.dx=0.08 --set 'fuel.fuel_sph.loads=\"last_substep\"'");
-  const auto centred =
-      swing("step_centred", "--set fuel.fuel_sph.dx=0.08 --set 'fuel.fuel_sph.loads=\"step_centred\"'");
+  const auto centred = swing("default", "--set fuel.fuel_sph.dx=0.08");
   ASSERT_EQ(sampled.size(), 1u);
   ASSERT_EQ(centred.size(), 1u);
   EXPECT_GT(sampled[0], 0.03);
