@@ -6,7 +6,8 @@
 //
 // A trial step starts from a copy of the committed state, renumbers the fluid cell by cell and
 // takes `substeps` substeps; before each, the wall particles are placed rigidly at the tank's
-// interpolated pose at the substep's end. The loads are those of the last substep.
+// interpolated pose at the substep's end. The loads it hands on are the last substep's, or the
+// substeps' mean, alone or carried to the step's end (Settings::load_sampling).
 #include "cell_list.hpp"
 #include "centred_load.hpp"
 #include "diagnostics.hpp"

@@ -103,7 +103,8 @@ SIZES = {
     "reduced": {
         "sets": ["fuel.fuel_sph.dx=0.08", "simulation.periods=14"],
         "external_sets": ["fuel.fuel_sph.dx=0.064"],
-        # The records in docs/study/ took the last substep's loads, the default when they were made.
+        # The records in docs/study/study.md and docs/study/tables/ took the last substep's loads,
+        # the default when they were made.
         "sph_sets": ['fuel.fuel_sph.loads="last_substep"'],
         "boundaries": {"frozen": [0.75, 0.825, 0.9], "internal_40": [0.75, 0.825, 0.9],
                        "internal_67": [0.825], "external_30": [0.825]},

@@ -4,8 +4,8 @@ shipped otherwise: SPH dx 4 cm) run with the reference settings and with each le
 --periods (30) periods, and compared as the speed issue's tolerances ask:
 
 - the growth rate before the slams within 1 % of the reference's: the slope of a least-squares
-  line through log(peak |pitch|) of periods 1 to 5. At dx 4 cm the tank floor's downward
-  acceleration first passes gravity in period 5 and the amplitude saturates from period 7, so
+  line through log(peak |pitch|) of periods 1 to 5. At dx 4 cm (the last substep's loads) the tank
+  floor's downward acceleration first passes gravity in period 5 and the amplitude saturates from period 7, so
   periods 6 to 10 already hold slams, where runs part at round-off; the slope over periods 1 to 10
   is printed beside it;
 - after the slams, where two runs part at round-off, the statistics of the amplitude envelope

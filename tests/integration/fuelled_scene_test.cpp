@@ -114,7 +114,7 @@ TEST_P(FuelledSectionAtRest, StaysAtRestUnderItsFuelsWeight) {
 // the reported centre of mass): round-off. SPH fuel starts hydrostatic on its lattice, and its
 // residual acoustic motion (pressure waves of a few 1e-3 of the hydrostatic head, plugins/fuel_sph/
 // README.md) moves the section a little: 3.4e-4 of the unloaded swing in pitch, 3.1e-4 in plunge
-// (measured at dx = 1 cm, 9 particles over the depth); 2e-3 is held.
+// (measured at dx = 1 cm, 9 particles over the depth, the last substep's loads); 2e-3 is held.
 INSTANTIATE_TEST_SUITE_P(
     EveryFuelPlugin, FuelledSectionAtRest,
     ::testing::Values(AtRestCase{"fuel_frozen", "", 1e-9}, AtRestCase{"fuel_pendulum", "", 1e-9},
@@ -225,7 +225,7 @@ namespace {
 // this tank (35 kg/m of fuel, 0.5 m x 0.09 m) that inertia is 0.094 % of the section's pitch
 // inertia about the elastic axis (804 kg m^2/m), so the first mode could move by at most about
 // half of it; the slosh modes (5.8 rad/s and up, against 14.3 rad/s for the section's mode) are
-// excited little. Measured: -0.040 %; 0.2 % is held.
+// excited little. Measured (the last substep's loads): -0.040 %; 0.2 % is held.
 TEST(FuelledSection, SphFuelAtRestKeepsTheUnfuelledWindOffFrequency) {
   const std::string release = "--set structure.initial_alpha_rate=1e-3 --set simulation.periods=6 ";
   const auto frozen = run(cases + "fuelled_section_at_rest.toml", "frozen", release);
