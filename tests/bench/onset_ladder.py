@@ -35,15 +35,18 @@ brackets are too wide to say, and the ladder says how narrow they must become.
 
 Within a closed bracket whose two ends both lie on the smooth growth curve (decaying, growing or
 neutral, each with a finite growth rate, the lower below zero and the upper at or above it), the
-onset is also estimated where the growth rate passes zero, linearly between the two ends: the
-regula falsi step by which `boundary` narrows such a bracket. An end that is a limit cycle or a
-stop carries no distance to the crossing (its growth rate is not a point of the curve), and there
-is then no estimate. A growth too slow for its record to resolve (`analyze` tells rates apart
-down to 0.1 over half the window: 0.005 /s in a 53 s record, 80 periods at V_f 0.6) may be
-called a limit cycle reached from below, and gives none either: run it longer. Between two spacings that both have one, the estimate's change, taken about
-the finer spacing's, is judged against the tolerance too. It rests on the growth being linear in
-V_f across the brackets, which their ends' rates show only as far as two points can: read it with
-the brackets' widths.
+onset is also estimated where the growth rate passes zero, linearly between the two ends: the regula
+falsi step by which `boundary` narrows such a bracket. An end that is a limit cycle or a stop
+carries no distance to the crossing (its growth rate is not a point of the curve), and there is then
+no estimate. A growth too slow for its record to resolve (`analyze` tells rates apart down to 0.1
+over half the window: 0.005 /s in a 53 s record, 80 periods at V_f 0.6) may be called a limit cycle
+reached from below, and gives none either: run it longer. Between two spacings that both have one,
+the estimate's change, taken about the finer spacing's, is judged against the tolerance too. It
+rests on the growth being linear in V_f across the brackets, which their ends' rates show only as
+far as two points can: read it with the brackets' widths. Each record is judged whole: one that
+grows from rest and then holds a small cycle, or swings, is judged by what it does after its
+growth, and where rest is lost is then better read from the growth of its first stretch
+(docs/study/attractor.md, "Where rest is lost").
 
 A verdict rests on the record as long as it is: a decided record shorter than --periods (or still
 being written) is listed with its length and makes its spacing's bracket provisional. Near the onset the records

@@ -14,8 +14,8 @@ the settings the code had before them ("before"), in one run of this script.
   result, is in both. Goals: now at most a third of before, and the pitch history within 1 % of
   before's (max over t of |alpha_now - alpha_before| over max |alpha_before|), since a faster run
   is only an answer if it is the same answer. The pitch is compared over the first
-  --compare-periods (4) periods: at 4.4 periods (with the last substep's loads) the fuel first reaches the tank's top and from
-  there on any two runs part, as runs of a slamming fuel do, even for a change at round-off (with
+  --compare-periods (4) periods: at 4.4 periods (with the last substep's loads) the fuel first
+  reaches the tank's top and from there on any two runs part, as runs of a slamming fuel do, even for a change at round-off (with
   coefficient_refresh alone the pitch was 0.005 % apart up to there and 43 % apart by period 10);
   the difference over all periods is printed too.
 

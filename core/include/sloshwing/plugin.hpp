@@ -184,8 +184,9 @@ class SLOSHWING_VISIBLE LoadModel : public Plugin {
   // that step 0's output reads and step 1 starts from.
   virtual Loads initialize(const Motion& motion0) = 0;
   // Trial step (see the life cycle above). Returns the loads at step.t + step.dt (a subcycling
-  // model's last substep's, or its own estimate of them from its substeps: fuel_sph's loads key). Called once per coupling iteration, before the structure's advance; once per
-  // step when the structure is prescribed. With [coupling] load_models = "side_by_side" and both
+  // model's last substep's, or its own estimate of them from its substeps: fuel_sph's loads key).
+  // Called once per coupling iteration, before the structure's advance; once per step when the
+  // structure is prescribed. With [coupling] load_models = "side_by_side" and both
   // load models present, their advance calls run concurrently on two threads (the plugin's own
   // OpenMP regions on that thread alone), so plugins must share no mutable state.
   virtual Loads advance(const Step& step) = 0;
