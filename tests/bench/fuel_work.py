@@ -20,6 +20,7 @@ energy from the section's motion; the aerodynamic zeta < 0 feeds it. Where a rec
 amplitude the two balance.
 """
 import argparse
+import contextlib
 import math
 import os
 import sys
@@ -59,11 +60,9 @@ def windows(path, periods, skip, mass_properties=None):
         motion = f["history/motion"][:]
         fuel = f["history/loads/fuel"][:]
         aero = f["history/loads/aerodynamics"][:] if "history/loads/aerodynamics" in f else None
-        if mass_properties:
-            with h5py.File(os.path.join(mass_properties, "history.h5"), "r") as other:
-                rigid = np.column_stack(rigid_loads_of(f, motion, other))
-        else:
-            rigid = np.column_stack(rigid_loads_of(f, motion))
+        with (h5py.File(os.path.join(mass_properties, "history.h5"), "r") if mass_properties
+              else contextlib.nullcontext()) as other:
+            rigid = np.column_stack(rigid_loads_of(f, motion, other))
         period = float(f.attrs["reference_period"])
         weight = float(f["parameters"].attrs["fuel.fuel_mass"]) * float(f["parameters"].attrs["reference.gravity"])
     beyond = power(fuel - rigid, motion)

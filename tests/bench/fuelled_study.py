@@ -90,6 +90,10 @@ CONFIGURATIONS = {
     "pendulum_40": ("isogai_fuel_internal_40.toml", ['fuel.plugin="fuel_pendulum"'], SPH_ONLY),
 }
 
+# The SPH fuel's own coupling lever in the converged sizes (docs/speed.md): its passes, with the
+# load estimated between them by the rigid fuel's inertia.
+SPH_PASSES = 'coupling.fuel_in_iterations="rigid_inertia"'
+
 SIZES = {
     "smoke": {
         "sets": ["fuel.fuel_sph.dx=0.12", "simulation.periods=3", "aerodynamics.cells_around=80",
@@ -131,7 +135,7 @@ SIZES = {
         "sets": ["simulation.periods=50", "fuel.fuel_sph.courant=0.45", "fuel.fuel_sph.max_speed=15",
                  "coupling.iqn_reuse_steps=2", 'coupling.measure="motion"'],
         # The last substep's loads, as the paper took them (the default when these records were made).
-        "sph_sets": ['coupling.fuel_in_iterations="rigid_inertia"', 'fuel.fuel_sph.loads="last_substep"'],
+        "sph_sets": [SPH_PASSES, 'fuel.fuel_sph.loads="last_substep"'],
         # The phase plots' and Table 1's records: 140 periods (the Lyapunov exponent's 100 cycles on
         # the attractor after the approach, docs/study/attractor.md) and a pitch limit above the
         # flow's 12 deg cycle, which the case's 8 deg would stop at V_f 1.1.
@@ -152,7 +156,7 @@ SIZES = {
 # paper did, sample the fuel's ringing and damp the section (docs/study/attractor.md, "The fuel's
 # lag under forced pitch": a damping ratio of 0.05-0.09 against 0.0002-0.0004 centred).
 SIZES["centred"] = dict(SIZES["converged"],
-                        sph_sets=['coupling.fuel_in_iterations="rigid_inertia"', 'fuel.fuel_sph.loads="step_centred"'])
+                        sph_sets=[SPH_PASSES, 'fuel.fuel_sph.loads="step_centred"'])
 
 # The paper's phase plots (Fig. 20) and time histories (Fig. 21): M 0.825, these speed indices.
 PHASE_MACH = 0.825

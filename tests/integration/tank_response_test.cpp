@@ -60,13 +60,13 @@ TEST(TankResponse, SphFuelFollowsTheRigidFuelUnlessItsRingingIsSampled) {
     const char* sets;
   };
   std::map<std::string, std::map<std::string, std::string>> row;
-  const std::string last = " --set 'fuel.fuel_sph.loads=\"last_substep\"'";
-  for (const Variant v : {Variant{"linear", "'fuel.fuel_sph.substep_motion=\"linear\"'"},
-                          Variant{"hermite", "'fuel.fuel_sph.substep_motion=\"hermite\"'"},
-                          Variant{"centred", "'fuel.fuel_sph.loads=\"step_centred\"'"}}) {
-    // The two paths are read through the last substep's load, the sample whose ringing they differ in.
-    const auto r = run_tank_response(out / v.name, std::string("--spacings 0.08 --periods 12 --skip 4 --set ") +
-                                                       v.sets + (std::string(v.name) == "centred" ? "" : last));
+  // The two paths are read through the last substep's load, the sample whose ringing they differ in.
+  for (const Variant v :
+       {Variant{"linear", "'fuel.fuel_sph.substep_motion=\"linear\"' --set 'fuel.fuel_sph.loads=\"last_substep\"'"},
+        Variant{"hermite", "'fuel.fuel_sph.substep_motion=\"hermite\"' --set 'fuel.fuel_sph.loads=\"last_substep\"'"},
+        Variant{"centred", "'fuel.fuel_sph.loads=\"step_centred\"'"}}) {
+    const auto r =
+        run_tank_response(out / v.name, std::string("--spacings 0.08 --periods 12 --skip 4 --set ") + v.sets);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto rows = csv_records(out / v.name / "tank_response.csv");
     ASSERT_EQ(rows.size(), 1u) << r.output;
