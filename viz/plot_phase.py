@@ -37,10 +37,15 @@ def main():
     ap.add_argument("--x", default="structure/alpha")
     ap.add_argument("--y", default="structure/alpha_rate")
     ap.add_argument("--skip", type=float, default=0.0, help="fraction of the record left out at the start")
+    ap.add_argument("--until", type=float, metavar="SECONDS",
+                    help="the record up to this time only (the part `sloshwing analyze --until` judged)")
     ap.add_argument("-o", "--output")
     args = ap.parse_args()
     with h5py.File(args.history, "r") as h:
         x, y = scalar(h, args.x), scalar(h, args.y)
+        if args.until is not None:
+            kept = int((h["history/t"][:] <= args.until).sum())
+            x, y = x[:kept], y[:kept]
     start = int(args.skip * len(x))
     fig, ax = plt.subplots(figsize=(5.5, 5))
     ax.plot(x[start:], y[start:], lw=0.6)

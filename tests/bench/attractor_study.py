@@ -158,10 +158,13 @@ def execute(a, run, env):
 
 def analyze(a, small, high):
     """The verdict lines of `sloshwing analyze SMALL --high-start HIGH` for structure/alpha (HIGH
-    None: the small start alone)."""
+    None: the small start alone), judged over their first a.until periods when a has that
+    (`analyze --until`)."""
     command = [a.sloshwing, "analyze", os.path.join(small, "history.h5"), "-Q", "structure/alpha"]
     if high:
         command += ["--high-start", os.path.join(high, "history.h5")]
+    if getattr(a, "until", None):
+        command += ["--until", f"{a.until:g}"]
     r = subprocess.run(command, capture_output=True, text=True)
     if r.returncode != 0:
         return {"error": (r.stdout + r.stderr).strip().splitlines()[-1]}

@@ -43,10 +43,12 @@ over half the window: 0.005 /s in a 53 s record, 80 periods at V_f 0.6) may be c
 reached from below, and gives none either: run it longer. Between two spacings that both have one,
 the estimate's change, taken about the finer spacing's, is judged against the tolerance too. It
 rests on the growth being linear in V_f across the brackets, which their ends' rates show only as
-far as two points can: read it with the brackets' widths. Each record is judged whole: one that
-grows from rest and then holds a small cycle, or swings, is judged by what it does after its
-growth, and where rest is lost is then better read from the growth of its first stretch
-(docs/study/attractor.md, "Where rest is lost").
+far as two points can: read it with the brackets' widths. Each record is judged whole unless --until
+cuts it: one that grows from rest and then holds a small cycle, or swings, is judged whole by what
+it does after its growth, where the onset asks how it grew from rest. --until N judges every record
+over its first N periods alone (`sloshwing analyze --until`), as if each run had ended there; a
+run stopped after them is not stopped in that part (docs/study/attractor.md, "Where rest is lost":
+80 periods at V_f 0.6).
 
 A verdict rests on the record as long as it is: a decided record shorter than --periods (or still
 being written) is listed with its length and makes its spacing's bracket provisional. Near the onset the records
@@ -81,6 +83,10 @@ def parse_args():
     p.add_argument("--steps-per-period", type=int, default=40, help="coupled steps per period of the records")
     p.add_argument("--periods", type=float, default=50, help="records shorter than this make a bracket provisional")
     p.add_argument("--min-periods", type=float, default=20, help="records shorter than this are not used")
+    p.add_argument("--speeds", metavar="V1,V2,...", type=lambda text: [float(v) for v in text.split(",")],
+                   help="only the records at these speed indices (the onset's own, apart from the cycles above it)")
+    p.add_argument("--until", type=float, metavar="N",
+                   help="judge each record over its first N periods only (the growth from rest before it settles)")
     p.add_argument("--tolerance", type=float, default=0.02, help="settled when the onset changes less than this")
     p.add_argument("--out", help="also write the ladder (markdown) to this file")
     return p.parse_args()
@@ -131,10 +137,14 @@ def classified_records(a):
             match = RECORD_NAME.fullmatch(name)
             directory = os.path.join(folder, name)
             steps, stop = attractor_study.history_state(directory)
-            if not match or steps < 1:
+            if not match or steps < 1 or (a.speeds and not any(math.isclose(float(match["vf"]), v) for v in a.speeds)):
                 continue
             periods = steps / a.steps_per_period
             writing = attractor_study.short_record_state(directory) == "running"
+            if a.until and periods > a.until:
+                # Only the first a.until periods are judged: what came after them, a stop or
+                # rows still being written, is not part of it.
+                periods, stop, writing = a.until, None, False
             found = {}
             if stop is not None or periods >= a.min_periods:
                 v = attractor_study.analyze(a, directory, None)
@@ -317,6 +327,8 @@ def record_table(rows):
 
 def main():
     a = parse_args()
+    if a.verdicts and a.until:
+        raise SystemExit("--until cuts records, and a table of verdicts (--verdicts) has none to cut")
     rows = read_verdicts(a.verdicts, a) if a.verdicts else classified_records(a)
     if not rows:
         raise SystemExit("no records: " + (a.verdicts or ", ".join(a.runs)))

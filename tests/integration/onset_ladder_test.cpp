@@ -1,17 +1,33 @@
 // The onset ladder (tests/bench/onset_ladder.py): its bracket and convergence rule on constructed
 // verdicts with known answers, and its classification of real records, two runs of the linear
-// Isogai section either side of its p-k flutter speed.
+// Isogai section either side of its p-k flutter speed, whole, cut to their first periods (--until)
+// and chosen by speed (--speeds).
 #include "flutter/flutter_point.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace {
 
 using namespace sloshwing::test;
 namespace fs = std::filesystem;
+
+// The cells of a markdown table row's remainder "a | b | c |", trimmed.
+std::vector<std::string> split_cells(const std::string& text) {
+  std::vector<std::string> cells;
+  std::size_t from = 0;
+  for (std::size_t bar; (bar = text.find('|', from)) != std::string::npos; from = bar + 1) {
+    std::string cell = text.substr(from, bar - from);
+    cell.erase(0, cell.find_first_not_of(' '));
+    cell.erase(cell.find_last_not_of(' ') + 1);
+    cells.push_back(cell);
+  }
+  return cells;
+}
 
 CommandResult run_ladder(const std::string& arguments) {
   return run_shell("HDF5_USE_FILE_LOCKING=FALSE " + std::string(SLOSHWING_PYTHON) + " " +
@@ -135,6 +151,32 @@ TEST(OnsetLadder, ClassifiesRecordsOfTheLinearSectionEitherSideOfItsFlutterSpeed
   const std::string bracket = std::string("| small | 4 | ") + below + " | " + above + " | " + below + "-" + above;
   EXPECT_NE(r.output.find(bracket), std::string::npos) << "missing " << bracket << "\n" << r.output;
   EXPECT_EQ(r.output.find("Left out"), std::string::npos) << r.output;
+
+  // Judged over their first 5 periods alone (--until), before the run above stopped (at 6.2), the two
+  // records both lie on the growth curve: decaying below, growing above, neither stopped. The
+  // rate's zero crossing between them is then the onset's estimate, and for a linear section it
+  // must fall on the p-k speed within the time-marched boundary's own 0.3 % (TimeMarchingBoundary).
+  const auto cut =
+      run_ladder("--runs " + quote(dir.string()) + " --steps-per-period 100 --periods 5 --min-periods 5 --until 5");
+  ASSERT_EQ(cut.exit_code, 0) << cut.output;
+  EXPECT_NE(cut.output.find(std::string("| 4 | ") + above + " | small | growing |"), std::string::npos) << cut.output;
+  EXPECT_EQ(cut.output.find("stopped"), std::string::npos) << cut.output;
+  const std::string row = std::string("| small | 4 | ") + below + " | " + above + " | ";
+  const auto at = cut.output.find(row);
+  ASSERT_NE(at, std::string::npos) << "missing " << row << "\n" << cut.output;
+  // The row's cells after the bracket: | onset | zero crossing | records |
+  const auto line = cut.output.substr(at + row.size(), cut.output.find('\n', at) - at - row.size());
+  const auto cells = split_cells(line);
+  ASSERT_GE(cells.size(), 2u) << line;
+  ASSERT_NE(cells[1], "-") << "no zero crossing: " << line;
+  EXPECT_NEAR(std::stod(cells[1]), jones, 0.003 * jones) << line;
+
+  // --speeds keeps only the records at the speeds it names.
+  const auto one =
+      run_ladder("--runs " + quote(dir.string()) + " --steps-per-period 100 --periods 20 --speeds " + below);
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_NE(one.output.find(std::string("| 4 | ") + below + " | small | decaying |"), std::string::npos) << one.output;
+  EXPECT_EQ(one.output.find(std::string("| 4 | ") + above + " |"), std::string::npos) << one.output;
 }
 
 }  // namespace

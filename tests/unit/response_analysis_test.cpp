@@ -4,12 +4,16 @@
 // the window decays), exponential decay and slow growth that must not be taken for settling, growth
 // that settles inside the window, early or late, a short record judged on its halves, a stopped
 // run, a beating limit cycle (two close frequencies), an irregular one (amplitude scattered from
-// cycle to cycle), and a beating record too short to judge.
+// cycle to cycle), a beating record too short to judge, and a history judged over its first periods
+// alone (analyze --until).
 #include "analysis/response_analysis.hpp"
 #include "constructed_records.hpp"
 
+#include <sloshwing/errors.hpp>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -148,6 +152,55 @@ TEST(ResponseAnalysis, AStoppedRunIsStoppedNotGrowing) {
   EXPECT_EQ(line.rfind("stopped at 2.", 0), 0u) << line;
   EXPECT_NE(line.find(" deg after 60 periods"), std::string::npos) << line;
   EXPECT_NE(line.find("structure: the section left"), std::string::npos) << line;
+}
+
+TEST(ResponseAnalysis, AHistoryCutToItsFirstPeriodsIsJudgedAsIfTheRunHadEndedThere) {
+  // Growth at 0.02 /s from rest that stops at 120 s and holds (95 periods of 2 pi / 3 s in all),
+  // and the same record stopped by a pitch limit at its end. Whole, the first is a limit cycle
+  // reached from below and the second stopped; over their first 50 periods (104.7 s), before the
+  // growth stopped, both grow at the rate they were made with.
+  const auto envelope = [](double t) { return 0.001 * std::exp(0.02 * std::min(t, 120.0)); };
+  const auto held = sloshwing::test::history_of_pitch("held", envelope);
+  const auto stopped = sloshwing::test::history_of_pitch(
+      "stopped", envelope, 200, true, sloshwing::io::StopRecord{"structure", "the pitch limit", 200});
+  ResponseOptions whole;
+  whole.quantities = {"structure/alpha"};
+  EXPECT_EQ(analyze_history(held, whole).quantities[0].kind, ResponseKind::limit_cycle);
+  EXPECT_EQ(analyze_history(stopped, whole).quantities[0].kind, ResponseKind::stopped);
+  ResponseOptions first = whole;
+  first.until_periods = 50;
+  for (const auto& file : {held, stopped}) {
+    const ResponseSummary s = analyze_history(file, first);
+    EXPECT_TRUE(s.cut);
+    EXPECT_FALSE(s.stop.has_value()) << "the stop lies after the part judged";
+    EXPECT_NEAR(s.t_end, 50 * 2 * std::numbers::pi / 3, 0.02);
+    EXPECT_EQ(s.steps, long(std::floor(s.t_end / 0.02 + 0.5)));
+    const QuantityResponse& q = s.quantities[0];
+    EXPECT_EQ(q.kind, ResponseKind::growing) << file;
+    // The rms over spans of whole periods follows the envelope's rate to within 2 %.
+    EXPECT_NEAR(q.rms_growth, 0.02, 0.0004) << file;
+  }
+  // A cut longer than the record judges it whole.
+  ResponseOptions longer = whole;
+  longer.until_periods = 500;
+  const ResponseSummary all = analyze_history(held, longer);
+  EXPECT_FALSE(all.cut);
+  EXPECT_EQ(all.quantities[0].kind, ResponseKind::limit_cycle);
+}
+
+TEST(ResponseAnalysis, ACutNeedsAReferencePeriodAndRowsToJudge) {
+  const auto unperiodic = sloshwing::test::history_of_pitch(
+      "no_period", [](double) { return 0.01; }, 20, false);
+  ResponseOptions o;
+  o.quantities = {"structure/alpha"};
+  o.until_periods = 5;
+  EXPECT_THROW(analyze_history(unperiodic, o), sloshwing::InputError);
+  const auto periodic = sloshwing::test::history_of_pitch(
+      "period", [](double) { return 0.01; }, 20);
+  o.until_periods = 0.01;  // 0.021 s: two rows
+  EXPECT_THROW(analyze_history(periodic, o), sloshwing::InputError);
+  o.until_periods = 5;
+  EXPECT_NO_THROW(analyze_history(periodic, o));
 }
 
 TEST(ResponseAnalysis, BeatingLimitCycle) {

@@ -1,6 +1,7 @@
 // Sweep grids from --vary specifications, and the boundary search on constructed runs with known
 // boundaries: a smooth growth curve (a hard crossing) and a band of limit cycles (a soft one).
 #include "sweep/sweep_grid.hpp"
+#include "constructed_records.hpp"
 #include "io/history_file.hpp"
 #include "sweep/boundary_search.hpp"
 #include "sweep/child_process.hpp"
@@ -158,20 +159,8 @@ TEST(BoundarySearch, ABoundaryOfDecayingAndGrowingRunsDoesNotRestOnStoppedOnes) 
   EXPECT_FALSE(search_boundaries([](double v) { return verdict(v, v - 1.0); }, o).rests_on_stopped);
 }
 
-// A history of structure/alpha = envelope(t) sin(3 t) over 200 s (reference period 2 pi / 3).
 std::filesystem::path constructed_history(const std::string& name, const std::function<double(double)>& envelope) {
-  const auto file = sloshwing::test::scratch_dir() / (name + ".h5");
-  sloshwing::io::RunInfo info;
-  info.reference_period = 2 * M_PI / 3;
-  auto h = sloshwing::io::HistoryFile::create(file, info);
-  for (long k = 0; k * 0.02 < 200; ++k) {
-    sloshwing::io::HistoryRow row;
-    row.step = k;
-    row.t = 0.02 * double(k);
-    row.scalars["structure"]["alpha"] = envelope(row.t) * std::sin(3 * row.t);
-    h.append(row);
-  }
-  return file;
+  return sloshwing::test::history_of_pitch(name, envelope);
 }
 
 TEST(BoundarySearch, TwoStartsThatCloseOnOneAmplitudeMakeALimitCycleWithItsBand) {

@@ -307,11 +307,34 @@ OpenHistory open_history(const std::filesystem::path& file) {
   return h;
 }
 
+// The rows of t up to `periods` reference periods (all of them when periods is infinite).
+std::size_t rows_until(const std::vector<double>& t, double period, double periods, const std::filesystem::path& file) {
+  if (!std::isfinite(periods)) return t.size();
+  const SourceLocation where{file.string(), 0};
+  if (!(period > 0))
+    throw InputError(where, "", "the history has no reference period, so its first periods cannot be cut out");
+  const double end = periods * period;
+  // A row at the cut's time within rounding belongs to the part kept.
+  const auto rows = std::size_t(std::upper_bound(t.begin(), t.end(), end * (1 + 1e-12)) - t.begin());
+  if (rows < 3) {
+    char text[160];
+    std::snprintf(text, sizeof text, "its first %g periods (%.4g s) hold %zu rows: too few to judge", periods, end,
+                  rows);
+    throw InputError(where, "", text);
+  }
+  return rows;
+}
+
 ResponseSummary analyze_open_history(const std::filesystem::path& file, const ResponseOptions& options) {
   const OpenHistory h = open_history(file);
   ResponseSummary s;
   s.file = file;
-  const std::vector<double> t = io::read_doubles(h.history.get(), "t");
+  if (io::attribute_exists(h.file.get(), "reference_period"))
+    s.reference_period = io::read_double_attribute(h.file.get(), "reference_period");
+  std::vector<double> t = io::read_doubles(h.history.get(), "t");
+  const std::size_t rows = rows_until(t, s.reference_period, options.until_periods, file);
+  s.cut = rows < t.size();
+  t.resize(rows);
   s.steps = long(t.size()) - 1;
   s.t_end = t.empty() ? 0 : t.back();
   std::vector<std::string> names = options.quantities;
@@ -321,11 +344,11 @@ ResponseSummary analyze_open_history(const std::filesystem::path& file, const Re
     names =
         section ? std::vector<std::string>{"structure/alpha", "structure/h"} : std::vector<std::string>{"theta", "y"};
   }
-  s.stop = io::read_stop_record(h.history.get());
-  if (io::attribute_exists(h.file.get(), "reference_period"))
-    s.reference_period = io::read_double_attribute(h.file.get(), "reference_period");
+  // A stop lies at the record's end, after the part a cut record keeps.
+  if (!s.cut) s.stop = io::read_stop_record(h.history.get());
   for (const auto& n : names) {
-    const std::vector<double> y = read_quantity(h.history.get(), n, file);
+    std::vector<double> y = read_quantity(h.history.get(), n, file);
+    y.resize(rows);
     s.quantities.push_back(analyze_series(n, t, y, options));
     if (s.stop) mark_stopped(s.quantities.back(), t, y, s.reference_period);
   }

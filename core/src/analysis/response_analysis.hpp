@@ -109,6 +109,11 @@ struct ResponseOptions {
   double zero_fraction = 0.02;
   double irregular_spread = 0.15;
   BeatingOptions beating;
+  // analyze_history only: judge the record's first `until_periods` reference periods alone, as if
+  // the run had ended there, so that a record which grows from rest and later settles or swings
+  // can be asked how it grew. The skip and the window are fractions of that part. Infinite: the
+  // whole record.
+  double until_periods = INFINITY;
 };
 
 struct ResponseSummary {
@@ -116,7 +121,8 @@ struct ResponseSummary {
   double t_end = 0;
   long steps = 0;
   double reference_period = NAN;       // [s], NaN when the history has none
-  std::optional<io::StopRecord> stop;  // the run stopped before its end
+  bool cut = false;                    // only the first until_periods were judged: t_end and steps are theirs
+  std::optional<io::StopRecord> stop;  // the run stopped before its end (never in a cut record)
   std::vector<QuantityResponse> quantities;
 };
 
@@ -134,7 +140,8 @@ struct HistorySeries {
 HistorySeries read_history_series(const std::filesystem::path& file, const std::string& quantity);
 
 // Reads a history.h5 written by `sloshwing run`. A missing quantity is an InputError listing the
-// quantities the file has.
+// quantities the file has; options.until_periods on a history without a reference period, or one
+// that leaves fewer than three rows, is an InputError too.
 ResponseSummary analyze_history(const std::filesystem::path& file, const ResponseOptions& options);
 
 // Classification of one series (t, y) on its own, for tests and other callers.

@@ -30,7 +30,7 @@ TankAcceleration tank_acceleration(const std::vector<double>& t, const std::vect
 
 namespace {
 
-TankAccelerationOfRun read_tank_acceleration(const std::filesystem::path& history, double skip_fraction) {
+TankAccelerationOfRun read_tank_acceleration(const std::filesystem::path& history, double skip_fraction, double until) {
   TankAccelerationOfRun out;
   const io::Handle file = io::open_file(history, false);
   if (!io::link_exists(file.get(), "parameters") || !io::link_exists(file.get(), "history")) return out;
@@ -42,7 +42,8 @@ TankAccelerationOfRun read_tank_acceleration(const std::filesystem::path& histor
   const double g = io::read_double_attribute(parameters.get(), "reference.gravity");
   if (!(g > 0)) return out;
   const io::Handle h = io::open_group(file.get(), "history");
-  const std::vector<double> t = io::read_doubles(h.get(), "t");
+  std::vector<double> t = io::read_doubles(h.get(), "t");
+  t.erase(std::upper_bound(t.begin(), t.end(), until), t.end());
   std::array<std::vector<double>, Motion::size> columns;
   for (int c = 0; c < Motion::size; ++c) columns[std::size_t(c)] = io::read_column(h.get(), "motion", hsize_t(c));
   const double from = t.empty() ? 0 : t.front() + skip_fraction * (t.back() - t.front());
@@ -62,8 +63,9 @@ TankAccelerationOfRun read_tank_acceleration(const std::filesystem::path& histor
 
 }  // namespace
 
-TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction) {
-  return io::read_history_file(history, [&] { return read_tank_acceleration(history, skip_fraction); });
+TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction,
+                                               double until) {
+  return io::read_history_file(history, [&] { return read_tank_acceleration(history, skip_fraction, until); });
 }
 
 }  // namespace sloshwing::analysis

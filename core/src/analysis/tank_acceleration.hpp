@@ -8,6 +8,7 @@
 // the fuel can lift off.
 #include <sloshwing/motion.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -31,7 +32,9 @@ struct TankAccelerationOfRun {
   bool known = false;
   TankAcceleration value;
 };
-// Over the record after its first `skip_fraction` (the transient `analyze` skips).
-TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction = 0);
+// Over the record up to `until` [s] (the part `analyze --until` judges), after the first
+// `skip_fraction` of that part (the transient `analyze` skips).
+TankAccelerationOfRun tank_acceleration_of_run(const std::filesystem::path& history, double skip_fraction = 0,
+                                               double until = INFINITY);
 
 }  // namespace sloshwing::analysis

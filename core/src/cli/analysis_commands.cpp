@@ -30,6 +30,7 @@ struct AnalysisCommands::Options {
   std::string history, high_start;
   std::vector<std::string> quantities;
   double skip = 0.25;
+  double until = INFINITY;  // analyze --until: reference periods
   bool lyapunov = false, plot = false;
   int embedding = 3;
   // sweep and boundary
@@ -193,8 +194,8 @@ void print_spectrum(const analysis::QuantityResponse& q) {
                 q.beating.first.frequency, q.beating.second.frequency, q.beating.envelope_period);
 }
 
-void print_tank_acceleration(const std::string& history, double skip) {
-  const auto a = analysis::tank_acceleration_of_run(history, skip);
+void print_tank_acceleration(const std::string& history, double skip, double until) {
+  const auto a = analysis::tank_acceleration_of_run(history, skip, until);
   if (!a.known) return;
   std::printf(
       "tank (the fuel's centre at rest), in the window: peak acceleration %.3g g; peak downward acceleration "
@@ -249,12 +250,16 @@ void print_making(const HistoryMaking& m) {
         m.first_step);
 }
 
-// `period`: the history's reference period (NaN when it has none).
-void print_lyapunov(const AnalysisCommands::Options& o, const analysis::QuantityResponse& q, double period) {
+// `period`: the history's reference period (NaN when it has none); `rows`: those analysed (fewer
+// than the history's when --until cut it).
+void print_lyapunov(const AnalysisCommands::Options& o, const analysis::QuantityResponse& q, double period,
+                    std::size_t rows) {
   // On the response after the transient, with the history's own (uniform) step.
   analysis::LyapunovOptions l;
   l.embedding_dimension = o.embedding;
-  const auto series = analysis::read_history_series(o.history, q.name);
+  auto series = analysis::read_history_series(o.history, q.name);
+  series.t.resize(std::min(rows, series.t.size()));
+  series.y.resize(series.t.size());
   const std::size_t from = std::size_t(o.skip * double(series.t.size()));
   std::vector<double> x(series.y.begin() + long(from), series.y.end());
   const double dt = (series.t.back() - series.t[from]) / double(x.size() - 1);
@@ -320,18 +325,29 @@ int analyze(const AnalysisCommands::Options& o) {
   analysis::ResponseOptions r;
   r.quantities = o.quantities;
   r.window.skip_fraction = o.skip;
+  r.until_periods = o.until;
   const auto summary = analysis::analyze_history(o.history, r);
-  std::printf("%s: %ld steps to t = %.6g s, window from %.0f%% of the record\n", o.history.c_str(), summary.steps,
-              summary.t_end, 100 * o.skip);
+  if (summary.cut)
+    std::printf(
+        "%s: its first %g periods, %ld steps to t = %.6g s (as if the run had ended there), window from %.0f%%\n",
+        o.history.c_str(), o.until, summary.steps, summary.t_end, 100 * o.skip);
+  else
+    std::printf("%s: %ld steps to t = %.6g s, window from %.0f%% of the record\n", o.history.c_str(), summary.steps,
+                summary.t_end, 100 * o.skip);
+  if (std::isfinite(o.until) && !summary.cut)
+    std::printf("note: the record is no longer than --until %g periods, so it is judged whole\n", o.until);
   print_making(making_of(o.history));
   print_responses(summary);
   if (!o.high_start.empty()) print_attractors(summary, analysis::analyze_history(o.high_start, r));
   for (const auto& q : summary.quantities) print_spectrum(q);
-  print_tank_acceleration(o.history, o.skip);
-  if (o.lyapunov) print_lyapunov(o, summary.quantities.front(), summary.reference_period);
+  print_tank_acceleration(o.history, o.skip, summary.t_end);
+  if (o.lyapunov)
+    print_lyapunov(o, summary.quantities.front(), summary.reference_period, std::size_t(summary.steps + 1));
   if (o.plot) {
     run_viz_script("plot_history.py", {o.history}, "analyze --plot");
-    run_viz_script("plot_phase.py", {o.history, "--skip", sweep::format_value(o.skip)}, "analyze --plot");
+    std::vector<std::string> phase{o.history, "--skip", sweep::format_value(o.skip)};
+    if (summary.cut) phase.insert(phase.end(), {"--until", sweep::format_value(summary.t_end)});
+    run_viz_script("plot_phase.py", phase, "analyze --plot");
   }
   return 0;
 }
@@ -351,6 +367,11 @@ AnalysisCommands::AnalysisCommands(CLI::App& app, bool& quiet, bool& verbose) : 
       ->take_all();
   o.analyze->add_option("--skip", o.skip, "fraction of the record skipped as transient (default 0.25)")
       ->check(CLI::Range(0.0, 0.9));
+  o.analyze
+      ->add_option("--until", o.until,
+                   "judge only the record's first PERIODS reference periods, as if the run had ended there (both "
+                   "starts' records with --high-start): how a record grew before it settled")
+      ->check(CLI::PositiveNumber);
   o.analyze
       ->add_option("--high-start", o.high_start,
                    "history.h5 of the same scene from a start above the limit cycle: classify both together")
