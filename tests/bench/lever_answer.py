@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Does a speed lever change the answer? The 40 % internal tank at M 0.825, V_f 0.95 (the case as
 shipped otherwise: SPH dx 4 cm) run with the reference settings and with each lever's, for
---periods (30) periods, and compared as the speed issue's tolerances ask:
+--periods (30) periods, and compared by the tolerances of docs/speed.md's levers:
 
 - the growth rate before the slams within 1 % of the reference's: the slope of a least-squares
   line through log(peak |pitch|) of periods 1 to 5. At dx 4 cm (the last substep's loads) the tank
@@ -19,6 +19,11 @@ has its steps is not run again, so the table can be made again or extended with 
 
     /usr/bin/python3 tests/bench/lever_answer.py                      # the reference and every lever
     /usr/bin/python3 tests/bench/lever_answer.py --dx 0.08 --periods 30
+    /usr/bin/python3 tests/bench/lever_answer.py --set 'fuel.fuel_sph.loads="last_substep"' --out OUT2
+
+--set adds an override to every run, before each lever's own settings (which win where both name
+a key). A run is reused only if it was made with the same overrides; a folder of runs made with
+others is refused, so that one table never mixes two scenes.
 
 Prints a Markdown table and writes it to OUT/levers.md.
 """
@@ -91,6 +96,8 @@ def parse_args():
     p.add_argument("--periods", type=int, default=30)
     p.add_argument("--levers", default=",".join(LEVERS), help="comma-separated: " + ", ".join(LEVERS))
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--set", action="append", default=[], dest="sets", metavar="TABLE.KEY=VALUE",
+                   help="an override for every run, before each lever's own (repeatable)")
     return p.parse_args()
 
 
@@ -127,14 +134,29 @@ def figures(directory):
             "iterations": float(np.mean(iterations)), "passes": float(np.nanmean(passes)), "wall": wall}
 
 
+def run_sets(a, lever):
+    """The --set overrides of the lever's run: the scene's, the user's, then the lever's own."""
+    return COMMON + [f"fuel.fuel_sph.dx={a.dx}", f"simulation.periods={a.periods}"] + a.sets + LEVERS[lever]
+
+
+def without_periods(sets):
+    return [s for s in sets if not s.startswith("simulation.periods=")]
+
+
 def run(a, lever):
     directory = os.path.join(a.out, f"dx{a.dx:g}_{lever}")
     history = os.path.join(directory, "history.h5")
+    sets = run_sets(a, lever)
     if os.path.exists(history) and os.path.exists(os.path.join(directory, "wall.json")):
         with h5py.File(history, "r") as h:
+            # The record's length aside (a longer --periods runs it again), the same scene; a
+            # history from before the overrides were recorded cannot say, and is taken as it is.
+            made_with = str(h.attrs["case_overrides"]).splitlines() if "case_overrides" in h.attrs else None
+            if made_with is not None and without_periods(made_with) != without_periods(sets):
+                raise SystemExit(f"lever_answer: {directory} was made with --set {' --set '.join(made_with)}, not "
+                                 f"--set {' --set '.join(sets)}: give another --out")
             if len(peaks_per_period(h)) >= a.periods:
                 return directory
-    sets = COMMON + [f"fuel.fuel_sph.dx={a.dx}", f"simulation.periods={a.periods}"] + LEVERS[lever]
     _, wall = run_case(a.sloshwing, a.case, directory, sets, who=f"lever_answer {lever}")
     os.makedirs(directory, exist_ok=True)
     json.dump({"wall_seconds": wall, "threads": 1}, open(os.path.join(directory, "wall.json"), "w"))

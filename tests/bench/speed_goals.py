@@ -12,10 +12,10 @@
 Each setting is timed by `sloshwing check --trial-steps N` (the steps after the initialisation, from
 the case's small start, without outputs), one after the other, so that their ratios are measured on
 one machine at one time (the machine's own speed drifts by up to twice between hours: compare rows
-of one run, not runs). The settings: "the case as the issue found it" (the gather: [fuel.fuel_sph]
+of one run, not runs). The settings: "the case before these levers" (the gather: [fuel.fuel_sph]
 neighbour_skin = 0, and the coupling's tolerance against each quantity's change in the step's first
-iteration, [coupling] tolerance_scale = "first_iteration"), the yardstick of the title's "five times
-cheaper"; "shipped" (the case as it is, whose SPH keeps its pairs over substeps, neighbour_skin =
+iteration, [coupling] tolerance_scale = "first_iteration"), the yardstick of the goal "five times
+cheaper" (docs/speed.md); "shipped" (the case as it is, whose SPH keeps its pairs over substeps, neighbour_skin =
 0.1, and measures the tolerance against each quantity's change over the step); "levers" (SPH Courant
 0.45 and IQN-ILS reuse 2, the levers of docs/speed.md); "+ rigid_inertia" ([coupling]
 fuel_in_iterations = "rigid_inertia": the fuel solver about twice per step); "+ structure predictor"
@@ -60,7 +60,7 @@ BEST = PREDICTED + ['coupling.measure="motion"']
 BOUND = {"OMP_PROC_BIND": "close", "OMP_PLACES": "cores"}
 STEPS_50_PERIODS = 2000  # 40 steps per period
 GOAL_STEP_4CM = 0.09     # s per coupled step, 2 cores
-GOAL_CHEAPER = 5.0       # the title: the fuelled step five times cheaper than the issue found it
+GOAL_CHEAPER = 5.0       # the fuelled step five times cheaper than the case before these levers (docs/speed.md)
 GOAL_50_PERIODS_2CM = 15 * 60.0
 GOAL_PASSES = 2.0
 GOAL_THREAD_SPEED_UP = 1.8
@@ -76,6 +76,8 @@ def parse_args():
     p.add_argument("--steps-2cm", type=int, default=6)
     p.add_argument("--no-2cm", action="store_true", help="leave out the dx 2 cm trial (about a minute)")
     p.add_argument("--rounds", type=int, default=3, help="times the list is timed, each row's median kept")
+    p.add_argument("--set", action="append", default=[], dest="sets", metavar="TABLE.KEY=VALUE",
+                   help="an override for every trial, before each row's own (repeatable)")
     return p.parse_args()
 
 
@@ -92,7 +94,7 @@ def trial(a, row):
     """(s per step, coupling iterations per step, fuel passes per step, other CPUs busy), the mean
     over the row's copies run at once."""
     command = [a.sloshwing, "check", a.case, "--trial-steps", str(row.steps)]
-    for s in SCENE + row.sets:
+    for s in SCENE + a.sets + row.sets:
         command += ["--set", s]
     env = dict(os.environ, OMP_NUM_THREADS=str(row.threads), **row.env)
     pattern = r"trial steps: (\S+) s each, (\S+) coupling iterations per step(?:, (\S+) fuel passes per step)?"
@@ -138,7 +140,7 @@ def main():
     best_name = predicted_name + " + motion measure"
     bound = ", threads bound to the cores"
     beside = best_name + ", 1 thread, two runs at once (each)"
-    runs = [Row("the case as the issue found it (gather), 2 threads", GATHER, 2, a.steps),
+    runs = [Row("the case before these levers (gather), 2 threads", GATHER, 2, a.steps),
             Row("shipped (kept pairs), 2 threads", [], 2, a.steps), Row("levers, 2 threads", LEVERS, 2, a.steps),
             Row("levers, 1 thread", LEVERS, 1, a.steps), Row("levers + rigid_inertia, 2 threads", RIGID, 2, a.steps),
             Row(predicted_name + ", tolerance against the first iteration's change, 2 threads",
@@ -175,7 +177,7 @@ def main():
     best_bound = results[best_name + ", 2 threads" + bound]
     one_thread = results[best_name + ", 1 thread"][0]
     speed_up_levers = results["levers, 1 thread"][0] / today[0]
-    found = results["the case as the issue found it (gather), 2 threads"][0]
+    found = results["the case before these levers (gather), 2 threads"][0]
     print(f"\n| goal | today's settings (levers) | {best_name} | the same{bound} | goal | |")
     print("|---|---|---|---|---|---|")
 
@@ -185,7 +187,7 @@ def main():
 
     goal("1. s per step at 4 cm, 2 cores", today[0], best[0], best_bound[0], f"<= {GOAL_STEP_4CM}",
          lambda t: t <= GOAL_STEP_4CM)
-    goal("1. times cheaper than the case as the issue found it", found / today[0], found / best[0],
+    goal("1. times cheaper than the case before these levers", found / today[0], found / best[0],
          found / best_bound[0], f">= {GOAL_CHEAPER:g}", lambda r: r >= GOAL_CHEAPER, 2)
     if not a.no_2cm:
         minutes = [results[n][0] * STEPS_50_PERIODS / 60 for n in

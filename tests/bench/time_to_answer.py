@@ -226,6 +226,8 @@ def main():
                          "fuel first reaches the tank's top)")
     ap.add_argument("--out", help="directory for the runs, kept (default: a temporary one, removed at the end)")
     ap.add_argument("--keep", action="store_true", help="keep the temporary directory at the end")
+    ap.add_argument("--set", action="append", default=[], dest="sets", metavar="TABLE.KEY=VALUE",
+                    help="an override for both runs of every scene, before their own settings (repeatable)")
     args = ap.parse_args()
 
     # Both settings on the same 2 threads; the wait policy is left to sloshwing (spinning when idle).
@@ -239,7 +241,7 @@ def main():
         for scene, (case, common) in scenes(args.periods).items():
             if args.only and scene != args.only:
                 continue
-            results = measure(args.sloshwing, scene, case, common, out_root)
+            results = measure(args.sloshwing, scene, case, common + args.sets, out_root)
             steps = None if scene == "flutter" else int(round(STEPS_PER_PERIOD * args.compare_periods))
             difference = pitch_difference(results["now"], results["before"], steps)
             text, met = goal(scene, results, difference, args.periods)
