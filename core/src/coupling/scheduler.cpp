@@ -230,11 +230,12 @@ Motion Scheduler::predict(double dt) {
   return guess;
 }
 
-Motion Scheduler::trial(double t, double dt, const Motion& guess, const std::vector<Step>& steps,
-                        const std::vector<bool>& passes, std::vector<Loads>& loads, Loads& total,
-                        std::vector<QuantityChange>& quantity_changes,
-                        std::vector<std::vector<double>>& previous_quantities, StepReport& report) {
-  advance_load_models(steps, loads, passes);
+Motion Scheduler::trial(const Motion& guess, Iteration& iteration, StepInProgress& step) {
+  const double t = step.t, dt = step.dt;
+  const std::vector<bool>& passes = iteration.passes;
+  std::vector<Loads>& loads = step.loads;
+  Loads& total = iteration.total;
+  advance_load_models(iteration.steps, loads, passes);
   bool fuel_passed = false;
   for (std::size_t i = 0; i < models_.size(); ++i) {
     auto& m = models_[i];
@@ -251,11 +252,11 @@ Motion Scheduler::trial(double t, double dt, const Motion& guess, const std::vec
     // models' quantities are neither gathered nor compared.
     if (settings_.measure == ConvergenceMeasureKind::motion) continue;
     auto q = measured_quantities(i, loads[i]);
-    quantity_changes.push_back({difference(q, previous_quantities[i], m.who()),
-                                difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
-    previous_quantities[i] = std::move(q);
+    iteration.quantity_changes.push_back({difference(q, step.previous_quantities[i], m.who()),
+                                          difference(q, committed_.model_quantities[i], m.who()), bool(passes[i])});
+    step.previous_quantities[i] = std::move(q);
   }
-  if (fuel_passed) ++report.fuel_passes;
+  if (fuel_passed) ++step.report.fuel_passes;
   const auto structure_start = std::chrono::steady_clock::now();
   const Motion answer = attributed_to("structure", [&] { return structure_->advance(t, dt, total); });
   cost_.structure += seconds_since(structure_start);
@@ -287,7 +288,10 @@ void Scheduler::commit_step(double t_end, const Motion& result, const std::vecto
 
 StepReport Scheduler::step(double dt) {
   const auto step_start = std::chrono::steady_clock::now();
-  StepReport report;
+  StepInProgress in_progress{committed_.t, dt, std::vector<Loads>(models_.size()), committed_.model_quantities, {}};
+  StepReport& report = in_progress.report;
+  std::vector<Loads>& loads = in_progress.loads;
+  std::vector<std::vector<double>>& previous_quantities = in_progress.previous_quantities;
   report.fuel_substeps = fuel_substeps(dt);
   const double t = committed_.t;
   const bool iterate = !models_.empty() && !structure_->prescribed();
@@ -300,8 +304,6 @@ StepReport Scheduler::step(double dt) {
                  : structure_->prescribed() ? structure_->advance(t, dt, Loads{})
                                             : committed_.motion;
   Motion result;
-  std::vector<Loads> loads(models_.size());
-  std::vector<std::vector<double>> previous_quantities = committed_.model_quantities;
 
   // With fuel_in_iterations = "rigid_inertia" a fuel passes in the step's first iteration and then
   // only to confirm what the others converged on (fuel_between_passes.hpp); every other model, and
@@ -339,19 +341,18 @@ StepReport Scheduler::step(double dt) {
   for (int k = 1;; ++k) {
     const bool confirm = confirming;
     confirming = false;
-    Loads total;
-    std::vector<QuantityChange> quantity_changes;
-    std::vector<Step> steps;
-    std::vector<bool> passes(models_.size());
+    Iteration iteration;
+    iteration.passes.resize(models_.size());
     bool all_passed = true;
     for (std::size_t i = 0; i < models_.size(); ++i) {
-      passes[i] = every_pass || confirm || !between_passes_[i] || !between_passes_[i]->response_fitted() ||
-                  (k == 1 && !between_passes_[i]->estimates_before_pass());
-      all_passed = all_passed && passes[i];
-      steps.push_back(Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
+      iteration.passes[i] = every_pass || confirm || !between_passes_[i] || !between_passes_[i]->response_fitted() ||
+                            (k == 1 && !between_passes_[i]->estimates_before_pass());
+      all_passed = all_passed && iteration.passes[i];
+      iteration.steps.push_back(
+          Step{t, dt, committed_.motion, guess, models_[i].subcycled() ? report.fuel_substeps : 1});
     }
     try {
-      result = trial(t, dt, guess, steps, passes, loads, total, quantity_changes, previous_quantities, report);
+      result = trial(guess, iteration, in_progress);
     } catch (const RunStopped& e) {
       if (report.after_refusal)
         throw RunStopped(e.by(), std::string(e.what()) + " (in step " + std::to_string(committed_.step + 1) +
@@ -372,7 +373,7 @@ StepReport Scheduler::step(double dt) {
     report.iterations = k;
     if (!iterate) break;
 
-    convergence_.record(guess, result, quantity_changes);
+    convergence_.record(guess, result, iteration.quantity_changes);
     report.residual = convergence_.residual();
     log_.debug("step " + std::to_string(committed_.step + 1) + " iteration " + std::to_string(k) +
                (all_passed ? "" : " (fuel estimated)") + ": residual " + std::to_string(report.residual) + " (" +

@@ -116,14 +116,27 @@ class Scheduler {
   // Every load model's trial step under `guess`, in turn or side by side; loads[i] and the time
   // each took. Models with passes[i] false are not advanced (their load is estimated instead).
   void advance_load_models(const std::vector<Step>& steps, std::vector<Loads>& loads, const std::vector<bool>& passes);
+  // What a step carries from one coupling iteration to the next.
+  struct StepInProgress {
+    double t = 0, dt = 0;      // the step's start and size
+    std::vector<Loads> loads;  // each load model's loads at the last trial
+    // What the convergence measure compares, per model, at the last trial (the committed step's
+    // before the first).
+    std::vector<std::vector<double>> previous_quantities;
+    StepReport report;
+  };
+  // One coupling iteration: what each load model is asked, and what the models' loads sum to.
+  struct Iteration {
+    std::vector<Step> steps;
+    std::vector<bool> passes;  // false: the model's load is estimated (fuel_between_passes.hpp)
+    Loads total;
+    std::vector<QuantityChange> quantity_changes;  // for the convergence measure
+  };
   // One coupling iteration's trial at `guess` (the end of every model's step): each load model's
   // loads (a fuel that does not pass gives its estimate) and their sum, the changes of what the
-  // convergence measure compares (previous_quantities moves on to this iteration's), then the
+  // convergence measure compares (step.previous_quantities moves on to this iteration's), then the
   // structure's answer. Throws RunStopped when a plugin refuses the trial or gives non-finite values.
-  Motion trial(double t, double dt, const Motion& guess, const std::vector<Step>& steps,
-               const std::vector<bool>& passes, std::vector<Loads>& loads, Loads& total,
-               std::vector<QuantityChange>& quantity_changes, std::vector<std::vector<double>>& previous_quantities,
-               StepReport& report);
+  Motion trial(const Motion& guess, Iteration& iteration, StepInProgress& step);
   // Commits every plugin's last trial and the step's state: its end time, the structure's answer,
   // each load model's loads and measured quantities.
   void commit_step(double t_end, const Motion& result, const std::vector<Loads>& loads,
