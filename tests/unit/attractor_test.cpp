@@ -3,7 +3,8 @@
 // from both, growth from both, two starts still closing on one amplitude (not decided, with the
 // periods that would decide it), two starts that hold apart, two attractors (a small start that
 // decays below a limit cycle that holds; a limit cycle that holds the small start while the high
-// start grows), and a stopped small start.
+// start grows), a small start that still decays at the high start's cycle (not decided), and a
+// stopped small start.
 #include "analysis/attractor.hpp"
 #include "constructed_records.hpp"
 
@@ -71,6 +72,20 @@ TEST(Attractor, ASmallStartThatDecaysBelowAHeldCycleIsBistable) {
   EXPECT_EQ(v.kind, AttractorKind::bistable) << v.evidence;
   EXPECT_NEAR(v.band_low, 0.02, 0.001);
   EXPECT_NE(v.note.find("decays to rest"), std::string::npos) << v.note;
+}
+
+TEST(Attractor, ASmallStartThatStillDecaysAtTheHighStartsCycleIsNotDecided) {
+  // The 40 % tank at dx 4 cm, V_f 0.8 in miniature: the small start overshoots to 0.012 and still
+  // decays (-0.0016 /s, 24 % over the window) to 0.009 at the end of its record, where the high
+  // start, from 0.04, has settled onto 0.0091. Neither rest nor the cycle is shown for the small
+  // start: it is not a small start "decaying to rest" below a held cycle.
+  const auto small = record([](double t) { return t < 20 ? 0.012 * t / 20 : 0.012 * std::exp(-0.0016 * (t - 20)); });
+  const auto high = record([](double t) { return 0.0091 + 0.03 * std::exp(-t / 20); });
+  ASSERT_EQ(small.kind, ResponseKind::decaying);
+  ASSERT_EQ(high.kind, ResponseKind::limit_cycle);
+  const auto v = classify_attractor(small, high, period);
+  EXPECT_EQ(v.kind, AttractorKind::not_decided) << v.evidence << " | " << v.note;
+  EXPECT_NE(v.to_decide.find("still decays at the high start's cycle"), std::string::npos) << v.to_decide;
 }
 
 TEST(Attractor, ACycleThatHoldsTheSmallStartWhileTheHighStartGrowsIsBistable) {

@@ -85,7 +85,10 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
     v.note = text;
     return v;
   }
-  if (decays(low) && high_bounded && high.kind == ResponseKind::limit_cycle) {
+  // A small start that still decays where the high start's cycle holds (within the band's
+  // tolerance) has not left that cycle: it may be settling onto it from an overshoot, or passing
+  // through it to rest; rule 6 says which runs decide.
+  if (decays(low) && high_bounded && high.kind == ResponseKind::limit_cycle && gap > options.band_tolerance) {
     v.kind = AttractorKind::bistable;
     v.band_low = v.band_high = b;
     std::snprintf(text, sizeof text,
@@ -109,10 +112,18 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
   const double unit = periods ? period : 1.0;
   const char* units = periods ? "periods" : "s";
   if (decays(low)) {
-    v.to_decide = stopped(high) || grows(high)
-                      ? "the small start decays and the high start grows: rest is stable, larger amplitudes are not; "
-                        "no limit cycle between them is seen"
-                      : "the small start decays while the high start has not settled: run the high start longer";
+    if (stopped(high) || grows(high))
+      v.to_decide =
+          "the small start decays and the high start grows: rest is stable, larger amplitudes are not; no limit "
+          "cycle between them is seen";
+    else if (high.kind == ResponseKind::limit_cycle) {
+      std::snprintf(text, sizeof text,
+                    "the small start still decays at the high start's cycle (%.4g against %.4g, %.0f %% apart): "
+                    "extend both runs to see whether it settles onto the cycle or passes through it to rest",
+                    a, b, 100 * gap);
+      v.to_decide = text;
+    } else
+      v.to_decide = "the small start decays while the high start has not settled: run the high start longer";
     return v;
   }
   // The gap closes when the ratio of the amplitudes changed over the windows by more than the

@@ -15,11 +15,14 @@
 //      of each other (relative to the larger): `limit_cycle`, the band [smaller, larger] amplitude.
 //   5. Two attractors, `bistable`: the small start holds a limit cycle (or stays bounded) while the
 //      high start grows (possibly until it stopped), so that an unstable cycle between them divides the starts that
-//      return from those that leave; or the small start decays while the high start holds a limit
-//      cycle, which then surrounds a stable rest; or each start settles onto a limit cycle of its
+//      return from those that leave; or the small start decays, below the band, while the high
+//      start holds a limit cycle, which then surrounds a stable rest (a small start that still
+//      decays at the cycle's amplitude, within band_tolerance, has not left it: rule 6); or each
+//      start settles onto a limit cycle of its
 //      own (both settled, apart by more than band_tolerance and not closing): two cycles. The band
 //      is the small start's cycle (or the one cycle seen), `second_cycle` the high start's.
-//   6. Otherwise `not_decided`, with what would decide it: when the small start's amplitude lies
+//   6. Otherwise `not_decided`, with what would decide it (for a small start that decays at the
+//      high start's cycle: longer records of both); when the small start's amplitude lies
 //      below the high start's and the gap closes (the log of their ratio fell by more than
 //      `closing_log_change` over the windows), the periods until the gap falls within
 //      band_tolerance at the present rates; when it does not close, two amplitudes held apart (two
