@@ -42,6 +42,7 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 DEGREE = 3.141592653589793 / 180
@@ -210,28 +211,49 @@ def last_peaks(directory, steps_per_period, periods=10):
 
 
 def plot_envelopes(a, runs, file):
-    """Each run's peak |alpha| per period: the small start solid, the high start dashed, one colour
-    per spacing and speed index."""
-    fig, ax = plt.subplots(figsize=(7, 4.2))
-    # Ten scenes or fewer take matplotlib's default colours; more, twenty distinct ones, so that no
-    # two scenes share a colour.
-    pairs = list(zip(runs[0::2], runs[1::2]))
-    colour = (lambda n: "C%d" % n) if len(pairs) <= 10 else (lambda n: plt.cm.tab20(n % 20))
-    for n, (small, high) in enumerate(pairs):
+    """Each run's peak |alpha| per period, one panel per speed index: the small start solid, the
+    high start dashed, one colour per spacing (the same in every panel), so that the spacings of
+    one scene lie side by side."""
+    drawn = []
+    for small, high in zip(runs[0::2], runs[1::2]):
         for run, style in ((small, "-"), (high, "--")):
             d = os.path.join(a.out, run["name"])
-            if history_state(d)[0] < a.steps_per_period:
-                continue
-            peaks = period_peaks(d, a.steps_per_period)
-            ax.plot(range(1, len(peaks) + 1), peaks, style, color=colour(n),
-                    label=f"dx {run['dx'] * 100:g} cm, V_f {run['vf']:g}, {run['label']} start")
-    ax.set_yscale("log")
-    ax.set_xlabel("period (T_alpha)")
-    ax.set_ylabel("peak |alpha| in the period [deg]")
-    ax.set_title(f"40 % internal tank, M {a.mach:g}: both starts")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
+            if history_state(d)[0] >= a.steps_per_period:
+                drawn.append((run, style, period_peaks(d, a.steps_per_period)))
+    speeds = sorted({run["vf"] for run, _, _ in drawn})
+    spacings = sorted({run["dx"] for run, _, _ in drawn}, reverse=True)
+    if not speeds:
+        return
+    columns = min(3, len(speeds))
+    rows = (len(speeds) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(3.6 * columns, 2.8 * rows), squeeze=False)
+    colour = {dx: "C%d" % (n % 10) for n, dx in enumerate(spacings)}
+    for ax, vf in zip(axes.flat, speeds):
+        for run, style, peaks in drawn:
+            if run["vf"] == vf:
+                ax.plot(range(1, len(peaks) + 1), peaks, style, color=colour[run["dx"]], lw=1)
+        ax.set_yscale("log")
+        # Plain numbers; the minor ticks labelled only where a panel spans less than a decade (it
+        # has no major tick to read then), since over several decades their labels overlap.
+        low, high = ax.get_ylim()
+        ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g") if high < 10 * low
+                                     else matplotlib.ticker.NullFormatter())
+        ax.set_title(f"V_f {vf:g}", fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.tick_params(labelsize=7)
+    for ax in axes.flat[len(speeds):]:
+        ax.set_visible(False)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("peak |alpha| [deg]", fontsize=8)
+    for ax in axes[-1, :]:
+        ax.set_xlabel("period (T_alpha)", fontsize=8)
+    handles = [plt.Line2D([], [], color=colour[dx], label=f"dx {dx * 100:g} cm") for dx in spacings]
+    handles += [plt.Line2D([], [], color="k", ls="-", label="small start"),
+                plt.Line2D([], [], color="k", ls="--", label="high start")]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
+    fig.suptitle(f"40 % internal tank, M {a.mach:g}: peak pitch per period, both starts", fontsize=10)
+    fig.tight_layout(rect=(0, 0.06, 1, 0.95))
     fig.savefig(file, dpi=90)
     plt.close(fig)
 

@@ -2,12 +2,11 @@
 // verdicts with known answers, and its classification of real records, two runs of the linear
 // Isogai section either side of its p-k flutter speed, whole, cut to their first periods (--until)
 // and chosen by speed (--speeds).
-#include "flutter/flutter_point.hpp"
+#include "linear_section_records.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -121,26 +120,16 @@ TEST(OnsetLadder, AVerdictOfAnUnknownKindNamesItsFileAndLine) {
 }
 
 TEST(OnsetLadder, ClassifiesRecordsOfTheLinearSectionEitherSideOfItsFlutterSpeed) {
-  // Isogai case A on aero_linear (R.T. Jones's indicial function), whose p-k flutter speed on
-  // Jones's C(k) the time-marched boundary matches within 0.3 % (TimeMarchingBoundary): 20 periods
-  // at 1.5 % below it decay, and 1.5 % above it the pitch grows until the section leaves the linear
-  // model's range, a stopped run, which the ladder uses although it is shorter than 20 periods.
-  // The folders take the attractor study's names; the spacing in them only groups the records, the
-  // linear section has no fuel.
-  using namespace sloshwing::flutter;
-  const TypicalSection s = section_of({60, 1.8, 3.48, 1.0}, -2.0);
-  const double jones = find_flutter(s, AeroOptions{TheodorsenModel::jones}).value().flutter_speed_index;
+  // The linear section 1.5 % either side of its flutter speed (linear_section_records.hpp): the
+  // run below decays, the one above is stopped, which the ladder uses although it is shorter
+  // than 20 periods. The folders take the attractor study's names; the spacing in them only groups
+  // the records, the linear section has no fuel.
+  const FlutterSides sides = linear_section_flutter_sides();
+  const double jones = sides.flutter_speed;
+  const std::string &below = sides.below, &above = sides.above;
   const auto dir = scratch_dir() / "records";
-  char below[32], above[32];
-  std::snprintf(below, sizeof below, "%g", 0.985 * jones);  // as the ladder prints V_f
-  std::snprintf(above, sizeof above, "%g", 1.015 * jones);
-  for (const char* vf : {below, above}) {
-    const auto r =
-        run_sloshwing("run " + quote(std::string(SLOSHWING_SOURCE_DIR) + "/cases/isogai_linear_flutter.toml") +
-                      " -q --no-progress --out " + quote((dir / (std::string("dx0.04_vf") + vf + "_small")).string()) +
-                      " --set simulation.vtk_every=0 --set simulation.periods=20"
-                      " --set structure.speed_index=" +
-                      vf);
+  for (const std::string& vf : {below, above}) {
+    const auto r = run_linear_section(dir / ("dx0.04_vf" + vf + "_small"), vf);
     ASSERT_EQ(r.exit_code, vf == below ? 0 : 3) << r.output;  // 3: stopped as unstable
   }
   const auto r = run_ladder("--runs " + quote(dir.string()) + " --steps-per-period 100 --periods 20");
