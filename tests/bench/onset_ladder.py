@@ -128,6 +128,11 @@ def by_sign(row):
     return kind_of(row["response"]) == "neutral" and row["verdict"] != UNDECIDED
 
 
+def wanted_speed(a, vf):
+    """Whether --speeds (none: every speed) names this V_f."""
+    return not a.speeds or any(math.isclose(vf, v) for v in a.speeds)
+
+
 def classified_records(a):
     """One row per record in the --runs folders: dx, vf, start, response, amplitude, growth, periods,
     and whether the record is complete."""
@@ -137,7 +142,7 @@ def classified_records(a):
             match = RECORD_NAME.fullmatch(name)
             directory = os.path.join(folder, name)
             steps, stop = attractor_study.history_state(directory)
-            if not match or steps < 1 or (a.speeds and not any(math.isclose(float(match["vf"]), v) for v in a.speeds)):
+            if not match or steps < 1 or not wanted_speed(a, float(match["vf"])):
                 continue
             periods = steps / a.steps_per_period
             writing = attractor_study.short_record_state(directory) == "running"
@@ -330,6 +335,7 @@ def main():
     if a.verdicts and a.until:
         raise SystemExit("--until cuts records, and a table of verdicts (--verdicts) has none to cut")
     rows = read_verdicts(a.verdicts, a) if a.verdicts else classified_records(a)
+    rows = [r for r in rows if wanted_speed(a, r["vf"])]
     if not rows:
         raise SystemExit("no records: " + (a.verdicts or ", ".join(a.runs)))
     text = ladder(rows, a) + "\n" + record_table(rows)
