@@ -451,16 +451,28 @@ def trade_table(out, size):
     return lines
 
 
+def record_periods(path):
+    """A history's length in reference periods (NaN without a reference period)."""
+    with h5py.File(path, "r") as f:
+        t = f["history/t"]
+        period = float(f.attrs["reference_period"]) if "reference_period" in f.attrs else float("nan")
+        return float(t[-1]) / period if len(t) and period > 0 else float("nan")
+
+
 def lyapunov_table(exe, out):
-    lines = ["| fill | V_f | response | largest Lyapunov exponent |", "|---|---|---|---|"]
+    """Table 1: each phase record's response and largest Lyapunov exponent, with the record it
+    rests on (the phase run, or the boundary search's shorter one until the phase run is done)
+    and its length: the exponent needs about 100 cycles on the attractor."""
+    lines = ["| fill | V_f | response | largest Lyapunov exponent | record [periods] |", "|---|---|---|---|---|"]
     for name in ("internal_40", "internal_67"):
         for v in PHASE_SPEEDS:
             path = phase_run(out, name, v)
             if not path:
                 continue
             text = analyze(exe, path, lyapunov=True)
-            response = next((line.split()[1] + " " + line.split()[2] for line in text.splitlines()
-                             if line.startswith("structure/alpha")), "?")
+            # The response and how a limit cycle was reached ("from below", two words; "-" for none).
+            row = re.search(r"^structure/alpha\s+(\S+)\s+(from below|from above|-)", text, re.M)
+            response = (row.group(1) + ("" if row.group(2) == "-" else " " + row.group(2))) if row else "?"
             found = re.search(r"largest Lyapunov exponent.*?: (.*)", text)
             verdict = found.group(1) if found else "?"
             if verdict.startswith("NC"):
@@ -468,7 +480,9 @@ def lyapunov_table(exe, out):
             else:
                 per_tau = re.search(r"= ([-\d.e+]+) per unit tau", verdict)
                 value = (per_tau.group(1) + " per unit tau") if per_tau else verdict.split(";")[0]
-            lines.append("| %s | %g | %s | %s |" % (name.split("_")[1] + " %", v, response.replace(" -", ""), value))
+            source = "phase run" if os.sep + "phase" + os.sep in path else "boundary search"
+            lines.append("| %s | %g | %s | %s | %s, %s |" % (name.split("_")[1] + " %", v, response, value, source,
+                                                             fmt(record_periods(path))))
     return lines
 
 
