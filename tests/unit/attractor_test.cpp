@@ -3,8 +3,8 @@
 // from both, growth from both, two starts still closing on one amplitude (not decided, with the
 // periods that would decide it), two starts that hold apart, two attractors (a small start that
 // decays below a limit cycle that holds; a limit cycle that holds the small start while the high
-// start grows), a small start that still decays at the high start's cycle (not decided), and a
-// stopped small start.
+// start grows; two cycles, the high start's held until its run stopped), a small start that still
+// decays at the high start's cycle (not decided), and a stopped small start.
 #include "analysis/attractor.hpp"
 #include "constructed_records.hpp"
 
@@ -108,6 +108,21 @@ TEST(Attractor, TwoStartsThatSettleOntoCyclesOfTheirOwnAreBistable) {
   EXPECT_NEAR(v.band_low, 0.015, 0.001);
   EXPECT_NEAR(v.second_cycle, 0.2, 0.005);
   EXPECT_NE(v.note.find("two limit cycles"), std::string::npos) << v.note;
+}
+
+TEST(Attractor, AHighStartStoppedAfterItSettledStillShowsItsCycle) {
+  // As above, but the high start's run is stopped at its end (the 40 % tank at dx 2.8 cm, V_f 0.95:
+  // fuel driven through the lid in the 12 deg cycle's slams after 8 periods on it): still two
+  // cycles. A high start stopped while it grew is not one (rule 5's first case, or rule 6).
+  const auto small = record([](double t) { return 0.015 - 0.01 * std::exp(-t / 15); });
+  auto held = record([](double t) { return 0.2 - 0.1 * std::exp(-t / 15); });
+  const auto r = sampled([](double t) { return (0.2 - 0.1 * std::exp(-t / 15)) * std::sin(3 * t); }, 200);
+  mark_stopped(held, r.t, r.y, period);
+  ASSERT_EQ(held.before_stop, ResponseKind::limit_cycle);
+  const auto v = classify_attractor(small, held, period);
+  EXPECT_EQ(v.kind, AttractorKind::bistable) << v.evidence << " | " << v.to_decide;
+  EXPECT_NEAR(v.second_cycle, 0.2, 0.005);
+  EXPECT_NE(v.note.find("until the run stopped"), std::string::npos) << v.note;
 }
 
 TEST(Attractor, AStoppedSmallStartIsStopped) {

@@ -99,11 +99,16 @@ AttractorVerdict classify_attractor(const QuantityResponse& low, const QuantityR
   const double sign = a < b ? 1 : -1;
   const double closed_over_window = sign * (low.log_change - high.log_change);
   const bool closing = closed_over_window > options.closing_log_change;
-  if (low.kind == ResponseKind::limit_cycle && high.kind == ResponseKind::limit_cycle && !closing) {
+  // A high start that had settled onto its cycle when a plugin stopped the run (fuel driven
+  // through a wall in that cycle's slams) has shown the cycle all the same.
+  const bool high_held_cycle =
+      high.kind == ResponseKind::limit_cycle || (stopped(high) && high.before_stop == ResponseKind::limit_cycle);
+  if (low.kind == ResponseKind::limit_cycle && high_held_cycle && !closing) {
     v.kind = AttractorKind::bistable;
     v.band_low = v.band_high = a;
     v.second_cycle = b;
-    std::snprintf(text, sizeof text, "two limit cycles: %.4g from the small start, %.4g from the high start", a, b);
+    std::snprintf(text, sizeof text, "two limit cycles: %.4g from the small start, %.4g from the high start%s", a, b,
+                  stopped(high) ? " (which held it until the run stopped)" : "");
     v.note = text;
     return v;
   }

@@ -19,7 +19,8 @@
 //      start holds a limit cycle, which then surrounds a stable rest (a small start that still
 //      decays at the cycle's amplitude, within band_tolerance, has not left it: rule 6); or each
 //      start settles onto a limit cycle of its
-//      own (both settled, apart by more than band_tolerance and not closing): two cycles. The band
+//      own (both settled, apart by more than band_tolerance and not closing; the high start's may
+//      have stopped after it settled, a limit cycle up to its stop): two cycles. The band
 //      is the small start's cycle (or the one cycle seen), `second_cycle` the high start's.
 //   6. Otherwise `not_decided`, with what would decide it (for a small start that decays at the
 //      high start's cycle: longer records of both); when the small start's amplitude lies
