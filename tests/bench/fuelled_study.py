@@ -412,7 +412,10 @@ def boundary_table(out, size):
         for r in boundary_rows(out, label):
             mach = float(r["mach"])
             minutes = search_seconds(out, label, mach) / 60
-            onset = fmt(r["speed_index"]) if r["found"] == "1" else "not found: " + r["problem"]
+            # A found boundary's problem: a bracket left wider than the search's tolerance, or
+            # limit cycles up to the interval's top.
+            onset = ((fmt(r["speed_index"]) + (" (%s)" % r["problem"] if r["problem"] else ""))
+                     if r["found"] == "1" else "not found: " + r["problem"])
             bounded, growing = bounded_and_growing(out, label, mach)
             run = lambda x: "%s (%+.3f)" % (fmt(x[0]), x[1]) if x else "-"
             lines.append("| %s | %g | %s | %s | %s | %s | %s | %s | %s min |" % (

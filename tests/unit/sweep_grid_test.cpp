@@ -108,6 +108,35 @@ TEST(BoundarySearch, FindsBothEndsOfABandOfLimitCycles) {
   EXPECT_GE(cycles, 2);
 }
 
+TEST(BoundarySearch, ABracketLeftWideByARunThatCouldNotBeJudgedSaysSo) {
+  // The 40 % tank at M 0.825 in miniature: decay at 0.5, a swing that no 50-period record can
+  // judge between 0.6 and 0.7, limit cycles from 0.7 to 1.05. The scan brackets the onset in
+  // 0.5-0.8 (its 0.65 undetermined), and the bisection's first run, 0.65 again, cannot narrow it.
+  BoundaryOptions o;
+  o.speed_low = 0.5;
+  o.speed_high = 1.4;
+  o.scan_points = 7;
+  o.tolerance = 0.02;
+  auto run = [](double v) {
+    if (v > 0.6 && v < 0.7) {
+      RunVerdict r;
+      r.kind = ResponseKind::undetermined;
+      r.growth = -0.02;
+      r.problem = "the record beats and its window holds fewer than three envelope periods";
+      return r;
+    }
+    return verdict(v, v < 0.6 ? -0.06 : 0.2, 0.7, 1.05);
+  };
+  const auto b = search_boundaries(run, o);
+  ASSERT_TRUE(b.found) << b.problem;
+  EXPECT_NEAR(b.speed, 0.65, 1e-9);
+  EXPECT_NE(b.problem.find("the onset lies between speed 0.5 and 0.8, not narrowed"), std::string::npos) << b.problem;
+  EXPECT_NE(b.problem.find("could not be judged: the record beats"), std::string::npos) << b.problem;
+  // The band's end was narrowed: nothing said of it.
+  EXPECT_EQ(b.problem.find("band's end"), std::string::npos) << b.problem;
+  EXPECT_NEAR(b.band_end, 1.05, 0.02 * 1.05);
+}
+
 TEST(BoundarySearch, ReportsLimitCyclesThatReachTheTopOfTheInterval) {
   BoundaryOptions o;
   o.speed_low = 0.5;

@@ -144,6 +144,8 @@ void write_boundary_tables(const fs::path& dir, const std::vector<sweep::Boundar
     }
     std::printf("Mach %-6s onset at %s = %.6g (response frequency %.4g rad/s), %d runs\n", m.c_str(), speed_key.c_str(),
                 p.speed, p.frequency, p.evaluations);
+    if (!p.problem.empty() && std::isfinite(p.band_end))
+      std::printf("Mach %-6s note: %s\n", m.c_str(), p.problem.c_str());
     if (p.rests_on_stopped)
       std::printf(
           "Mach %-6s note: the boundary rests on a run that stopped before its end (see runs.csv): it left "

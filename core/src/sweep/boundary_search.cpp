@@ -91,11 +91,15 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
   // is a limit cycle. Illinois: an end kept twice in a row has its value halved.
   double g_lo = lo->growth, g_hi = hi->growth;
   int side = 0;
+  std::string unjudged;  // why a bracket's narrowing stopped at a run that could not be judged
   while (budget_left() && !narrow(lo->speed, hi->speed, o.tolerance)) {
     const bool falsi = !off_the_growth_curve(*hi);
     const double v = falsi ? false_position(lo->speed, g_lo, hi->speed, g_hi) : 0.5 * (lo->speed + hi->speed);
     const RunVerdict r = evaluate(v);
-    if (!usable(r)) break;
+    if (!usable(r)) {
+      unjudged = labelled("the run at speed ", v) + " could not be judged: " + r.problem;
+      break;
+    }
     if (past_onset(r)) {
       hi = r;
       g_hi = r.growth;
@@ -111,6 +115,14 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
   b.found = true;
   b.speed = off_the_growth_curve(*hi) ? 0.5 * (lo->speed + hi->speed)
                                       : false_position(lo->speed, lo->growth, hi->speed, hi->growth);
+  // A bracket left wider than the tolerance says so: its estimate is no better than the bracket.
+  auto not_narrowed = [&](const char* what, double low, double high) {
+    if (narrow(low, high, o.tolerance)) return;
+    const std::string why = unjudged.empty() ? std::string("the runs allowed were used up") : unjudged;
+    b.problem += (b.problem.empty() ? "" : "; ") + std::string(what) + labelled(" lies between speed ", low) +
+                 labelled(" and ", high) + ", not narrowed to the tolerance: " + why;
+  };
+  not_narrowed("the onset", lo->speed, hi->speed);
   b.frequency =
       off_the_growth_curve(*hi) || std::abs(hi->growth) < std::abs(lo->growth) ? hi->frequency : lo->frequency;
   if (is_stopped(*hi)) b.rests_on_stopped = true;
@@ -132,12 +144,17 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
     return b;
   }
   double bounded = highest_cycle, growing = lowest_growing;
+  unjudged.clear();
   while (budget_left() && !narrow(bounded, growing, o.tolerance)) {
     const double v = 0.5 * (bounded + growing);
     const RunVerdict r = evaluate(v);
-    if (!usable(r)) break;
+    if (!usable(r)) {
+      unjudged = labelled("the run at speed ", v) + " could not be judged: " + r.problem;
+      break;
+    }
     (unbounded(r) ? growing : bounded) = v;
   }
+  not_narrowed("the band's end", bounded, growing);
   b.band_end = 0.5 * (bounded + growing);
   for (const auto& r : b.runs)
     if (is_stopped(r) && r.speed == growing) b.rests_on_stopped = true;

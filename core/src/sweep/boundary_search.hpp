@@ -61,8 +61,9 @@ struct RunVerdict {
 
 struct BoundaryPoint {
   double mach = 0;                // NaN when the case's own
-  bool found = false;             // the onset was bracketed and narrowed
-  std::string problem;            // when not found: no crossing in the interval, ...
+  bool found = false;             // the onset was bracketed (and narrowed, unless `problem` says not)
+  std::string problem;            // when not found: no crossing in the interval, ...; when found: a
+                                  // bracket left wider than the tolerance, and why
   double speed = 0;               // onset [speed index]
   bool soft = false;              // limit cycles were seen above the onset
   double band_end = 0;            // where growth begins; = speed for a hard crossing; NaN if the
