@@ -63,6 +63,16 @@ RunVerdict verdict(double v, double growth, double lco_from = INFINITY, double l
   return r;
 }
 
+// A search of [low, high] to `tolerance`, its coarse scan of `scan` runs (0: the options' own).
+BoundaryOptions interval(double low, double high, double tolerance, int scan = 0) {
+  BoundaryOptions o;
+  o.speed_low = low;
+  o.speed_high = high;
+  o.tolerance = tolerance;
+  if (scan > 0) o.scan_points = scan;
+  return o;
+}
+
 // A run stopped before its end, with the growth rate its record had up to the stop (NaN: none).
 RunVerdict stopped_run(double growth) {
   RunVerdict r;
@@ -73,11 +83,7 @@ RunVerdict stopped_run(double growth) {
 }
 
 TEST(BoundarySearch, FindsTheCrossingOfASmoothGrowthCurve) {
-  BoundaryOptions o;
-  o.speed_low = 0.5;
-  o.speed_high = 3.0;
-  o.scan_points = 6;
-  o.tolerance = 1e-6;
+  const BoundaryOptions o = interval(0.5, 3.0, 1e-6, 6);
   auto run = [](double v) { return verdict(v, 0.3 * (v - 2.37) + 0.05 * (v - 2.37) * (v - 2.37)); };
   const auto b = search_boundaries(run, o);
   ASSERT_TRUE(b.found) << b.problem;
@@ -90,11 +96,7 @@ TEST(BoundarySearch, FindsTheCrossingOfASmoothGrowthCurve) {
 
 TEST(BoundarySearch, FindsBothEndsOfABandOfLimitCycles) {
   // Decay below 0.8 (growth -0.1 there), limit cycles on [0.8, 1.05), growth above.
-  BoundaryOptions o;
-  o.speed_low = 0.5;
-  o.speed_high = 1.5;
-  o.scan_points = 5;
-  o.tolerance = 0.005;
+  const BoundaryOptions o = interval(0.5, 1.5, 0.005, 5);
   auto run = [](double v) { return verdict(v, v < 0.8 ? -0.1 : 0.2, 0.8, 1.05); };
   const auto b = search_boundaries(run, o);
   ASSERT_TRUE(b.found) << b.problem;
@@ -112,11 +114,7 @@ TEST(BoundarySearch, ABracketLeftWideByARunThatCouldNotBeJudgedSaysSo) {
   // The 40 % tank at M 0.825 in miniature: decay at 0.5, a swing that no 50-period record can
   // judge between 0.6 and 0.7, limit cycles from 0.7 to 1.05. The scan brackets the onset in
   // 0.5-0.8 (its 0.65 undetermined), and the bisection's first run, 0.65 again, cannot narrow it.
-  BoundaryOptions o;
-  o.speed_low = 0.5;
-  o.speed_high = 1.4;
-  o.scan_points = 7;
-  o.tolerance = 0.02;
+  const BoundaryOptions o = interval(0.5, 1.4, 0.02, 7);
   auto run = [](double v) {
     if (v > 0.6 && v < 0.7) {
       RunVerdict r;
@@ -138,10 +136,7 @@ TEST(BoundarySearch, ABracketLeftWideByARunThatCouldNotBeJudgedSaysSo) {
 }
 
 TEST(BoundarySearch, ReportsLimitCyclesThatReachTheTopOfTheInterval) {
-  BoundaryOptions o;
-  o.speed_low = 0.5;
-  o.speed_high = 1.0;
-  o.tolerance = 0.01;
+  const BoundaryOptions o = interval(0.5, 1.0, 0.01);
   const auto b = search_boundaries([](double v) { return verdict(v, -0.1, 0.7, INFINITY); }, o);
   ASSERT_TRUE(b.found) << b.problem;
   EXPECT_TRUE(b.soft);
@@ -152,10 +147,7 @@ TEST(BoundarySearch, ReportsLimitCyclesThatReachTheTopOfTheInterval) {
 TEST(BoundarySearch, StoppedRunsEndTheBandAndTheBoundarySaysItRestsOnThem) {
   // Decay below 0.8, limit cycles on [0.8, 1.05), and above that every run stops at its pitch
   // limit before its end (its growth rate unknown: NaN).
-  BoundaryOptions o;
-  o.speed_low = 0.5;
-  o.speed_high = 1.5;
-  o.tolerance = 0.005;
+  const BoundaryOptions o = interval(0.5, 1.5, 0.005);
   auto run = [](double v) { return v < 1.05 ? verdict(v, -0.1, 0.8, 1.05) : stopped_run(NAN); };
   const auto b = search_boundaries(run, o);
   ASSERT_TRUE(b.found) << b.problem;
@@ -168,10 +160,7 @@ TEST(BoundarySearch, StoppedRunsEndTheBandAndTheBoundarySaysItRestsOnThem) {
 TEST(BoundarySearch, AStoppedRunIsPastTheOnsetWhateverItsTrendBeforeTheStop) {
   // Above 1.0 every run stops (its trend before the stop read as a slow decay, -0.05 /s): it left
   // the small amplitudes, so the onset lies below it, never above.
-  BoundaryOptions o;
-  o.speed_low = 0.5;
-  o.speed_high = 1.5;
-  o.tolerance = 0.005;
+  const BoundaryOptions o = interval(0.5, 1.5, 0.005);
   auto run = [](double v) { return v < 1.0 ? verdict(v, -0.1) : stopped_run(-0.05); };
   const auto b = search_boundaries(run, o);
   ASSERT_TRUE(b.found) << b.problem;
@@ -181,10 +170,7 @@ TEST(BoundarySearch, AStoppedRunIsPastTheOnsetWhateverItsTrendBeforeTheStop) {
 }
 
 TEST(BoundarySearch, ABoundaryOfDecayingAndGrowingRunsDoesNotRestOnStoppedOnes) {
-  BoundaryOptions o;
-  o.speed_low = 0.5;
-  o.speed_high = 1.5;
-  o.tolerance = 0.005;
+  const BoundaryOptions o = interval(0.5, 1.5, 0.005);
   EXPECT_FALSE(search_boundaries([](double v) { return verdict(v, v - 1.0); }, o).rests_on_stopped);
 }
 
