@@ -34,6 +34,10 @@ bool usable(const RunVerdict& r) {
 }
 // Past the onset: a limit cycle, a stopped run, or a point of the smooth growth curve at or above zero.
 bool past_onset(const RunVerdict& r) { return is_stopped(r) || off_the_growth_curve(r) || r.growth >= 0; }
+// Why a run carries no verdict for the search, in its own words.
+std::string not_judged(const RunVerdict& r) {
+  return labelled("the run at speed ", r.speed) + " could not be judged: " + r.problem;
+}
 bool narrow(double lo, double hi, double tolerance) { return hi - lo <= tolerance * std::abs(hi); }
 
 // Zero of the line through (lo, g_lo) and (hi, g_hi).
@@ -81,7 +85,7 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
     b.problem = "no crossing from decaying between the interval's ends";
     for (const auto& r : b.runs)
       if (!usable(r)) {
-        b.problem += labelled("; the run at speed ", r.speed) + " could not be judged: " + r.problem;
+        b.problem += "; " + not_judged(r);
         break;
       }
     return b;
@@ -97,7 +101,7 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
     const double v = falsi ? false_position(lo->speed, g_lo, hi->speed, g_hi) : 0.5 * (lo->speed + hi->speed);
     const RunVerdict r = evaluate(v);
     if (!usable(r)) {
-      unjudged = labelled("the run at speed ", v) + " could not be judged: " + r.problem;
+      unjudged = not_judged(r);
       break;
     }
     if (past_onset(r)) {
@@ -149,7 +153,7 @@ BoundaryPoint search_boundaries(const RunAt& run, const BoundaryOptions& o) {
     const double v = 0.5 * (bounded + growing);
     const RunVerdict r = evaluate(v);
     if (!usable(r)) {
-      unjudged = labelled("the run at speed ", v) + " could not be judged: " + r.problem;
+      unjudged = not_judged(r);
       break;
     }
     (unbounded(r) ? growing : bounded) = v;
